@@ -1,0 +1,6 @@
+//! Grasp geometry: meshes, faces and their parametrisations, friction pyramids, wrenches,
+//! force-closure verdicts with certificates, P3, and the concurrent-grasp polytopes.
+
+pub mod object;
+
+pub use object::{EdgeConstraint, Face, Object};

@@ -1,0 +1,2 @@
+//! Exact linear programming: a simplex method with every pivot over Q, certificates for
+//! every answer (optimal, infeasible, unbounded), their checker, and the float hint path.

@@ -1,0 +1,13 @@
+//! Exact numbers: the rational type [`Q`], the [`Sign`] of a predicate, and exact parsing.
+//!
+//! `Q` is a newtype so that a small-integer fast path can later live behind the same API
+//! without touching callers. Nothing here goes through `f64`, except [`Q::to_f64`], which
+//! exists only for the float hint path and for display of approximate values.
+
+mod parse;
+mod rational;
+mod sign;
+
+pub use parse::ParseError;
+pub use rational::Q;
+pub use sign::Sign;

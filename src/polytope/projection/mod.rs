@@ -1,0 +1,1 @@
+//! Projection of an H-polytope onto a coordinate subspace (elimination of chosen variables).

@@ -1,0 +1,1 @@
+//! Proof files: the data types and their reader (trusted), and the writer.
