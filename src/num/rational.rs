@@ -210,7 +210,7 @@ impl Neg for Q {
     }
 }
 
-impl<'a> Neg for &'a Q {
+impl Neg for &Q {
     type Output = Q;
     fn neg(self) -> Q {
         Q(-&self.0)
