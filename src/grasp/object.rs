@@ -24,6 +24,8 @@ pub struct Face {
     pub v: Vec3,
     /// The polygon in (a, b) coordinates: one constraint per edge.
     pub edges: Vec<EdgeConstraint>,
+    /// Indices of the input mesh's polygons (in file order) that make up this face.
+    pub source_polygons: Vec<usize>,
 }
 
 impl Face {
