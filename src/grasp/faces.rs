@@ -1,0 +1,425 @@
+//! From a checked mesh to an [`Object`]: edge-adjacent coplanar polygons are merged into
+//! planar regions, each region becomes one convex face or is split into convex pieces,
+//! each face is parametrised `x = p + a u + b v` with its edge constraints, and the
+//! solid's centre of mass and convexity are computed, all exactly.
+
+use super::mesh::planar::{in_closed_triangle, orient, Projection};
+use super::mesh::topology::{self, CheckedMesh};
+use super::mesh::{read_mesh, MeshError, MeshErrorKind, Origin, RawMesh};
+use super::object::{EdgeConstraint, Face, Object};
+use crate::linalg::Vec3;
+use crate::num::{Sign, Q};
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, Zero};
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::Path;
+
+/// Reads a mesh file (`.off`, `.obj`, `.stl`, case-insensitive) into an object.
+pub fn load_object(path: &Path) -> Result<Object, MeshError> {
+    let raw = read_mesh(path)?;
+    build_object(raw).map_err(|e| e.in_file(path))
+}
+
+/// Builds an object from vertices and polygons (vertex index cycles, consistently wound,
+/// either orientation).
+pub fn object_from_polygons(
+    vertices: Vec<Vec3>,
+    polygons: Vec<Vec<usize>>,
+) -> Result<Object, MeshError> {
+    let origins = vec![Origin::Memory; polygons.len()];
+    build_object(RawMesh {
+        vertices,
+        polygons,
+        origins,
+    })
+}
+
+/// Checks a raw mesh and builds its object.
+pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
+    let mesh = topology::check(raw)?;
+    let mut faces = Vec::new();
+    for group in coplanar_groups(&mesh) {
+        faces.extend(faces_of_region(&mesh, &group)?);
+    }
+    faces.sort_by(|f, g| (&f.source_polygons, &f.corners).cmp(&(&g.source_polygons, &g.corners)));
+    let centre_of_mass = centre_of_mass(&mesh);
+    let is_convex = faces.iter().all(|face| {
+        mesh.vertices
+            .iter()
+            .all(|w| !face.normal.dot(&w.sub(&face.origin)).is_negative())
+    });
+    Ok(Object {
+        vertices: mesh.vertices,
+        faces,
+        centre_of_mass,
+        is_convex,
+    })
+}
+
+/// The positive multiple of `v` with coprime integer coordinates (zero stays zero).
+pub fn primitive_direction(v: &Vec3) -> Vec3 {
+    let lcm = v.0.iter().fold(BigInt::one(), |acc, c| acc.lcm(c.denom()));
+    let ints: Vec<BigInt> = v.0.iter().map(|c| c.numer() * (&lcm / c.denom())).collect();
+    let gcd = ints.iter().fold(BigInt::zero(), |acc, c| acc.gcd(c));
+    if gcd.is_zero() {
+        return v.clone();
+    }
+    let scaled: Vec<Q> = ints.iter().map(|c| Q::from_bigint(c / gcd.abs())).collect();
+    Vec3::new(scaled[0].clone(), scaled[1].clone(), scaled[2].clone())
+}
+
+/// Groups of polygons connected through shared edges between polygons with the same
+/// oriented plane; each group sorted, groups sorted by first polygon.
+fn coplanar_groups(mesh: &CheckedMesh) -> Vec<Vec<usize>> {
+    let n = mesh.polygons.len();
+    let directions: Vec<Vec3> = mesh.normals.iter().map(primitive_direction).collect();
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    let mut by_edge: BTreeMap<(usize, usize), Vec<usize>> = BTreeMap::new();
+    for (k, polygon) in mesh.polygons.iter().enumerate() {
+        for w in 0..polygon.len() {
+            let (a, b) = (polygon[w], polygon[(w + 1) % polygon.len()]);
+            by_edge.entry((a.min(b), a.max(b))).or_default().push(k);
+        }
+    }
+    for users in by_edge.values() {
+        if let [p, q] = users[..] {
+            if directions[p] == directions[q] {
+                let (rp, rq) = (root(&mut parent, p), root(&mut parent, q));
+                parent[rp.max(rq)] = rp.min(rq);
+            }
+        }
+    }
+    let mut groups: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
+    for k in 0..n {
+        let r = root(&mut parent, k);
+        groups.entry(r).or_default().push(k);
+    }
+    groups.into_values().collect()
+}
+
+/// A convex (or candidate) planar piece: a vertex cycle counter-clockwise seen from
+/// outside, and the input polygons it comes from.
+#[derive(Clone, Debug)]
+struct Piece {
+    cycle: Vec<usize>,
+    sources: BTreeSet<usize>,
+}
+
+/// The convex faces of one planar region (a group of coplanar polygons).
+fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<Face>, MeshError> {
+    let outward = mesh.normals[group[0]].clone();
+    let proj = Projection::along(&outward);
+    let edges: Vec<(usize, usize)> = group
+        .iter()
+        .flat_map(|&k| cycle_edges(&mesh.polygons[k]))
+        .collect();
+    let sources: BTreeSet<usize> = group.iter().copied().collect();
+    if let Some(cycle) = single_loop(&boundary_of(&edges)) {
+        if is_convex_cycle(&mesh.vertices, &cycle, &proj) {
+            let piece = Piece { cycle, sources };
+            return Ok(vec![face_of_piece(mesh, &piece, &outward, &proj)]);
+        }
+    }
+    let mut pieces = Vec::new();
+    for &k in group {
+        let triangles = triangulate(&mesh.vertices, &mesh.polygons[k], &proj).ok_or_else(|| {
+            MeshError::new(MeshErrorKind::NonSimple {
+                face: super::mesh::PolygonRef {
+                    index: k,
+                    origin: mesh.origins[k],
+                },
+            })
+        })?;
+        for t in triangles {
+            pieces.push(Piece {
+                cycle: t.to_vec(),
+                sources: BTreeSet::from([k]),
+            });
+        }
+    }
+    let pieces = merge_greedily(&mesh.vertices, pieces, &proj);
+    Ok(pieces
+        .iter()
+        .map(|p| face_of_piece(mesh, p, &outward, &proj))
+        .collect())
+}
+
+/// The directed edges of a vertex cycle.
+fn cycle_edges(cycle: &[usize]) -> Vec<(usize, usize)> {
+    (0..cycle.len())
+        .map(|w| (cycle[w], cycle[(w + 1) % cycle.len()]))
+        .collect()
+}
+
+/// The directed edges whose reverse is not among `edges`.
+fn boundary_of(edges: &[(usize, usize)]) -> Vec<(usize, usize)> {
+    let set: BTreeSet<(usize, usize)> = edges.iter().copied().collect();
+    edges
+        .iter()
+        .copied()
+        .filter(|&(a, b)| !set.contains(&(b, a)))
+        .collect()
+}
+
+/// The boundary edges chained into one cycle starting at its smallest vertex, if they
+/// form exactly one simple loop.
+fn single_loop(boundary: &[(usize, usize)]) -> Option<Vec<usize>> {
+    let mut next: BTreeMap<usize, usize> = BTreeMap::new();
+    for &(a, b) in boundary {
+        if next.insert(a, b).is_some() {
+            return None;
+        }
+    }
+    let (&start, _) = next.iter().next()?;
+    let mut cycle = vec![start];
+    let mut at = *next.get(&start)?;
+    while at != start {
+        if cycle.len() > boundary.len() {
+            return None;
+        }
+        cycle.push(at);
+        at = *next.get(&at)?;
+    }
+    (cycle.len() == boundary.len() && cycle.len() >= 3).then_some(cycle)
+}
+
+/// Whether a counter-clockwise cycle bounds a convex region of positive area: every
+/// vertex on the inner side (or on the line) of every edge.
+fn is_convex_cycle(vertices: &[Vec3], cycle: &[usize], proj: &Projection) -> bool {
+    let points: Vec<[Q; 2]> = cycle.iter().map(|&i| proj.apply(&vertices[i])).collect();
+    let n = points.len();
+    let mut some_turn = false;
+    for i in 0..n {
+        let (a, b) = (&points[i], &points[(i + 1) % n]);
+        for w in &points {
+            match orient(a, b, w) {
+                Sign::Negative => return false,
+                Sign::Positive => some_turn = true,
+                Sign::Zero => {}
+            }
+        }
+    }
+    some_turn
+}
+
+/// Ear-clipping triangulation of a simple counter-clockwise polygon; `None` if no ear is
+/// found (the polygon is not simple).
+fn triangulate(vertices: &[Vec3], polygon: &[usize], proj: &Projection) -> Option<Vec<[usize; 3]>> {
+    let mut rest: Vec<usize> = polygon.to_vec();
+    let mut triangles = Vec::with_capacity(polygon.len().saturating_sub(2));
+    let point = |i: usize| proj.apply(&vertices[i]);
+    while rest.len() > 3 {
+        let n = rest.len();
+        let ear = (0..n).find(|&i| {
+            let (p, c, q) = (rest[(i + n - 1) % n], rest[i], rest[(i + 1) % n]);
+            let (pp, cc, qq) = (point(p), point(c), point(q));
+            orient(&pp, &cc, &qq) == Sign::Positive
+                && rest
+                    .iter()
+                    .filter(|&&w| w != p && w != c && w != q)
+                    .all(|&w| !in_closed_triangle(&point(w), &pp, &cc, &qq))
+        })?;
+        let n = rest.len();
+        triangles.push([rest[(ear + n - 1) % n], rest[ear], rest[(ear + 1) % n]]);
+        rest.remove(ear);
+    }
+    let [a, b, c] = [rest[0], rest[1], rest[2]];
+    if orient(&point(a), &point(b), &point(c)) != Sign::Positive {
+        return None;
+    }
+    triangles.push([a, b, c]);
+    Some(triangles)
+}
+
+/// Merges edge-adjacent pieces while their union is convex, in a fixed order, until no
+/// merge applies.
+fn merge_greedily(vertices: &[Vec3], mut pieces: Vec<Piece>, proj: &Projection) -> Vec<Piece> {
+    'again: loop {
+        for i in 0..pieces.len() {
+            for j in (i + 1)..pieces.len() {
+                if let Some(cycle) = convex_union(vertices, &pieces[i], &pieces[j], proj) {
+                    let absorbed = pieces.remove(j);
+                    pieces[i].cycle = cycle;
+                    pieces[i].sources.extend(absorbed.sources);
+                    continue 'again;
+                }
+            }
+        }
+        return pieces;
+    }
+}
+
+/// The union of two edge-adjacent pieces as one cycle, if it is convex.
+fn convex_union(vertices: &[Vec3], p: &Piece, q: &Piece, proj: &Projection) -> Option<Vec<usize>> {
+    let ep = cycle_edges(&p.cycle);
+    let eq = cycle_edges(&q.cycle);
+    let eq_set: BTreeSet<(usize, usize)> = eq.iter().copied().collect();
+    if !ep.iter().any(|&(a, b)| eq_set.contains(&(b, a))) {
+        return None;
+    }
+    let all: Vec<(usize, usize)> = ep.into_iter().chain(eq).collect();
+    let cycle = single_loop(&boundary_of(&all))?;
+    is_convex_cycle(vertices, &cycle, proj).then_some(cycle)
+}
+
+/// The face of a convex piece: corners without collinear points, inward normal,
+/// parametrisation and edge constraints.
+fn face_of_piece(mesh: &CheckedMesh, piece: &Piece, outward: &Vec3, proj: &Projection) -> Face {
+    let n = piece.cycle.len();
+    let pts: Vec<[Q; 2]> = piece
+        .cycle
+        .iter()
+        .map(|&i| proj.apply(&mesh.vertices[i]))
+        .collect();
+    let corners: Vec<Vec3> = (0..n)
+        .filter(|&i| orient(&pts[(i + n - 1) % n], &pts[i], &pts[(i + 1) % n]) == Sign::Positive)
+        .map(|i| mesh.vertices[piece.cycle[i]].clone())
+        .collect();
+    let normal = primitive_direction(&outward.neg());
+    parametrised_face(corners, normal, piece.sources.iter().copied().collect())
+}
+
+/// A face from its strictly convex corners (counter-clockwise seen from outside) and
+/// inward normal: origin = first corner, u = first edge, v = N x u, one constraint per edge.
+pub fn parametrised_face(corners: Vec<Vec3>, normal: Vec3, source_polygons: Vec<usize>) -> Face {
+    let origin = corners[0].clone();
+    let u = corners[1].sub(&origin);
+    let v = normal.cross(&u);
+    let count = Q::from_int(corners.len() as i64);
+    let centroid = corners
+        .iter()
+        .fold(Vec3::zero(), |acc, c| acc.add(c))
+        .scale(&(Q::one() / count));
+    let mut edges = Vec::with_capacity(corners.len());
+    for k in 0..corners.len() {
+        let (c, d) = (&corners[k], &corners[(k + 1) % corners.len()]);
+        // In-plane normal of the edge; the face lies on the side where w.(x - c) <= 0.
+        let mut w = d.sub(c).cross(&normal);
+        if w.dot(&centroid.sub(c)).is_positive() {
+            w = w.neg();
+        }
+        edges.push(primitive_constraint(
+            w.dot(&u),
+            w.dot(&v),
+            w.dot(&c.sub(&origin)),
+        ));
+    }
+    Face {
+        corners,
+        normal,
+        origin,
+        u,
+        v,
+        edges,
+        source_polygons,
+    }
+}
+
+/// `ca a + cb b <= rhs` scaled by a positive factor to coprime integers.
+fn primitive_constraint(ca: Q, cb: Q, rhs: Q) -> EdgeConstraint {
+    let d = primitive_direction(&Vec3::new(ca.clone(), cb.clone(), rhs.clone()));
+    let [ca, cb, rhs] = d.0;
+    EdgeConstraint { ca, cb, rhs }
+}
+
+/// The centre of mass of the solid, from signed tetrahedra against the origin.
+fn centre_of_mass(mesh: &CheckedMesh) -> Vec3 {
+    let mut acc = Vec3::zero();
+    for polygon in &mesh.polygons {
+        let p0 = &mesh.vertices[polygon[0]];
+        for w in 1..polygon.len() - 1 {
+            let (a, b) = (&mesh.vertices[polygon[w]], &mesh.vertices[polygon[w + 1]]);
+            let d = Vec3::triple(p0, a, b);
+            acc = acc.add(&p0.add(a).add(b).scale(&d));
+        }
+    }
+    let scale = Q::one() / (Q::from_int(4) * &mesh.volume6);
+    acc.scale(&scale)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cube_quads() -> (Vec<Vec3>, Vec<Vec<usize>>) {
+        let mut v = Vec::new();
+        for x in 0..2 {
+            for y in 0..2 {
+                for z in 0..2 {
+                    v.push(Vec3::from_ints(x, y, z));
+                }
+            }
+        }
+        // index = 4x + 2y + z; outward counter-clockwise quads.
+        let quads = vec![
+            vec![0, 1, 3, 2], // x = 0
+            vec![4, 6, 7, 5], // x = 1
+            vec![0, 4, 5, 1], // y = 0
+            vec![2, 3, 7, 6], // y = 1
+            vec![0, 2, 6, 4], // z = 0
+            vec![1, 5, 7, 3], // z = 1
+        ];
+        (v, quads)
+    }
+
+    #[test]
+    fn cube_faces_normals_and_centre() {
+        let (v, quads) = cube_quads();
+        let object = object_from_polygons(v, quads).unwrap();
+        assert_eq!(object.faces.len(), 6);
+        assert_eq!(object.faces[0].normal, Vec3::from_ints(1, 0, 0));
+        assert_eq!(object.faces[5].normal, Vec3::from_ints(0, 0, -1));
+        let half = Q::new(1, 2).unwrap();
+        assert_eq!(
+            object.centre_of_mass,
+            Vec3::new(half.clone(), half.clone(), half)
+        );
+        assert!(object.is_convex);
+        for face in &object.faces {
+            assert_eq!(face.edges.len(), 4);
+            for c in &face.corners {
+                // Every corner satisfies all edge constraints, two of them tightly.
+                let a = c.sub(&face.origin).dot(&face.u) / face.u.norm_squared();
+                let b = c.sub(&face.origin).dot(&face.v) / face.v.norm_squared();
+                assert_eq!(&face.point(&a, &b), c);
+                let tight = face
+                    .edges
+                    .iter()
+                    .filter(|e| {
+                        let s = &e.ca * &a + &e.cb * &b;
+                        assert!(s <= e.rhs);
+                        s == e.rhs
+                    })
+                    .count();
+                assert_eq!(tight, 2);
+            }
+        }
+    }
+
+    #[test]
+    fn triangulated_cube_merges_into_six_squares() {
+        let (v, quads) = cube_quads();
+        let tris: Vec<Vec<usize>> = quads
+            .iter()
+            .flat_map(|q| vec![vec![q[0], q[1], q[2]], vec![q[0], q[2], q[3]]])
+            .collect();
+        let object = object_from_polygons(v, tris).unwrap();
+        assert_eq!(object.faces.len(), 6);
+        assert_eq!(object.faces[0].source_polygons, vec![0, 1]);
+        assert!(object.faces.iter().all(|f| f.corners.len() == 4));
+    }
+
+    #[test]
+    fn primitive_direction_scales_to_coprime_integers() {
+        let v = Vec3::new(Q::new(1, 2).unwrap(), Q::new(-3, 4).unwrap(), Q::zero());
+        assert_eq!(primitive_direction(&v), Vec3::from_ints(2, -3, 0));
+    }
+}

@@ -1,0 +1,308 @@
+//! Mesh input: OFF, OBJ and STL (ASCII and binary) read exactly into a [`RawMesh`], and the
+//! typed [`MeshError`] that names the file, line (or triangle) and face of every problem.
+//!
+//! Readers only parse; the topological and geometric checks (welding, closedness, winding,
+//! planarity, degeneracy) live in [`topology`] and run on every mesh, whatever its format.
+
+pub mod obj;
+pub mod off;
+pub mod planar;
+pub mod stl;
+pub mod topology;
+
+use crate::linalg::Vec3;
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// Where in its file a polygon (or a vertex) was defined.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Origin {
+    /// A line of a text file (1-based).
+    Line(usize),
+    /// A triangle of a binary STL file (0-based).
+    Triangle(usize),
+    /// Given in memory, not read from a file.
+    Memory,
+}
+
+impl fmt::Display for Origin {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Origin::Line(line) => write!(f, "line {line}"),
+            Origin::Triangle(t) => write!(f, "triangle {t}"),
+            Origin::Memory => write!(f, "input"),
+        }
+    }
+}
+
+/// An input polygon: its index in file order and where it was defined.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct PolygonRef {
+    pub index: usize,
+    pub origin: Origin,
+}
+
+impl fmt::Display for PolygonRef {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.origin {
+            Origin::Memory => write!(f, "face {}", self.index),
+            origin => write!(f, "face {} ({origin})", self.index),
+        }
+    }
+}
+
+/// A mesh as read: vertices and polygons (vertex index cycles), nothing checked yet.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct RawMesh {
+    pub vertices: Vec<Vec3>,
+    pub polygons: Vec<Vec<usize>>,
+    /// Where each polygon was defined (same length as `polygons`).
+    pub origins: Vec<Origin>,
+}
+
+/// What is wrong with a mesh.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum MeshErrorKind {
+    Io(String),
+    UnknownFormat(String),
+    /// A line that does not parse.
+    Malformed {
+        line: usize,
+        message: String,
+    },
+    /// A face refers to a vertex that does not exist.
+    IndexOutOfRange {
+        face: PolygonRef,
+        index: i64,
+        vertex_count: usize,
+    },
+    /// A binary STL whose size does not hold the triangles its header announces.
+    TruncatedStl {
+        triangle: usize,
+        triangles: u64,
+        bytes: u64,
+    },
+    /// A binary STL coordinate that is NaN or infinite.
+    NonFiniteCoordinate {
+        triangle: usize,
+    },
+    NoFaces,
+    TooFewVertices {
+        face: PolygonRef,
+        count: usize,
+    },
+    /// The same vertex (after welding equal coordinates) twice in one polygon.
+    RepeatedVertex {
+        face: PolygonRef,
+        vertex: Vec3,
+    },
+    /// Zero area, or all corners collinear.
+    Degenerate {
+        face: PolygonRef,
+    },
+    /// A polygon whose corners do not lie in one plane.
+    NonPlanar {
+        face: PolygonRef,
+        vertex: Vec3,
+    },
+    /// A planar polygon whose boundary crosses itself.
+    NonSimple {
+        face: PolygonRef,
+    },
+    /// An edge used by only one polygon.
+    OpenMesh {
+        face: PolygonRef,
+        edge: (Vec3, Vec3),
+    },
+    /// An edge used by more than two polygons.
+    NonManifoldEdge {
+        faces: Vec<PolygonRef>,
+        edge: (Vec3, Vec3),
+    },
+    /// An edge traversed twice in the same direction.
+    InconsistentWinding {
+        faces: (PolygonRef, PolygonRef),
+        edge: (Vec3, Vec3),
+    },
+    /// The signed volume is zero: no solid.
+    ZeroVolume,
+}
+
+/// A mesh error, with the file it came from (if any).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MeshError {
+    pub file: Option<PathBuf>,
+    pub kind: Box<MeshErrorKind>,
+}
+
+impl MeshError {
+    /// An error not (yet) attached to a file.
+    pub fn new(kind: MeshErrorKind) -> MeshError {
+        MeshError {
+            file: None,
+            kind: Box::new(kind),
+        }
+    }
+
+    /// The same error, attached to `file`.
+    pub fn in_file(mut self, file: &Path) -> MeshError {
+        self.file = Some(file.to_path_buf());
+        self
+    }
+}
+
+impl fmt::Display for MeshErrorKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use MeshErrorKind::*;
+        match self {
+            Io(message) => write!(f, "cannot read: {message}"),
+            UnknownFormat(ext) => write!(
+                f,
+                "unknown mesh format '{ext}' (expected .off, .obj or .stl)"
+            ),
+            Malformed { line, message } => write!(f, "line {line}: malformed: {message}"),
+            IndexOutOfRange {
+                face,
+                index,
+                vertex_count,
+            } => write!(
+                f,
+                "{face}: vertex index {index} out of range ({vertex_count} vertices)"
+            ),
+            TruncatedStl {
+                triangle,
+                triangles,
+                bytes,
+            } => write!(
+                f,
+                "truncated binary STL: header announces {triangles} triangles \
+                 ({} bytes), file has {bytes} bytes; triangle {triangle} is incomplete",
+                84 + 50 * u128::from(*triangles)
+            ),
+            NonFiniteCoordinate { triangle } => {
+                write!(f, "triangle {triangle}: coordinate is NaN or infinite")
+            }
+            NoFaces => write!(f, "the mesh has no faces"),
+            TooFewVertices { face, count } => {
+                write!(f, "{face}: degenerate face: only {count} vertices")
+            }
+            RepeatedVertex { face, vertex } => {
+                write!(f, "{face}: degenerate face: vertex {vertex} appears twice")
+            }
+            Degenerate { face } => write!(f, "{face}: degenerate face (zero area or collinear)"),
+            NonPlanar { face, vertex } => {
+                write!(
+                    f,
+                    "{face}: non-planar face: vertex {vertex} is off the plane"
+                )
+            }
+            NonSimple { face } => write!(f, "{face}: the polygon's boundary crosses itself"),
+            OpenMesh { face, edge } => write!(
+                f,
+                "open mesh: edge {}-{} of {face} belongs to no other face",
+                edge.0, edge.1
+            ),
+            NonManifoldEdge { faces, edge } => {
+                let names: Vec<String> = faces.iter().map(ToString::to_string).collect();
+                write!(
+                    f,
+                    "non-manifold edge {}-{}: used by {} faces: {}",
+                    edge.0,
+                    edge.1,
+                    faces.len(),
+                    names.join(", ")
+                )
+            }
+            InconsistentWinding { faces, edge } => write!(
+                f,
+                "inconsistent winding: {} and {} both traverse edge {}-{} in the same direction",
+                faces.0, faces.1, edge.0, edge.1
+            ),
+            ZeroVolume => write!(f, "the mesh encloses zero volume"),
+        }
+    }
+}
+
+impl fmt::Display for MeshError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.file {
+            Some(file) => write!(f, "{}: {}", file.display(), self.kind),
+            None => write!(f, "{}", self.kind),
+        }
+    }
+}
+
+impl std::error::Error for MeshError {}
+
+/// The mesh formats read, chosen by file extension (case-insensitive).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    Off,
+    Obj,
+    Stl,
+}
+
+impl Format {
+    /// The format a path's extension names.
+    pub fn of_path(path: &Path) -> Result<Format, MeshError> {
+        let ext = path
+            .extension()
+            .map(|e| e.to_string_lossy().to_ascii_lowercase())
+            .unwrap_or_default();
+        match ext.as_str() {
+            "off" => Ok(Format::Off),
+            "obj" => Ok(Format::Obj),
+            "stl" => Ok(Format::Stl),
+            _ => Err(MeshError::new(MeshErrorKind::UnknownFormat(ext)).in_file(path)),
+        }
+    }
+}
+
+/// Reads a mesh file (format by extension) without checking it.
+pub fn read_mesh(path: &Path) -> Result<RawMesh, MeshError> {
+    let format = Format::of_path(path)?;
+    let bytes = std::fs::read(path)
+        .map_err(|e| MeshError::new(MeshErrorKind::Io(e.to_string())).in_file(path))?;
+    parse_mesh(format, &bytes).map_err(|e| e.in_file(path))
+}
+
+/// Parses mesh bytes of a known format without checking the mesh.
+pub fn parse_mesh(format: Format, bytes: &[u8]) -> Result<RawMesh, MeshError> {
+    match format {
+        Format::Off => off::parse(&text_of(bytes)?),
+        Format::Obj => obj::parse(&text_of(bytes)?),
+        Format::Stl => stl::parse(bytes),
+    }
+}
+
+/// The bytes as UTF-8 text, or an error naming the first bad line.
+fn text_of(bytes: &[u8]) -> Result<String, MeshError> {
+    String::from_utf8(bytes.to_vec()).map_err(|e| {
+        let line = 1 + bytes[..e.utf8_error().valid_up_to()]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        MeshError::new(MeshErrorKind::Malformed {
+            line,
+            message: "not UTF-8 text".to_string(),
+        })
+    })
+}
+
+/// Parses one exact coordinate token, or a malformed-line error.
+fn coordinate(token: &str, line: usize) -> Result<crate::num::Q, MeshError> {
+    crate::num::Q::parse(token).map_err(|e| {
+        MeshError::new(MeshErrorKind::Malformed {
+            line,
+            message: e.to_string(),
+        })
+    })
+}
+
+/// A malformed-line error.
+fn malformed(line: usize, message: impl Into<String>) -> MeshError {
+    MeshError::new(MeshErrorKind::Malformed {
+        line,
+        message: message.into(),
+    })
+}
