@@ -1,2 +1,7 @@
 //! Maximal independent contact regions (8-D boxes) by an 18-variable exact LP, and the
 //! planning pipeline over all face quadruples.
+
+pub mod box_lp;
+pub mod float_plan;
+
+pub use box_lp::{build_region_lp, GraspBox, RegionLp, RegionLpError, VertexRows, Weights};
