@@ -3,5 +3,11 @@
 
 pub mod box_lp;
 pub mod float_plan;
+pub mod quadruples;
+pub mod ranking;
+pub mod record;
+pub mod store;
 
 pub use box_lp::{build_region_lp, GraspBox, RegionLp, RegionLpError, VertexRows, Weights};
+pub use quadruples::{quadruples, Shard};
+pub use record::{P3Record, PatternOutcome, PatternRecord, QuadrupleRecord, RegionRecord, Signs};

@@ -1,0 +1,362 @@
+//! From quadruple records to the answer: regions ranked by their exact optimum, the
+//! representative grasp (box centre) of each, and a summary that says why when there are
+//! no regions.
+
+use super::box_lp::{GraspBox, GRASP_DIM};
+use super::record::{
+    planned_mu, q_list, q_option, q_text, sign_patterns, P3Record, PatternOutcome, QuadrupleRecord,
+    RegionRecord, Signs,
+};
+use super::store::Manifest;
+use crate::grasp::Object;
+use crate::num::Q;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// One ranked region with its representative grasp.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RankedRegion {
+    /// 1 for the best.
+    pub rank: usize,
+    pub quadruple: u64,
+    pub faces: [usize; 4],
+    pub signs: Signs,
+    /// The friction coefficient the pyramids were built for (below the requested one when
+    /// the cone was shrunk).
+    #[serde(with = "q_text")]
+    pub mu_used: Q,
+    #[serde(flatten)]
+    pub region: RegionRecord,
+    /// The box centre `(a1, b1, ..., a4, b4)`: the representative grasp.
+    #[serde(with = "q_list")]
+    pub grasp: Vec<Q>,
+    /// The four contact points of the representative grasp, exact.
+    pub contacts: Vec<Point>,
+    /// The proof file of this region, relative to the plan directory (when written).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub proof: Option<String>,
+}
+
+/// An exact point written as three `p/q` strings.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Point(#[serde(with = "q_list")] pub Vec<Q>);
+
+/// The counts that explain a plan's answer.
+#[derive(Clone, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct Summary {
+    pub quadruples: u64,
+    pub p3_holds: u64,
+    /// Quadruples planned with a smaller mu' because P3 failed at mu (`--shrink-cone`).
+    pub p3_shrunk: u64,
+    /// Quadruples not planned because P3 fails.
+    pub p3_fails: u64,
+    /// Among the quadruples that fail P3, the largest mu' at which one of them passes.
+    #[serde(with = "q_option")]
+    pub p3_best_mu: Option<Q>,
+    /// The quadruple that passes at `p3_best_mu`.
+    pub p3_best_faces: Option<[usize; 4]>,
+    pub patterns: u64,
+    pub empty_polytopes: u64,
+    pub empty_boxes: u64,
+    pub regions: u64,
+}
+
+/// The result of a plan: what was planned, the summary, the ranked regions.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct PlanResult {
+    pub manifest: Manifest,
+    /// Whether every quadruple of the run has a record.
+    pub complete: bool,
+    pub summary: Summary,
+    pub regions: Vec<RankedRegion>,
+}
+
+/// Counts the records' outcomes.
+pub fn summarise<'a>(records: impl IntoIterator<Item = &'a QuadrupleRecord>) -> Summary {
+    let mut summary = Summary::default();
+    for record in records {
+        summary.quadruples += 1;
+        match &record.p3 {
+            P3Record::Holds => summary.p3_holds += 1,
+            P3Record::Shrunk { .. } => summary.p3_shrunk += 1,
+            P3Record::Fails { largest_mu, .. } => {
+                summary.p3_fails += 1;
+                if let Some(mu) = largest_mu {
+                    if summary.p3_best_mu.as_ref().is_none_or(|best| mu > best) {
+                        summary.p3_best_mu = Some(mu.clone());
+                        summary.p3_best_faces = Some(record.faces);
+                    }
+                }
+            }
+        }
+        for pattern in &record.patterns {
+            summary.patterns += 1;
+            match &pattern.outcome {
+                PatternOutcome::EmptyPolytope => summary.empty_polytopes += 1,
+                PatternOutcome::EmptyBox { .. } => summary.empty_boxes += 1,
+                PatternOutcome::Region(_) => summary.regions += 1,
+            }
+        }
+    }
+    summary
+}
+
+/// The position of a sign pattern in [`sign_patterns`] order (16 if not a pattern).
+fn pattern_position(signs: &Signs) -> usize {
+    sign_patterns()
+        .iter()
+        .position(|p| p == signs)
+        .unwrap_or(16)
+}
+
+/// All regions, best first: by exact optimum (larger first), then quadruple index, then
+/// sign-pattern order. `top` keeps only the first `top`.
+pub fn rank(
+    manifest: &Manifest,
+    records: &BTreeMap<u64, QuadrupleRecord>,
+    object: &Object,
+    top: Option<usize>,
+) -> PlanResult {
+    let mut found = Vec::new();
+    for record in records.values() {
+        let Some(mu_used) = planned_mu(record, &manifest.mu) else {
+            continue;
+        };
+        for pattern in &record.patterns {
+            if let PatternOutcome::Region(region) = &pattern.outcome {
+                found.push((record, pattern.signs, mu_used.clone(), region));
+            }
+        }
+    }
+    found.sort_by(|a, b| {
+        b.3.optimum
+            .cmp(&a.3.optimum)
+            .then(a.0.index.cmp(&b.0.index))
+            .then(pattern_position(&a.1).cmp(&pattern_position(&b.1)))
+    });
+    let limit = top.unwrap_or(found.len());
+    let regions = found
+        .into_iter()
+        .take(limit)
+        .enumerate()
+        .map(|(position, (record, signs, mu_used, region))| {
+            let grasp = region
+                .grasp_box()
+                .map(|b| b.centre().to_vec())
+                .unwrap_or_default();
+            RankedRegion {
+                rank: position + 1,
+                quadruple: record.index,
+                faces: record.faces,
+                signs,
+                mu_used,
+                region: region.clone(),
+                contacts: contact_points(object, &record.faces, &grasp),
+                grasp,
+                proof: None,
+            }
+        })
+        .collect();
+    PlanResult {
+        manifest: manifest.clone(),
+        complete: records.len() as u64 == manifest.quadruples,
+        summary: summarise(records.values()),
+        regions,
+    }
+}
+
+/// The contact points `x_i(a_i, b_i)` of a grasp on the given faces (empty if a face index
+/// or the grasp is out of range).
+pub fn contact_points(object: &Object, faces: &[usize; 4], grasp: &[Q]) -> Vec<Point> {
+    if grasp.len() != GRASP_DIM {
+        return Vec::new();
+    }
+    let mut points = Vec::new();
+    for (i, &f) in faces.iter().enumerate() {
+        let Some(face) = object.faces.get(f) else {
+            return Vec::new();
+        };
+        points.push(Point(
+            face.point(&grasp[2 * i], &grasp[2 * i + 1]).0.to_vec(),
+        ));
+    }
+    points
+}
+
+/// The box of a ranked region.
+pub fn region_box(region: &RankedRegion) -> Option<GraspBox> {
+    region.region.grasp_box()
+}
+
+/// The sentence that explains an empty answer (or `None` when there are regions).
+pub fn why_empty(summary: &Summary, mu: &Q) -> Option<String> {
+    if summary.regions > 0 {
+        return None;
+    }
+    let mut parts = Vec::new();
+    if summary.quadruples == 0 {
+        parts.push("the object has fewer than four faces".to_string());
+    }
+    if summary.p3_fails > 0 {
+        let best = match (&summary.p3_best_mu, &summary.p3_best_faces) {
+            (Some(best), Some(faces)) => format!(
+                "; the best of them, faces {} {} {} {}, would pass at mu' = {} (about {:.4}): \
+                 try --shrink-cone",
+                faces[0],
+                faces[1],
+                faces[2],
+                faces[3],
+                best,
+                best.to_f64()
+            ),
+            _ => {
+                "; their face normals never positively span R^3, so no smaller mu helps".to_string()
+            }
+        };
+        parts.push(format!(
+            "{} of {} quadruples fail P3 at mu = {mu}{best}",
+            summary.p3_fails, summary.quadruples
+        ));
+    }
+    if summary.empty_polytopes > 0 {
+        parts.push(format!(
+            "{} of {} sign patterns have an empty polytope P_s",
+            summary.empty_polytopes, summary.patterns
+        ));
+    }
+    if summary.empty_boxes > 0 {
+        parts.push(format!("{} give an empty box (u = 0)", summary.empty_boxes));
+    }
+    Some(format!("no region: {}.", parts.join("; ")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::regions::record::PatternRecord;
+
+    fn region(optimum: i64) -> PatternOutcome {
+        PatternOutcome::Region(RegionRecord {
+            facets: 1,
+            vertex_rows: 2,
+            lower: vec![Q::zero(); 8],
+            upper: vec![Q::one(); 8],
+            u: Q::one(),
+            v: Q::zero(),
+            optimum: Q::from_int(optimum),
+        })
+    }
+
+    fn record(index: u64, p3: P3Record, outcomes: Vec<(Signs, PatternOutcome)>) -> QuadrupleRecord {
+        QuadrupleRecord {
+            index,
+            faces: [0, 1, 2, index as usize + 3],
+            p3,
+            patterns: outcomes
+                .into_iter()
+                .map(|(signs, outcome)| PatternRecord { signs, outcome })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn summary_counts_and_best_mu() {
+        let records = [
+            record(
+                0,
+                P3Record::Fails {
+                    largest_mu: Some(Q::new(1, 3).unwrap()),
+                    reason: String::new(),
+                },
+                vec![],
+            ),
+            record(
+                1,
+                P3Record::Fails {
+                    largest_mu: Some(Q::new(2, 5).unwrap()),
+                    reason: String::new(),
+                },
+                vec![],
+            ),
+            record(
+                2,
+                P3Record::Fails {
+                    largest_mu: None,
+                    reason: String::new(),
+                },
+                vec![],
+            ),
+            record(
+                3,
+                P3Record::Holds,
+                vec![
+                    ([1, 1, 1, 1], PatternOutcome::EmptyPolytope),
+                    (
+                        [1, 1, 1, -1],
+                        PatternOutcome::EmptyBox {
+                            facets: 3,
+                            vertex_rows: 4,
+                        },
+                    ),
+                ],
+            ),
+        ];
+        let summary = summarise(records.iter());
+        assert_eq!(summary.quadruples, 4);
+        assert_eq!(summary.p3_fails, 3);
+        assert_eq!(summary.p3_best_mu, Some(Q::new(2, 5).unwrap()));
+        assert_eq!(summary.p3_best_faces, Some([0, 1, 2, 4]));
+        assert_eq!(summary.empty_polytopes, 1);
+        assert_eq!(summary.empty_boxes, 1);
+        let text = why_empty(&summary, &Q::new(1, 2).unwrap()).unwrap();
+        assert!(
+            text.contains("3 of 4 quadruples fail P3 at mu = 1/2"),
+            "{text}"
+        );
+        assert!(text.contains("mu' = 2/5"), "{text}");
+        assert!(text.contains("1 give an empty box"), "{text}");
+    }
+
+    #[test]
+    fn ranking_is_by_optimum_then_index_then_pattern() {
+        let records: BTreeMap<u64, QuadrupleRecord> = [
+            record(
+                0,
+                P3Record::Holds,
+                vec![([1, -1, 1, 1], region(2)), ([1, 1, 1, 1], region(2))],
+            ),
+            record(1, P3Record::Holds, vec![([1, 1, 1, 1], region(5))]),
+            record(2, P3Record::Holds, vec![([-1, 1, 1, 1], region(2))]),
+        ]
+        .into_iter()
+        .map(|r| (r.index, r))
+        .collect();
+        let manifest = crate::regions::store::tests_support::manifest();
+        let object = Object {
+            vertices: Vec::new(),
+            faces: Vec::new(),
+            centre_of_mass: crate::linalg::Vec3::zero(),
+            is_convex: true,
+        };
+        let result = rank(&manifest, &records, &object, None);
+        let order: Vec<(u64, Signs)> = result
+            .regions
+            .iter()
+            .map(|r| (r.quadruple, r.signs))
+            .collect();
+        assert_eq!(
+            order,
+            vec![
+                (1, [1, 1, 1, 1]),
+                (0, [1, 1, 1, 1]),
+                (0, [1, -1, 1, 1]),
+                (2, [-1, 1, 1, 1])
+            ]
+        );
+        assert_eq!(result.regions[0].rank, 1);
+        assert_eq!(result.regions[0].grasp, vec![Q::new(1, 2).unwrap(); 8]);
+        assert!(!result.complete);
+        assert_eq!(rank(&manifest, &records, &object, Some(2)).regions.len(), 2);
+        assert_eq!(why_empty(&result.summary, &manifest.mu), None);
+    }
+}
