@@ -1,0 +1,243 @@
+//! Condition P3, exactly: four friction pyramids whose every choice of internal directions
+//! positively spans R^3 (SPEC section 4, the paper's Definition 6 applied to pyramids).
+//!
+//! Four vectors u_0..u_3 positively span R^3 iff the cofactors
+//! lambda_i = (-1)^i det(u_j, j != i) are all non-zero and of one sign; then
+//! sum_i lambda_i u_i = 0 is the strictly positive combination (up to a global sign). By
+//! multilinearity of the determinant it suffices to check every choice of one edge from each
+//! pyramid (m^4 choices): if all of them pass, each cofactor keeps one strict sign over all
+//! non-zero directions of the pyramids.
+
+use crate::linalg::Vec3;
+use crate::num::{Sign, Q};
+use std::fmt;
+
+/// The answer of a P3 test.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum P3Result {
+    /// Every choice of directions positively spans R^3; `sign` is the common sign of the
+    /// cofactors (a property of the ordering of the four pyramids, not of the geometry).
+    Holds { sign: Sign },
+    /// The first failing choice, in lexicographic order of edge indices.
+    Fails(P3Failure),
+}
+
+impl P3Result {
+    pub fn holds(&self) -> bool {
+        matches!(self, P3Result::Holds { .. })
+    }
+}
+
+/// Why P3 fails.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct P3Failure {
+    /// The edge index chosen in each pyramid (all zero for a failure of the normals).
+    pub choice: [usize; 4],
+    /// The cofactors lambda_0..lambda_3 of the chosen directions (or of the normals).
+    pub cofactors: Vec<Q>,
+    pub reason: P3Reason,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum P3Reason {
+    /// The four face normals themselves do not positively span R^3 (as for any four faces
+    /// of a cube, a prism or a frustum): no pyramid of any friction coefficient helps.
+    NormalsDoNotSpan,
+    /// Pyramid `pyramid` has no edges.
+    EmptyPyramid { pyramid: usize },
+    /// Cofactor `index` is zero: the other three directions are coplanar.
+    ZeroCofactor { index: usize },
+    /// Cofactor `index` has the sign opposite to cofactor 0.
+    WrongSign { index: usize },
+}
+
+impl fmt::Display for P3Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [i, j, k, l] = self.choice;
+        let lambda: Vec<String> = self.cofactors.iter().map(Q::to_string).collect();
+        let all = lambda.join(", ");
+        match &self.reason {
+            P3Reason::NormalsDoNotSpan => write!(
+                f,
+                "the four face normals do not positively span R^3 (cofactors {all}): \
+                 no friction pyramid can satisfy P3"
+            ),
+            P3Reason::EmptyPyramid { pyramid } => write!(f, "pyramid {pyramid} has no edges"),
+            P3Reason::ZeroCofactor { index } => write!(
+                f,
+                "edge choice ({i}, {j}, {k}, {l}): cofactor lambda_{index} is 0 (the other three \
+                 directions are coplanar); cofactors {all}"
+            ),
+            P3Reason::WrongSign { index } => write!(
+                f,
+                "edge choice ({i}, {j}, {k}, {l}): cofactor lambda_{index} has the sign opposite \
+                 to lambda_0 (the four directions lie in a closed half-space); cofactors {all}"
+            ),
+        }
+    }
+}
+
+/// lambda_i = (-1)^i det(u_j, j != i); they satisfy sum_i lambda_i u_i = 0.
+pub fn cofactors(u: [&Vec3; 4]) -> [Q; 4] {
+    let [u0, u1, u2, u3] = u;
+    [
+        Vec3::triple(u1, u2, u3),
+        -Vec3::triple(u0, u2, u3),
+        Vec3::triple(u0, u1, u3),
+        -Vec3::triple(u0, u1, u2),
+    ]
+}
+
+/// Why four vectors do not positively span R^3, or `Ok(sign)` of their cofactors if they do.
+pub fn positively_span(u: [&Vec3; 4]) -> Result<Sign, P3Reason> {
+    let lambda = cofactors(u);
+    let sign = lambda[0].sign();
+    for (index, l) in lambda.iter().enumerate() {
+        let reason = match l.sign() {
+            Sign::Zero => P3Reason::ZeroCofactor { index },
+            s if s != sign => P3Reason::WrongSign { index },
+            _ => continue,
+        };
+        return Err(reason);
+    }
+    Ok(sign)
+}
+
+/// P3 for four pyramids given by their edges: all m^4 edge choices must positively span R^3.
+pub fn p3_holds(edges: [&[Vec3]; 4]) -> P3Result {
+    if let Some(pyramid) = edges.iter().position(|e| e.is_empty()) {
+        return P3Result::Fails(P3Failure {
+            choice: [0; 4],
+            cofactors: Vec::new(),
+            reason: P3Reason::EmptyPyramid { pyramid },
+        });
+    }
+    let mut common = None;
+    for (i, e0) in edges[0].iter().enumerate() {
+        for (j, e1) in edges[1].iter().enumerate() {
+            for (k, e2) in edges[2].iter().enumerate() {
+                for (l, e3) in edges[3].iter().enumerate() {
+                    let choice = [i, j, k, l];
+                    match positively_span([e0, e1, e2, e3]) {
+                        Ok(sign) if common.is_none() || common == Some(sign) => common = Some(sign),
+                        // Cannot happen by the connectivity argument (changing one edge keeps
+                        // one cofactor), but report it rather than assume it.
+                        Ok(_) => {
+                            return P3Result::Fails(P3Failure {
+                                choice,
+                                cofactors: cofactors([e0, e1, e2, e3]).to_vec(),
+                                reason: P3Reason::WrongSign { index: 0 },
+                            })
+                        }
+                        Err(reason) => {
+                            return P3Result::Fails(P3Failure {
+                                choice,
+                                cofactors: cofactors([e0, e1, e2, e3]).to_vec(),
+                                reason,
+                            })
+                        }
+                    }
+                }
+            }
+        }
+    }
+    P3Result::Holds {
+        sign: common.unwrap_or(Sign::Zero),
+    }
+}
+
+/// P3 for four faces: first whether the face normals positively span R^3 (if not, the
+/// failure says so), then every edge choice of the pyramids.
+pub fn p3_holds_with_normals(normals: [&Vec3; 4], edges: [&[Vec3]; 4]) -> P3Result {
+    if positively_span(normals).is_err() {
+        return P3Result::Fails(P3Failure {
+            choice: [0; 4],
+            cofactors: cofactors(normals).to_vec(),
+            reason: P3Reason::NormalsDoNotSpan,
+        });
+    }
+    p3_holds(edges)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: i64, y: i64, z: i64) -> Vec3 {
+        Vec3::from_ints(x, y, z)
+    }
+
+    #[test]
+    fn cofactors_combine_the_vectors_to_zero() {
+        let u = [v(2, -1, 3), v(0, 4, 1), v(-5, 1, 1), v(1, 1, -7)];
+        let l = cofactors([&u[0], &u[1], &u[2], &u[3]]);
+        let sum = (0..4).fold(Vec3::zero(), |acc, i| acc.add(&u[i].scale(&l[i])));
+        assert!(sum.is_zero());
+    }
+
+    #[test]
+    fn simplex_directions_positively_span_and_a_half_space_does_not() {
+        // e_x, e_y, e_z and -(1,1,1): 0 = 1 e_x + 1 e_y + 1 e_z + 1 (-(1,1,1)).
+        let (a, b, c) = (v(1, 0, 0), v(0, 1, 0), v(0, 0, 1));
+        assert!(positively_span([&a, &b, &c, &v(-1, -1, -1)]).is_ok());
+        // All four in the half-space z >= 0 (h = e_z): no positive combination is zero.
+        let r = positively_span([&a, &b, &c, &v(-1, -1, 0)]);
+        assert!(matches!(r, Err(P3Reason::ZeroCofactor { .. })), "{r:?}");
+        let r = positively_span([&a, &b, &c, &v(-1, -1, 1)]);
+        assert!(matches!(r, Err(P3Reason::WrongSign { .. })), "{r:?}");
+    }
+
+    #[test]
+    fn p3_reports_the_first_failing_edge_choice() {
+        let a = [v(1, 0, 0)];
+        let b = [v(0, 1, 0)];
+        let c = [v(0, 0, 1)];
+        // Second edge of the last pyramid lies in the plane of e_x, e_y.
+        let d = [v(-1, -1, -1), v(-1, -1, 0)];
+        match p3_holds([&a, &b, &c, &d]) {
+            P3Result::Fails(f) => {
+                assert_eq!(f.choice, [0, 0, 0, 1]);
+                // e_x, e_y and (-1,-1,0) are coplanar: the cofactor without u_2 = e_z.
+                assert_eq!(f.reason, P3Reason::ZeroCofactor { index: 2 });
+            }
+            other => panic!("expected a failure, got {other:?}"),
+        }
+        assert!(p3_holds([&a, &b, &c, &d[..1]]).holds());
+        assert!(!p3_holds([&a, &b, &c, &[]]).holds());
+    }
+
+    /// Four of the six axis directions omit two. If the omitted pair is +-d, the four lie in
+    /// the plane orthogonal to d; otherwise some omitted d has -d among the four, and h = -d
+    /// has h . u >= 0 for all four (1 for -d, 0 for the rest). Either way no positive span.
+    #[test]
+    fn cube_normals_never_positively_span() {
+        let normals = [
+            v(1, 0, 0),
+            v(-1, 0, 0),
+            v(0, 1, 0),
+            v(0, -1, 0),
+            v(0, 0, 1),
+            v(0, 0, -1),
+        ];
+        for i in 0..6 {
+            for j in i + 1..6 {
+                for k in j + 1..6 {
+                    for l in k + 1..6 {
+                        let n = [&normals[i], &normals[j], &normals[k], &normals[l]];
+                        let edges = [
+                            std::slice::from_ref(n[0]),
+                            std::slice::from_ref(n[1]),
+                            std::slice::from_ref(n[2]),
+                            std::slice::from_ref(n[3]),
+                        ];
+                        let r = p3_holds_with_normals(n, edges);
+                        match r {
+                            P3Result::Fails(f) => assert_eq!(f.reason, P3Reason::NormalsDoNotSpan),
+                            other => panic!("{i} {j} {k} {l}: {other:?}"),
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
