@@ -150,7 +150,7 @@ pub fn rank(
                 faces: record.faces,
                 signs,
                 mu_used,
-                region: region.clone(),
+                region: region.as_ref().clone(),
                 contacts: contact_points(object, &record.faces, &grasp),
                 grasp,
                 proof: None,
@@ -236,7 +236,7 @@ mod tests {
     use crate::regions::record::PatternRecord;
 
     fn region(optimum: i64) -> PatternOutcome {
-        PatternOutcome::Region(RegionRecord {
+        PatternOutcome::Region(Box::new(RegionRecord {
             facets: 1,
             vertex_rows: 2,
             lower: vec![Q::zero(); 8],
@@ -244,7 +244,7 @@ mod tests {
             u: Q::one(),
             v: Q::zero(),
             optimum: Q::from_int(optimum),
-        })
+        }))
     }
 
     fn record(index: u64, p3: P3Record, outcomes: Vec<(Signs, PatternOutcome)>) -> QuadrupleRecord {

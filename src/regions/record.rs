@@ -112,7 +112,7 @@ pub enum PatternOutcome {
     /// The optimal box has `u = 0`: a degenerate box, not a region.
     EmptyBox { facets: usize, vertex_rows: usize },
     /// A region with a positive shortest side.
-    Region(RegionRecord),
+    Region(Box<RegionRecord>),
 }
 
 /// One sign pattern's result.
@@ -215,7 +215,7 @@ mod tests {
                 },
                 PatternRecord {
                     signs: [1, 1, 1, 1],
-                    outcome: PatternOutcome::Region(RegionRecord {
+                    outcome: PatternOutcome::Region(Box::new(RegionRecord {
                         facets: 3,
                         vertex_rows: 9,
                         lower: vec![Q::new(-1, 3).unwrap(); 8],
@@ -223,7 +223,7 @@ mod tests {
                         u: Q::new(4, 3).unwrap(),
                         v: Q::zero(),
                         optimum: Q::new(2, 3).unwrap(),
-                    }),
+                    })),
                 },
             ],
         };
