@@ -3,8 +3,12 @@
 
 pub mod concurrent;
 pub mod faces;
+pub mod float_fc;
 pub mod friction;
 pub mod mesh;
 pub mod object;
+pub mod p3;
+pub mod verdict;
+pub mod wrench;
 
 pub use object::{EdgeConstraint, Face, Object};
