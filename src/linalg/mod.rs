@@ -1,8 +1,11 @@
 //! Linear algebra over Q: 3-vectors, dense matrices, fraction-free elimination,
 //! rank, null space, solve, determinant.
 
+pub mod integer;
+pub mod matrix;
 pub mod vec3;
 
+pub use matrix::{Matrix, MatrixError};
 pub use vec3::Vec3;
 
 use crate::num::Q;
