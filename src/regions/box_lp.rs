@@ -89,14 +89,37 @@ impl fmt::Display for RegionLpError {
 
 impl std::error::Error for RegionLpError {}
 
-/// The region LP with the counts of the paper's Table 3.
+/// The region LP in inequality form (`maximise objective . x` subject to `row . x <= rhs`
+/// for every row, `x` free; `u >= 0` is the row `-u <= 0`), with the counts of the
+/// paper's Table 3.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct RegionLp {
-    pub program: LinearProgram,
+    pub objective: Vec<Q>,
+    /// Box-vertex rows first, then the 8 side rows, `-u <= 0`, and the 6 centring rows.
+    pub rows: Vec<Inequality>,
     /// Facets of Q_s (inequalities and both halves of each equality).
     pub facets: usize,
     /// Distinct box-vertex rows (the "final convex size" of Table 3).
     pub vertex_rows: usize,
+}
+
+impl RegionLp {
+    /// The same LP as a general [`LinearProgram`] (for export to other solvers).
+    pub fn to_linear_program(&self) -> LinearProgram {
+        let mut program = LinearProgram::new(NUM_VARS);
+        program.sense = Sense::Maximize;
+        program.objective = self.objective.clone();
+        program.constraints = self
+            .rows
+            .iter()
+            .map(|row| Constraint {
+                coeffs: row.coeffs.clone(),
+                relation: Relation::LessEq,
+                rhs: row.rhs.clone(),
+            })
+            .collect();
+        program
+    }
 }
 
 /// Builds the region LP for the facets of Q_s over the four faces (in quadruple order).
@@ -117,25 +140,22 @@ pub fn build_region_lp(
             }
         }
     }
-    let mut program = LinearProgram::new(NUM_VARS);
-    program.sense = Sense::Maximize;
-    program.objective[U] = weights.wu.clone();
-    program.objective[V] = -weights.wv.clone();
-    program.lower[U] = Some(Q::zero());
+    let mut objective = vec![Q::zero(); NUM_VARS];
+    objective[U] = weights.wu.clone();
+    objective[V] = -weights.wv.clone();
     let vertex_count = vertex_rows.len();
-    for row in vertex_rows {
-        program.constraints.push(Constraint {
-            coeffs: row.coeffs,
-            relation: Relation::LessEq,
-            rhs: row.rhs,
-        });
-    }
-    program.constraints.extend(side_rows());
-    program
-        .constraints
-        .extend(centring_rows(faces, centre_of_mass));
+    let mut all: Vec<Inequality> = vertex_rows.into_iter().collect();
+    all.extend(side_rows());
+    let mut non_negative = vec![Q::zero(); NUM_VARS];
+    non_negative[U] = -Q::one();
+    all.push(Inequality {
+        coeffs: non_negative,
+        rhs: Q::zero(),
+    });
+    all.extend(centring_rows(faces, centre_of_mass));
     Ok(RegionLp {
-        program,
+        objective,
+        rows: all,
         facets: facets.len(),
         vertex_rows: vertex_count,
     })
@@ -211,16 +231,15 @@ fn worst_vertex_row(facet: &Inequality) -> Inequality {
 }
 
 /// `u <= upper_k - lower_k` for the eight grasp coordinates.
-fn side_rows() -> Vec<Constraint> {
+fn side_rows() -> Vec<Inequality> {
     (0..GRASP_DIM)
         .map(|k| {
             let mut coeffs = vec![Q::zero(); NUM_VARS];
             coeffs[U] = Q::one();
             coeffs[upper_var(k)] = -Q::one();
             coeffs[lower_var(k)] = Q::one();
-            Constraint {
+            Inequality {
                 coeffs,
-                relation: Relation::LessEq,
                 rhs: Q::zero(),
             }
         })
@@ -228,7 +247,7 @@ fn side_rows() -> Vec<Constraint> {
 }
 
 /// `v >= x_c - g_p` and `v >= g_p - x_c` per coordinate, written as `<=` rows.
-fn centring_rows(faces: [&Face; 4], centre_of_mass: &Vec3) -> Vec<Constraint> {
+fn centring_rows(faces: [&Face; 4], centre_of_mass: &Vec3) -> Vec<Inequality> {
     let mut rows = Vec::with_capacity(6);
     for axis in 0..3 {
         let (linear, constant) = centroid_coordinate(faces, axis);
@@ -237,9 +256,8 @@ fn centring_rows(faces: [&Face; 4], centre_of_mass: &Vec3) -> Vec<Constraint> {
             // sign * (linear . x + constant - g) - v <= 0
             let mut coeffs: Vec<Q> = linear.iter().map(|c| c * &sign).collect();
             coeffs[V] = -Q::one();
-            rows.push(Constraint {
+            rows.push(Inequality {
                 coeffs,
-                relation: Relation::LessEq,
                 rhs: &sign * &(g - &constant),
             });
         }
@@ -415,7 +433,8 @@ mod tests {
         // 2 + 4 + 8 + 256 distinct rows, then 8 side rows and 6 centring rows.
         assert_eq!(lp.vertex_rows, 2 + 4 + 8 + 256);
         assert_eq!(lp.facets, 4);
-        assert_eq!(lp.program.constraints.len(), 270 + 8 + 6);
+        assert_eq!(lp.rows.len(), 270 + 8 + 1 + 6);
+        assert_eq!(lp.to_linear_program().constraints.len(), 285);
         let worst = build_region_lp(
             &polytope,
             [&f[0], &f[1], &f[2], &f[3]],

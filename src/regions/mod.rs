@@ -6,6 +6,7 @@ pub mod float_plan;
 pub mod quadruples;
 pub mod ranking;
 pub mod record;
+pub mod solve;
 pub mod store;
 
 pub use box_lp::{build_region_lp, GraspBox, RegionLp, RegionLpError, VertexRows, Weights};

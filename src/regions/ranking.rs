@@ -4,8 +4,8 @@
 
 use super::box_lp::{GraspBox, GRASP_DIM};
 use super::record::{
-    planned_mu, q_list, q_option, q_text, sign_patterns, P3Record, PatternOutcome, QuadrupleRecord,
-    RegionRecord, Signs,
+    planned_mu, q_list, q_option, q_text, sign_patterns, P3Record, PatternOutcome, Point,
+    QuadrupleRecord, RegionRecord, Signs,
 };
 use super::store::Manifest;
 use crate::grasp::Object;
@@ -35,11 +35,13 @@ pub struct RankedRegion {
     /// The proof file of this region, relative to the plan directory (when written).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub proof: Option<String>,
+    /// The claim of the written proof (`equilibrium` or `force-closure`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub claim: Option<String>,
+    /// Why no proof could be built (float regions whose box leaves the exact region).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub proof_error: Option<String>,
 }
-
-/// An exact point written as three `p/q` strings.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Point(#[serde(with = "q_list")] pub Vec<Q>);
 
 /// The counts that explain a plan's answer.
 #[derive(Clone, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -154,6 +156,8 @@ pub fn rank(
                 contacts: contact_points(object, &record.faces, &grasp),
                 grasp,
                 proof: None,
+                claim: None,
+                proof_error: None,
             }
         })
         .collect();
@@ -244,6 +248,8 @@ mod tests {
             u: Q::one(),
             v: Q::zero(),
             optimum: Q::from_int(optimum),
+            focus: Point(vec![Q::zero(); 3]),
+            forces: Vec::new(),
         }))
     }
 

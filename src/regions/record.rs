@@ -145,6 +145,22 @@ pub struct RegionRecord {
     /// The exact optimum `w_u u - w_v v`.
     #[serde(with = "q_text")]
     pub optimum: Q,
+    /// A focus point of the representative grasp (the box centre): the four lines of
+    /// force meet there.
+    pub focus: Point,
+    /// Forces of the representative grasp in equilibrium, `f_i = alpha_i s_i (x0 - x_i)`.
+    pub forces: Vec<Point>,
+}
+
+/// An exact point or vector written as three `p/q` strings.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Point(#[serde(with = "q_list")] pub Vec<Q>);
+
+impl Point {
+    /// The point of an exact 3-vector.
+    pub fn of(v: &crate::linalg::Vec3) -> Point {
+        Point(v.0.to_vec())
+    }
 }
 
 impl RegionRecord {
@@ -223,6 +239,8 @@ mod tests {
                         u: Q::new(4, 3).unwrap(),
                         v: Q::zero(),
                         optimum: Q::new(2, 3).unwrap(),
+                        focus: Point(vec![Q::zero(); 3]),
+                        forces: vec![Point(vec![Q::one(); 3]); 4],
                     })),
                 },
             ],

@@ -1,0 +1,208 @@
+//! Solving the region LP exactly (every pivot over Q), optionally from a starting basis
+//! proposed by the float LP. A wrong proposal costs pivots, never correctness.
+
+use super::box_lp::{GraspBox, RegionLp, U, V};
+use super::float_plan::{float_maximise, FloatLp, FloatRow};
+use crate::lp::{maximize_inequalities_from, verify_inequalities, LpOutcome};
+use crate::num::Q;
+use std::fmt;
+
+/// Where the exact simplex starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Hint {
+    /// From the solver's own initial basis.
+    None,
+    /// From the rows the float (minilp) optimum makes tight.
+    #[default]
+    Float,
+}
+
+/// The exact optimum of a region LP.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RegionSolution {
+    pub grasp_box: GraspBox,
+    pub u: Q,
+    pub v: Q,
+    pub optimum: Q,
+}
+
+/// Why the region LP has no optimum (impossible for a non-empty Q_s: the LP is feasible
+/// with `u = 0` and bounded since the faces are).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RegionSolveError {
+    Infeasible,
+    Unbounded,
+    /// The solver's certificate did not verify.
+    BadCertificate(String),
+}
+
+impl fmt::Display for RegionSolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RegionSolveError::Infeasible => write!(f, "the region LP is infeasible"),
+            RegionSolveError::Unbounded => write!(f, "the region LP is unbounded"),
+            RegionSolveError::BadCertificate(e) => {
+                write!(f, "the region LP's optimality certificate is wrong: {e}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for RegionSolveError {}
+
+/// Solves the region LP exactly and verifies the optimality certificate.
+pub fn solve_region_lp(lp: &RegionLp, hint: Hint) -> Result<RegionSolution, RegionSolveError> {
+    let basis = match hint {
+        Hint::None => Vec::new(),
+        Hint::Float => float_basis(lp).unwrap_or_default(),
+    };
+    let outcome = maximize_inequalities_from(&lp.objective, &lp.rows, &basis);
+    verify_inequalities(&lp.objective, &lp.rows, &outcome)
+        .map_err(|e| RegionSolveError::BadCertificate(e.to_string()))?;
+    match outcome {
+        LpOutcome::Optimal(solution) => {
+            let grasp_box = GraspBox::from_lp_point(&solution.x).ok_or_else(|| {
+                RegionSolveError::BadCertificate("solution of the wrong length".to_string())
+            })?;
+            Ok(RegionSolution {
+                grasp_box,
+                u: solution.x[U].clone(),
+                v: solution.x[V].clone(),
+                optimum: solution.value,
+            })
+        }
+        LpOutcome::Infeasible(_) => Err(RegionSolveError::Infeasible),
+        LpOutcome::Unbounded(_) => Err(RegionSolveError::Unbounded),
+    }
+}
+
+/// The rows the float optimum of the same LP makes tight (relative slack below 1e-9),
+/// tightest first, at most one per variable.
+pub fn float_basis(lp: &RegionLp) -> Option<Vec<usize>> {
+    let rows: Vec<FloatRow> = lp
+        .rows
+        .iter()
+        .map(|r| FloatRow {
+            coeffs: r.coeffs.iter().map(Q::to_f64).collect(),
+            rhs: r.rhs.to_f64(),
+        })
+        .collect();
+    let objective: Vec<f64> = lp.objective.iter().map(Q::to_f64).collect();
+    let lower = vec![None; objective.len()];
+    let FloatLp::Optimal { x, .. } = float_maximise(&objective, &rows, &lower) else {
+        return None;
+    };
+    let mut tight: Vec<(f64, usize)> = rows
+        .iter()
+        .enumerate()
+        .filter_map(|(k, r)| {
+            let lhs: f64 = r.coeffs.iter().zip(&x).map(|(a, b)| a * b).sum();
+            let scale = 1.0 + r.rhs.abs() + lhs.abs();
+            let slack = (r.rhs - lhs) / scale;
+            (slack.abs() <= 1e-9).then_some((slack.abs(), k))
+        })
+        .collect();
+    tight.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    Some(
+        tight
+            .into_iter()
+            .take(objective.len())
+            .map(|(_, k)| k)
+            .collect(),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grasp::{EdgeConstraint, Face};
+    use crate::linalg::Vec3;
+    use crate::polytope::{HPolytope, Inequality};
+    use crate::regions::box_lp::{build_region_lp, contact_centroid, VertexRows, Weights};
+
+    fn face(origin: Vec3, u: Vec3, v: Vec3) -> Face {
+        Face {
+            corners: Vec::new(),
+            normal: u.cross(&v),
+            origin,
+            u,
+            v,
+            edges: Vec::<EdgeConstraint>::new(),
+            source_polygons: Vec::new(),
+        }
+    }
+
+    fn unit_cube_8d() -> HPolytope {
+        let mut p = HPolytope::new(8);
+        for k in 0..8 {
+            let mut up = vec![Q::zero(); 8];
+            up[k] = Q::one();
+            p.inequalities.push(Inequality {
+                coeffs: up.clone(),
+                rhs: Q::one(),
+            });
+            p.inequalities.push(Inequality {
+                coeffs: up.iter().map(|c| -c.clone()).collect(),
+                rhs: Q::zero(),
+            });
+        }
+        // A facet on all eight coordinates: sum <= 8 (never tight inside the cube, 256 rows).
+        p.inequalities.push(Inequality {
+            coeffs: vec![Q::one(); 8],
+            rhs: Q::from_int(8),
+        });
+        p
+    }
+
+    #[test]
+    fn unit_cube_with_centred_mass_gives_the_whole_cube() {
+        let f = [
+            face(
+                Vec3::from_ints(0, 0, 0),
+                Vec3::from_ints(1, 0, 0),
+                Vec3::from_ints(0, 1, 0),
+            ),
+            face(
+                Vec3::from_ints(4, 0, 0),
+                Vec3::from_ints(0, 1, 0),
+                Vec3::from_ints(0, 0, 1),
+            ),
+            face(
+                Vec3::from_ints(0, 8, 0),
+                Vec3::from_ints(0, 0, 1),
+                Vec3::from_ints(1, 0, 0),
+            ),
+            face(
+                Vec3::from_ints(0, 0, 12),
+                Vec3::from_ints(2, 0, 0),
+                Vec3::from_ints(0, 0, 2),
+            ),
+        ];
+        let faces = [&f[0], &f[1], &f[2], &f[3]];
+        let half = Q::new(1, 2).unwrap();
+        // Hand reasoning: u <= 1 (the cube's side), v >= 0; with g the centroid of the
+        // rectangle centres of the whole cube both bounds are met: optimum 1/2 - 0.
+        let g = contact_centroid(faces, &std::array::from_fn(|_| half.clone()));
+        for rows in [VertexRows::All, VertexRows::Worst] {
+            let lp =
+                build_region_lp(&unit_cube_8d(), faces, &g, &Weights::default(), rows).unwrap();
+            for hint in [Hint::None, Hint::Float] {
+                let s = solve_region_lp(&lp, hint).unwrap();
+                assert_eq!(s.optimum, half, "{rows:?} {hint:?}");
+                assert_eq!(s.u, Q::one());
+                assert_eq!(s.v, Q::zero());
+                assert_eq!(s.grasp_box.lower, std::array::from_fn(|_| Q::zero()));
+                assert_eq!(s.grasp_box.upper, std::array::from_fn(|_| Q::one()));
+            }
+        }
+        // Only the shortest side counts: optimum 1 whatever the centre of mass.
+        let weights = Weights {
+            wu: Q::one(),
+            wv: Q::zero(),
+        };
+        let far = Vec3::from_ints(100, -50, 7);
+        let lp = build_region_lp(&unit_cube_8d(), faces, &far, &weights, VertexRows::All).unwrap();
+        assert_eq!(lp.vertex_rows, 16 * 2 + 256);
+        assert_eq!(solve_region_lp(&lp, Hint::Float).unwrap().optimum, Q::one());
+    }
+}
