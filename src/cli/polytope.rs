@@ -1,14 +1,104 @@
-//! `certify-grasp polytope`.
+//! `certify-grasp polytope OBJECT --faces 0,1,2,3 --signs ++-+ --mu 1/2 --cone 4 [-o P.ine]`:
+//! the concurrent-grasp polytope P_s in R^11 as a cdd H-representation.
 
-use super::{not_yet, CliResult};
+use super::{CliError, CliResult, Outcome};
+use crate::grasp::concurrent::{check_faces, concurrent_grasp_polytope, parse_signs};
+use crate::grasp::faces::load_object;
+use crate::grasp::friction::{inscribed_pyramid, FrictionError};
+use crate::num::Q;
+use crate::polytope::HPolytope;
 use clap::Args;
+use std::fmt::Write as _;
+use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct PolytopeArgs {
-    /// Input file.
-    pub input: std::path::PathBuf,
+    /// The object (.off, .obj or .stl).
+    pub input: PathBuf,
+    /// Four distinct face indices, comma-separated (as listed by `faces`).
+    #[arg(long)]
+    pub faces: String,
+    /// Sign pattern: `+` puts the focus point in finger i's internal cone, `-` external.
+    #[arg(long, default_value = "++++", allow_hyphen_values = true)]
+    pub signs: String,
+    /// Friction coefficient (exact: integer, p/q or decimal).
+    #[arg(long, default_value = "1/2", allow_hyphen_values = true)]
+    pub mu: String,
+    /// Sides of each friction pyramid.
+    #[arg(long, default_value_t = 4)]
+    pub cone: usize,
+    /// Output file (default: standard output).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
 }
 
-pub fn run(_args: PolytopeArgs) -> CliResult {
-    Err(not_yet("polytope"))
+pub fn run(args: PolytopeArgs) -> CliResult {
+    let faces = parse_faces(&args.faces)?;
+    let signs = parse_signs(&args.signs)?;
+    let mu = Q::parse(&args.mu).map_err(|e| format!("--mu: {e}"))?;
+    if !mu.is_positive() {
+        return Err(FrictionError::NonPositiveMu(mu).into());
+    }
+    if args.cone < 3 {
+        return Err(FrictionError::TooFewSides(args.cone).into());
+    }
+    let object = load_object(&args.input)?;
+    check_faces(&object, &faces)?;
+    let mut pyramids = Vec::with_capacity(4);
+    for &f in &faces {
+        let pyramid = inscribed_pyramid(&object.faces[f], &mu, args.cone)
+            .map_err(|e| format!("face {f}: {e}"))?;
+        pyramids.push(pyramid);
+    }
+    let polytope = concurrent_grasp_polytope(&object, &faces, &signs, &pyramids)?;
+    let comment = format!(
+        "certify-grasp polytope {}: faces {}, signs {}, mu {mu}, m {}\n\
+         variables a1 b1 a2 b2 a3 b3 a4 b4 x0 y0 z0",
+        args.input.display(),
+        args.faces,
+        args.signs,
+        args.cone
+    );
+    let text = write_ine(&polytope, &comment);
+    match args.output {
+        Some(path) => std::fs::write(&path, text)
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?,
+        None => print!("{text}"),
+    }
+    Ok(Outcome::Success)
+}
+
+/// Four comma-separated face indices.
+fn parse_faces(text: &str) -> Result<[usize; 4], CliError> {
+    let bad = || format!("bad --faces '{text}': expected four comma-separated face indices");
+    let list: Vec<usize> = text
+        .split(',')
+        .map(|t| t.trim().parse::<usize>().map_err(|_| bad()))
+        .collect::<Result<_, _>>()?;
+    Ok(list.try_into().map_err(|_| bad())?)
+}
+
+/// The cdd H-representation: rows `b -A` for `A x <= b`, equalities as `linearity`.
+fn write_ine(p: &HPolytope, comment: &str) -> String {
+    let mut s = String::new();
+    for line in comment.lines() {
+        let _ = writeln!(s, "* {line}");
+    }
+    let _ = writeln!(s, "H-representation");
+    if !p.equalities.is_empty() {
+        let ids: Vec<String> = (1..=p.equalities.len()).map(|i| i.to_string()).collect();
+        let _ = writeln!(s, "linearity {} {}", ids.len(), ids.join(" "));
+    }
+    let _ = writeln!(s, "begin");
+    let rows = p.equalities.len() + p.inequalities.len();
+    let _ = writeln!(s, " {rows} {} rational", p.dim + 1);
+    for row in p.equalities.iter().chain(&p.inequalities) {
+        let _ = write!(s, " {}", row.rhs);
+        for c in &row.coeffs {
+            let _ = write!(s, " {}", -c);
+        }
+        s.push('\n');
+    }
+    let _ = writeln!(s, "end");
+    s
 }

@@ -38,11 +38,14 @@ pub fn object_from_polygons(
 /// Checks a raw mesh and builds its object.
 pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
     let mesh = topology::check(raw)?;
-    let mut faces = Vec::new();
+    // Faces sorted by their source polygons, then by their vertex indices (both
+    // independent of the coordinates, so the order survives rigid motions).
+    let mut keyed: Vec<KeyedFace> = Vec::new();
     for group in coplanar_groups(&mesh) {
-        faces.extend(faces_of_region(&mesh, &group)?);
+        keyed.extend(faces_of_region(&mesh, &group)?);
     }
-    faces.sort_by(|f, g| (&f.source_polygons, &f.corners).cmp(&(&g.source_polygons, &g.corners)));
+    keyed.sort_by(|f, g| (&f.0, &f.1).cmp(&(&g.0, &g.1)));
+    let faces: Vec<Face> = keyed.into_iter().map(|(_, _, face)| face).collect();
     let centre_of_mass = centre_of_mass(&mesh);
     let is_convex = faces.iter().all(|face| {
         mesh.vertices
@@ -113,8 +116,11 @@ struct Piece {
     sources: BTreeSet<usize>,
 }
 
+/// A face with its sort key: source polygons, then sorted vertex indices.
+type KeyedFace = (Vec<usize>, Vec<usize>, Face);
+
 /// The convex faces of one planar region (a group of coplanar polygons).
-fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<Face>, MeshError> {
+fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<KeyedFace>, MeshError> {
     let outward = mesh.normals[group[0]].clone();
     let proj = Projection::along(&outward);
     let edges: Vec<(usize, usize)> = group
@@ -125,7 +131,7 @@ fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<Face>, Mes
     if let Some(cycle) = single_loop(&boundary_of(&edges)) {
         if is_convex_cycle(&mesh.vertices, &cycle, &proj) {
             let piece = Piece { cycle, sources };
-            return Ok(vec![face_of_piece(mesh, &piece, &outward, &proj)]);
+            return Ok(vec![keyed_face(mesh, &piece, &outward, &proj)]);
         }
     }
     let mut pieces = Vec::new();
@@ -148,7 +154,7 @@ fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<Face>, Mes
     let pieces = merge_greedily(&mesh.vertices, pieces, &proj);
     Ok(pieces
         .iter()
-        .map(|p| face_of_piece(mesh, p, &outward, &proj))
+        .map(|p| keyed_face(mesh, p, &outward, &proj))
         .collect())
 }
 
@@ -268,6 +274,14 @@ fn convex_union(vertices: &[Vec3], p: &Piece, q: &Piece, proj: &Projection) -> O
     let all: Vec<(usize, usize)> = ep.into_iter().chain(eq).collect();
     let cycle = single_loop(&boundary_of(&all))?;
     is_convex_cycle(vertices, &cycle, proj).then_some(cycle)
+}
+
+/// The face of a piece with its sort key.
+fn keyed_face(mesh: &CheckedMesh, piece: &Piece, outward: &Vec3, proj: &Projection) -> KeyedFace {
+    let face = face_of_piece(mesh, piece, outward, proj);
+    let mut indices = piece.cycle.clone();
+    indices.sort_unstable();
+    (face.source_polygons.clone(), indices, face)
 }
 
 /// The face of a convex piece: corners without collinear points, inward normal,

@@ -6,6 +6,7 @@
 //! [`RADIUS_PRECISION`]). Every edge is verified strictly inside the true cone, so the
 //! pyramid is a subset of it.
 
+use super::faces::primitive_direction;
 use super::object::Face;
 use crate::linalg::Vec3;
 use crate::num::{Sign, Q};
@@ -17,8 +18,9 @@ use std::fmt;
 /// The relative precision at which pyramid radii are rounded down: `r >= (1 - 1/1000) r_max`.
 pub const RADIUS_PRECISION: i64 = 1000;
 
-/// A polyhedral cone: its edges in cyclic order and the inward facet normals
-/// `n_j = +-(e_j x e_(j+1))` with `n_j . e_k >= 0` for every edge `e_k`.
+/// A polyhedral cone: its edges in cyclic order and the inward facet normals `n_j`, the
+/// positive multiple with coprime integer coordinates of `+-(e_j x e_(j+1))`, oriented so
+/// that `n_j . e_k >= 0` for every edge `e_k` (and `n_j . N > 0` for inscribed pyramids).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Pyramid {
     pub edges: Vec<Vec3>,
@@ -184,7 +186,7 @@ fn facets_in_order(edges: &[Vec3], interior: &Vec3) -> Result<Vec<Vec3>, Frictio
     let m = edges.len();
     let mut normals = Vec::with_capacity(m);
     for j in 0..m {
-        let mut n = edges[j].cross(&edges[(j + 1) % m]);
+        let mut n = primitive_direction(&edges[j].cross(&edges[(j + 1) % m]));
         match n.dot(interior).sign() {
             Sign::Positive => {}
             Sign::Negative => n = n.neg(),

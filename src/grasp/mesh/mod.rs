@@ -193,7 +193,7 @@ impl fmt::Display for MeshErrorKind {
             NonPlanar { face, vertex } => {
                 write!(
                     f,
-                    "{face}: non-planar face: vertex {vertex} is off the plane"
+                    "{face}: non-planar face: vertex {vertex} is off the plane of its first corners"
                 )
             }
             NonSimple { face } => write!(f, "{face}: the polygon's boundary crosses itself"),

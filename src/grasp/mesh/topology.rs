@@ -153,10 +153,17 @@ fn check_polygon(mesh: &RawMesh, k: usize) -> Result<Vec3, MeshError> {
     if n.is_zero() {
         return Err(MeshError::new(MeshErrorKind::Degenerate { face }));
     }
+    // The plane of the first three non-collinear corners; every corner must lie on it.
     let p0 = &mesh.vertices[polygon[0]];
+    let d1 = mesh.vertices[polygon[1]].sub(p0);
+    let plane = polygon[2..]
+        .iter()
+        .map(|&i| d1.cross(&mesh.vertices[i].sub(p0)))
+        .find(|c| !c.is_zero())
+        .unwrap_or_else(|| n.clone());
     if let Some(&off) = polygon
         .iter()
-        .find(|&&i| !n.dot(&mesh.vertices[i].sub(p0)).is_zero())
+        .find(|&&i| !plane.dot(&mesh.vertices[i].sub(p0)).is_zero())
     {
         return Err(MeshError::new(MeshErrorKind::NonPlanar {
             face,
