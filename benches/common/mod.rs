@@ -1,0 +1,3 @@
+//! Shared fixtures for benchmarks (also included by tests).
+
+pub mod tetra;

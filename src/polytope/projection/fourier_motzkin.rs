@@ -1,0 +1,122 @@
+//! Fourier-Motzkin elimination, one variable at a time, with exact redundancy removal
+//! after each step (so intermediate systems stay minimal).
+//!
+//! The next variable is one that an equality involves (then it is substituted out), else
+//! the one with the smallest `#positive x #negative` coefficient product (ties: lowest index).
+
+use super::{finish, substitute_equalities, Projection, ProjectionError, ProjectionStats};
+use crate::polytope::canonical::primitive;
+use crate::polytope::hrep::{HPolytope, Inequality};
+use crate::polytope::redundancy::{remove_redundancy, RedundancyOutcome};
+
+/// The rows obtained by eliminating `v` from `rows`: those not involving it, and every
+/// positive combination of a row with a positive and a row with a negative coefficient.
+pub fn eliminate_variable(rows: &[Inequality], v: usize) -> (Vec<Inequality>, usize) {
+    let mut out = Vec::new();
+    let mut pos = Vec::new();
+    let mut neg = Vec::new();
+    for row in rows {
+        let c = &row.coeffs[v];
+        if c.is_positive() {
+            pos.push(row);
+        } else if c.is_negative() {
+            neg.push(row);
+        } else {
+            out.push(row.clone());
+        }
+    }
+    for p in &pos {
+        for n in &neg {
+            // (-c_n) * p + c_p * n has coefficient 0 in v; both factors are positive.
+            let fp = -n.coeffs[v].clone();
+            let fnn = p.coeffs[v].clone();
+            let coeffs = p
+                .coeffs
+                .iter()
+                .zip(&n.coeffs)
+                .map(|(a, b)| &fp * a + &fnn * b)
+                .collect();
+            let rhs = &fp * &p.rhs + &fnn * &n.rhs;
+            let mut row = primitive(&Inequality::new(coeffs, rhs));
+            row.coeffs[v] = crate::num::Q::zero();
+            out.push(row);
+        }
+    }
+    (out, pos.len() * neg.len())
+}
+
+fn product_size(rows: &[Inequality], v: usize) -> usize {
+    let pos = rows.iter().filter(|r| r.coeffs[v].is_positive()).count();
+    let neg = rows.iter().filter(|r| r.coeffs[v].is_negative()).count();
+    pos * neg
+}
+
+/// See the module documentation.
+pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, ProjectionError> {
+    let mut stats = ProjectionStats::default();
+    let mut current = p.clone();
+    let mut remaining: Vec<usize> = eliminate.to_vec();
+    remaining.sort_unstable();
+    while !remaining.is_empty() {
+        // Equalities first.
+        if let Some(&v) = remaining
+            .iter()
+            .find(|&&v| current.equalities.iter().any(|e| e.involves(v)))
+        {
+            current = substitute_equalities(&current, &[v]);
+            remaining.retain(|&u| u != v);
+            continue;
+        }
+        let Some(&v) = remaining
+            .iter()
+            .min_by_key(|&&v| (product_size(&current.inequalities, v), v))
+        else {
+            break;
+        };
+        let (rows, pairs) = eliminate_variable(&current.inequalities, v);
+        stats.tuples_checked += pairs;
+        stats.candidates += rows.len();
+        remaining.retain(|&u| u != v);
+        let next = HPolytope {
+            dim: current.dim,
+            inequalities: rows,
+            equalities: current.equalities.clone(),
+        };
+        current = match remove_redundancy(&next)? {
+            RedundancyOutcome::Empty { .. } => {
+                let polytope = super::empty_polytope(p.dim - eliminate.len());
+                return Ok(Projection { polytope, stats });
+            }
+            RedundancyOutcome::NonEmpty(r) => r.minimal,
+        };
+    }
+    let polytope = finish(p.dim, current.inequalities, current.equalities, eliminate)?;
+    Ok(Projection { polytope, stats })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::polytope::projection::{project as project_any, Method};
+
+    #[test]
+    fn triangle_onto_an_axis() {
+        // x >= 0, y >= 0, x + y <= 1: eliminating y gives 0 <= x <= 1.
+        let p = HPolytope::from_inequalities(
+            2,
+            vec![
+                Inequality::from_ints(&[-1, 0], 0),
+                Inequality::from_ints(&[0, -1], 0),
+                Inequality::from_ints(&[1, 1], 1),
+            ],
+        );
+        let r = project_any(&p, &[1], Method::FourierMotzkin).unwrap();
+        assert_eq!(
+            r.polytope.inequalities,
+            vec![
+                Inequality::from_ints(&[-1], 0),
+                Inequality::from_ints(&[1], 1)
+            ]
+        );
+    }
+}

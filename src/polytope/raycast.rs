@@ -1,0 +1,171 @@
+//! Exact ray shooting from a point inside an H-polytope: which rows does the ray
+//! `z + t dir` (t > 0) cross first? Used by redundancy removal to find facets cheaply.
+
+use super::gauss::primitive_scaling;
+use super::hrep::Inequality;
+use crate::num::Q;
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed};
+
+/// Rows prepared for repeated shooting from one fixed point `z`: primitive integer
+/// coefficients and the (scaled) slack of `z`.
+pub struct RayCaster {
+    z: Vec<Q>,
+    rows: Vec<Vec<BigInt>>,
+    slacks: Vec<BigInt>,
+}
+
+/// The first crossing of a ray.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum FirstHit {
+    /// No row is crossed: the ray stays inside for ever.
+    None,
+    /// Exactly one row (by position in the caster) is crossed first, at parameter `t`; the
+    /// point at parameter `beyond` violates that row and satisfies every other row.
+    Unique { row: usize, t: Q, beyond: Q },
+    /// Several rows are crossed at the same first parameter.
+    Tie { rows: Vec<usize> },
+}
+
+fn to_integers(values: &[Q]) -> (BigInt, Vec<BigInt>) {
+    let mut lcm = BigInt::one();
+    for v in values {
+        lcm = lcm.lcm(v.denom());
+    }
+    let ints = values
+        .iter()
+        .map(|v| v.numer() * (&lcm / v.denom()))
+        .collect();
+    (lcm, ints)
+}
+
+impl RayCaster {
+    /// Prepares `rows` for rays from `z`, which must satisfy every row.
+    pub fn new(rows: &[&Inequality], z: &[Q]) -> RayCaster {
+        let (q, p) = to_integers(z);
+        let mut ints = Vec::with_capacity(rows.len());
+        let mut slacks = Vec::with_capacity(rows.len());
+        for row in rows {
+            let mut values = row.coeffs.clone();
+            values.push(row.rhs.clone());
+            let (_, mut v) = primitive_scaling(&values);
+            let b = v.pop().unwrap_or_default();
+            let ap: BigInt = v.iter().zip(&p).map(|(a, x)| a * x).sum();
+            slacks.push(b * &q - ap);
+            ints.push(v);
+        }
+        RayCaster {
+            z: z.to_vec(),
+            rows: ints,
+            slacks,
+        }
+    }
+
+    /// The point `z + t dir`.
+    pub fn point(&self, dir: &[Q], t: &Q) -> Vec<Q> {
+        self.z.iter().zip(dir).map(|(z, d)| z + &(d * t)).collect()
+    }
+
+    /// Shoots `z + t dir` against the rows whose position `alive` accepts. `original` gives
+    /// the rows again (unscaled) to compute the exact parameters.
+    pub fn shoot(
+        &self,
+        dir: &[Q],
+        alive: impl Fn(usize) -> bool,
+        original: &[&Inequality],
+    ) -> FirstHit {
+        let (_, d) = to_integers(dir);
+        // Best and second best crossing (as slack / rate fractions, rate > 0).
+        let mut best: Vec<usize> = Vec::new();
+        let mut best_frac: Option<(BigInt, BigInt)> = None;
+        let mut second: Option<(BigInt, BigInt, usize)> = None;
+        for (j, row) in self.rows.iter().enumerate() {
+            if !alive(j) {
+                continue;
+            }
+            let rate: BigInt = row.iter().zip(&d).map(|(a, x)| a * x).sum();
+            if !rate.is_positive() {
+                continue;
+            }
+            let slack = &self.slacks[j];
+            match &best_frac {
+                None => {
+                    best_frac = Some((slack.clone(), rate));
+                    best.push(j);
+                }
+                Some((bs, br)) => {
+                    let lhs = slack * br;
+                    let rhs = bs * &rate;
+                    if lhs < rhs {
+                        let old = best_frac.replace((slack.clone(), rate));
+                        if let Some((os, or)) = old {
+                            second = Some((os, or, best[0]));
+                        }
+                        best.clear();
+                        best.push(j);
+                    } else if lhs == rhs {
+                        best.push(j);
+                    } else {
+                        let better_second = match &second {
+                            None => true,
+                            Some((ss, sr, _)) => slack * sr < ss * &rate,
+                        };
+                        if better_second {
+                            second = Some((slack.clone(), rate, j));
+                        }
+                    }
+                }
+            }
+        }
+        match best.len() {
+            0 => FirstHit::None,
+            1 => {
+                let row = best[0];
+                let exact_t = |j: usize| -> Q {
+                    let r = original[j];
+                    let rate = r.lhs(dir);
+                    &r.slack(&self.z) / &rate
+                };
+                let t = exact_t(row);
+                let beyond = match &second {
+                    Some((_, _, j)) => (&t + &exact_t(*j)) / Q::from_int(2),
+                    None => &t + &Q::one(),
+                };
+                FirstHit::Unique { row, t, beyond }
+            }
+            _ => FirstHit::Tie { rows: best },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn first_hit_in_a_square() {
+        let rows = [
+            Inequality::from_ints(&[1, 0], 1),
+            Inequality::from_ints(&[0, 1], 2),
+            Inequality::from_ints(&[-1, 0], 1),
+        ];
+        let refs: Vec<&Inequality> = rows.iter().collect();
+        let z = [Q::zero(), Q::zero()];
+        let caster = RayCaster::new(&refs, &z);
+        let hit = caster.shoot(&[Q::one(), Q::one()], |_| true, &refs);
+        // x = 1 at t = 1, y = 2 at t = 2: row 0 first; beyond = 3/2.
+        assert_eq!(
+            hit,
+            FirstHit::Unique {
+                row: 0,
+                t: Q::one(),
+                beyond: Q::new(3, 2).unwrap()
+            }
+        );
+        let hit = caster.shoot(&[Q::one(), Q::from_int(2)], |_| true, &refs);
+        assert_eq!(hit, FirstHit::Tie { rows: vec![0, 1] });
+        let hit = caster.shoot(&[Q::zero(), Q::from_int(-1)], |_| true, &refs);
+        assert_eq!(hit, FirstHit::None);
+    }
+}
