@@ -8,6 +8,8 @@
 //! pyramid (m^4 choices): if all of them pass, each cofactor keeps one strict sign over all
 //! non-zero directions of the pyramids.
 
+use super::friction::{inscribed_pyramid, FrictionError, Pyramid};
+use super::object::Object;
 use crate::linalg::Vec3;
 use crate::num::{Sign, Q};
 use std::fmt;
@@ -157,6 +159,168 @@ pub fn p3_holds_with_normals(normals: [&Vec3; 4], edges: [&[Vec3]; 4]) -> P3Resu
         });
     }
     p3_holds(edges)
+}
+
+/// P3 for four pyramids with the normals of their faces.
+pub fn p3_holds_pyramids(normals: [&Vec3; 4], pyramids: [&Pyramid; 4]) -> P3Result {
+    let [a, b, c, d] = pyramids;
+    p3_holds_with_normals(normals, [&a.edges, &b.edges, &c.edges, &d.edges])
+}
+
+/// Why P3 could not be evaluated on an object.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum P3Error {
+    /// Face `face` does not exist; the object has `count` faces.
+    NoSuchFace { face: usize, count: usize },
+    /// The friction pyramid of face `face` cannot be built.
+    Friction { face: usize, error: FrictionError },
+    /// The bisection precision must be positive.
+    NonPositivePrecision(Q),
+}
+
+impl fmt::Display for P3Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            P3Error::NoSuchFace { face, count } => {
+                write!(
+                    f,
+                    "face {face} does not exist (the object has {count} faces)"
+                )
+            }
+            P3Error::Friction { face, error } => write!(f, "face {face}: {error}"),
+            P3Error::NonPositivePrecision(p) => write!(f, "precision {p} must be positive"),
+        }
+    }
+}
+
+impl std::error::Error for P3Error {}
+
+/// The inscribed pyramids of every face of the object.
+fn all_pyramids(object: &Object, mu: &Q, m: usize) -> Result<Vec<Pyramid>, P3Error> {
+    object
+        .faces
+        .iter()
+        .enumerate()
+        .map(|(face, f)| {
+            inscribed_pyramid(f, mu, m).map_err(|error| P3Error::Friction { face, error })
+        })
+        .collect()
+}
+
+/// P3 for four faces of an object with their inscribed pyramids of coefficient `mu`.
+pub fn p3_of_faces(
+    object: &Object,
+    faces: [usize; 4],
+    mu: &Q,
+    m: usize,
+) -> Result<P3Result, P3Error> {
+    let count = object.faces.len();
+    let mut normals = Vec::with_capacity(4);
+    let mut pyramids = Vec::with_capacity(4);
+    for face in faces {
+        let f = object
+            .faces
+            .get(face)
+            .ok_or(P3Error::NoSuchFace { face, count })?;
+        normals.push(&f.normal);
+        pyramids
+            .push(inscribed_pyramid(f, mu, m).map_err(|error| P3Error::Friction { face, error })?);
+    }
+    Ok(p3_holds_with_normals(
+        [normals[0], normals[1], normals[2], normals[3]],
+        [
+            &pyramids[0].edges,
+            &pyramids[1].edges,
+            &pyramids[2].edges,
+            &pyramids[3].edges,
+        ],
+    ))
+}
+
+/// Every set of four distinct faces (increasing indices) whose inscribed pyramids of
+/// coefficient `mu` satisfy P3. P3 does not depend on the order of the four faces, and a
+/// repeated face never satisfies it (two equal edges make a cofactor zero).
+pub fn p3_quadruples(object: &Object, mu: &Q, m: usize) -> Result<Vec<[usize; 4]>, P3Error> {
+    let pyramids = all_pyramids(object, mu, m)?;
+    let n = pyramids.len();
+    let normals: Vec<&Vec3> = object.faces.iter().map(|f| &f.normal).collect();
+    let mut out = Vec::new();
+    for i in 0..n {
+        for j in i + 1..n {
+            for k in j + 1..n {
+                for l in k + 1..n {
+                    let r = p3_holds_with_normals(
+                        [normals[i], normals[j], normals[k], normals[l]],
+                        [
+                            &pyramids[i].edges,
+                            &pyramids[j].edges,
+                            &pyramids[k].edges,
+                            &pyramids[l].edges,
+                        ],
+                    );
+                    if r.holds() {
+                        out.push([i, j, k, l]);
+                    }
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The largest mu' <= mu (to within `precision`) for which the four faces' inscribed
+/// pyramids of coefficient mu' satisfy P3, by exact bisection on rationals: `Some(mu)` if P3
+/// holds at mu; otherwise a mu' at which P3 holds while it fails at some mu'' <= mu' +
+/// precision. `None` when the face normals do not positively span R^3 (no mu' works) or
+/// when no mu' >= precision / 2^64 was found.
+pub fn largest_p3_mu(
+    object: &Object,
+    faces: [usize; 4],
+    mu: &Q,
+    m: usize,
+    precision: &Q,
+) -> Result<Option<Q>, P3Error> {
+    if !precision.is_positive() {
+        return Err(P3Error::NonPositivePrecision(precision.clone()));
+    }
+    let holds = |mu: &Q| -> Result<Option<bool>, P3Error> {
+        match p3_of_faces(object, faces, mu, m)? {
+            P3Result::Holds { .. } => Ok(Some(true)),
+            P3Result::Fails(P3Failure {
+                reason: P3Reason::NormalsDoNotSpan,
+                ..
+            }) => Ok(None),
+            P3Result::Fails(_) => Ok(Some(false)),
+        }
+    };
+    match holds(mu)? {
+        None => return Ok(None),
+        Some(true) => return Ok(Some(mu.clone())),
+        Some(false) => {}
+    }
+    let two = Q::from_int(2);
+    let (mut lo, mut hi) = (Q::zero(), mu.clone());
+    while &hi - &lo > *precision {
+        let mid = (&lo + &hi) / &two;
+        if holds(&mid)? == Some(true) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    // P3 fails everywhere above `precision`: look further down, a bounded number of times.
+    for _ in 0..64 {
+        if lo.is_positive() {
+            break;
+        }
+        let mid = &hi / &two;
+        if holds(&mid)? == Some(true) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(if lo.is_positive() { Some(lo) } else { None })
 }
 
 #[cfg(test)]

@@ -15,6 +15,7 @@
 //! wrenches are all decided like any other input.
 
 use super::wrench::{Grasp, Wrench};
+use crate::lp::{self, Constraint, LinearProgram, LpOutcome, Relation, Sense};
 use crate::num::Q;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -390,6 +391,141 @@ pub fn rank_profile(wrenches: &[Wrench]) -> RankProfile {
         h
     });
     RankProfile { pivots, left_null }
+}
+
+/// The exact verdict of a system of primitive wrenches, with its certificate (already
+/// re-checked by [`verify_certificate`]).
+pub fn decide(wrenches: &[Wrench]) -> Result<Certificate, VerdictError> {
+    let certificate = decide_unchecked(wrenches)?;
+    verify_certificate(wrenches, &certificate)
+        .map_err(|e| VerdictError::Internal(format!("computed certificate rejected: {e}")))?;
+    Ok(certificate)
+}
+
+/// [`decide`] on the primitive wrenches of a grasp.
+pub fn decide_grasp(grasp: &Grasp) -> Result<Certificate, VerdictError> {
+    decide(&grasp.primitive_wrenches())
+}
+
+fn decide_unchecked(wrenches: &[Wrench]) -> Result<Certificate, VerdictError> {
+    if let Some(h) = gordan_separator(wrenches)? {
+        return Ok(Certificate::None { separating: h });
+    }
+    let profile = rank_profile(wrenches);
+    if let Ok(basis) = <[usize; 6]>::try_from(profile.pivots.as_slice()) {
+        if let Some(multipliers) = strictly_positive_combination(wrenches)? {
+            return Ok(Certificate::ForceClosure { basis, multipliers });
+        }
+    }
+    let equilibrium = equilibrium_combination(wrenches)?;
+    let separating = match profile.left_null {
+        Some(h) => h,
+        None => supporting_separator(wrenches)?,
+    };
+    Ok(Certificate::Marginal {
+        equilibrium,
+        separating,
+    })
+}
+
+/// The feasible point of an LP, `None` when it is infeasible.
+fn feasible_point(problem: &LinearProgram, what: &str) -> Result<Option<Vec<Q>>, VerdictError> {
+    match lp::solve(problem) {
+        LpOutcome::Optimal(solution) => Ok(Some(solution.x)),
+        LpOutcome::Infeasible(_) => Ok(None),
+        LpOutcome::Unbounded(_) => Err(VerdictError::Internal(format!(
+            "the bounded LP for {what} was reported unbounded"
+        ))),
+    }
+}
+
+fn six(x: &[Q]) -> [Q; 6] {
+    let mut h: [Q; 6] = Default::default();
+    for (hj, v) in h.iter_mut().zip(x) {
+        *hj = v.clone();
+    }
+    h
+}
+
+/// Gordan: an h with h . w_k >= 1 for all k exists iff there is no equilibrium.
+fn gordan_separator(wrenches: &[Wrench]) -> Result<Option<[Q; 6]>, VerdictError> {
+    let mut problem = LinearProgram::new(6);
+    problem.constraints = wrenches
+        .iter()
+        .map(|w| Constraint {
+            coeffs: w.0.to_vec(),
+            relation: Relation::GreaterEq,
+            rhs: Q::one(),
+        })
+        .collect();
+    Ok(feasible_point(&problem, "Gordan's alternative")?.map(|x| six(&x)))
+}
+
+/// The six rows `sum_k lambda_k w_k = 0` over the variables lambda.
+fn zero_combination_rows(wrenches: &[Wrench]) -> Vec<Constraint> {
+    (0..6)
+        .map(|i| Constraint {
+            coeffs: wrenches.iter().map(|w| w.0[i].clone()).collect(),
+            relation: Relation::Equal,
+            rhs: Q::zero(),
+        })
+        .collect()
+}
+
+/// lambda >= 1 (so > 0) with sum lambda_k w_k = 0, minimising sum lambda.
+fn strictly_positive_combination(wrenches: &[Wrench]) -> Result<Option<Vec<Q>>, VerdictError> {
+    let n = wrenches.len();
+    let mut problem = LinearProgram::new(n);
+    problem.sense = Sense::Minimize;
+    problem.objective = vec![Q::one(); n];
+    problem.lower = vec![Some(Q::one()); n];
+    problem.constraints = zero_combination_rows(wrenches);
+    feasible_point(&problem, "a strictly positive combination")
+}
+
+/// lambda >= 0, sum lambda = 1, sum lambda_k w_k = 0: exists iff Gordan's h does not.
+fn equilibrium_combination(wrenches: &[Wrench]) -> Result<Vec<Q>, VerdictError> {
+    let n = wrenches.len();
+    let mut problem = LinearProgram::new(n);
+    problem.lower = vec![Some(Q::zero()); n];
+    problem.constraints = zero_combination_rows(wrenches);
+    problem.constraints.push(Constraint {
+        coeffs: vec![Q::one(); n],
+        relation: Relation::Equal,
+        rhs: Q::one(),
+    });
+    feasible_point(&problem, "an equilibrium")?.ok_or_else(|| {
+        VerdictError::Internal("neither an equilibrium nor Gordan's separator exists".into())
+    })
+}
+
+/// For rank 6 without force closure: h with h . w_k >= 0 and h . (sum_k w_k) = 1. The
+/// normalisation makes h non-zero; conversely any supporting h != 0 has h . w_k > 0 for
+/// some k (rank 6), so a scaled copy satisfies it.
+fn supporting_separator(wrenches: &[Wrench]) -> Result<[Q; 6], VerdictError> {
+    let mut problem = LinearProgram::new(6);
+    problem.constraints = wrenches
+        .iter()
+        .map(|w| Constraint {
+            coeffs: w.0.to_vec(),
+            relation: Relation::GreaterEq,
+            rhs: Q::zero(),
+        })
+        .collect();
+    let total: Vec<Q> = (0..6)
+        .map(|i| wrenches.iter().map(|w| &w.0[i]).sum())
+        .collect();
+    problem.constraints.push(Constraint {
+        coeffs: total,
+        relation: Relation::Equal,
+        rhs: Q::one(),
+    });
+    match feasible_point(&problem, "a supporting hyperplane")? {
+        Some(x) => Ok(six(&x)),
+        None => Err(VerdictError::Internal(
+            "rank 6, no strictly positive combination, yet no supporting hyperplane".into(),
+        )),
+    }
 }
 
 /// Serde helpers: rationals as strings `"p/q"`.
