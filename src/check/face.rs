@@ -1,0 +1,196 @@
+//! Item 1 for one face: the claimed face is the union of the listed mesh polygons, a convex
+//! polygon with the claimed corners, with an inward normal and a valid parametrisation.
+
+use super::failure::{ensure, Failure, Item};
+use super::mesh::{self, Mesh};
+use super::vector::{self as vec, V};
+use crate::num::Q;
+use crate::proof::types::FaceRecord;
+
+/// A face whose record the checker has verified.
+pub struct Face {
+    pub corners: Vec<V>,
+    pub normal: V,
+    pub origin: V,
+    pub u: V,
+    pub v: V,
+}
+
+impl Face {
+    /// The point `origin + a u + b v`.
+    pub fn point(&self, a: &Q, b: &Q) -> V {
+        vec::add(
+            &self.origin,
+            &vec::add(&vec::scale(&self.u, a), &vec::scale(&self.v, b)),
+        )
+    }
+
+    /// Whether `x` (a point of the face's plane) lies in the closed face.
+    pub fn contains(&self, x: &V) -> bool {
+        let n = self.corners.len();
+        (0..n).all(|k| {
+            turn(
+                &self.corners[k],
+                &self.corners[(k + 1) % n],
+                x,
+                &self.normal,
+            ) <= 0
+        })
+    }
+
+    /// The sign of the height of `x` above the face's plane, towards the inside.
+    pub fn height(&self, x: &V) -> Q {
+        vec::dot(&vec::sub(x, &self.origin), &self.normal)
+    }
+}
+
+/// The sign of `((q - p) x (x - p)) . n` as -1, 0 or 1: negative when `x` is to the
+/// inner side of the edge p->q of a face wound counter-clockwise from outside.
+fn turn(p: &V, q: &V, x: &V, n: &V) -> i32 {
+    vec::dot(&vec::cross(&vec::sub(q, p), &vec::sub(x, p)), n)
+        .sign()
+        .as_i32()
+}
+
+/// Verifies a face record against the mesh; `sigma` is the mesh's orientation sign.
+pub fn check(record: &FaceRecord, mesh: &Mesh, sigma: &Q) -> Result<Face, Failure> {
+    let item = Item::Face {
+        index: record.index,
+    };
+    let face = Face {
+        corners: record.corners.iter().map(vec::of).collect(),
+        normal: vec::of(&record.normal),
+        origin: vec::of(&record.origin),
+        u: vec::of(&record.u),
+        v: vec::of(&record.v),
+    };
+    check_corners(&face, &item)?;
+    check_parametrisation(&face, &item)?;
+    check_sources(record, &face, mesh, sigma, &item)?;
+    Ok(face)
+}
+
+/// At least three coplanar corners forming a strictly convex polygon, counter-clockwise
+/// seen from outside (against the inward normal).
+fn check_corners(face: &Face, item: &Item) -> Result<(), Failure> {
+    let c = &face.corners;
+    let n = c.len();
+    ensure(n >= 3, item, || format!("{n} corners, need at least 3"))?;
+    ensure(!vec::is_zero(&face.normal), item, || "normal is 0".into())?;
+    for (k, corner) in c.iter().enumerate() {
+        ensure(
+            vec::dot(&vec::sub(corner, &c[0]), &face.normal).is_zero(),
+            item,
+            || format!("corner {k} is off the face's plane"),
+        )?;
+    }
+    for k in 0..n {
+        for (l, x) in c.iter().enumerate() {
+            if l != k && l != (k + 1) % n {
+                ensure(
+                    turn(&c[k], &c[(k + 1) % n], x, &face.normal) < 0,
+                    item,
+                    || {
+                        format!("corners are not strictly convex and counter-clockwise from outside (edge {k}, corner {l})")
+                    },
+                )?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The origin lies in the plane; u and v lie in it and are independent.
+fn check_parametrisation(face: &Face, item: &Item) -> Result<(), Failure> {
+    let n = &face.normal;
+    ensure(face.height(&face.corners[0]).is_zero(), item, || {
+        "origin is off the face's plane".into()
+    })?;
+    ensure(vec::dot(&face.u, n).is_zero(), item, || {
+        "u is not in the face's plane".into()
+    })?;
+    ensure(vec::dot(&face.v, n).is_zero(), item, || {
+        "v is not in the face's plane".into()
+    })?;
+    ensure(!vec::is_zero(&vec::cross(&face.u, &face.v)), item, || {
+        "u and v are dependent".into()
+    })
+}
+
+/// The listed polygons are mesh polygons in the face's plane, wound like it (so the normal
+/// is inward), inside the corner polygon, covering its corners, with total area equal to
+/// the corner polygon's: their union is the face.
+fn check_sources(
+    record: &FaceRecord,
+    face: &Face,
+    mesh: &Mesh,
+    sigma: &Q,
+    item: &Item,
+) -> Result<(), Failure> {
+    let mut sorted = record.source_polygons.clone();
+    sorted.sort_unstable();
+    sorted.dedup();
+    ensure(
+        !sorted.is_empty() && sorted.len() == record.source_polygons.len(),
+        item,
+        || "source polygons are empty or repeated".into(),
+    )?;
+    let mut area = Q::zero();
+    for &p in &sorted {
+        ensure(p < mesh.polygons.len(), item, || {
+            format!(
+                "source polygon {p} does not exist (the mesh has {})",
+                mesh.polygons.len()
+            )
+        })?;
+        let inward = vec::scale(&mesh.area_vector(p), &-sigma);
+        ensure(
+            vec::is_zero(&vec::cross(&inward, &face.normal))
+                && vec::dot(&inward, &face.normal).is_positive(),
+            item,
+            || {
+                format!(
+                    "source polygon {p}'s inward normal is not a positive multiple of the normal"
+                )
+            },
+        )?;
+        for x in mesh.corners(p) {
+            ensure(face.height(x).is_zero(), item, || {
+                format!("source polygon {p} is not in the face's plane")
+            })?;
+            ensure(face.contains(x), item, || {
+                format!("source polygon {p} has a vertex outside the corners' polygon")
+            })?;
+        }
+        area += vec::dot(&inward, &face.normal);
+    }
+    for (k, corner) in face.corners.iter().enumerate() {
+        let found = sorted.iter().any(|&p| mesh.corners(p).contains(&corner));
+        ensure(found, item, || {
+            format!("corner {k} is not a vertex of a source polygon")
+        })?;
+    }
+    let corners: Vec<&V> = face.corners.iter().collect();
+    let hull = -vec::dot(&mesh::area_vector(&corners), &face.normal);
+    ensure(area == hull, item, || {
+        "the source polygons' area differs from the corners' polygon's".into()
+    })
+}
+
+/// For force closure: the face is maximal, i.e. every mesh polygon in its plane is listed.
+pub fn check_maximal(record: &FaceRecord, face: &Face, mesh: &Mesh) -> Result<(), Failure> {
+    let item = Item::Face {
+        index: record.index,
+    };
+    for p in 0..mesh.polygons.len() {
+        let coplanar = mesh.corners(p).iter().all(|x| face.height(x).is_zero());
+        ensure(
+            !coplanar || record.source_polygons.contains(&p),
+            &item,
+            || {
+                format!("mesh polygon {p} lies in the face's plane but is not listed: the face is not maximal")
+            },
+        )?;
+    }
+    Ok(())
+}

@@ -1,0 +1,139 @@
+//! Items 2 and 3: each friction pyramid lies strictly inside the Coulomb cone and is the cone
+//! its facet normals describe; the four pyramids satisfy P3.
+
+use super::failure::{ensure, Failure, Item};
+use super::vector::{self as vec, V};
+use crate::num::Q;
+
+/// A verified pyramid: its edges and recomputed inward facet normals.
+pub struct Pyramid {
+    pub edges: Vec<V>,
+    pub facets: Vec<V>,
+}
+
+impl Pyramid {
+    /// Whether the direction `w` lies in the closed pyramid.
+    pub fn contains(&self, w: &V) -> bool {
+        self.facets.iter().all(|n| !vec::dot(w, n).is_negative())
+    }
+}
+
+/// Whether `e` is strictly inside the Coulomb cone of `mu` around the normal `n`:
+/// e . n > 0 and |e_t|^2 < mu^2 |e_n|^2, i.e. |e|^2 |n|^2 - (e.n)^2 < mu^2 (e.n)^2.
+pub fn strictly_in_cone(e: &V, n: &V, mu: &Q) -> bool {
+    let en = vec::dot(e, n);
+    let tangential = vec::dot(e, e) * vec::dot(n, n) - &en * &en;
+    en.is_positive() && tangential < mu * mu * &en * &en
+}
+
+/// Verifies a face's pyramid: m edges, each strictly inside the cone of `mu` at `normal`, in
+/// convex cyclic order (every other edge strictly on the inner side of each facet).
+pub fn check(edges: &[V], normal: &V, mu: &Q, m: usize, face: usize) -> Result<Pyramid, Failure> {
+    let item = Item::Pyramid { face };
+    ensure(edges.len() == m && m >= 3, &item, || {
+        format!("{} edges, but m is {m} (at least 3)", edges.len())
+    })?;
+    for (j, e) in edges.iter().enumerate() {
+        ensure(strictly_in_cone(e, normal, mu), &item, || {
+            format!(
+                "edge {j} {} is not strictly inside the friction cone of mu = {mu}",
+                vec::show(e)
+            )
+        })?;
+    }
+    let mut facets = Vec::new();
+    for j in 0..m {
+        let n = vec::cross(&edges[j], &edges[(j + 1) % m]);
+        let side = vec::dot(&n, normal);
+        ensure(!side.is_zero(), &item, || {
+            format!("facet {j} is degenerate")
+        })?;
+        let n = if side.is_negative() {
+            vec::scale(&n, &-Q::one())
+        } else {
+            n
+        };
+        for (k, e) in edges.iter().enumerate() {
+            if k != j && k != (j + 1) % m {
+                ensure(vec::dot(e, &n).is_positive(), &item, || {
+                    format!("edges are not in convex cyclic order (facet {j}, edge {k})")
+                })?;
+            }
+        }
+        facets.push(n);
+    }
+    Ok(Pyramid {
+        edges: edges.to_vec(),
+        facets,
+    })
+}
+
+/// Whether four vectors positively span R^3: the cofactors (-1)^i det(u_j, j != i) are all
+/// non-zero and of one sign.
+pub fn positively_span(u: [&V; 4]) -> bool {
+    let l = [
+        vec::det(u[1], u[2], u[3]),
+        -vec::det(u[0], u[2], u[3]),
+        vec::det(u[0], u[1], u[3]),
+        -vec::det(u[0], u[1], u[2]),
+    ];
+    l.iter().all(Q::is_positive) || l.iter().all(Q::is_negative)
+}
+
+/// P3: every choice of one edge from each pyramid positively spans R^3 (m^4 checks).
+pub fn check_p3(pyramids: [&Pyramid; 4], region: usize) -> Result<(), Failure> {
+    let [p0, p1, p2, p3] = pyramids;
+    for (i, a) in p0.edges.iter().enumerate() {
+        for (j, b) in p1.edges.iter().enumerate() {
+            for (k, c) in p2.edges.iter().enumerate() {
+                for (l, d) in p3.edges.iter().enumerate() {
+                    ensure(
+                        positively_span([a, b, c, d]),
+                        &Item::Region { region },
+                        || {
+                            format!("P3 fails: pyramid edges ({i}, {j}, {k}, {l}) do not positively span R^3")
+                        },
+                    )?;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: i64, y: i64, z: i64) -> V {
+        [Q::from_int(x), Q::from_int(y), Q::from_int(z)]
+    }
+
+    #[test]
+    fn cone_membership_is_strict() {
+        let n = v(0, 0, 1);
+        let quarter = Q::new(1, 4).unwrap();
+        // (1, 0, 4) is exactly on the cone of mu = 1/4: not strictly inside.
+        assert!(!strictly_in_cone(&v(1, 0, 4), &n, &quarter));
+        assert!(strictly_in_cone(&v(1, 0, 5), &n, &quarter));
+        assert!(!strictly_in_cone(&v(0, 0, -1), &n, &quarter));
+    }
+
+    #[test]
+    fn a_star_ordered_pyramid_is_refused() {
+        let n = v(0, 0, 10);
+        let mu = Q::one();
+        let square = [v(1, 0, 10), v(0, 1, 10), v(-1, 0, 10), v(0, -1, 10)];
+        assert!(check(&square, &n, &mu, 4, 0).is_ok());
+        let crossed = [v(1, 0, 10), v(-1, 0, 10), v(0, 1, 10), v(0, -1, 10)];
+        assert!(check(&crossed, &n, &mu, 4, 0).is_err());
+    }
+
+    #[test]
+    fn tetrahedron_directions_positively_span() {
+        let (a, b, c, d) = (v(1, 1, 1), v(1, -1, -1), v(-1, 1, -1), v(-1, -1, 1));
+        assert!(positively_span([&a, &b, &c, &d]));
+        let e = v(1, 1, 2);
+        assert!(!positively_span([&a, &b, &c, &e]));
+    }
+}

@@ -1,0 +1,351 @@
+//! Building region proofs (an explicit equilibrium certificate at each of the 256 box
+//! vertices) and writing proof files atomically with deterministic bytes.
+
+use super::types::{
+    point, FaceRecord, ObjectRef, Proof, Rat, Rect, RegionRecord, RegionsProof, VertexCertificate,
+    CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, FORMAT, KIND_REGIONS, VERSION,
+};
+use crate::check;
+use crate::grasp::Object;
+use crate::linalg::Vec3;
+use crate::num::Q;
+use std::fmt;
+use std::path::Path;
+
+/// Why a region proof could not be built.
+#[derive(Debug)]
+pub enum BuildError {
+    /// A face index is not a face of the object.
+    NoSuchFace { face: usize },
+    /// A pyramid has a degenerate facet (two parallel edges, or a facet through the normal).
+    DegeneratePyramid { contact: usize },
+    /// At box vertex `vertex` no focus point satisfies the signed pyramid constraints.
+    NoFocusPoint { vertex: usize },
+    /// At box vertex `vertex` the four directions do not positively span R^3.
+    NoPositiveForces { vertex: usize },
+    /// The built proof did not pass the checker (a bug, or inconsistent inputs).
+    Rejected(check::Failure),
+}
+
+impl fmt::Display for BuildError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BuildError::NoSuchFace { face } => write!(f, "face {face} is not a face of the object"),
+            BuildError::DegeneratePyramid { contact } => {
+                write!(f, "the pyramid of contact {contact} has a degenerate facet")
+            }
+            BuildError::NoFocusPoint { vertex } => {
+                write!(
+                    f,
+                    "box vertex {vertex}: no focus point lies in all four signed cones"
+                )
+            }
+            BuildError::NoPositiveForces { vertex } => write!(
+                f,
+                "box vertex {vertex}: the force directions do not positively span R^3"
+            ),
+            BuildError::Rejected(failure) => write!(f, "the built proof is rejected: {failure}"),
+        }
+    }
+}
+
+impl std::error::Error for BuildError {}
+
+/// Everything a region proof is built from.
+pub struct RegionInput<'a> {
+    pub object: &'a Object,
+    /// The object path to record: relative to the proof file's directory, or absolute.
+    /// Its extension gives the mesh format.
+    pub object_path: &'a str,
+    /// The object file's bytes (hashed into the proof, and read back by the checker).
+    pub object_bytes: &'a [u8],
+    pub mu: &'a Q,
+    /// The four faces (indices into `object.faces`).
+    pub faces: [usize; 4],
+    /// s_i = +1 (focus point in the internal cone) or -1.
+    pub signs: [i8; 4],
+    /// The four pyramids' edges, in cyclic order around each face's normal.
+    pub pyramids: [&'a [Vec3]; 4],
+    /// Per contact `[a-, a+, b-, b+]`.
+    pub bounds: [[Q; 4]; 4],
+}
+
+fn pt(v: &Vec3) -> super::types::Point {
+    point(v.0.clone())
+}
+
+/// The inward facet normals e_j x e_(j+1) of a pyramid, oriented towards its axis.
+fn facet_normals(edges: &[Vec3], normal: &Vec3) -> Option<Vec<Vec3>> {
+    let m = edges.len();
+    (0..m)
+        .map(|j| {
+            let n = edges[j].cross(&edges[(j + 1) % m]);
+            match n.dot(normal).sign().as_i32() {
+                1 => Some(n),
+                -1 => Some(n.neg()),
+                _ => None,
+            }
+        })
+        .collect()
+}
+
+/// A focus point for one box vertex: the mean of the vertices of the polyhedron
+/// `(c . x0 >= rhs)` for all rows, or `None` if it has no vertex (it is then empty, since
+/// the normals span R^3).
+fn focus_point(rows: &[(Vec3, Q)]) -> Option<Vec3> {
+    let mut vertices: Vec<Vec3> = Vec::new();
+    let n = rows.len();
+    for i in 0..n {
+        for j in i + 1..n {
+            for k in j + 1..n {
+                let (a, b, c) = (&rows[i].0, &rows[j].0, &rows[k].0);
+                let Some(inv) = Vec3::triple(a, b, c).recip() else {
+                    continue;
+                };
+                // Cramer: x = (r_i (b x c) + r_j (c x a) + r_k (a x b)) / det.
+                let x = b
+                    .cross(c)
+                    .scale(&rows[i].1)
+                    .add(&c.cross(a).scale(&rows[j].1))
+                    .add(&a.cross(b).scale(&rows[k].1))
+                    .scale(&inv);
+                if rows.iter().all(|(c, r)| c.dot(&x) >= *r) && !vertices.contains(&x) {
+                    vertices.push(x);
+                }
+            }
+        }
+    }
+    let count = Q::from_int(i64::try_from(vertices.len()).ok()?).recip()?;
+    let sum = vertices.iter().fold(Vec3::zero(), |s, v| s.add(v));
+    Some(simplest_nearby(&sum.scale(&count), rows))
+}
+
+/// Whether `x` satisfies every row `c . x >= rhs`.
+fn feasible(x: &Vec3, rows: &[(Vec3, Q)]) -> bool {
+    rows.iter().all(|(c, r)| c.dot(x) >= *r)
+}
+
+/// A point with small dyadic coordinates near `x` that is still feasible (the nearest
+/// multiple of 2^-k for the smallest k that works), or `x` itself.
+fn simplest_nearby(x: &Vec3, rows: &[(Vec3, Q)]) -> Vec3 {
+    let half = Q::new(1, 2).unwrap_or_default();
+    for k in 0..48u32 {
+        let scale = Q::from_int(2).pow(k);
+        let Some(unscale) = scale.recip() else {
+            break;
+        };
+        let round = |c: &Q| Q::from_bigint((c * &scale + &half).floor()) * &unscale;
+        let y = Vec3::new(round(x.x()), round(x.y()), round(x.z()));
+        if feasible(&y, rows) {
+            return y;
+        }
+    }
+    x.clone()
+}
+
+/// The signed pyramid rows `s_i n_ij . x0 >= s_i n_ij . x_i` for contacts `x`.
+fn focus_rows(signs: &[i8; 4], facets: &[Vec<Vec3>; 4], x: &[Vec3; 4]) -> Vec<(Vec3, Q)> {
+    let mut rows = Vec::new();
+    for i in 0..4 {
+        let s = Q::from_int(i64::from(signs[i]));
+        for n in &facets[i] {
+            let c = n.scale(&s);
+            let rhs = c.dot(&x[i]);
+            rows.push((c, rhs));
+        }
+    }
+    rows
+}
+
+/// The smallest positive integer multiple of `l` (clears denominators, divides out the gcd).
+fn primitive(l: [Q; 4]) -> [Q; 4] {
+    use num_integer::Integer;
+    let lcm = l
+        .iter()
+        .fold(num_bigint::BigInt::from(1), |acc, x| acc.lcm(x.denom()));
+    let ints: Vec<Q> = l.iter().map(|x| x * Q::from_bigint(lcm.clone())).collect();
+    let gcd = ints
+        .iter()
+        .fold(num_bigint::BigInt::from(0), |acc, x| acc.gcd(x.numer()));
+    match Q::from_bigint(gcd).recip() {
+        Some(inv) => [0, 1, 2, 3].map(|i| &ints[i] * &inv),
+        None => l,
+    }
+}
+
+/// Positive multipliers alpha with sum alpha_i w_i = 0 (the cofactor vector), if the four
+/// directions positively span R^3.
+fn positive_multipliers(w: &[Vec3; 4]) -> Option<[Q; 4]> {
+    let l = [
+        Vec3::triple(&w[1], &w[2], &w[3]),
+        -Vec3::triple(&w[0], &w[2], &w[3]),
+        Vec3::triple(&w[0], &w[1], &w[3]),
+        -Vec3::triple(&w[0], &w[1], &w[2]),
+    ];
+    if l.iter().all(Q::is_positive) {
+        Some(l)
+    } else if l.iter().all(Q::is_negative) {
+        Some(l.map(|x| -x))
+    } else {
+        None
+    }
+}
+
+/// The certificate at one box vertex with contacts `x`.
+fn vertex_certificate(
+    input: &RegionInput,
+    facets: &[Vec<Vec3>; 4],
+    x: &[Vec3; 4],
+    shared: Option<&Vec3>,
+    vertex: usize,
+) -> Result<VertexCertificate, BuildError> {
+    let rows = focus_rows(&input.signs, facets, x);
+    let focus = match shared {
+        Some(p) if feasible(p, &rows) => p.clone(),
+        _ => focus_point(&rows).ok_or(BuildError::NoFocusPoint { vertex })?,
+    };
+    let mut directions = Vec::new();
+    let mut w = Vec::new();
+    for (i, xi) in x.iter().enumerate() {
+        let d = focus.sub(xi).scale(&Q::from_int(i64::from(input.signs[i])));
+        if d.is_zero() {
+            let axis = input.pyramids[i].iter().fold(Vec3::zero(), |s, e| s.add(e));
+            directions.push(Some(pt(&axis)));
+            w.push(axis);
+        } else {
+            directions.push(None);
+            w.push(d);
+        }
+    }
+    let w: [Vec3; 4] = [w[0].clone(), w[1].clone(), w[2].clone(), w[3].clone()];
+    let alpha = primitive(positive_multipliers(&w).ok_or(BuildError::NoPositiveForces { vertex })?);
+    let f = |i: usize| pt(&w[i].scale(&alpha[i]));
+    if directions.iter().all(Option::is_none) {
+        directions.clear();
+    }
+    Ok(VertexCertificate {
+        focus: pt(&focus),
+        forces: [f(0), f(1), f(2), f(3)],
+        directions,
+    })
+}
+
+fn face_record(object: &Object, index: usize, pyramid: &[Vec3]) -> Option<FaceRecord> {
+    let face = object.faces.get(index)?;
+    Some(FaceRecord {
+        index,
+        corners: face.corners.iter().map(pt).collect(),
+        normal: pt(&face.normal),
+        origin: pt(&face.origin),
+        u: pt(&face.u),
+        v: pt(&face.v),
+        source_polygons: face.source_polygons.clone(),
+        pyramid: pyramid.iter().map(pt).collect(),
+    })
+}
+
+/// Builds the proof of one region: certificates at the 256 box vertices, and the strongest
+/// claim the checker accepts (force closure if it can be certified, else non-marginal
+/// equilibrium). Fails if some vertex has no certificate.
+pub fn region_proof(input: &RegionInput) -> Result<RegionsProof, BuildError> {
+    let mut faces = Vec::new();
+    let mut facets = Vec::new();
+    for (i, &index) in input.faces.iter().enumerate() {
+        let face = input
+            .object
+            .faces
+            .get(index)
+            .ok_or(BuildError::NoSuchFace { face: index })?;
+        let record = face_record(input.object, index, input.pyramids[i])
+            .ok_or(BuildError::NoSuchFace { face: index })?;
+        faces.push(record);
+        facets.push(
+            facet_normals(input.pyramids[i], &face.normal)
+                .ok_or(BuildError::DegeneratePyramid { contact: i })?,
+        );
+    }
+    let facets: [Vec<Vec3>; 4] = [
+        facets[0].clone(),
+        facets[1].clone(),
+        facets[2].clone(),
+        facets[3].clone(),
+    ];
+    let half = Q::new(1, 2).unwrap_or_default();
+    let centre = |i: usize| {
+        let b = &input.bounds[i];
+        let a = (&b[0] + &b[1]) * &half;
+        let bb = (&b[2] + &b[3]) * &half;
+        input.object.faces[input.faces[i]].point(&a, &bb)
+    };
+    let centres = [centre(0), centre(1), centre(2), centre(3)];
+    // A focus point found at the box centre serves every vertex where it is feasible.
+    let shared = focus_point(&focus_rows(&input.signs, &facets, &centres));
+    let mut vertices = Vec::new();
+    for k in 0..256 {
+        let x = |i: usize| {
+            let b = &input.bounds[i];
+            let a = &b[(k >> (2 * i)) & 1];
+            let bb = &b[2 + ((k >> (2 * i + 1)) & 1)];
+            input.object.faces[input.faces[i]].point(a, bb)
+        };
+        let x = [x(0), x(1), x(2), x(3)];
+        vertices.push(vertex_certificate(input, &facets, &x, shared.as_ref(), k)?);
+    }
+    let rect = |i: usize| {
+        let b = &input.bounds[i];
+        Rect {
+            a: [Rat(b[0].clone()), Rat(b[1].clone())],
+            b: [Rat(b[2].clone()), Rat(b[3].clone())],
+        }
+    };
+    let mut faces_sorted = faces;
+    faces_sorted.sort_by_key(|f| f.index);
+    let mut proof = RegionsProof {
+        format: FORMAT.to_string(),
+        version: VERSION,
+        kind: KIND_REGIONS.to_string(),
+        object: ObjectRef {
+            path: input.object_path.to_string(),
+            sha256: check::sha256_hex(input.object_bytes),
+            centre_of_mass: pt(&input.object.centre_of_mass),
+        },
+        mu: Rat(input.mu.clone()),
+        m: input.pyramids[0].len(),
+        faces: faces_sorted,
+        regions: vec![RegionRecord {
+            claim: CLAIM_FORCE_CLOSURE.to_string(),
+            faces: input.faces,
+            signs: input.signs,
+            rects: [rect(0), rect(1), rect(2), rect(3)],
+            vertices,
+        }],
+    };
+    let strongest = check::check_regions(&proof, input.object_path, input.object_bytes);
+    if strongest.is_err() {
+        proof.regions[0].claim = CLAIM_EQUILIBRIUM.to_string();
+        check::check_regions(&proof, input.object_path, input.object_bytes)
+            .map_err(BuildError::Rejected)?;
+    }
+    Ok(proof)
+}
+
+/// The bytes of a proof file: pretty JSON in the types' field order, ending in a newline.
+pub fn to_bytes(proof: &Proof) -> Vec<u8> {
+    let json = match proof {
+        Proof::Regions(p) => super::layout::to_vec(p),
+        Proof::GraspVerdict(p) => super::layout::to_vec(p),
+    };
+    // Serialising these plain structs cannot fail (no maps with non-string keys).
+    let mut bytes = json.unwrap_or_default();
+    bytes.push(b'\n');
+    bytes
+}
+
+/// Writes a proof file whole to a temporary name beside `path`, then renames it.
+pub fn write_proof(path: &Path, proof: &Proof) -> std::io::Result<()> {
+    let mut temp = path.as_os_str().to_owned();
+    temp.push(".tmp");
+    let temp = std::path::PathBuf::from(temp);
+    std::fs::write(&temp, to_bytes(proof))?;
+    std::fs::rename(&temp, path)
+}
