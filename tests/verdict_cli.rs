@@ -65,10 +65,13 @@ fn fc_verdicts_and_exit_codes_on_the_corpus() {
     let o = run(&["fc", path_str(&corpus("cube-antipodal.json"))]);
     assert_eq!(code(&o), 1, "{}", stderr(&o));
     assert!(stdout(&o).contains("verdict: marginal"));
+    // The line's dual h annihilates every cone force too (moment about the line is 0).
+    assert!(stdout(&o).contains("Coulomb cones: not force-closure either"));
     // Three contacts on one face: none, exit 1.
     let o = run(&["fc", path_str(&corpus("cube-one-face.json"))]);
     assert_eq!(code(&o), 1, "{}", stderr(&o));
     assert!(stdout(&o).contains("verdict: none"));
+    assert!(stdout(&o).contains("Coulomb cones: no equilibrium either"));
 }
 
 #[test]
@@ -88,6 +91,7 @@ fn fc_json_output_and_certificate_round_trip() {
     assert_eq!(out["verdict"], "force-closure");
     assert_eq!(out["wrenches"], 16);
     assert_eq!(out["rank"], 6);
+    assert_eq!(out["cones"], "force-closure");
     // The written certificate verifies against the grasp.
     let o = run(&["fc", path_str(&grasp), "--verify", path_str(&cert)]);
     assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
@@ -228,9 +232,16 @@ fn oracle_agreement_disagreement_and_the_confusion_table() {
     assert_eq!(out["confusion"]["none"]["none"], 1);
     assert_eq!(out["grasps"][1]["exact"], "marginal");
     assert_eq!(out["grasps"][1]["agree"], false);
+    // Two contacts never give force closure, whatever the cones: refuted outright.
+    assert_eq!(out["grasps"][1]["cones"], "not-force-closure");
+    assert_eq!(out["refuted_for_cones"], 1);
+    // The third grasp has an explicit-edges contact: no cone-level verdict.
+    assert!(out["grasps"][2]["cones"].is_null());
     // Text output marks the disagreement.
     let o = run(&["oracle", path_str(&bad)]);
-    assert!(stdout(&o).contains("claimed force-closure, exact marginal: DISAGREE"));
+    assert!(stdout(&o).contains(
+        "claimed force-closure, exact marginal (Coulomb cones: not-force-closure): DISAGREE, refuted"
+    ));
 }
 
 #[test]

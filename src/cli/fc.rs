@@ -5,6 +5,7 @@
 //! certificate), 2 bad input.
 
 use super::{CliResult, Outcome};
+use crate::grasp::coulomb::{cone_verdict, ConeContact, ConeVerdict};
 use crate::grasp::faces;
 use crate::grasp::friction::{inscribed_pyramid, inscribed_pyramid_about};
 use crate::grasp::verdict::{self, Certificate, Verdict};
@@ -37,7 +38,8 @@ pub fn run(args: FcArgs) -> CliResult {
     let text = read_text(&args.input)?;
     let value = parse_json(&args.input, &text)?;
     let base = args.input.parent().unwrap_or(Path::new(""));
-    let grasp = grasp_from_value(&value, base).map_err(|e| e.in_file(&args.input))?;
+    let ParsedGrasp { grasp, cones } =
+        grasp_from_value(&value, base).map_err(|e| e.in_file(&args.input))?;
     if let Some(path) = &args.verify {
         return verify(&grasp, path, args.json);
     }
@@ -47,9 +49,11 @@ pub fn run(args: FcArgs) -> CliResult {
             .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
     }
     let rank = verdict::rank_profile(&grasp.primitive_wrenches()).rank();
+    let on_cones = cones.as_ref().map(|c| cone_verdict(&certificate, c));
     if args.json {
         let out = json!({
             "verdict": certificate.verdict().name(),
+            "cones": on_cones.map(ConeVerdict::name),
             "contacts": grasp.contacts.len(),
             "wrenches": grasp.wrench_count(),
             "rank": rank,
@@ -64,6 +68,9 @@ pub fn run(args: FcArgs) -> CliResult {
             grasp.wrench_count()
         );
         println!("{}", describe(&certificate));
+        if let Some(v) = on_cones {
+            println!("{}", describe_cones(v));
+        }
     }
     Ok(match certificate.verdict() {
         Verdict::ForceClosure => Outcome::Success,
@@ -122,6 +129,23 @@ fn describe(certificate: &Certificate) -> String {
             "certificate: h = ({}) has h . w > 0 for every wrench, so no equilibrium exists",
             list(separating)
         ),
+    }
+}
+
+/// What the verdict means for the true Coulomb cones (all contacts have one).
+fn describe_cones(v: ConeVerdict) -> &'static str {
+    match v {
+        ConeVerdict::ForceClosure => {
+            "Coulomb cones: force-closure too (the pyramids lie inside the cones)"
+        }
+        ConeVerdict::NotForceClosure => {
+            "Coulomb cones: not force-closure either (h . w >= 0 on every cone force)"
+        }
+        ConeVerdict::None => "Coulomb cones: no equilibrium either (h . w > 0 on every cone force)",
+        ConeVerdict::Undecided => {
+            "Coulomb cones: undecided (the certificate holds for the inscribed pyramids only; \
+             the cones are larger)"
+        }
     }
 }
 
@@ -271,8 +295,16 @@ fn friction_settings(top: &Map<String, Value>) -> Parsed<Friction> {
     Ok(Friction { mu, cone })
 }
 
+/// A contact file's grasp, and the true Coulomb cones of its contacts when every contact
+/// has one (normal and face contacts; not explicit edges).
+#[derive(Clone, Debug)]
+pub struct ParsedGrasp {
+    pub grasp: Grasp,
+    pub cones: Option<Vec<ConeContact>>,
+}
+
 /// Builds the grasp of a contact file (`base` is the directory relative paths start from).
-pub fn grasp_from_value(value: &Value, base: &Path) -> Parsed<Grasp> {
+pub fn grasp_from_value(value: &Value, base: &Path) -> Parsed<ParsedGrasp> {
     let top = value
         .as_object()
         .ok_or_else(|| ContactFileError::new("expected a JSON object at the top level"))?;
@@ -292,15 +324,21 @@ pub fn grasp_from_value(value: &Value, base: &Path) -> Parsed<Grasp> {
     if contacts.is_empty() {
         return Err(ContactFileError::new("contacts: the list is empty"));
     }
-    let contacts = contacts
+    let parsed = contacts
         .iter()
         .enumerate()
         .map(|(i, c)| contact(c, &friction, object.as_ref()).map_err(|e| e.at_contact(i)))
-        .collect::<Parsed<Vec<Contact>>>()?;
-    Ok(Grasp::new(contacts))
+        .collect::<Parsed<Vec<(Contact, Option<ConeContact>)>>>()?;
+    let cones = parsed.iter().map(|(_, cone)| cone.clone()).collect();
+    let grasp = Grasp::new(parsed.into_iter().map(|(c, _)| c).collect());
+    Ok(ParsedGrasp { grasp, cones })
 }
 
-fn contact(value: &Value, friction: &Friction, object: Option<&Object>) -> Parsed<Contact> {
+fn contact(
+    value: &Value,
+    friction: &Friction,
+    object: Option<&Object>,
+) -> Parsed<(Contact, Option<ConeContact>)> {
     let c = value
         .as_object()
         .ok_or_else(|| ContactFileError::new("expected a JSON object"))?;
@@ -327,7 +365,12 @@ fn contact(value: &Value, friction: &Friction, object: Option<&Object>) -> Parse
                 return Err(ContactFileError::new("normal: the zero vector has no direction"));
             }
             let edges = normal_pyramid(&normal, friction)?;
-            Ok(Contact::new(point, edges))
+            let cone = ConeContact {
+                point: point.clone(),
+                normal,
+                mu: friction.mu()?.clone(),
+            };
+            Ok((Contact::new(point, edges), Some(cone)))
         }
         (None, Some(edges)) => {
             let list = edges
@@ -346,7 +389,7 @@ fn contact(value: &Value, friction: &Friction, object: Option<&Object>) -> Parse
                     }
                 })
                 .collect::<Parsed<Vec<Vec3>>>()?;
-            Ok(Contact::new(point, edges))
+            Ok((Contact::new(point, edges), None))
         }
         _ => Err(ContactFileError::new(
             "give exactly one of \"normal\" or \"edges\" with a \"point\" (or a \"face\" with \"a\" and \"b\")",
@@ -354,7 +397,13 @@ fn contact(value: &Value, friction: &Friction, object: Option<&Object>) -> Parse
     }
 }
 
-fn face_contact(object: &Object, index: u64, a: &Q, b: &Q, friction: &Friction) -> Parsed<Contact> {
+fn face_contact(
+    object: &Object,
+    index: u64,
+    a: &Q,
+    b: &Q,
+    friction: &Friction,
+) -> Parsed<(Contact, Option<ConeContact>)> {
     let face = usize::try_from(index)
         .ok()
         .and_then(|i| object.faces.get(i))
@@ -374,7 +423,13 @@ fn face_contact(object: &Object, index: u64, a: &Q, b: &Q, friction: &Friction) 
         )));
     }
     let edges = pyramid_edges(face, friction.mu()?, friction.cone)?;
-    Ok(Contact::new(face.point(a, b), edges))
+    let point = face.point(a, b);
+    let cone = ConeContact {
+        point: point.clone(),
+        normal: face.normal.clone(),
+        mu: friction.mu()?.clone(),
+    };
+    Ok((Contact::new(point, edges), Some(cone)))
 }
 
 /// The pyramid of a contact given by a point and an inward normal: first face axis

@@ -7,6 +7,7 @@
 
 use super::fc::{grasp_from_value, parse_json, read_text, ContactFileError};
 use super::{CliResult, Outcome};
+use crate::grasp::coulomb::{cone_verdict, ConeVerdict};
 use crate::grasp::verdict::{self, Verdict};
 use clap::Args;
 use serde_json::{json, Map, Value};
@@ -27,6 +28,23 @@ struct Judged {
     claimed: Verdict,
     quality: Option<f64>,
     exact: Verdict,
+    /// What the certificate shows for the true Coulomb cones (normal and face contacts).
+    cones: Option<ConeVerdict>,
+}
+
+impl Judged {
+    /// Whether the cone-level conclusion contradicts the claim: then the claim is wrong
+    /// whatever pyramid the float tool used.
+    fn refuted_for_cones(&self) -> bool {
+        match (self.claimed, self.cones) {
+            (_, None | Some(ConeVerdict::Undecided)) => false,
+            (Verdict::ForceClosure, Some(c)) => c != ConeVerdict::ForceClosure,
+            (Verdict::Marginal, Some(c)) => {
+                c == ConeVerdict::ForceClosure || c == ConeVerdict::None
+            }
+            (Verdict::None, Some(c)) => c == ConeVerdict::ForceClosure,
+        }
+    }
 }
 
 pub fn run(args: OracleArgs) -> CliResult {
@@ -67,12 +85,13 @@ fn judge_claims_file(path: &Path) -> Result<Vec<Judged>, Box<dyn std::error::Err
             .and_then(Value::as_str)
             .map_or_else(|| i.to_string(), |n| format!("{i} ({n})"));
         let one = judge_one(top, g, base).map_err(|e| in_file(e.in_grasp(name.clone())))?;
-        let (claimed, quality, exact) = one;
+        let (claimed, quality, exact, cones) = one;
         judged.push(Judged {
             name,
             claimed,
             quality,
             exact,
+            cones,
         });
     }
     Ok(judged)
@@ -93,7 +112,7 @@ fn judge_one(
     top: &Map<String, Value>,
     grasp: &Value,
     base: &Path,
-) -> Result<(Verdict, Option<f64>, Verdict), ContactFileError> {
+) -> Result<(Verdict, Option<f64>, Verdict, Option<ConeVerdict>), ContactFileError> {
     let g = grasp
         .as_object()
         .ok_or_else(|| fail("expected a JSON object"))?;
@@ -124,10 +143,11 @@ fn judge_one(
         g.get("contacts").cloned().unwrap_or(Value::Null),
     );
     let contact_file = Value::Object(merged);
-    let grasp = grasp_from_value(&contact_file, base)?;
-    let certificate =
-        verdict::decide_grasp(&grasp).map_err(|e| fail(&format!("exact verdict failed: {e}")))?;
-    Ok((claimed, quality, certificate.verdict()))
+    let parsed = grasp_from_value(&contact_file, base)?;
+    let certificate = verdict::decide_grasp(&parsed.grasp)
+        .map_err(|e| fail(&format!("exact verdict failed: {e}")))?;
+    let cones = parsed.cones.map(|c| cone_verdict(&certificate, &c));
+    Ok((claimed, quality, certificate.verdict(), cones))
 }
 
 /// counts[claimed][exact], in [`Verdict::ALL`] order.
@@ -150,8 +170,16 @@ fn print_text(judged: &[Judged], disagreements: usize) {
         let quality = j
             .quality
             .map_or_else(String::new, |q| format!(" (quality {q:e})"));
+        let cones = j
+            .cones
+            .map_or_else(String::new, |c| format!(" (Coulomb cones: {c})"));
+        let refuted = if j.refuted_for_cones() {
+            ", refuted for the cones too"
+        } else {
+            ""
+        };
         println!(
-            "grasp {}: claimed {}{quality}, exact {}: {mark}",
+            "grasp {}: claimed {}{quality}, exact {}{cones}: {mark}{refuted}",
             j.name, j.claimed, j.exact
         );
     }
@@ -168,9 +196,10 @@ fn print_text(judged: &[Judged], disagreements: usize) {
     }
     println!();
     println!(
-        "{} grasps, {} agree, {disagreements} disagree",
+        "{} grasps, {} agree, {disagreements} disagree ({} refuted for the Coulomb cones)",
         judged.len(),
-        judged.len() - disagreements
+        judged.len() - disagreements,
+        judged.iter().filter(|j| j.refuted_for_cones()).count()
     );
 }
 
@@ -183,7 +212,9 @@ fn as_json(judged: &[Judged]) -> Value {
                 "claimed": j.claimed.name(),
                 "quality": j.quality,
                 "exact": j.exact.name(),
+                "cones": j.cones.map(ConeVerdict::name),
                 "agree": j.claimed == j.exact,
+                "refuted_for_cones": j.refuted_for_cones(),
             })
         })
         .collect();
@@ -203,5 +234,6 @@ fn as_json(judged: &[Judged]) -> Value {
         "grasps": grasps,
         "confusion": table,
         "disagreements": judged.iter().filter(|j| j.claimed != j.exact).count(),
+        "refuted_for_cones": judged.iter().filter(|j| j.refuted_for_cones()).count(),
     })
 }

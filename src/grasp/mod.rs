@@ -2,6 +2,7 @@
 //! force-closure verdicts with certificates, P3, and the concurrent-grasp polytopes.
 
 pub mod concurrent;
+pub mod coulomb;
 pub mod faces;
 pub mod float_fc;
 pub mod friction;
