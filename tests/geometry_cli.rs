@@ -123,7 +123,13 @@ fn polytope_writes_a_cdd_file() {
     let lines: Vec<&str> = s.lines().filter(|l| !l.starts_with('*')).collect();
     assert_eq!(lines[0], "H-representation");
     assert_eq!(lines[1], "begin");
-    assert_eq!(lines[2].trim(), "28 12 rational");
+    let size: Vec<&str> = lines[2].split_whitespace().collect();
+    assert_eq!(&size[..2], &["28", "12"]);
+    assert!(
+        size[2] == "rational" || size[2] == "integer",
+        "{}",
+        lines[2]
+    );
     assert_eq!(lines.len(), 3 + 28 + 1);
     assert_eq!(*lines.last().unwrap(), "end");
     for row in &lines[3..31] {
@@ -139,7 +145,11 @@ fn polytope_writes_a_cdd_file() {
         "5",
     ]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
-    assert!(text(&out.stdout).contains(" 36 12 rational"));
+    let s = text(&out.stdout);
+    assert!(
+        s.contains("\n36 12 rational\n") || s.contains("\n36 12 integer\n"),
+        "{s}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -6,9 +6,8 @@ use crate::grasp::concurrent::{check_faces, concurrent_grasp_polytope, parse_sig
 use crate::grasp::faces::load_object;
 use crate::grasp::friction::{inscribed_pyramid, FrictionError};
 use crate::num::Q;
-use crate::polytope::HPolytope;
+use crate::polytope::cdd;
 use clap::Args;
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
@@ -59,7 +58,8 @@ pub fn run(args: PolytopeArgs) -> CliResult {
         args.signs,
         args.cone
     );
-    let text = write_ine(&polytope, &comment);
+    let mut text: String = comment.lines().map(|l| format!("* {l}\n")).collect();
+    text.push_str(&cdd::write_ine(&polytope, None));
     match args.output {
         Some(path) => std::fs::write(&path, text)
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?,
@@ -76,29 +76,4 @@ fn parse_faces(text: &str) -> Result<[usize; 4], CliError> {
         .map(|t| t.trim().parse::<usize>().map_err(|_| bad()))
         .collect::<Result<_, _>>()?;
     Ok(list.try_into().map_err(|_| bad())?)
-}
-
-/// The cdd H-representation: rows `b -A` for `A x <= b`, equalities as `linearity`.
-fn write_ine(p: &HPolytope, comment: &str) -> String {
-    let mut s = String::new();
-    for line in comment.lines() {
-        let _ = writeln!(s, "* {line}");
-    }
-    let _ = writeln!(s, "H-representation");
-    if !p.equalities.is_empty() {
-        let ids: Vec<String> = (1..=p.equalities.len()).map(|i| i.to_string()).collect();
-        let _ = writeln!(s, "linearity {} {}", ids.len(), ids.join(" "));
-    }
-    let _ = writeln!(s, "begin");
-    let rows = p.equalities.len() + p.inequalities.len();
-    let _ = writeln!(s, " {rows} {} rational", p.dim + 1);
-    for row in p.equalities.iter().chain(&p.inequalities) {
-        let _ = write!(s, " {}", row.rhs);
-        for c in &row.coeffs {
-            let _ = write!(s, " {}", -c);
-        }
-        s.push('\n');
-    }
-    let _ = writeln!(s, "end");
-    s
 }
