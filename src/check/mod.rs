@@ -117,13 +117,21 @@ fn check_hash(object: &ObjectRef, bytes: &[u8]) -> Result<(), Failure> {
     })
 }
 
-/// Checks a file of region proofs against the object file's bytes (`name` gives the
-/// format by its extension). Returns one claim sentence per region, prefixed by its number.
-pub fn check_regions(
+/// The object and faces of a region proof, verified (items 1 and 2).
+pub struct Verified {
+    pub mesh: mesh::Mesh,
+    pub sigma: crate::num::Q,
+    /// Per face record, in the proof's order: its index, the face and its pyramid.
+    pub faces: Vec<(usize, face::Face, pyramid::Pyramid)>,
+}
+
+/// Items 1 and 2: the object file's hash, the mesh, the centre of mass, mu, every face and
+/// every pyramid.
+pub fn check_object_and_faces(
     proof: &RegionsProof,
     name: &str,
     bytes: &[u8],
-) -> Result<Vec<String>, Failure> {
+) -> Result<Verified, Failure> {
     let object = Item::Object;
     check_hash(&proof.object, bytes)?;
     let mesh = mesh::parse(name, bytes).map_err(|e| Failure::at(object.clone(), e))?;
@@ -145,7 +153,7 @@ pub fn check_regions(
     failure::ensure(mu.is_positive(), &Item::File, || {
         format!("mu = {mu} is not positive")
     })?;
-    let mut faces = Vec::new();
+    let mut faces: Vec<(usize, face::Face, pyramid::Pyramid)> = Vec::new();
     for record in &proof.faces {
         failure::ensure(
             faces.iter().all(|(i, _, _)| *i != record.index),
@@ -159,39 +167,80 @@ pub fn check_regions(
         let p = pyramid::check(&edges, &f.normal, mu, proof.m, record.index)?;
         faces.push((record.index, f, p));
     }
+    Ok(Verified { mesh, sigma, faces })
+}
+
+/// The positions in the face list of a region's four faces (distinct, all listed).
+fn region_faces(
+    verified: &Verified,
+    region: &crate::proof::types::RegionRecord,
+    item: &Item,
+) -> Result<[usize; 4], Failure> {
+    let mut picked = Vec::new();
+    for (i, index) in region.faces.iter().enumerate() {
+        let found = verified.faces.iter().position(|(k, _, _)| k == index);
+        let at = found.ok_or_else(|| {
+            Failure::at(
+                item.clone(),
+                format!("face {index} of contact {i} is not in the proof's face list"),
+            )
+        })?;
+        failure::ensure(!picked.contains(&at), item, || {
+            format!("face {index} is used twice")
+        })?;
+        picked.push(at);
+    }
+    Ok([picked[0], picked[1], picked[2], picked[3]])
+}
+
+fn contacts<'a>(verified: &'a Verified, picked: &[usize; 4]) -> [region::Contact<'a>; 4] {
+    picked.map(|at| region::Contact {
+        face: &verified.faces[at].1,
+        pyramid: &verified.faces[at].2,
+    })
+}
+
+/// Checks one vertex's certificate on its own (with the faces and pyramids it uses).
+pub fn check_one_vertex(
+    proof: &RegionsProof,
+    verified: &Verified,
+    r: usize,
+    k: usize,
+) -> Result<(), Failure> {
+    let item = Item::Vertex {
+        region: r,
+        vertex: k,
+    };
+    let region = proof
+        .regions
+        .get(r)
+        .ok_or_else(|| Failure::at(Item::Region { region: r }, "no such region"))?;
+    let cert = region
+        .vertices
+        .get(k)
+        .ok_or_else(|| Failure::at(item.clone(), "no such vertex"))?;
+    let picked = region_faces(verified, region, &Item::Region { region: r })?;
+    let contacts = contacts(verified, &picked);
+    let x = region::vertex_contacts(&contacts, &region.rects, k % 256);
+    region::check_vertex(&contacts, &region.signs, &x, cert, &item)
+}
+
+/// Checks a file of region proofs against the object file's bytes (`name` gives the
+/// format by its extension). Returns one claim sentence per region, prefixed by its number.
+pub fn check_regions(
+    proof: &RegionsProof,
+    name: &str,
+    bytes: &[u8],
+) -> Result<Vec<String>, Failure> {
+    let verified = check_object_and_faces(proof, name, bytes)?;
     let mut convex = None;
     let mut claims = Vec::new();
     for (r, region) in proof.regions.iter().enumerate() {
         let item = Item::Region { region: r };
         region::check_shape(region, &item)?;
-        let mut picked = Vec::new();
-        for (i, index) in region.faces.iter().enumerate() {
-            let found = faces.iter().position(|(k, _, _)| k == index);
-            let at = found.ok_or_else(|| {
-                Failure::at(
-                    item.clone(),
-                    format!("face {index} of contact {i} is not in the proof's face list"),
-                )
-            })?;
-            failure::ensure(!picked.contains(&at), &item, || {
-                format!("face {index} is used twice")
-            })?;
-            picked.push(at);
-        }
-        let contact = |i: usize| region::Contact {
-            face: &faces[picked[i]].1,
-            pyramid: &faces[picked[i]].2,
-        };
-        let contacts = [contact(0), contact(1), contact(2), contact(3)];
-        pyramid::check_p3(
-            [
-                contacts[0].pyramid,
-                contacts[1].pyramid,
-                contacts[2].pyramid,
-                contacts[3].pyramid,
-            ],
-            r,
-        )?;
+        let picked = region_faces(&verified, region, &item)?;
+        let contacts = contacts(&verified, &picked);
+        pyramid::check_p3(contacts.each_ref().map(|c| c.pyramid), r)?;
         for (k, cert) in region.vertices.iter().enumerate() {
             let x = region::vertex_contacts(&contacts, &region.rects, k);
             region::check_vertex(
@@ -206,12 +255,12 @@ pub fn check_regions(
             )?;
         }
         if region.claim == CLAIM_FORCE_CLOSURE {
-            let is_convex = *convex.get_or_insert_with(|| mesh.is_convex(&sigma));
+            let is_convex = *convex.get_or_insert_with(|| verified.mesh.is_convex(&verified.sigma));
             failure::ensure(is_convex, &item, || {
                 "claims force closure but the object is not convex".into()
             })?;
             for &at in &picked {
-                face::check_maximal(&proof.faces[at], &faces[at].1, &mesh)?;
+                face::check_maximal(&proof.faces[at], &verified.faces[at].1, &verified.mesh)?;
             }
             region::check_rects_apart(&contacts, &region.rects, &item)?;
         } else {

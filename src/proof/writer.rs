@@ -6,6 +6,7 @@ use super::types::{
     CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, FORMAT, KIND_REGIONS, VERSION,
 };
 use crate::check;
+use crate::grasp::friction::Pyramid;
 use crate::grasp::Object;
 use crate::linalg::Vec3;
 use crate::num::Q;
@@ -17,7 +18,7 @@ use std::path::Path;
 pub enum BuildError {
     /// A face index is not a face of the object.
     NoSuchFace { face: usize },
-    /// A pyramid has a degenerate facet (two parallel edges, or a facet through the normal).
+    /// A pyramid has not one facet normal per edge.
     DegeneratePyramid { contact: usize },
     /// At box vertex `vertex` no focus point satisfies the signed pyramid constraints.
     NoFocusPoint { vertex: usize },
@@ -32,7 +33,10 @@ impl fmt::Display for BuildError {
         match self {
             BuildError::NoSuchFace { face } => write!(f, "face {face} is not a face of the object"),
             BuildError::DegeneratePyramid { contact } => {
-                write!(f, "the pyramid of contact {contact} has a degenerate facet")
+                write!(
+                    f,
+                    "the pyramid of contact {contact} has not one facet normal per edge"
+                )
             }
             BuildError::NoFocusPoint { vertex } => {
                 write!(
@@ -64,29 +68,14 @@ pub struct RegionInput<'a> {
     pub faces: [usize; 4],
     /// s_i = +1 (focus point in the internal cone) or -1.
     pub signs: [i8; 4],
-    /// The four pyramids' edges, in cyclic order around each face's normal.
-    pub pyramids: [&'a [Vec3]; 4],
+    /// The four contacts' friction pyramids (edges in cyclic order, inward facet normals).
+    pub pyramids: [&'a Pyramid; 4],
     /// Per contact `[a-, a+, b-, b+]`.
     pub bounds: [[Q; 4]; 4],
 }
 
 fn pt(v: &Vec3) -> super::types::Point {
     point(v.0.clone())
-}
-
-/// The inward facet normals e_j x e_(j+1) of a pyramid, oriented towards its axis.
-fn facet_normals(edges: &[Vec3], normal: &Vec3) -> Option<Vec<Vec3>> {
-    let m = edges.len();
-    (0..m)
-        .map(|j| {
-            let n = edges[j].cross(&edges[(j + 1) % m]);
-            match n.dot(normal).sign().as_i32() {
-                1 => Some(n),
-                -1 => Some(n.neg()),
-                _ => None,
-            }
-        })
-        .collect()
 }
 
 /// A focus point for one box vertex: the mean of the vertices of the polyhedron
@@ -209,7 +198,10 @@ fn vertex_certificate(
     for (i, xi) in x.iter().enumerate() {
         let d = focus.sub(xi).scale(&Q::from_int(i64::from(input.signs[i])));
         if d.is_zero() {
-            let axis = input.pyramids[i].iter().fold(Vec3::zero(), |s, e| s.add(e));
+            let axis = input.pyramids[i]
+                .edges
+                .iter()
+                .fold(Vec3::zero(), |s, e| s.add(e));
             directions.push(Some(pt(&axis)));
             w.push(axis);
         } else {
@@ -251,18 +243,14 @@ pub fn region_proof(input: &RegionInput) -> Result<RegionsProof, BuildError> {
     let mut faces = Vec::new();
     let mut facets = Vec::new();
     for (i, &index) in input.faces.iter().enumerate() {
-        let face = input
-            .object
-            .faces
-            .get(index)
-            .ok_or(BuildError::NoSuchFace { face: index })?;
-        let record = face_record(input.object, index, input.pyramids[i])
+        let pyramid = input.pyramids[i];
+        let record = face_record(input.object, index, &pyramid.edges)
             .ok_or(BuildError::NoSuchFace { face: index })?;
         faces.push(record);
-        facets.push(
-            facet_normals(input.pyramids[i], &face.normal)
-                .ok_or(BuildError::DegeneratePyramid { contact: i })?,
-        );
+        if pyramid.edges.len() != pyramid.facet_normals.len() {
+            return Err(BuildError::DegeneratePyramid { contact: i });
+        }
+        facets.push(pyramid.facet_normals.clone());
     }
     let facets: [Vec<Vec3>; 4] = [
         facets[0].clone(),
@@ -310,7 +298,7 @@ pub fn region_proof(input: &RegionInput) -> Result<RegionsProof, BuildError> {
             centre_of_mass: pt(&input.object.centre_of_mass),
         },
         mu: Rat(input.mu.clone()),
-        m: input.pyramids[0].len(),
+        m: input.pyramids[0].edges.len(),
         faces: faces_sorted,
         regions: vec![RegionRecord {
             claim: CLAIM_FORCE_CLOSURE.to_string(),
@@ -348,4 +336,55 @@ pub fn write_proof(path: &Path, proof: &Proof) -> std::io::Result<()> {
     let temp = std::path::PathBuf::from(temp);
     std::fs::write(&temp, to_bytes(proof))?;
     std::fs::rename(&temp, path)
+}
+
+/// Wraps a single grasp's verdict certificate (from `grasp::verdict`) in the proof envelope,
+/// with the grasp's contacts and primitive directions; `object` names the object if any.
+pub fn grasp_verdict_proof(
+    grasp: &crate::grasp::wrench::Grasp,
+    certificate: &crate::grasp::verdict::Certificate,
+    object: Option<ObjectRef>,
+) -> super::types::GraspVerdictProof {
+    use super::types::{grasp_claim, ContactRecord, GraspVerdictProof, VerdictCertificate};
+    use crate::grasp::verdict::Certificate;
+    let rats = |v: &[Q]| v.iter().cloned().map(Rat).collect::<Vec<_>>();
+    let six = |h: &[Q; 6]| h.clone().map(Rat);
+    let data = match certificate {
+        Certificate::ForceClosure { basis, multipliers } => VerdictCertificate {
+            basis: basis.to_vec(),
+            multipliers: rats(multipliers),
+            separator: None,
+        },
+        Certificate::Marginal {
+            equilibrium,
+            separating,
+        } => VerdictCertificate {
+            basis: Vec::new(),
+            multipliers: rats(equilibrium),
+            separator: Some(six(separating)),
+        },
+        Certificate::None { separating } => VerdictCertificate {
+            basis: Vec::new(),
+            multipliers: Vec::new(),
+            separator: Some(six(separating)),
+        },
+    };
+    let verdict = certificate.verdict().name();
+    GraspVerdictProof {
+        format: FORMAT.to_string(),
+        version: VERSION,
+        kind: super::types::KIND_GRASP_VERDICT.to_string(),
+        object,
+        claim: grasp_claim(verdict).unwrap_or_default().to_string(),
+        verdict: verdict.to_string(),
+        contacts: grasp
+            .contacts
+            .iter()
+            .map(|c| ContactRecord {
+                point: pt(&c.point),
+                directions: c.edges.iter().map(pt).collect(),
+            })
+            .collect(),
+        certificate: data,
+    }
 }
