@@ -1,14 +1,61 @@
-//! `certify-grasp merge`.
+//! `certify-grasp merge`: combine the plan directories of shards (or of interrupted runs)
+//! into the result one run would have given, byte for byte.
 
-use super::{not_yet, CliResult};
+use super::{CliError, CliResult, Outcome};
+use crate::regions::output::{finish, table, ObjectFile};
+use crate::regions::store::{self, merge_records};
 use clap::Args;
+use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct MergeArgs {
-    /// Input file.
-    pub input: std::path::PathBuf,
+    /// Plan directories written by `plan --out` (for example one per `--shard`).
+    #[arg(required = true)]
+    pub dirs: Vec<PathBuf>,
+    /// Write the merged records, proofs and result.json to this directory.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Keep only the best K regions.
+    #[arg(long)]
+    pub top: Option<usize>,
+    /// Print the result as JSON instead of the table.
+    #[arg(long)]
+    pub json: bool,
 }
 
-pub fn run(_args: MergeArgs) -> CliResult {
-    Err(not_yet("merge"))
+pub fn run(args: MergeArgs) -> CliResult {
+    let (manifest, records) = merge_records(&args.dirs)?;
+    let object_path = PathBuf::from(&manifest.object);
+    let bytes = std::fs::read(&object_path).map_err(|e| -> CliError {
+        format!(
+            "{}: {e} (the object named by the manifest; run merge from the directory plan ran in)",
+            object_path.display()
+        )
+        .into()
+    })?;
+    let sha = crate::regions::stages::sha256_hex(&bytes);
+    if sha != manifest.object_sha256 {
+        return Err(format!(
+            "{}: SHA-256 {sha} differs from the planned object's {}",
+            object_path.display(),
+            manifest.object_sha256
+        )
+        .into());
+    }
+    let object = crate::regions::stages::load_object(&object_path)?;
+    let file = ObjectFile {
+        object: &object,
+        path: &object_path,
+        bytes: &bytes,
+    };
+    let result = finish(&manifest, &records, &file, args.top, args.out.as_deref())?;
+    if args.json {
+        println!(
+            "{}",
+            String::from_utf8_lossy(&store::to_json_bytes(&result)).trim_end()
+        );
+    } else {
+        print!("{}", table(&result));
+    }
+    Ok(Outcome::Success)
 }

@@ -1,14 +1,257 @@
-//! `certify-grasp plan`.
+//! `certify-grasp plan`: every face quadruple, P3 filter, the 16 sign patterns, projection,
+//! the region LP, ranking; the regions written as proof files the checker accepts.
 
-use super::{not_yet, CliResult};
-use clap::Args;
+use super::{CliError, CliResult, Outcome};
+use crate::num::Q;
+use crate::polytope::projection::Method;
+use crate::regions::box_lp::{VertexRows, Weights};
+use crate::regions::driver::{run_quadruples, RunOutput, RunSettings};
+use crate::regions::float_pipeline::plan_quadruple_float;
+use crate::regions::float_plan::DEFAULT_TOLERANCE;
+use crate::regions::output::{finish, table, ObjectFile};
+use crate::regions::pipeline::{plan_quadruple, PlanOptions};
+use crate::regions::quadruples::{quadruples, Shard};
+use crate::regions::solve::Hint;
+use crate::regions::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
+use clap::{Args, ValueEnum};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::time::Duration;
+
+/// The projection method of `--method`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// The paper's (k+1)-tuple Gaussian elimination.
+    Tuple,
+    /// Fourier-Motzkin, one variable at a time.
+    Fm,
+    /// Contour tracking.
+    Contour,
+}
+
+impl MethodArg {
+    /// The projection method of this name, if this build has it.
+    fn method(self) -> Result<Method, CliError> {
+        Method::ALL
+            .iter()
+            .copied()
+            .find(|m| m.name() == self.name())
+            .ok_or_else(|| {
+                format!("projection method '{}' is not in this build", self.name()).into()
+            })
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            MethodArg::Tuple => "tuple",
+            MethodArg::Fm => "fm",
+            MethodArg::Contour => "contour",
+        }
+    }
+}
+
+/// Which box-vertex rows the region LP carries.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RowsArg {
+    /// Every box vertex, deduplicated (the paper's construction).
+    All,
+    /// Only the worst vertex of each facet (an equivalent, smaller LP).
+    Worst,
+}
 
 #[derive(Args, Debug)]
 pub struct PlanArgs {
-    /// Input file.
-    pub input: std::path::PathBuf,
+    /// The object (.off, .obj, .stl).
+    pub object: PathBuf,
+    /// Coulomb friction coefficient (exact: 1/2, 0.5).
+    #[arg(long, default_value = "1/2")]
+    pub mu: String,
+    /// Sides of each friction pyramid.
+    #[arg(long, default_value_t = 4)]
+    pub cone: usize,
+    /// Keep only the best K regions.
+    #[arg(long)]
+    pub top: Option<usize>,
+    /// Write records, proofs and result.json to this directory.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the result as JSON instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// Projection method.
+    #[arg(long, value_enum, default_value_t = MethodArg::Tuple)]
+    pub method: MethodArg,
+    /// Where P3 fails at mu but holds for a smaller mu', plan with the largest such mu'.
+    #[arg(long)]
+    pub shrink_cone: bool,
+    /// Plan only the quadruples whose index is i modulo n.
+    #[arg(long)]
+    pub shard: Option<String>,
+    /// Skip quadruples whose record is already in --out.
+    #[arg(long)]
+    pub resume: bool,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Use the float planner (f64 projection and minilp region LP) instead of the exact one.
+    #[arg(long)]
+    pub float: bool,
+    /// Weight of the shortest box side u.
+    #[arg(long, default_value = "1/2")]
+    pub wu: String,
+    /// Weight of the centring distance v.
+    #[arg(long, default_value = "1/2")]
+    pub wv: String,
+    /// Box-vertex rows of the region LP.
+    #[arg(long, value_enum, default_value_t = RowsArg::All)]
+    pub rows: RowsArg,
+    /// Start the exact region LP from its own basis instead of the float LP's.
+    #[arg(long)]
+    pub no_hint: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Print the sizes and times of the paper's Table 3 (to stderr).
+    #[arg(long)]
+    pub timings: bool,
 }
 
-pub fn run(_args: PlanArgs) -> CliResult {
-    Err(not_yet("plan"))
+fn parse_q(name: &str, text: &str) -> Result<Q, CliError> {
+    Q::parse(text).map_err(|e| -> CliError { format!("--{name}: {e}").into() })
+}
+
+pub fn run(args: PlanArgs) -> CliResult {
+    let mu = parse_q("mu", &args.mu)?;
+    if !mu.is_positive() {
+        return Err(format!("--mu must be positive, not {mu}").into());
+    }
+    let wu = parse_q("wu", &args.wu)?;
+    let wv = parse_q("wv", &args.wv)?;
+    let shard = match &args.shard {
+        Some(text) => Shard::parse(text)?,
+        None => Shard::all(),
+    };
+    if args.resume && args.out.is_none() {
+        return Err("--resume needs --out DIR".into());
+    }
+    let bytes = std::fs::read(&args.object)
+        .map_err(|e| -> CliError { format!("{}: {e}", args.object.display()).into() })?;
+    let object = crate::regions::stages::load_object(&args.object)?;
+    let manifest = Manifest {
+        format: MANIFEST_FORMAT.to_string(),
+        version: MANIFEST_VERSION,
+        object: args.object.to_string_lossy().into_owned(),
+        object_sha256: crate::regions::stages::sha256_hex(&bytes),
+        faces: object.faces.len(),
+        quadruples: quadruples(object.faces.len()).len() as u64,
+        mu: mu.clone(),
+        cone: args.cone,
+        method: args.method.name().to_string(),
+        wu: wu.clone(),
+        wv: wv.clone(),
+        shrink_cone: args.shrink_cone,
+        float: args.float,
+    };
+    let options = PlanOptions {
+        mu,
+        cone: args.cone,
+        weights: Weights { wu, wv },
+        method: args.method.method()?,
+        shrink_cone: args.shrink_cone,
+        rows: match args.rows {
+            RowsArg::All => VertexRows::All,
+            RowsArg::Worst => VertexRows::Worst,
+        },
+        hint: if args.no_hint {
+            Hint::None
+        } else {
+            Hint::Float
+        },
+    };
+    if let Some(dir) = &args.out {
+        store::prepare(dir, &manifest)?;
+    }
+    let settings = RunSettings {
+        dir: args.out.as_deref(),
+        resume: args.resume,
+        shard,
+        threads: args.threads,
+        progress: !args.quiet,
+    };
+    let output = if args.float {
+        run_quadruples(object.faces.len(), &settings, |index, faces| {
+            plan_quadruple_float(&object, index, faces, &options, DEFAULT_TOLERANCE)
+        })?
+    } else {
+        run_quadruples(object.faces.len(), &settings, |index, faces| {
+            plan_quadruple(&object, index, faces, &options)
+        })?
+    };
+    if args.timings {
+        eprint!("{}", timings(&output));
+    }
+    let file = ObjectFile {
+        object: &object,
+        path: &args.object,
+        bytes: &bytes,
+    };
+    let result = finish(
+        &manifest,
+        &output.records,
+        &file,
+        args.top,
+        args.out.as_deref(),
+    )?;
+    if args.json {
+        println!(
+            "{}",
+            String::from_utf8_lossy(&store::to_json_bytes(&result)).trim_end()
+        );
+    } else {
+        print!("{}", table(&result));
+    }
+    Ok(Outcome::Success)
+}
+
+/// The paper's Table 3 for this run: per planned sign pattern, rows of P_s, facets of Q_s,
+/// rows of the region LP, and times; then totals.
+pub fn timings(output: &RunOutput) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{:>8}  {:<5} {:>8} {:>7} {:>9} {:>12} {:>12}",
+        "quadr.", "signs", "P_s rows", "facets", "LP rows", "project (s)", "region LP (s)"
+    );
+    let mut projection = Duration::ZERO;
+    let mut region = Duration::ZERO;
+    for (index, stats) in &output.stats {
+        for s in stats {
+            projection += s.projection;
+            region += s.region_lp;
+            if s.facets == 0 {
+                continue;
+            }
+            let _ = writeln!(
+                out,
+                "{:>8}  {:<5} {:>8} {:>7} {:>9} {:>12.4} {:>12.4}",
+                index,
+                crate::regions::record::signs_text(&s.signs),
+                s.polytope_rows,
+                s.facets,
+                s.vertex_rows,
+                s.projection.as_secs_f64(),
+                s.region_lp.as_secs_f64()
+            );
+        }
+    }
+    let _ = writeln!(
+        out,
+        "total: {:.3} s ({:.3} s projection, {:.3} s region LPs), {} quadruples computed, {} resumed",
+        output.elapsed.as_secs_f64(),
+        projection.as_secs_f64(),
+        region.as_secs_f64(),
+        output.stats.len(),
+        output.resumed
+    );
+    out
 }

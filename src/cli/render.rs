@@ -1,14 +1,430 @@
-//! `certify-grasp render`.
+//! `certify-grasp render`: an SVG picture of a planned region, in the manner of the paper's
+//! figures 11 and 12: the object (orthographic view, faces in painter's order, translucent so
+//! that contacts on hidden faces show), the four contact rectangles on their faces, and the
+//! representative grasp's forces along lines that meet at the focus point.
+//!
+//! Drawing is display only: exact coordinates are rounded to `f64` here and nowhere else.
 
-use super::{not_yet, CliResult};
+use super::{CliError, CliResult, Outcome};
+use crate::grasp::Object;
+use crate::linalg::Vec3;
+use crate::regions::ranking::{PlanResult, RankedRegion};
 use clap::Args;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// Input file.
-    pub input: std::path::PathBuf,
+    /// A plan directory (or its result.json).
+    pub result: PathBuf,
+    /// Where to write the SVG.
+    #[arg(long)]
+    pub svg: PathBuf,
+    /// The rank of the region to draw (1 = best).
+    #[arg(long, default_value_t = 1)]
+    pub region: usize,
+    /// View direction (from the eye towards the object), as `x,y,z`.
+    #[arg(long, default_value = "-1,-0.6,-0.45")]
+    pub view: String,
 }
 
-pub fn run(_args: RenderArgs) -> CliResult {
-    Err(not_yet("render"))
+pub fn run(args: RenderArgs) -> CliResult {
+    let path = if args.result.is_dir() {
+        args.result.join("result.json")
+    } else {
+        args.result.clone()
+    };
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| -> CliError { format!("{}: {e}", path.display()).into() })?;
+    let result: PlanResult = serde_json::from_str(&text)
+        .map_err(|e| -> CliError { format!("{}: {e}", path.display()).into() })?;
+    let region = result
+        .regions
+        .iter()
+        .find(|r| r.rank == args.region)
+        .ok_or_else(|| -> CliError {
+            format!(
+                "{}: no region of rank {} ({} regions)",
+                path.display(),
+                args.region,
+                result.regions.len()
+            )
+            .into()
+        })?;
+    let object_path = resolve(&path, &result.manifest.object);
+    let object = crate::regions::stages::load_object(&object_path)?;
+    let view = parse_view(&args.view)?;
+    let svg = render_svg(&object, region, view);
+    std::fs::write(&args.svg, svg)
+        .map_err(|e| -> CliError { format!("{}: {e}", args.svg.display()).into() })?;
+    Ok(Outcome::Success)
+}
+
+/// The object path of a result: as written if it exists from here, else relative to the
+/// plan directory's parent.
+fn resolve(result: &Path, object: &str) -> PathBuf {
+    let direct = PathBuf::from(object);
+    if direct.exists() {
+        return direct;
+    }
+    let base = result
+        .parent()
+        .and_then(Path::parent)
+        .unwrap_or(Path::new("."));
+    base.join(object)
+}
+
+fn parse_view(text: &str) -> Result<[f64; 3], CliError> {
+    let parts: Vec<f64> = text
+        .split(',')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| -> CliError { format!("--view '{text}' is not x,y,z").into() })?;
+    match parts.as_slice() {
+        [x, y, z] if (x * x + y * y + z * z) > 0.0 => Ok([*x, *y, *z]),
+        _ => Err(format!("--view '{text}' is not a non-zero x,y,z").into()),
+    }
+}
+
+type P3 = [f64; 3];
+
+fn approx(v: &Vec3) -> P3 {
+    [v.0[0].to_f64(), v.0[1].to_f64(), v.0[2].to_f64()]
+}
+
+fn approx_point(p: &crate::regions::record::Point) -> P3 {
+    std::array::from_fn(|k| p.0.get(k).map(|q| q.to_f64()).unwrap_or(0.0))
+}
+
+fn sub(a: P3, b: P3) -> P3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn add(a: P3, b: P3) -> P3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+fn scale(a: P3, s: f64) -> P3 {
+    [a[0] * s, a[1] * s, a[2] * s]
+}
+
+fn dot(a: P3, b: P3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross(a: P3, b: P3) -> P3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn unit(a: P3) -> P3 {
+    let n = dot(a, a).sqrt();
+    if n > 0.0 {
+        scale(a, 1.0 / n)
+    } else {
+        a
+    }
+}
+
+/// An orthographic camera: screen x, screen y (up), depth (towards the viewer).
+struct Camera {
+    right: P3,
+    up: P3,
+    towards_viewer: P3,
+}
+
+impl Camera {
+    fn new(view: P3) -> Camera {
+        let towards_viewer = unit(scale(view, -1.0));
+        let world_up = if towards_viewer[2].abs() > 0.95 {
+            [0.0, 1.0, 0.0]
+        } else {
+            [0.0, 0.0, 1.0]
+        };
+        let right = unit(cross(world_up, towards_viewer));
+        let up = cross(towards_viewer, right);
+        Camera {
+            right,
+            up,
+            towards_viewer,
+        }
+    }
+
+    fn screen(&self, p: P3) -> (f64, f64) {
+        (dot(p, self.right), dot(p, self.up))
+    }
+
+    fn depth(&self, p: P3) -> f64 {
+        dot(p, self.towards_viewer)
+    }
+}
+
+/// Maps screen coordinates into the SVG canvas.
+struct Canvas {
+    min: (f64, f64),
+    scale: f64,
+    size: f64,
+    margin: f64,
+}
+
+impl Canvas {
+    fn fit(points: &[(f64, f64)], size: f64, margin: f64) -> Canvas {
+        let mut lo = (f64::INFINITY, f64::INFINITY);
+        let mut hi = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        for &(x, y) in points {
+            lo = (lo.0.min(x), lo.1.min(y));
+            hi = (hi.0.max(x), hi.1.max(y));
+        }
+        let extent = (hi.0 - lo.0).max(hi.1 - lo.1).max(1e-12);
+        let scale = (size - 2.0 * margin) / extent;
+        let centre_pad = (
+            ((size - 2.0 * margin) - (hi.0 - lo.0) * scale) / 2.0,
+            ((size - 2.0 * margin) - (hi.1 - lo.1) * scale) / 2.0,
+        );
+        Canvas {
+            min: (lo.0 - centre_pad.0 / scale, lo.1 - centre_pad.1 / scale),
+            scale,
+            size,
+            margin,
+        }
+    }
+
+    fn map(&self, (x, y): (f64, f64)) -> (f64, f64) {
+        (
+            self.margin + (x - self.min.0) * self.scale,
+            self.size - self.margin - (y - self.min.1) * self.scale,
+        )
+    }
+}
+
+const FINGER_COLOURS: [&str; 4] = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd"];
+
+/// The SVG of `region` on `object`, seen along `view`.
+pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
+    let camera = Camera::new(view);
+    let light = unit([0.3, 0.5, 1.0]);
+    let contacts: Vec<P3> = region.contacts.iter().map(approx_point).collect();
+    let focus = approx_point(&region.region.focus);
+    let forces: Vec<P3> = region.region.forces.iter().map(approx_point).collect();
+    let size_of_object = object_extent(object);
+    // Every point that must fit: object corners, contacts, focus point (if not too far).
+    let mut fit: Vec<(f64, f64)> = object
+        .vertices
+        .iter()
+        .map(|v| camera.screen(approx(v)))
+        .collect();
+    let centre = approx(&object.centre_of_mass);
+    let focus_visible = dot(sub(focus, centre), sub(focus, centre)).sqrt() < 3.0 * size_of_object;
+    if focus_visible {
+        fit.push(camera.screen(focus));
+    }
+    let canvas = Canvas::fit(&fit, 640.0, 48.0);
+    let map = |p: P3| canvas.map(camera.screen(p));
+
+    let mut svg = String::new();
+    let _ = writeln!(
+        svg,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"700\" \
+         viewBox=\"0 0 640 700\" font-family=\"sans-serif\">"
+    );
+    let _ = writeln!(
+        svg,
+        "<defs><marker id=\"arrow\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" \
+         markerWidth=\"7\" markerHeight=\"7\" orient=\"auto-start-reverse\">\
+         <path d=\"M0,0 L10,5 L0,10 z\" fill=\"context-stroke\"/></marker></defs>"
+    );
+    let _ = writeln!(svg, "<rect width=\"640\" height=\"700\" fill=\"white\"/>");
+
+    // Faces, far to near.
+    let mut order: Vec<(f64, usize)> = object
+        .faces
+        .iter()
+        .enumerate()
+        .map(|(i, f)| {
+            let corners: Vec<P3> = f.corners.iter().map(approx).collect();
+            let mean = corners.iter().fold([0.0; 3], |acc, &c| add(acc, c));
+            let mean = scale(mean, 1.0 / corners.len().max(1) as f64);
+            (camera.depth(mean), i)
+        })
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    for &(_, index) in &order {
+        let face = &object.faces[index];
+        let outward = unit(scale(approx(&face.normal), -1.0));
+        let front = dot(outward, camera.towards_viewer) > 0.0;
+        let shade = 0.55 + 0.4 * dot(outward, light).max(0.0);
+        let grey = (shade * 235.0) as u8;
+        let points = polygon_points(face.corners.iter().map(approx).map(&map));
+        let (opacity, dash) = if front {
+            ("0.55", "")
+        } else {
+            ("0.25", " stroke-dasharray=\"4 3\"")
+        };
+        let _ = writeln!(
+            svg,
+            "<polygon points=\"{points}\" fill=\"rgb({grey},{grey},{})\" fill-opacity=\"{opacity}\" \
+             stroke=\"#333\" stroke-width=\"1\"{dash}/>",
+            (shade * 250.0) as u8
+        );
+        if region.faces.contains(&index) {
+            let corners: Vec<P3> = face.corners.iter().map(approx).collect();
+            let mean = corners.iter().fold([0.0; 3], |acc, &c| add(acc, c));
+            let (x, y) = map(scale(mean, 1.0 / corners.len().max(1) as f64));
+            let _ = writeln!(
+                svg,
+                "<text x=\"{x:.1}\" y=\"{y:.1}\" font-size=\"11\" fill=\"#555\">F{index}</text>"
+            );
+        }
+    }
+
+    // Contact rectangles.
+    if let Some(b) = region.region.grasp_box() {
+        for (i, &f) in region.faces.iter().enumerate() {
+            let Some(face) = object.faces.get(f) else {
+                continue;
+            };
+            let (a0, a1) = (&b.lower[2 * i], &b.upper[2 * i]);
+            let (b0, b1) = (&b.lower[2 * i + 1], &b.upper[2 * i + 1]);
+            let corners = [
+                face.point(a0, b0),
+                face.point(a1, b0),
+                face.point(a1, b1),
+                face.point(a0, b1),
+            ];
+            let points = polygon_points(corners.iter().map(approx).map(&map));
+            let _ = writeln!(
+                svg,
+                "<polygon points=\"{points}\" fill=\"{c}\" fill-opacity=\"0.45\" stroke=\"{c}\" \
+                 stroke-width=\"2\"/>",
+                c = FINGER_COLOURS[i]
+            );
+        }
+    }
+
+    // Lines of force through the focus point, and the forces at the contacts.
+    let reach = 0.35 * size_of_object;
+    for (i, &x) in contacts.iter().enumerate() {
+        let colour = FINGER_COLOURS[i % 4];
+        if focus_visible {
+            let (x0, y0) = map(x);
+            let (x1, y1) = map(focus);
+            let _ = writeln!(
+                svg,
+                "<line x1=\"{x0:.1}\" y1=\"{y0:.1}\" x2=\"{x1:.1}\" y2=\"{y1:.1}\" stroke=\"{colour}\" \
+                 stroke-width=\"1\" stroke-dasharray=\"5 4\"/>"
+            );
+        }
+        if let Some(&f) = forces.get(i) {
+            let tip = add(x, scale(unit(f), reach));
+            let (x0, y0) = map(x);
+            let (x1, y1) = map(tip);
+            let _ = writeln!(
+                svg,
+                "<line x1=\"{x0:.1}\" y1=\"{y0:.1}\" x2=\"{x1:.1}\" y2=\"{y1:.1}\" stroke=\"{colour}\" \
+                 stroke-width=\"2.5\" marker-end=\"url(#arrow)\"/>"
+            );
+        }
+        let (cx, cy) = map(x);
+        let _ = writeln!(
+            svg,
+            "<circle cx=\"{cx:.1}\" cy=\"{cy:.1}\" r=\"3.5\" fill=\"{colour}\" stroke=\"black\" \
+             stroke-width=\"0.8\"/>"
+        );
+    }
+    if focus_visible {
+        let (fx, fy) = map(focus);
+        let _ = writeln!(
+            svg,
+            "<circle cx=\"{fx:.1}\" cy=\"{fy:.1}\" r=\"4.5\" fill=\"black\"/>\
+             <text x=\"{:.1}\" y=\"{:.1}\" font-size=\"12\">x0</text>",
+            fx + 7.0,
+            fy - 7.0
+        );
+    }
+    let (gx, gy) = map(centre);
+    let _ = writeln!(
+        svg,
+        "<circle cx=\"{gx:.1}\" cy=\"{gy:.1}\" r=\"4\" fill=\"none\" stroke=\"black\" \
+         stroke-width=\"1.5\"/><text x=\"{:.1}\" y=\"{:.1}\" font-size=\"12\">g</text>",
+        gx + 6.0,
+        gy + 14.0
+    );
+    let signs = crate::regions::record::signs_text(&region.signs);
+    let _ = writeln!(
+        svg,
+        "<text x=\"16\" y=\"660\" font-size=\"14\">region {} of {}: faces {} {} {} {}, signs {}, \
+         mu' = {}, u = {:.4}, v = {:.4}, optimum = {:.5}</text>",
+        region.rank,
+        region.quadruple,
+        region.faces[0],
+        region.faces[1],
+        region.faces[2],
+        region.faces[3],
+        signs,
+        region.mu_used,
+        region.region.u.to_f64(),
+        region.region.v.to_f64(),
+        region.region.optimum.to_f64()
+    );
+    let note = if focus_visible {
+        "dashed: lines of force meeting at the focus point x0; arrows: forces; g: centre of mass"
+    } else {
+        "arrows: forces (the focus point lies far outside the picture); g: centre of mass"
+    };
+    let _ = writeln!(
+        svg,
+        "<text x=\"16\" y=\"684\" font-size=\"12\" fill=\"#444\">{note}</text>"
+    );
+    svg.push_str("</svg>\n");
+    svg
+}
+
+fn polygon_points(points: impl Iterator<Item = (f64, f64)>) -> String {
+    points
+        .map(|(x, y)| format!("{x:.1},{y:.1}"))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The largest distance between two vertices (approximate, for drawing scales).
+fn object_extent(object: &Object) -> f64 {
+    let points: Vec<P3> = object.vertices.iter().map(approx).collect();
+    let mut extent: f64 = 0.0;
+    for a in &points {
+        for b in &points {
+            extent = extent.max(dot(sub(*a, *b), sub(*a, *b)).sqrt());
+        }
+    }
+    extent.max(1e-9)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn views_parse_and_reject() {
+        assert_eq!(parse_view("1,2,3").unwrap(), [1.0, 2.0, 3.0]);
+        assert!(parse_view("0,0,0").is_err());
+        assert!(parse_view("1,2").is_err());
+        assert!(parse_view("a,b,c").is_err());
+    }
+
+    #[test]
+    fn camera_axes_are_orthonormal() {
+        let c = Camera::new([-1.0, -0.6, -0.45]);
+        for (a, b) in [
+            (c.right, c.up),
+            (c.up, c.towards_viewer),
+            (c.right, c.towards_viewer),
+        ] {
+            assert!(dot(a, b).abs() < 1e-12);
+        }
+        assert!((dot(c.up, c.up) - 1.0).abs() < 1e-12);
+        // A point nearer the eye has larger depth.
+        assert!(c.depth([-1.0, -0.6, -0.45]) < c.depth([1.0, 0.6, 0.45]));
+    }
 }

@@ -97,6 +97,10 @@ pub struct RegionLp {
     pub objective: Vec<Q>,
     /// Box-vertex rows first, then the 8 side rows, `-u <= 0`, and the 6 centring rows.
     pub rows: Vec<Inequality>,
+    /// Indices of the rows of an equivalent smaller LP: each facet's worst-vertex row and
+    /// all non-vertex rows. Every other vertex row is implied by these (the side rows
+    /// force `lower <= upper`), which the solver re-checks exactly.
+    pub core: Vec<usize>,
     /// Facets of Q_s (inequalities and both halves of each equality).
     pub facets: usize,
     /// Distinct box-vertex rows (the "final convex size" of Table 3).
@@ -145,6 +149,12 @@ pub fn build_region_lp(
     objective[V] = -weights.wv.clone();
     let vertex_count = vertex_rows.len();
     let mut all: Vec<Inequality> = vertex_rows.into_iter().collect();
+    let mut core: Vec<usize> = facets
+        .iter()
+        .filter_map(|facet| all.binary_search(&worst_vertex_row(facet)).ok())
+        .collect();
+    core.sort_unstable();
+    core.dedup();
     all.extend(side_rows());
     let mut non_negative = vec![Q::zero(); NUM_VARS];
     non_negative[U] = -Q::one();
@@ -153,9 +163,11 @@ pub fn build_region_lp(
         rhs: Q::zero(),
     });
     all.extend(centring_rows(faces, centre_of_mass));
+    core.extend(vertex_count..all.len());
     Ok(RegionLp {
         objective,
         rows: all,
+        core,
         facets: facets.len(),
         vertex_rows: vertex_count,
     })
@@ -444,6 +456,12 @@ mod tests {
         )
         .unwrap();
         assert_eq!(worst.vertex_rows, 4);
+        assert_eq!(worst.core.len(), worst.rows.len());
+        // The full LP's core: one worst row per facet plus the 15 other rows.
+        assert_eq!(lp.core.len(), 4 + 15);
+        for (k, &index) in lp.core.iter().take(4).enumerate() {
+            assert_eq!(lp.rows[index], worst.rows[k]);
+        }
     }
 
     #[test]

@@ -2,11 +2,17 @@
 //! planning pipeline over all face quadruples.
 
 pub mod box_lp;
+pub mod compare;
+pub mod driver;
+pub mod float_pipeline;
 pub mod float_plan;
+pub mod output;
+pub mod pipeline;
 pub mod quadruples;
 pub mod ranking;
 pub mod record;
 pub mod solve;
+pub mod stages;
 pub mod store;
 
 pub use box_lp::{build_region_lp, GraspBox, RegionLp, RegionLpError, VertexRows, Weights};

@@ -3,8 +3,9 @@
 
 use super::box_lp::{GraspBox, RegionLp, U, V};
 use super::float_plan::{float_maximise, FloatLp, FloatRow};
-use crate::lp::{maximize_inequalities_from, verify_inequalities, LpOutcome};
+use crate::lp::{maximize_inequalities_from, verify_inequalities, LpOutcome, OptimalSolution};
 use crate::num::Q;
+use crate::polytope::Inequality;
 use std::fmt;
 
 /// Where the exact simplex starts.
@@ -50,29 +51,71 @@ impl fmt::Display for RegionSolveError {
 
 impl std::error::Error for RegionSolveError {}
 
-/// Solves the region LP exactly and verifies the optimality certificate.
+/// Solves the region LP exactly and verifies the optimality certificate against all rows.
+///
+/// The simplex runs on the LP's core rows (an equivalent smaller LP); its optimum is checked
+/// exactly against every row, violated rows are added and the LP solved again (never needed
+/// when the core implies the rest, but checked, not assumed). The core's dual multipliers,
+/// padded with zeros, certify optimality for the whole LP; that certificate is verified.
 pub fn solve_region_lp(lp: &RegionLp, hint: Hint) -> Result<RegionSolution, RegionSolveError> {
-    let basis = match hint {
-        Hint::None => Vec::new(),
-        Hint::Float => float_basis(lp).unwrap_or_default(),
+    let mut active: Vec<usize> = if lp.core.is_empty() {
+        (0..lp.rows.len()).collect()
+    } else {
+        lp.core.clone()
     };
-    let outcome = maximize_inequalities_from(&lp.objective, &lp.rows, &basis);
-    verify_inequalities(&lp.objective, &lp.rows, &outcome)
-        .map_err(|e| RegionSolveError::BadCertificate(e.to_string()))?;
-    match outcome {
-        LpOutcome::Optimal(solution) => {
-            let grasp_box = GraspBox::from_lp_point(&solution.x).ok_or_else(|| {
-                RegionSolveError::BadCertificate("solution of the wrong length".to_string())
-            })?;
-            Ok(RegionSolution {
-                grasp_box,
-                u: solution.x[U].clone(),
-                v: solution.x[V].clone(),
-                optimum: solution.value,
+    loop {
+        let rows: Vec<Inequality> = active.iter().map(|&k| lp.rows[k].clone()).collect();
+        let sub = RegionLp {
+            objective: lp.objective.clone(),
+            rows,
+            core: Vec::new(),
+            facets: lp.facets,
+            vertex_rows: lp.vertex_rows,
+        };
+        let basis = match hint {
+            Hint::None => Vec::new(),
+            Hint::Float => float_basis(&sub).unwrap_or_default(),
+        };
+        let outcome = maximize_inequalities_from(&sub.objective, &sub.rows, &basis);
+        let solution = match outcome {
+            LpOutcome::Optimal(solution) => solution,
+            LpOutcome::Infeasible(_) => return Err(RegionSolveError::Infeasible),
+            LpOutcome::Unbounded(_) => return Err(RegionSolveError::Unbounded),
+        };
+        let violated: Vec<usize> = (0..lp.rows.len())
+            .filter(|k| {
+                let row = &lp.rows[*k];
+                crate::linalg::dot(&row.coeffs, &solution.x) > row.rhs
             })
+            .collect();
+        if !violated.is_empty() {
+            active.extend(violated);
+            active.sort_unstable();
+            active.dedup();
+            continue;
         }
-        LpOutcome::Infeasible(_) => Err(RegionSolveError::Infeasible),
-        LpOutcome::Unbounded(_) => Err(RegionSolveError::Unbounded),
+        let mut duals = vec![Q::zero(); lp.rows.len()];
+        for (position, &k) in active.iter().enumerate() {
+            if let Some(y) = solution.duals.get(position) {
+                duals[k] = y.clone();
+            }
+        }
+        let full = LpOutcome::Optimal(OptimalSolution {
+            x: solution.x.clone(),
+            value: solution.value.clone(),
+            duals,
+        });
+        verify_inequalities(&lp.objective, &lp.rows, &full)
+            .map_err(|e| RegionSolveError::BadCertificate(e.to_string()))?;
+        let grasp_box = GraspBox::from_lp_point(&solution.x).ok_or_else(|| {
+            RegionSolveError::BadCertificate("solution of the wrong length".to_string())
+        })?;
+        return Ok(RegionSolution {
+            grasp_box,
+            u: solution.x[U].clone(),
+            v: solution.x[V].clone(),
+            optimum: solution.value,
+        });
     }
 }
 
@@ -117,7 +160,7 @@ mod tests {
     use super::*;
     use crate::grasp::{EdgeConstraint, Face};
     use crate::linalg::Vec3;
-    use crate::polytope::{HPolytope, Inequality};
+    use crate::polytope::HPolytope;
     use crate::regions::box_lp::{build_region_lp, contact_centroid, VertexRows, Weights};
 
     fn face(origin: Vec3, u: Vec3, v: Vec3) -> Face {

@@ -1,0 +1,157 @@
+//! Float planner against exact planner: for each quadruple and sign pattern, whether the
+//! float planner's region is right (every box vertex has an exact focus point, hence an
+//! exact equilibrium), wrong, missing, or extra.
+
+use super::pipeline::{fix_grasp, is_feasible, pattern_polytope, pyramids, PlanError};
+use super::record::{planned_mu, PatternOutcome, QuadrupleRecord, RegionRecord, Signs};
+use crate::grasp::Object;
+use crate::num::Q;
+use std::fmt;
+
+/// How the float planner's answer for one pattern relates to the exact one.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Difference {
+    /// Both found a region and every float box vertex is in exact equilibrium; the optimum
+    /// differs by `optimum_gap = exact - float` (the float optimum read exactly).
+    Agree { optimum_gap: Q },
+    /// The float box has `bad` of 256 vertices with no exact focus point (the first is
+    /// `first`): the float planner's claim is wrong there.
+    Wrong {
+        bad: usize,
+        first: usize,
+        exact_has_region: bool,
+    },
+    /// The exact planner found a region, the float planner none.
+    Missing { float_outcome: &'static str },
+    /// The float planner found a region the exact planner did not, and it is right
+    /// (possible only through the exact LP's `u = 0` optimum being matched by a float `u`
+    /// just above the tolerance).
+    Extra,
+    /// Neither found a region.
+    BothEmpty,
+}
+
+/// One compared pattern.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Comparison {
+    pub quadruple: u64,
+    pub faces: [usize; 4],
+    pub signs: Signs,
+    pub difference: Difference,
+}
+
+impl fmt::Display for Comparison {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [a, b, c, d] = self.faces;
+        let signs = super::record::signs_text(&self.signs);
+        write!(f, "faces {a} {b} {c} {d} {signs}: ")?;
+        match &self.difference {
+            Difference::Agree { optimum_gap } => write!(
+                f,
+                "agree (exact - float optimum = {:.3e})",
+                optimum_gap.to_f64()
+            ),
+            Difference::Wrong {
+                bad,
+                first,
+                exact_has_region,
+            } => write!(
+                f,
+                "float region WRONG: {bad} of 256 box vertices have no equilibrium (first: \
+                 vertex {first}){}",
+                if *exact_has_region {
+                    ""
+                } else {
+                    "; the exact planner has no region here"
+                }
+            ),
+            Difference::Missing { float_outcome } => {
+                write!(f, "float planner MISSES the exact region ({float_outcome})")
+            }
+            Difference::Extra => write!(f, "float-only region, right"),
+            Difference::BothEmpty => write!(f, "both empty"),
+        }
+    }
+}
+
+fn outcome_name(outcome: &PatternOutcome) -> &'static str {
+    match outcome {
+        PatternOutcome::EmptyPolytope => "empty polytope",
+        PatternOutcome::EmptyBox { .. } => "empty box",
+        PatternOutcome::Region(_) => "region",
+    }
+}
+
+/// The box vertices (0..256) of `region` that have no focus point in the exact P_s.
+pub fn vertices_without_focus(
+    object: &Object,
+    faces: &[usize; 4],
+    signs: &Signs,
+    mu: &Q,
+    cone: usize,
+    region: &RegionRecord,
+) -> Result<Vec<usize>, PlanError> {
+    let pyramids = pyramids(object, faces, mu, cone)?;
+    let polytope = pattern_polytope(object, faces, signs, &pyramids)?;
+    let Some(grasp_box) = region.grasp_box() else {
+        return Ok((0..256).collect());
+    };
+    Ok((0..256)
+        .filter(|&k| !is_feasible(&fix_grasp(&polytope, &grasp_box.vertex(k))))
+        .collect())
+}
+
+/// Compares the float and exact records of one quadruple, pattern by pattern.
+pub fn compare_records(
+    object: &Object,
+    exact: &QuadrupleRecord,
+    float: &QuadrupleRecord,
+    mu: &Q,
+    cone: usize,
+) -> Result<Vec<Comparison>, PlanError> {
+    let Some(mu_used) = planned_mu(exact, mu) else {
+        return Ok(Vec::new());
+    };
+    let mut comparisons = Vec::new();
+    for (e, f) in exact.patterns.iter().zip(&float.patterns) {
+        let difference = match (&e.outcome, &f.outcome) {
+            (PatternOutcome::Region(er), PatternOutcome::Region(fr)) => {
+                let bad =
+                    vertices_without_focus(object, &exact.faces, &f.signs, &mu_used, cone, fr)?;
+                match bad.first() {
+                    Some(&first) => Difference::Wrong {
+                        bad: bad.len(),
+                        first,
+                        exact_has_region: true,
+                    },
+                    None => Difference::Agree {
+                        optimum_gap: &er.optimum - &fr.optimum,
+                    },
+                }
+            }
+            (PatternOutcome::Region(_), other) => Difference::Missing {
+                float_outcome: outcome_name(other),
+            },
+            (_, PatternOutcome::Region(fr)) => {
+                let bad =
+                    vertices_without_focus(object, &exact.faces, &f.signs, &mu_used, cone, fr)?;
+                match bad.first() {
+                    Some(&first) => Difference::Wrong {
+                        bad: bad.len(),
+                        first,
+                        exact_has_region: false,
+                    },
+                    None => Difference::Extra,
+                }
+            }
+            _ => Difference::BothEmpty,
+        };
+        comparisons.push(Comparison {
+            quadruple: exact.index,
+            faces: exact.faces,
+            signs: e.signs,
+            difference,
+        });
+    }
+    Ok(comparisons)
+}

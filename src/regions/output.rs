@@ -1,0 +1,234 @@
+//! The end of a plan (or a merge): rank the records, write one proof file per region with
+//! the proof writer (per-vertex equilibrium certificates, checked), write `result.json`,
+//! and the readable table. The same records give the same bytes.
+
+use super::pipeline::pyramids;
+use super::ranking::{rank, why_empty, PlanResult, RankedRegion};
+use super::record::{signs_text, QuadrupleRecord};
+use super::store::{self, Manifest, StoreError};
+use crate::grasp::Object;
+use crate::num::Q;
+use crate::proof::writer::{region_proof, write_proof, RegionInput};
+use crate::proof::Proof;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Component, Path, PathBuf};
+
+/// The object as the proofs refer to it.
+pub struct ObjectFile<'a> {
+    pub object: &'a Object,
+    /// The path as given on the command line.
+    pub path: &'a Path,
+    pub bytes: &'a [u8],
+}
+
+/// Ranks the records and, with `out`, writes the manifest, the records, one proof per
+/// ranked region (`regions/region-0001.json`, ...) and `result.json`.
+pub fn finish(
+    manifest: &Manifest,
+    records: &BTreeMap<u64, QuadrupleRecord>,
+    object: &ObjectFile<'_>,
+    top: Option<usize>,
+    out: Option<&Path>,
+) -> Result<PlanResult, StoreError> {
+    let mut result = rank(manifest, records, object.object, top);
+    let Some(dir) = out else {
+        return Ok(result);
+    };
+    store::prepare(dir, manifest)?;
+    for record in records.values() {
+        if store::read_record(dir, record.index).as_ref() != Some(record) {
+            store::write_record(dir, record)?;
+        }
+    }
+    let regions_dir = dir.join("regions");
+    std::fs::create_dir_all(&regions_dir).map_err(|error| StoreError::Io {
+        path: regions_dir.clone(),
+        error,
+    })?;
+    let object_path = relative_to(object.path, &regions_dir);
+    for region in &mut result.regions {
+        let name = format!("region-{:04}.json", region.rank);
+        match build_proof(manifest, region, object, &object_path) {
+            Ok(proof) => {
+                let claim = proof.regions.first().map(|r| r.claim.clone());
+                let path = regions_dir.join(&name);
+                write_proof(&path, &Proof::Regions(Box::new(proof)))
+                    .map_err(|error| StoreError::Io { path, error })?;
+                region.proof = Some(format!("regions/{name}"));
+                region.claim = claim;
+            }
+            Err(error) => region.proof_error = Some(error),
+        }
+    }
+    let path = dir.join("result.json");
+    store::write_atomic(&path, &store::to_json_bytes(&result))?;
+    Ok(result)
+}
+
+/// The proof of one ranked region, built and checked by the proof writer.
+fn build_proof(
+    manifest: &Manifest,
+    region: &RankedRegion,
+    object: &ObjectFile<'_>,
+    object_path: &str,
+) -> Result<crate::proof::RegionsProof, String> {
+    let pyramids = pyramids(object.object, &region.faces, &region.mu_used, manifest.cone)
+        .map_err(|e| e.to_string())?;
+    let grasp_box = region
+        .region
+        .grasp_box()
+        .ok_or_else(|| "the box does not have 8 coordinates".to_string())?;
+    let bounds: [[Q; 4]; 4] = std::array::from_fn(|i| {
+        [
+            grasp_box.lower[2 * i].clone(),
+            grasp_box.upper[2 * i].clone(),
+            grasp_box.lower[2 * i + 1].clone(),
+            grasp_box.upper[2 * i + 1].clone(),
+        ]
+    });
+    let input = RegionInput {
+        object: object.object,
+        object_path,
+        object_bytes: object.bytes,
+        mu: &manifest.mu,
+        faces: region.faces,
+        signs: region.signs,
+        pyramids: std::array::from_fn(|i| &pyramids[i]),
+        bounds,
+    };
+    region_proof(&input).map_err(|e| e.to_string())
+}
+
+/// `target` written relative to directory `base` (both made absolute first), with `/`
+/// separators; the absolute path when no relative one exists.
+pub fn relative_to(target: &Path, base: &Path) -> String {
+    let absolute = |p: &Path| -> PathBuf {
+        std::fs::canonicalize(p).unwrap_or_else(|_| {
+            std::env::current_dir()
+                .map(|d| d.join(p))
+                .unwrap_or_else(|_| p.to_path_buf())
+        })
+    };
+    let target = absolute(target);
+    let base = absolute(base);
+    let t: Vec<Component> = target.components().collect();
+    let b: Vec<Component> = base.components().collect();
+    let common = t.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    if common == 0 {
+        return target.to_string_lossy().into_owned();
+    }
+    let mut parts: Vec<String> = vec!["..".to_string(); b.len() - common];
+    parts.extend(
+        t[common..]
+            .iter()
+            .map(|c| c.as_os_str().to_string_lossy().into_owned()),
+    );
+    parts.join("/")
+}
+
+/// The readable report: header, counts, the ranked table with approximate grasp points,
+/// and, when there is no region, why.
+pub fn table(result: &PlanResult) -> String {
+    let m = &result.manifest;
+    let s = &result.summary;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "plan of {}: {} faces, {} quadruples, mu = {}, m = {}, method {}, weights wu = {}, wv = {}{}",
+        m.object,
+        m.faces,
+        m.quadruples,
+        m.mu,
+        m.cone,
+        m.method,
+        m.wu,
+        m.wv,
+        if m.float { " (float planner)" } else { "" }
+    );
+    if !result.complete {
+        let _ = writeln!(
+            out,
+            "partial: {} of {} quadruples have records (a shard, or an unfinished run)",
+            s.quadruples, m.quadruples
+        );
+    }
+    let _ = writeln!(
+        out,
+        "P3: {} hold, {} shrunk, {} fail; sign patterns: {} tested, {} empty polytopes, {} empty boxes, {} regions",
+        s.p3_holds, s.p3_shrunk, s.p3_fails, s.patterns, s.empty_polytopes, s.empty_boxes, s.regions
+    );
+    if s.p3_shrunk > 0 {
+        let _ = writeln!(
+            out,
+            "note: {} quadruples fail P3 at mu = {} and were planned with smaller pyramids \
+             (column mu'); those lie inside the true cone, so their regions hold for mu = {}",
+            s.p3_shrunk, m.mu, m.mu
+        );
+    }
+    if let Some(why) = why_empty(s, &m.mu) {
+        let _ = writeln!(out, "{why}");
+        return out;
+    }
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "{:>4}  {:<15} {:<5} {:>11} {:>10} {:>10} {:>6} {:>6}  {:<8} proof",
+        "rank", "faces", "signs", "optimum", "u", "v", "facets", "rows", "mu'"
+    );
+    for r in &result.regions {
+        let faces = format!(
+            "{} {} {} {}",
+            r.faces[0], r.faces[1], r.faces[2], r.faces[3]
+        );
+        let proof = match (&r.proof, &r.proof_error) {
+            (Some(p), _) => p.clone(),
+            (None, Some(e)) => format!("NOT PROVED: {e}"),
+            (None, None) => "-".to_string(),
+        };
+        let _ = writeln!(
+            out,
+            "{:>4}  {:<15} {:<5} {:>11.6} {:>10.6} {:>10.6} {:>6} {:>6}  {:<8} {}",
+            r.rank,
+            faces,
+            signs_text(&r.signs),
+            r.region.optimum.to_f64(),
+            r.region.u.to_f64(),
+            r.region.v.to_f64(),
+            r.region.facets,
+            r.region.vertex_rows,
+            r.mu_used.to_string(),
+            proof
+        );
+        let points: Vec<String> = r
+            .contacts
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let c: Vec<String> = p.0.iter().map(|q| format!("{:.4}", q.to_f64())).collect();
+                format!("x{} = ({})", i + 1, c.join(", "))
+            })
+            .collect();
+        let _ = writeln!(out, "      grasp (approx.): {}", points.join("  "));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn relative_paths() {
+        let root = std::env::temp_dir().join(format!("certify-grasp-rel-{}", std::process::id()));
+        let objects = root.join("corpus");
+        let regions = root.join("out").join("regions");
+        std::fs::create_dir_all(&objects).unwrap();
+        std::fs::create_dir_all(&regions).unwrap();
+        let object = objects.join("t.off");
+        std::fs::write(&object, "OFF\n").unwrap();
+        assert_eq!(relative_to(&object, &regions), "../../corpus/t.off");
+        assert_eq!(relative_to(&object, &objects), "t.off");
+        let _ = std::fs::remove_dir_all(&root);
+    }
+}

@@ -1,0 +1,462 @@
+//! Planning one face quadruple, exactly: P3 filter (optionally shrinking the cone), the 16
+//! sign patterns, P_s, exact emptiness, projection to 8-D, the region LP, and the
+//! representative grasp's focus point and forces.
+
+use super::box_lp::{build_region_lp, GraspBox, RegionLpError, VertexRows, Weights, GRASP_DIM};
+use super::record::{
+    sign_patterns, P3Record, PatternOutcome, PatternRecord, Point, QuadrupleRecord, RegionRecord,
+    Signs,
+};
+use super::solve::{solve_region_lp, Hint, RegionSolveError};
+use crate::grasp::concurrent::{concurrent_grasp_polytope, ConcurrentError};
+use crate::grasp::friction::{inscribed_pyramid, FrictionError, Pyramid};
+use crate::grasp::p3::{p3_holds_with_normals, P3Result};
+use crate::grasp::Object;
+use crate::linalg::Vec3;
+use crate::lp::{maximize_inequalities, LpOutcome};
+use crate::num::{Sign, Q};
+use crate::polytope::projection::{project, Method, ProjectionError};
+use crate::polytope::{HPolytope, Inequality};
+use std::fmt;
+use std::time::{Duration, Instant};
+
+/// What a plan computes for every quadruple.
+#[derive(Clone, Debug)]
+pub struct PlanOptions {
+    pub mu: Q,
+    /// Edges per pyramid.
+    pub cone: usize,
+    pub weights: Weights,
+    pub method: Method,
+    /// Plan quadruples that fail P3 at mu with the largest mu' < mu at which P3 holds.
+    pub shrink_cone: bool,
+    pub rows: VertexRows,
+    /// Let the float LP propose the region LP's starting basis.
+    pub hint: Hint,
+}
+
+/// Why a quadruple could not be planned (an internal failure, not an empty answer).
+#[derive(Debug)]
+pub enum PlanError {
+    P3 {
+        faces: [usize; 4],
+        error: crate::grasp::p3::P3Error,
+    },
+    Friction {
+        face: usize,
+        error: FrictionError,
+    },
+    Concurrent {
+        faces: [usize; 4],
+        error: ConcurrentError,
+    },
+    Projection {
+        faces: [usize; 4],
+        signs: Signs,
+        error: ProjectionError,
+    },
+    RegionLp {
+        faces: [usize; 4],
+        signs: Signs,
+        error: RegionLpError,
+    },
+    Solve {
+        faces: [usize; 4],
+        signs: Signs,
+        error: RegionSolveError,
+    },
+}
+
+impl fmt::Display for PlanError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let at = |faces: &[usize; 4], signs: &Signs| {
+            format!(
+                "faces {} {} {} {}, signs {}",
+                faces[0],
+                faces[1],
+                faces[2],
+                faces[3],
+                super::record::signs_text(signs)
+            )
+        };
+        match self {
+            PlanError::P3 { faces, error } => write!(
+                f,
+                "faces {} {} {} {}: P3: {error}",
+                faces[0], faces[1], faces[2], faces[3]
+            ),
+            PlanError::Friction { face, error } => write!(f, "face {face}: {error}"),
+            PlanError::Concurrent { faces, error } => write!(
+                f,
+                "faces {} {} {} {}: {error}",
+                faces[0], faces[1], faces[2], faces[3]
+            ),
+            PlanError::Projection {
+                faces,
+                signs,
+                error,
+            } => write!(f, "{}: projection: {error}", at(faces, signs)),
+            PlanError::RegionLp {
+                faces,
+                signs,
+                error,
+            } => write!(f, "{}: region LP: {error}", at(faces, signs)),
+            PlanError::Solve {
+                faces,
+                signs,
+                error,
+            } => write!(f, "{}: region LP: {error}", at(faces, signs)),
+        }
+    }
+}
+
+impl std::error::Error for PlanError {}
+
+/// Sizes and times of one sign pattern (the paper's Table 3), kept out of the records so
+/// that records are byte-identical across runs.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PatternStats {
+    pub signs: Signs,
+    pub polytope_rows: usize,
+    pub facets: usize,
+    pub vertex_rows: usize,
+    pub projection: Duration,
+    pub region_lp: Duration,
+}
+
+/// The record of one quadruple and the statistics of its patterns.
+#[derive(Clone, Debug)]
+pub struct QuadrupleOutput {
+    pub record: QuadrupleRecord,
+    pub stats: Vec<PatternStats>,
+}
+
+/// The four pyramids of a quadruple at `mu`.
+pub fn pyramids(
+    object: &Object,
+    faces: &[usize; 4],
+    mu: &Q,
+    m: usize,
+) -> Result<Vec<Pyramid>, PlanError> {
+    faces
+        .iter()
+        .map(|&face| {
+            inscribed_pyramid(&object.faces[face], mu, m)
+                .map_err(|error| PlanError::Friction { face, error })
+        })
+        .collect()
+}
+
+/// P3 for the quadruple's pyramids at `mu`.
+pub fn p3_at(
+    object: &Object,
+    faces: &[usize; 4],
+    mu: &Q,
+    m: usize,
+) -> Result<(P3Result, Vec<Pyramid>), PlanError> {
+    let pyramids = pyramids(object, faces, mu, m)?;
+    let normals: [&Vec3; 4] = std::array::from_fn(|i| &object.faces[faces[i]].normal);
+    let edges: [&[Vec3]; 4] = std::array::from_fn(|i| pyramids[i].edges.as_slice());
+    Ok((p3_holds_with_normals(normals, edges), pyramids))
+}
+
+/// The relative precision of the largest mu' found for quadruples that fail P3: within
+/// `mu / P3_PRECISION` of the threshold.
+pub const P3_PRECISION: i64 = 4096;
+
+/// The largest mu' < mu at which P3 holds (exact bisection, to within `mu / P3_PRECISION`),
+/// or `None` when the face normals do not positively span R^3.
+pub fn largest_p3_mu(
+    object: &Object,
+    faces: &[usize; 4],
+    mu: &Q,
+    m: usize,
+) -> Result<Option<Q>, PlanError> {
+    let precision = mu / &Q::from_int(P3_PRECISION);
+    crate::grasp::p3::largest_p3_mu(object, *faces, mu, m, &precision).map_err(|error| {
+        PlanError::P3 {
+            faces: *faces,
+            error,
+        }
+    })
+}
+
+/// The P3 stage of a quadruple: `Ok((record, pyramids))` to plan with, or `Err(output)`,
+/// the finished output of a quadruple that fails P3 (and is not shrunk).
+#[allow(clippy::type_complexity)]
+pub fn plan_quadruple_p3(
+    object: &Object,
+    index: u64,
+    faces: [usize; 4],
+    options: &PlanOptions,
+) -> Result<Result<(P3Record, Vec<Pyramid>), QuadrupleOutput>, PlanError> {
+    let (p3, pyramids) = p3_at(object, &faces, &options.mu, options.cone)?;
+    let failure = match p3 {
+        P3Result::Holds { .. } => return Ok(Ok((P3Record::Holds, pyramids))),
+        P3Result::Fails(failure) => failure,
+    };
+    let largest = largest_p3_mu(object, &faces, &options.mu, options.cone)?;
+    match (options.shrink_cone, largest) {
+        (true, Some(mu_used)) => {
+            let pyramids = self::pyramids(object, &faces, &mu_used, options.cone)?;
+            Ok(Ok((P3Record::Shrunk { mu_used }, pyramids)))
+        }
+        (_, largest_mu) => Ok(Err(QuadrupleOutput {
+            record: QuadrupleRecord {
+                index,
+                faces,
+                p3: P3Record::Fails {
+                    largest_mu,
+                    reason: failure.to_string(),
+                },
+                patterns: Vec::new(),
+            },
+            stats: Vec::new(),
+        })),
+    }
+}
+
+/// Plans quadruple `index` (faces `faces`, increasing) exactly.
+pub fn plan_quadruple(
+    object: &Object,
+    index: u64,
+    faces: [usize; 4],
+    options: &PlanOptions,
+) -> Result<QuadrupleOutput, PlanError> {
+    let (p3_record, pyramids) = match plan_quadruple_p3(object, index, faces, options)? {
+        Ok(planned) => planned,
+        Err(output) => return Ok(output),
+    };
+    let mut patterns = Vec::new();
+    let mut stats = Vec::new();
+    for signs in sign_patterns() {
+        let (pattern, pattern_stats) = plan_pattern(object, &faces, signs, &pyramids, options)?;
+        patterns.push(pattern);
+        stats.push(pattern_stats);
+    }
+    Ok(QuadrupleOutput {
+        record: QuadrupleRecord {
+            index,
+            faces,
+            p3: p3_record,
+            patterns,
+        },
+        stats,
+    })
+}
+
+/// The exact signs of a pattern.
+pub fn exact_signs(signs: &Signs) -> [Sign; 4] {
+    std::array::from_fn(|i| {
+        if signs[i] > 0 {
+            Sign::Positive
+        } else {
+            Sign::Negative
+        }
+    })
+}
+
+/// P_s of a pattern.
+pub fn pattern_polytope(
+    object: &Object,
+    faces: &[usize; 4],
+    signs: &Signs,
+    pyramids: &[Pyramid],
+) -> Result<HPolytope, PlanError> {
+    concurrent_grasp_polytope(object, faces, &exact_signs(signs), pyramids).map_err(|error| {
+        PlanError::Concurrent {
+            faces: *faces,
+            error,
+        }
+    })
+}
+
+/// One sign pattern: P_s, emptiness, projection, region LP, representative grasp.
+fn plan_pattern(
+    object: &Object,
+    faces: &[usize; 4],
+    signs: Signs,
+    pyramids: &[Pyramid],
+    options: &PlanOptions,
+) -> Result<(PatternRecord, PatternStats), PlanError> {
+    let polytope = pattern_polytope(object, faces, &signs, pyramids)?;
+    let mut stats = PatternStats {
+        signs,
+        polytope_rows: polytope.inequalities.len() + polytope.equalities.len(),
+        ..PatternStats::default()
+    };
+    if !is_feasible(&polytope) {
+        let record = PatternRecord {
+            signs,
+            outcome: PatternOutcome::EmptyPolytope,
+        };
+        return Ok((record, stats));
+    }
+    let started = Instant::now();
+    let projected = project(&polytope, &[8, 9, 10], options.method)
+        .map_err(|error| PlanError::Projection {
+            faces: *faces,
+            signs,
+            error,
+        })?
+        .polytope;
+    stats.projection = started.elapsed();
+    let face_refs: [&crate::grasp::Face; 4] = std::array::from_fn(|i| &object.faces[faces[i]]);
+    let lp = build_region_lp(
+        &projected,
+        face_refs,
+        &object.centre_of_mass,
+        &options.weights,
+        options.rows,
+    )
+    .map_err(|error| PlanError::RegionLp {
+        faces: *faces,
+        signs,
+        error,
+    })?;
+    stats.facets = lp.facets;
+    stats.vertex_rows = lp.vertex_rows;
+    let started = Instant::now();
+    let solution = solve_region_lp(&lp, options.hint).map_err(|error| PlanError::Solve {
+        faces: *faces,
+        signs,
+        error,
+    })?;
+    stats.region_lp = started.elapsed();
+    if !solution.u.is_positive() {
+        let record = PatternRecord {
+            signs,
+            outcome: PatternOutcome::EmptyBox {
+                facets: lp.facets,
+                vertex_rows: lp.vertex_rows,
+            },
+        };
+        return Ok((record, stats));
+    }
+    let centre = solution.grasp_box.centre();
+    let (focus, forces) = representative_forces(object, faces, &signs, &polytope, &centre);
+    let region = RegionRecord {
+        facets: lp.facets,
+        vertex_rows: lp.vertex_rows,
+        lower: solution.grasp_box.lower.to_vec(),
+        upper: solution.grasp_box.upper.to_vec(),
+        u: solution.u,
+        v: solution.v,
+        optimum: solution.optimum,
+        focus,
+        forces,
+    };
+    let record = PatternRecord {
+        signs,
+        outcome: PatternOutcome::Region(Box::new(region)),
+    };
+    Ok((record, stats))
+}
+
+/// The rows of an H-polytope as `<=` rows (each equality as two).
+pub fn as_rows(polytope: &HPolytope) -> Vec<Inequality> {
+    let mut rows = polytope.inequalities.clone();
+    for e in &polytope.equalities {
+        rows.push(e.clone());
+        rows.push(Inequality {
+            coeffs: e.coeffs.iter().map(|c| -c.clone()).collect(),
+            rhs: -e.rhs.clone(),
+        });
+    }
+    rows
+}
+
+/// Whether the polytope has a point, by exact LP.
+pub fn is_feasible(polytope: &HPolytope) -> bool {
+    let objective = vec![Q::zero(); polytope.dim];
+    !matches!(
+        maximize_inequalities(&objective, &as_rows(polytope)),
+        LpOutcome::Infeasible(_)
+    )
+}
+
+/// P_s with the grasp coordinates fixed at `grasp`: the focus points that work, in R^3
+/// (rows of another dimension are dropped; equalities become two rows).
+pub fn fix_grasp(polytope: &HPolytope, grasp: &[Q; GRASP_DIM]) -> HPolytope {
+    let mut fixed = HPolytope::new(3);
+    for row in as_rows(polytope) {
+        if row.coeffs.len() != GRASP_DIM + 3 {
+            continue;
+        }
+        let rhs = &row.rhs - &crate::linalg::dot(&row.coeffs[..GRASP_DIM], grasp);
+        fixed.inequalities.push(Inequality {
+            coeffs: row.coeffs[GRASP_DIM..].to_vec(),
+            rhs,
+        });
+    }
+    fixed
+}
+
+/// A focus point of the grasp `grasp` as deep inside the signed pyramids as one exact LP
+/// finds (maximise `t` with every pyramid row at slack `t`, `t <= 1`), and forces
+/// `f_i = lambda_i s_i (x0 - x_i)` in equilibrium (cofactors `lambda`, all positive).
+/// Empty forces if the grasp has no strictly interior focus point.
+pub fn representative_forces(
+    object: &Object,
+    faces: &[usize; 4],
+    signs: &Signs,
+    polytope: &HPolytope,
+    grasp: &[Q; GRASP_DIM],
+) -> (Point, Vec<Point>) {
+    let fixed = fix_grasp(polytope, grasp);
+    let mut rows: Vec<(Vec<Q>, Q)> = Vec::new();
+    for row in &fixed.inequalities {
+        if row.coeffs.iter().all(Q::is_zero) {
+            continue;
+        }
+        let mut coeffs = row.coeffs.clone();
+        coeffs.push(Q::one());
+        rows.push((coeffs, row.rhs.clone()));
+    }
+    rows.push((vec![Q::zero(), Q::zero(), Q::zero(), Q::one()], Q::one()));
+    let objective = vec![Q::zero(), Q::zero(), Q::zero(), Q::one()];
+    let LpOutcome::Optimal(solution) = maximize_inequalities(&objective, &rows) else {
+        return (Point(vec![Q::zero(); 3]), Vec::new());
+    };
+    let focus = Vec3::new(
+        solution.x[0].clone(),
+        solution.x[1].clone(),
+        solution.x[2].clone(),
+    );
+    if !solution.value.is_positive() {
+        return (Point::of(&focus), Vec::new());
+    }
+    let directions: Vec<Vec3> = (0..4)
+        .map(|i| {
+            let face = &object.faces[faces[i]];
+            let x = face.point(&grasp[2 * i], &grasp[2 * i + 1]);
+            let w = focus.sub(&x);
+            if signs[i] > 0 {
+                w
+            } else {
+                w.neg()
+            }
+        })
+        .collect();
+    let lambda = crate::grasp::p3::cofactors([
+        &directions[0],
+        &directions[1],
+        &directions[2],
+        &directions[3],
+    ]);
+    let sign = lambda[0].sign();
+    if sign == Sign::Zero || lambda.iter().any(|l| l.sign() != sign) {
+        return (Point::of(&focus), Vec::new());
+    }
+    let forces = directions
+        .iter()
+        .zip(&lambda)
+        .map(|(w, l)| Point::of(&w.scale(&l.abs())))
+        .collect();
+    (Point::of(&focus), forces)
+}
+
+/// The box of an exact region LP solution.
+pub fn box_of(record: &RegionRecord) -> Option<GraspBox> {
+    record.grasp_box()
+}
