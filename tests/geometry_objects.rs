@@ -43,6 +43,8 @@ const ALL: &[&str] = &[
     "thin-plate.off",
     "far-tetrahedron.off",
     "irregular.off",
+    "frame.off",
+    "l-prism.stl",
 ];
 
 /// (a, b) of a point of the face's plane.
@@ -132,6 +134,10 @@ fn face_counts() {
         ("thin-plate.off", 6),
         ("far-tetrahedron.off", 4),
         ("irregular.off", 20),
+        // Annular top and bottom: four convex trapezoids each, plus 8 walls.
+        ("frame.off", 16),
+        // The L caps as four triangles each merge into two convex pieces each.
+        ("l-prism.stl", 10),
     ];
     for (name, count) in expected {
         assert_eq!(load(name).faces.len(), count, "{name}");
@@ -228,8 +234,31 @@ fn centres_of_mass_and_convexity_by_hand() {
         far.centre_of_mass,
         v(q(4_000_004, 4), q(4_000_003, 4), q(4_000_005, 4))
     );
+    let frame = load("frame.off");
+    assert_eq!(frame.centre_of_mass, v(q(3, 2), q(3, 2), q(1, 2)));
+    // (9 - 1) * 1
+    assert_eq!(volume6_from_faces(&frame), Q::from_int(48));
+    let l_stl = load("l-prism.stl");
+    assert_eq!(l_stl.centre_of_mass, l.centre_of_mass);
+    assert_eq!(volume6_from_faces(&l_stl), Q::from_int(18));
+    // The split caps of the STL L-prism cover the same cap area as the OFF one's.
+    let cap_area = |o: &Object| -> Q {
+        o.faces
+            .iter()
+            .filter(|f| f.normal == Vec3::from_ints(0, 0, -1))
+            .map(|f| {
+                let c = &f.corners;
+                (1..c.len() - 1)
+                    .map(|w| c[w].sub(&c[0]).cross(&c[w + 1].sub(&c[0])).z().clone())
+                    .sum::<Q>()
+            })
+            .sum()
+    };
+    assert_eq!(cap_area(&l), Q::from_int(6));
+    assert_eq!(cap_area(&l_stl), Q::from_int(6));
+    let non_convex = ["l-prism.off", "l-prism.stl", "frame.off"];
     for name in ALL {
-        assert_eq!(load(name).is_convex, *name != "l-prism.off", "{name}");
+        assert_eq!(load(name).is_convex, !non_convex.contains(name), "{name}");
     }
 }
 

@@ -432,6 +432,72 @@ mod tests {
     }
 
     #[test]
+    fn duplicate_vertices_are_welded() {
+        let (mut v, mut quads) = cube_quads();
+        // Vertex 0 given again as vertex 8, used by the z = 0 face only.
+        v.push(Vec3::from_ints(0, 0, 0));
+        quads[4] = vec![8, 2, 6, 4];
+        let object = object_from_polygons(v, quads).unwrap();
+        assert_eq!(object.vertices.len(), 8);
+        assert_eq!(object.faces.len(), 6);
+    }
+
+    #[test]
+    fn region_with_a_hole_splits_into_convex_pieces() {
+        // One planar region with a hole: the 3x3 square minus its middle unit square, as
+        // 8 unit squares (counter-clockwise about +z). It must split into convex pieces
+        // (fewer than 8, at least 4) of total vector area 2 * 8.
+        let mut v = Vec::new();
+        for y in 0..4 {
+            for x in 0..4 {
+                v.push(Vec3::from_ints(x, y, 0));
+            }
+        }
+        let id = |x: usize, y: usize| 4 * y + x;
+        let mut polygons = Vec::new();
+        for y in 0..3 {
+            for x in 0..3 {
+                if (x, y) != (1, 1) {
+                    polygons.push(vec![id(x, y), id(x + 1, y), id(x + 1, y + 1), id(x, y + 1)]);
+                }
+            }
+        }
+        let normals: Vec<Vec3> = polygons
+            .iter()
+            .map(|p| topology::newell_normal(&v, p))
+            .collect();
+        let n = polygons.len();
+        let mesh = CheckedMesh {
+            vertices: v,
+            polygons,
+            origins: vec![Origin::Memory; n],
+            normals,
+            volume6: Q::one(),
+        };
+        let group: Vec<usize> = (0..n).collect();
+        let faces = faces_of_region(&mesh, &group).unwrap();
+        assert!(faces.len() >= 4 && faces.len() < 8, "{}", faces.len());
+        let mut area = Q::zero();
+        for (_, _, face) in &faces {
+            let c = &face.corners;
+            for w in 1..c.len() - 1 {
+                area += c[w].sub(&c[0]).cross(&c[w + 1].sub(&c[0])).z().clone();
+            }
+            let proj = Projection::along(&Vec3::from_ints(0, 0, 1));
+            let pts: Vec<[Q; 2]> = c.iter().map(|p| proj.apply(p)).collect();
+            for i in 0..pts.len() {
+                for w in &pts {
+                    assert_ne!(
+                        orient(&pts[i], &pts[(i + 1) % pts.len()], w),
+                        Sign::Negative
+                    );
+                }
+            }
+        }
+        assert_eq!(area, Q::from_int(16));
+    }
+
+    #[test]
     fn primitive_direction_scales_to_coprime_integers() {
         let v = Vec3::new(Q::new(1, 2).unwrap(), Q::new(-3, 4).unwrap(), Q::zero());
         assert_eq!(primitive_direction(&v), Vec3::from_ints(2, -3, 0));
