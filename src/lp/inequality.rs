@@ -2,17 +2,16 @@
 //! form of the callers (redundancy removal, projection, the region LP) and the form every
 //! general problem is reduced to.
 //!
-//! Rows are scaled to primitive integer rows, zero rows are settled directly, and a
-//! lineality space (rows of rank below `n`) is handled by pinning `x` to the row space.
+//! Rows are scaled to primitive integer rows and zero rows are settled directly; rows of
+//! rank below `n` need no special care (the core keeps free directions as virtual rows).
 //! Certificates come back in the caller's scaling, one multiplier per row.
 
 use super::core::{self, CoreOutcome, System};
 use super::problem::{FarkasCertificate, LpOutcome, OptimalSolution, UnboundedRay};
-use crate::linalg::integer::{independent_rows, int_dot, integer_row};
-use crate::linalg::{dot, Matrix};
+use crate::linalg::dot;
+use crate::linalg::integer::integer_row;
 use crate::num::Q;
 use crate::polytope::Inequality;
-use num_bigint::BigInt;
 use num_traits::Zero;
 
 /// A row `coeffs . x <= rhs` of an inequality-form LP.
@@ -92,25 +91,7 @@ pub fn maximize_inequalities_from<R: LpRow>(c: &[Q], rows: &[R], basis: &[usize]
         .filter_map(|&k| position.get(k).copied().flatten())
         .collect();
 
-    // Lineality: if the rows span less than Q^n, pin x to their span with rows +-l . x <= 0.
-    let lineality = lineality_space(&sys);
-    for l in &lineality {
-        sys.rows.push(l.clone());
-        sys.rows.push(l.iter().map(|v| -v).collect());
-        sys.rhs.push(BigInt::zero());
-        sys.rhs.push(BigInt::zero());
-    }
-    let escaping = lineality
-        .iter()
-        .find(|l| !int_dot(&c_int, l).is_zero())
-        .cloned();
-    let objective = if escaping.is_some() {
-        vec![BigInt::zero(); n]
-    } else {
-        c_int
-    };
-
-    let outcome = core::maximize(&sys, &objective, &preferred);
+    let outcome = core::maximize(&sys, &c_int, &preferred);
     let to_row_multipliers = |list: Vec<(usize, Q)>, divide: &Q| {
         let mut out = vec![Q::zero(); m];
         for (i, y) in list {
@@ -129,49 +110,15 @@ pub fn maximize_inequalities_from<R: LpRow>(c: &[Q], rows: &[R], basis: &[usize]
             x,
             ray: ray.into_iter().map(Q::from_bigint).collect(),
         }),
-        CoreOutcome::Optimal { x, duals, .. } => match escaping {
-            Some(l) => {
-                let mut ray: Vec<Q> = l.into_iter().map(Q::from_bigint).collect();
-                if dot(c, &ray).is_negative() {
-                    ray = ray.iter().map(|v| -v).collect();
-                }
-                LpOutcome::Unbounded(UnboundedRay { x, ray })
-            }
-            None => {
-                let value = dot(c, &x);
-                LpOutcome::Optimal(OptimalSolution {
-                    x,
-                    value,
-                    duals: to_row_multipliers(duals, &c_scale),
-                })
-            }
-        },
-    }
-}
-
-/// A basis (primitive integer vectors) of `{ l : a_k . l = 0 for every row }`.
-fn lineality_space(sys: &System) -> Vec<Vec<BigInt>> {
-    let rows: Vec<&[BigInt]> = sys.rows.iter().map(Vec::as_slice).collect();
-    let (chosen, span) = independent_rows(&rows, &[], sys.n);
-    if chosen.len() == sys.n {
-        return Vec::new();
-    }
-    let span_q: Vec<Vec<Q>> = span
-        .into_iter()
-        .map(|r| r.into_iter().map(Q::from_bigint).collect())
-        .collect();
-    let null = if span_q.is_empty() {
-        Matrix::identity(sys.n)
-            .row_iter()
-            .map(<[Q]>::to_vec)
-            .collect()
-    } else {
-        match Matrix::from_rows(span_q) {
-            Ok(mat) => mat.null_space(),
-            Err(_) => Vec::new(),
+        CoreOutcome::Optimal { x, duals } => {
+            let value = dot(c, &x);
+            LpOutcome::Optimal(OptimalSolution {
+                x,
+                value,
+                duals: to_row_multipliers(duals, &c_scale),
+            })
         }
-    };
-    null.iter().map(|v| integer_row(v).0).collect()
+    }
 }
 
 #[cfg(test)]

@@ -25,11 +25,16 @@
 //! [`maximize_inequalities`] uses one multiplier per row, all `>= 0`, with the same meaning.
 
 mod core;
+pub mod float;
 pub mod inequality;
 pub mod problem;
 pub mod simplex;
 pub mod verify;
 
+pub use float::{
+    basis_hint, maximize_inequalities_hinted, solve_float, solve_hinted, solve_with_hint,
+    BasisHint, FloatSolution, FloatStatus,
+};
 pub use inequality::{maximize_inequalities, maximize_inequalities_from, LpRow};
 pub use problem::{
     Constraint, FarkasCertificate, LinearProgram, LpOutcome, OptimalSolution, Relation, Sense,

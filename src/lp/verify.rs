@@ -217,6 +217,9 @@ fn combine(rows: &[Row<'_>], y: &[Q], n: usize) -> Result<(Vec<Q>, Q), Certifica
                 value: Box::new(yi.clone()),
             });
         }
+        if yi.is_zero() {
+            continue;
+        }
         if let Some(b) = row.rhs {
             row.add_scaled_to(yi, &mut acc);
             rhs += yi * b;
