@@ -2,7 +2,7 @@
 //! (11-D -> 8-D, m = 3..8), by Fourier-Motzkin and by tuple elimination, and by lrslib /
 //! cddlib when installed. Prints a table like the paper's Table 1.
 //!
-//! `cargo bench --bench projection [-- MAX_M] [-- --no-fm]`
+//! `cargo bench --bench projection [-- MAX_M] [--no-fm] [--write-ine DIR]`
 
 mod common;
 
@@ -52,11 +52,25 @@ fn installed(program: &str) -> bool {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let max_m: usize = args
-        .iter()
-        .find_map(|a| a.parse().ok())
-        .unwrap_or(8);
+    let max_m: usize = args.iter().find_map(|a| a.parse().ok()).unwrap_or(8);
     let run_fm = !args.iter().any(|a| a == "--no-fm");
+    if let Some(dir) = args
+        .iter()
+        .position(|a| a == "--write-ine")
+        .and_then(|i| args.get(i + 1))
+    {
+        for m in 3..=max_m {
+            let path = std::path::Path::new(dir).join(format!("tetrahedron_m{m}.ine"));
+            let name = format!(
+                "tetrahedron concurrent-grasp polytope P_++++, m = {m}, vars a1 b1 .. a4 b4 x0 y0 z0"
+            );
+            let text = write_ine(&grasp_polytope(m), Some(&name));
+            if let Err(e) = std::fs::write(&path, text) {
+                eprintln!("{}: {e}", path.display());
+            }
+        }
+        return;
+    }
     let lrs = installed("lrs");
     println!("Projection of the tetrahedron grasp polytope P_++++ (R^11 -> R^8), exact");
     println!(

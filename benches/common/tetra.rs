@@ -10,14 +10,14 @@ fn q(n: i64, d: i64) -> Q {
 }
 
 /// A rational point `(c, s)` of the unit circle near angle `2 pi j / m`: the Pythagorean
-/// parametrisation of `t = tan(pi j / m)` rounded to hundredths (exact for m = 4).
+/// parametrisation of `t = tan(pi j / m)` rounded to tenths (exact for m = 4).
 pub fn circle_point(j: usize, m: usize) -> (Q, Q) {
     let angle = std::f64::consts::PI * (j as f64) / (m as f64);
     // tan is infinite at a half turn: the point (-1, 0).
     if 2 * j == m {
         return (Q::from_int(-1), Q::zero());
     }
-    let t = q((angle.tan() * 100.0).round() as i64, 100);
+    let t = q((angle.tan() * 10.0).round() as i64, 10);
     let t2 = &t * &t;
     let den = Q::one() + &t2;
     let c = (Q::one() - t2) / den.clone();

@@ -1,14 +1,124 @@
-//! `certify-grasp project`.
+//! `certify-grasp project`: exact projection of a cdd `.ine` H-polytope by eliminating
+//! columns (numbered 1..d as in cdd), by Fourier-Motzkin or by tuple elimination.
+//!
+//! The output is a valid, minimal, canonical `.ine` (stdout unless `-o`), byte for byte
+//! deterministic. Bad input exits with code 2 and a message naming the line or argument.
 
-use super::{not_yet, CliResult};
-use clap::Args;
+use super::{CliResult, Outcome};
+use crate::polytope::cdd::{read_ine, write_ine};
+use crate::polytope::projection::{project, Method};
+use crate::polytope::HPolytope;
+use clap::{Args, ValueEnum};
+use std::path::{Path, PathBuf};
+
+/// The projection method as named on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Fourier-Motzkin, one variable at a time, redundancy removal after each step.
+    Fm,
+    /// The paper's (k+1)-tuple Gaussian elimination, then redundancy removal.
+    Tuple,
+}
+
+impl From<MethodArg> for Method {
+    fn from(m: MethodArg) -> Method {
+        match m {
+            MethodArg::Fm => Method::FourierMotzkin,
+            MethodArg::Tuple => Method::Tuple,
+        }
+    }
+}
 
 #[derive(Args, Debug)]
 pub struct ProjectArgs {
-    /// Input file.
-    pub input: std::path::PathBuf,
+    /// Input H-representation (cdd .ine).
+    pub input: PathBuf,
+    /// Columns to eliminate, 1-based and comma-separated (e.g. `9,10,11`).
+    #[arg(long, value_name = "COLS")]
+    pub eliminate: String,
+    /// Projection method.
+    #[arg(long, value_enum, default_value_t = MethodArg::Tuple)]
+    pub method: MethodArg,
+    /// Write the projection here instead of stdout.
+    #[arg(short, long, value_name = "OUT.ine")]
+    pub output: Option<PathBuf>,
+    /// Print counters (rows in, tuples checked, candidates, final facets, time) to stderr.
+    #[arg(long)]
+    pub stats: bool,
 }
 
-pub fn run(_args: ProjectArgs) -> CliResult {
-    Err(not_yet("project"))
+/// Reads and parses an `.ine` file; errors name the file and line.
+pub fn read_polytope(path: &Path) -> Result<HPolytope, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let p = read_ine(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    if p.dim == 0 {
+        return Err(format!(
+            "{}: the polytope has no variables (n = 1 column: d = 0)",
+            path.display()
+        ));
+    }
+    Ok(p)
+}
+
+/// Parses `--eliminate` (1-based, comma-separated) into 0-based columns of a `dim`-variable
+/// polytope.
+pub fn parse_columns(text: &str, dim: usize) -> Result<Vec<usize>, String> {
+    let mut out: Vec<usize> = Vec::new();
+    for token in text.split(',').map(str::trim) {
+        let column: usize = token.parse().map_err(|_| {
+            format!("--eliminate: `{token}` is not a column number (expected e.g. 9,10,11)")
+        })?;
+        if column == 0 || column > dim {
+            return Err(format!(
+                "--eliminate: column {column} does not exist (the polytope has {dim} variables, columns 1..{dim})"
+            ));
+        }
+        if out.contains(&(column - 1)) {
+            return Err(format!("--eliminate: column {column} is listed twice"));
+        }
+        out.push(column - 1);
+    }
+    Ok(out)
+}
+
+/// Writes `text` to `output`, or to stdout.
+pub fn emit(text: &str, output: Option<&Path>) -> Result<(), String> {
+    match output {
+        Some(path) => {
+            std::fs::write(path, text).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+        }
+        None => {
+            use std::io::Write;
+            std::io::stdout()
+                .write_all(text.as_bytes())
+                .map_err(|e| format!("cannot write to stdout: {e}"))
+        }
+    }
+}
+
+pub fn run(args: ProjectArgs) -> CliResult {
+    let p = read_polytope(&args.input)?;
+    let eliminate = parse_columns(&args.eliminate, p.dim)?;
+    let method = Method::from(args.method);
+    let projection =
+        project(&p, &eliminate, method).map_err(|e| format!("{}: {e}", args.input.display()))?;
+    emit(
+        &write_ine(&projection.polytope, None),
+        args.output.as_deref(),
+    )?;
+    if args.stats {
+        let s = &projection.stats;
+        eprintln!(
+            "method {}: rows in {}, tuples checked {}, candidates {}, final facets {}, equalities {}, time {:.3} s",
+            method.name(),
+            s.rows_in,
+            s.tuples_checked,
+            s.candidates,
+            s.final_facets,
+            s.final_equalities,
+            s.seconds
+        );
+    }
+    Ok(Outcome::Success)
 }

@@ -8,11 +8,44 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed};
 
+/// Rows as primitive integer vectors `(a, b)`, prepared once for many points.
+pub struct PreparedRows {
+    rows: Vec<(Vec<BigInt>, BigInt)>,
+}
+
+impl PreparedRows {
+    pub fn new(rows: &[&Inequality]) -> PreparedRows {
+        let rows = rows
+            .iter()
+            .map(|row| {
+                let mut values = row.coeffs.clone();
+                values.push(row.rhs.clone());
+                let (_, mut v) = primitive_scaling(&values);
+                let b = v.pop().unwrap_or_default();
+                (v, b)
+            })
+            .collect();
+        PreparedRows { rows }
+    }
+
+    /// Positive multiples of the slacks `b - a . z` of every row (same sign as the slack).
+    pub fn scaled_slacks(&self, z: &[Q]) -> Vec<BigInt> {
+        let (q, p) = to_integers(z);
+        self.rows
+            .iter()
+            .map(|(a, b)| {
+                let ap: BigInt = a.iter().zip(&p).map(|(a, x)| a * x).sum();
+                b * &q - ap
+            })
+            .collect()
+    }
+}
+
 /// Rows prepared for repeated shooting from one fixed point `z`: primitive integer
 /// coefficients and the (scaled) slack of `z`.
-pub struct RayCaster {
+pub struct RayCaster<'a> {
     z: Vec<Q>,
-    rows: Vec<Vec<BigInt>>,
+    rows: &'a PreparedRows,
     slacks: Vec<BigInt>,
 }
 
@@ -24,8 +57,8 @@ pub enum FirstHit {
     /// Exactly one row (by position in the caster) is crossed first, at parameter `t`; the
     /// point at parameter `beyond` violates that row and satisfies every other row.
     Unique { row: usize, t: Q, beyond: Q },
-    /// Several rows are crossed at the same first parameter.
-    Tie { rows: Vec<usize> },
+    /// Several rows are crossed at the same first parameter `t`.
+    Tie { rows: Vec<usize>, t: Q },
 }
 
 fn to_integers(values: &[Q]) -> (BigInt, Vec<BigInt>) {
@@ -40,25 +73,13 @@ fn to_integers(values: &[Q]) -> (BigInt, Vec<BigInt>) {
     (lcm, ints)
 }
 
-impl RayCaster {
-    /// Prepares `rows` for rays from `z`, which must satisfy every row.
-    pub fn new(rows: &[&Inequality], z: &[Q]) -> RayCaster {
-        let (q, p) = to_integers(z);
-        let mut ints = Vec::with_capacity(rows.len());
-        let mut slacks = Vec::with_capacity(rows.len());
-        for row in rows {
-            let mut values = row.coeffs.clone();
-            values.push(row.rhs.clone());
-            let (_, mut v) = primitive_scaling(&values);
-            let b = v.pop().unwrap_or_default();
-            let ap: BigInt = v.iter().zip(&p).map(|(a, x)| a * x).sum();
-            slacks.push(b * &q - ap);
-            ints.push(v);
-        }
+impl<'a> RayCaster<'a> {
+    /// Prepares rays from `z`, which must satisfy every row that will be shot at.
+    pub fn new(rows: &'a PreparedRows, z: &[Q]) -> RayCaster<'a> {
         RayCaster {
             z: z.to_vec(),
-            rows: ints,
-            slacks,
+            slacks: rows.scaled_slacks(z),
+            rows,
         }
     }
 
@@ -80,7 +101,7 @@ impl RayCaster {
         let mut best: Vec<usize> = Vec::new();
         let mut best_frac: Option<(BigInt, BigInt)> = None;
         let mut second: Option<(BigInt, BigInt, usize)> = None;
-        for (j, row) in self.rows.iter().enumerate() {
+        for (j, (row, _)) in self.rows.rows.iter().enumerate() {
             if !alive(j) {
                 continue;
             }
@@ -118,15 +139,15 @@ impl RayCaster {
                 }
             }
         }
+        let exact_t = |j: usize| -> Q {
+            let r = original[j];
+            let rate = r.lhs(dir);
+            &r.slack(&self.z) / &rate
+        };
         match best.len() {
             0 => FirstHit::None,
             1 => {
                 let row = best[0];
-                let exact_t = |j: usize| -> Q {
-                    let r = original[j];
-                    let rate = r.lhs(dir);
-                    &r.slack(&self.z) / &rate
-                };
                 let t = exact_t(row);
                 let beyond = match &second {
                     Some((_, _, j)) => (&t + &exact_t(*j)) / Q::from_int(2),
@@ -134,7 +155,10 @@ impl RayCaster {
                 };
                 FirstHit::Unique { row, t, beyond }
             }
-            _ => FirstHit::Tie { rows: best },
+            _ => FirstHit::Tie {
+                t: exact_t(best[0]),
+                rows: best,
+            },
         }
     }
 }
@@ -152,7 +176,8 @@ mod tests {
         ];
         let refs: Vec<&Inequality> = rows.iter().collect();
         let z = [Q::zero(), Q::zero()];
-        let caster = RayCaster::new(&refs, &z);
+        let prepared = PreparedRows::new(&refs);
+        let caster = RayCaster::new(&prepared, &z);
         let hit = caster.shoot(&[Q::one(), Q::one()], |_| true, &refs);
         // x = 1 at t = 1, y = 2 at t = 2: row 0 first; beyond = 3/2.
         assert_eq!(
@@ -164,7 +189,13 @@ mod tests {
             }
         );
         let hit = caster.shoot(&[Q::one(), Q::from_int(2)], |_| true, &refs);
-        assert_eq!(hit, FirstHit::Tie { rows: vec![0, 1] });
+        assert_eq!(
+            hit,
+            FirstHit::Tie {
+                rows: vec![0, 1],
+                t: Q::one()
+            }
+        );
         let hit = caster.shoot(&[Q::zero(), Q::from_int(-1)], |_| true, &refs);
         assert_eq!(hit, FirstHit::None);
     }

@@ -24,7 +24,7 @@
 use super::gauss::{primitive_scaling, rank};
 use super::halfspace_lp::{maximize, LpAnswer};
 use super::hrep::{HPolytope, Inequality};
-use super::raycast::{FirstHit, RayCaster};
+use super::raycast::{FirstHit, PreparedRows, RayCaster};
 use crate::num::Q;
 use std::collections::BTreeMap;
 use std::fmt;
@@ -374,6 +374,24 @@ fn find_interior(p: &HPolytope, active: &[usize]) -> Result<Interior, Redundancy
 
 /// Removes redundant rows of `p` exactly; see the module documentation.
 pub fn remove_redundancy(p: &HPolytope) -> Result<RedundancyOutcome, RedundancyError> {
+    remove_redundancy_hinted(p, &|_: &Inequality| None)
+}
+
+/// A hint for [`remove_redundancy_hinted`]: for a row, a point of the polytope that
+/// maximises the row's left-hand side over it (or `None`).
+pub type MaximizerHint<'a> = dyn Fn(&Inequality) -> Option<Vec<Q>> + 'a;
+
+/// [`remove_redundancy`] with a hint that proposes, for a row `c . x <= b`, a point `y` of
+/// the polytope maximising `c . x`. The hint decides nothing: `y` is checked to satisfy
+/// every row; then `c` is redundant iff it lies in the cone of the rows tight at `y` when
+/// `c . y = b` (an LP over those rows only, whose dual is the certificate), and if it does
+/// not, a step from `y` along the LP's ray is the witness. When the hint is missing,
+/// infeasible, or not a maximiser, the general test runs. Projections use it with maximisers
+/// computed in the lifted space, where the LPs are small.
+pub fn remove_redundancy_hinted(
+    p: &HPolytope,
+    hint: &MaximizerHint,
+) -> Result<RedundancyOutcome, RedundancyError> {
     check_shape(p)?;
     let n = p.inequalities.len();
     let q0 = p.equalities.len();
@@ -443,7 +461,8 @@ pub fn remove_redundancy(p: &HPolytope) -> Result<RedundancyOutcome, RedundancyE
         .filter(|i| !implicit_rows.contains(i))
         .collect();
     let all_refs: Vec<&Inequality> = p.inequalities.iter().collect();
-    let caster = RayCaster::new(&all_refs, &z);
+    let prepared = PreparedRows::new(&all_refs);
+    let caster = RayCaster::new(&prepared, &z);
     let mut alive = vec![false; n];
     for &i in &candidates {
         alive[i] = true;
@@ -454,6 +473,17 @@ pub fn remove_redundancy(p: &HPolytope) -> Result<RedundancyOutcome, RedundancyE
             continue;
         }
         let row = &p.inequalities[i];
+        let hinted = hinted_test(p, &ctx, &prepared, &alive, i, hint, global.as_ref());
+        if let Some(verdict) = hinted {
+            if let RowVerdict::Redundant { .. } = verdict {
+                alive[i] = false;
+                removal_order.push(i);
+            } else {
+                kept.push(i);
+            }
+            verdicts[i] = Some(verdict);
+            continue;
+        }
         loop {
             let kept_refs: Vec<&Inequality> = kept.iter().map(|&k| &p.inequalities[k]).collect();
             let answer = maximize(&kept_refs, &eq_refs, &row.coeffs, Some(&row.rhs));
@@ -527,6 +557,81 @@ pub fn remove_redundancy(p: &HPolytope) -> Result<RedundancyOutcome, RedundancyE
         removal_order,
         minimal,
     }))
+}
+
+/// The test of row `i` from a hinted maximiser (see [`remove_redundancy_hinted`]); `None`
+/// when the hint does not decide.
+fn hinted_test(
+    p: &HPolytope,
+    ctx: &Context,
+    prepared: &PreparedRows,
+    alive: &[bool],
+    i: usize,
+    hint: &MaximizerHint,
+    global: Option<&Combination>,
+) -> Option<RowVerdict> {
+    let row = &p.inequalities[i];
+    let y = hint(row)?;
+    if y.len() != p.dim {
+        return None;
+    }
+    let eq_refs = ctx.equality_refs();
+    if eq_refs.iter().any(|e| !e.slack(&y).is_zero()) {
+        return None;
+    }
+    let slacks = prepared.scaled_slacks(&y);
+    let mut tight = Vec::new();
+    for (j, s) in slacks.iter().enumerate() {
+        if j == i || !alive[j] {
+            continue;
+        }
+        if s.sign() == num_bigint::Sign::Minus {
+            return None;
+        }
+        if s.sign() == num_bigint::Sign::NoSign {
+            tight.push(j);
+        }
+    }
+    let own = row.slack(&y);
+    if own.is_negative() {
+        // y satisfies every other alive row and violates this one.
+        return Some(RowVerdict::Kept { witness: y });
+    }
+    let refs: Vec<&Inequality> = tight.iter().map(|&j| &p.inequalities[j]).collect();
+    match maximize(&refs, &eq_refs, &row.coeffs, Some(&row.rhs)) {
+        LpAnswer::Optimal {
+            value, y: dual, w, ..
+        }
+        | LpAnswer::BoundReached {
+            bound: value,
+            y: dual,
+            w,
+        } if value <= row.rhs => {
+            let mut draft = ctx.draft(&dual, &tight, &w);
+            if let Some(g) = global {
+                draft.fix_with(g);
+            }
+            Some(RowVerdict::Redundant {
+                certificate: draft.finish(),
+            })
+        }
+        LpAnswer::Ray { z: ray } if own.is_zero() => {
+            // Along the ray the tight rows stay satisfied and c . x grows past b at once;
+            // stop before the first other alive row is crossed.
+            let caster = RayCaster::new(prepared, &y);
+            let t = match caster.shoot(&ray, |j| j != i && alive[j], &ctx_rows(p)) {
+                FirstHit::None => Q::one(),
+                FirstHit::Unique { t, .. } | FirstHit::Tie { t, .. } => t / Q::from_int(2),
+            };
+            let witness = caster.point(&ray, &t);
+            Some(RowVerdict::Kept { witness })
+        }
+        _ => None,
+    }
+}
+
+fn ctx_rows(p: &HPolytope) -> Vec<&Inequality> {
+    p.inequalities.iter().collect()
 }
 
 /// The exact test of row `i` against every alive row (the fallback of step 3).

@@ -4,10 +4,12 @@
 //! The next variable is one that an equality involves (then it is substituted out), else
 //! the one with the smallest `#positive x #negative` coefficient product (ties: lowest index).
 
-use super::{finish, substitute_equalities, Projection, ProjectionError, ProjectionStats};
+use super::{
+    finish, substitute_equalities, LiftedHint, Projection, ProjectionError, ProjectionStats,
+};
 use crate::polytope::canonical::primitive;
 use crate::polytope::hrep::{HPolytope, Inequality};
-use crate::polytope::redundancy::{remove_redundancy, RedundancyOutcome};
+use crate::polytope::redundancy::{remove_redundancy_hinted, RedundancyOutcome};
 
 /// The rows obtained by eliminating `v` from `rows`: those not involving it, and every
 /// positive combination of a row with a positive and a row with a negative coefficient.
@@ -82,7 +84,8 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
             inequalities: rows,
             equalities: current.equalities.clone(),
         };
-        current = match remove_redundancy(&next)? {
+        let hint = LiftedHint::new(p, &[]);
+        current = match remove_redundancy_hinted(&next, &|row: &Inequality| hint.maximizer(row))? {
             RedundancyOutcome::Empty { .. } => {
                 let polytope = super::empty_polytope(p.dim - eliminate.len());
                 return Ok(Projection { polytope, stats });
@@ -90,7 +93,7 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
             RedundancyOutcome::NonEmpty(r) => r.minimal,
         };
     }
-    let polytope = finish(p.dim, current.inequalities, current.equalities, eliminate)?;
+    let polytope = finish(p, current.inequalities, current.equalities, eliminate)?;
     Ok(Projection { polytope, stats })
 }
 

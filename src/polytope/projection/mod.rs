@@ -20,8 +20,9 @@ pub mod fourier_motzkin;
 pub mod tuple_elimination;
 
 use super::canonical::canonical_form;
+use super::halfspace_lp::{maximize_prepared, IntRow, LpAnswer};
 use super::hrep::{HPolytope, Inequality};
-use super::redundancy::{remove_redundancy, RedundancyError, RedundancyOutcome};
+use super::redundancy::{remove_redundancy_hinted, RedundancyError, RedundancyOutcome};
 use crate::num::Q;
 use std::fmt;
 
@@ -205,14 +206,65 @@ pub fn substitute_equalities(p: &HPolytope, eliminate: &[usize]) -> HPolytope {
     q
 }
 
-/// The final step shared by the methods: drop the eliminated columns (which must be zero
-/// in every row), remove redundancy exactly, and put the result in canonical form.
-pub fn finish(
+/// Maximisers over the lifted polytope, as hints for redundancy removal in a projection
+/// of it: a row of the projection, padded with zeros at the eliminated columns, is
+/// maximised over `lifted` by the exact LP (few rows, so cheap) and the optimum, with the
+/// eliminated coordinates dropped, is a maximiser over the projection.
+pub struct LiftedHint {
+    rows: Vec<IntRow>,
+    equalities: Vec<IntRow>,
     dim: usize,
+    eliminated: Vec<usize>,
+}
+
+impl LiftedHint {
+    /// Hints for rows in the variables of `lifted` except `eliminated` (which may be empty:
+    /// then rows are in all the variables, with zeros at eliminated ones).
+    pub fn new(lifted: &HPolytope, eliminated: &[usize]) -> LiftedHint {
+        LiftedHint {
+            rows: lifted.inequalities.iter().map(IntRow::new).collect(),
+            equalities: lifted.equalities.iter().map(IntRow::new).collect(),
+            dim: lifted.dim,
+            eliminated: eliminated.to_vec(),
+        }
+    }
+
+    /// A maximiser of `row`'s left-hand side over the projection, if the LP has one.
+    pub fn maximizer(&self, row: &Inequality) -> Option<Vec<Q>> {
+        let mut c = vec![Q::zero(); self.dim];
+        let mut rest = row.coeffs.iter();
+        for (v, slot) in c.iter_mut().enumerate() {
+            if row.coeffs.len() == self.dim || !self.eliminated.contains(&v) {
+                *slot = rest.next()?.clone();
+            }
+        }
+        let rows: Vec<&IntRow> = self.rows.iter().collect();
+        let eqs: Vec<&IntRow> = self.equalities.iter().collect();
+        match maximize_prepared(&rows, &eqs, &c, None) {
+            LpAnswer::Optimal { x, .. } => Some(if row.coeffs.len() == self.dim {
+                x
+            } else {
+                x.into_iter()
+                    .enumerate()
+                    .filter(|(v, _)| !self.eliminated.contains(v))
+                    .map(|(_, value)| value)
+                    .collect()
+            }),
+            _ => None,
+        }
+    }
+}
+
+/// The final step shared by the methods: drop the eliminated columns (which must be zero
+/// in every row), remove redundancy exactly (with maximisers over `lifted` as hints), and
+/// put the result in canonical form.
+pub fn finish(
+    lifted: &HPolytope,
     inequalities: Vec<Inequality>,
     equalities: Vec<Inequality>,
     eliminate: &[usize],
 ) -> Result<HPolytope, ProjectionError> {
+    let dim = lifted.dim;
     let reduced = HPolytope {
         dim: dim - eliminate.len(),
         inequalities: inequalities
@@ -224,12 +276,20 @@ pub fn finish(
             .map(|r| r.without_columns(eliminate))
             .collect(),
     };
-    minimal_canonical(&reduced)
+    let hint = LiftedHint::new(lifted, eliminate);
+    minimal_canonical(&reduced, Some(&hint))
 }
 
-/// Exact redundancy removal followed by canonical form (empty: `0 <= -1`).
-pub fn minimal_canonical(p: &HPolytope) -> Result<HPolytope, ProjectionError> {
-    match remove_redundancy(p)? {
+/// Exact redundancy removal (optionally hinted) followed by canonical form (empty: `0 <= -1`).
+pub fn minimal_canonical(
+    p: &HPolytope,
+    hint: Option<&LiftedHint>,
+) -> Result<HPolytope, ProjectionError> {
+    let outcome = match hint {
+        Some(h) => remove_redundancy_hinted(p, &|row: &Inequality| h.maximizer(row))?,
+        None => remove_redundancy_hinted(p, &|_: &Inequality| None)?,
+    };
+    match outcome {
         RedundancyOutcome::Empty { .. } => Ok(empty_polytope(p.dim)),
         RedundancyOutcome::NonEmpty(r) => Ok(canonical_form(&r.minimal)),
     }

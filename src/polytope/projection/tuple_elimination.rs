@@ -193,7 +193,8 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
             to_inequality(v)
         })
         .collect();
-    let polytope = finish(p.dim, inequalities, q.equalities, eliminate)?;
+    let equalities = q.equalities.clone();
+    let polytope = finish(&q, inequalities, equalities, eliminate)?;
     Ok(Projection { polytope, stats })
 }
 
