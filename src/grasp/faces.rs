@@ -38,11 +38,14 @@ pub fn object_from_polygons(
 /// Checks a raw mesh and builds its object.
 pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
     let mesh = topology::check(raw)?;
-    let mut faces = Vec::new();
+    // Faces sorted by their source polygons, then by their vertex indices (both
+    // independent of the coordinates, so the order survives rigid motions).
+    let mut keyed: Vec<KeyedFace> = Vec::new();
     for group in coplanar_groups(&mesh) {
-        faces.extend(faces_of_region(&mesh, &group)?);
+        keyed.extend(faces_of_region(&mesh, &group)?);
     }
-    faces.sort_by(|f, g| (&f.source_polygons, &f.corners).cmp(&(&g.source_polygons, &g.corners)));
+    keyed.sort_by(|f, g| (&f.0, &f.1).cmp(&(&g.0, &g.1)));
+    let faces: Vec<Face> = keyed.into_iter().map(|(_, _, face)| face).collect();
     let centre_of_mass = centre_of_mass(&mesh);
     let is_convex = faces.iter().all(|face| {
         mesh.vertices
@@ -113,8 +116,11 @@ struct Piece {
     sources: BTreeSet<usize>,
 }
 
+/// A face with its sort key: source polygons, then sorted vertex indices.
+type KeyedFace = (Vec<usize>, Vec<usize>, Face);
+
 /// The convex faces of one planar region (a group of coplanar polygons).
-fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<Face>, MeshError> {
+fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<KeyedFace>, MeshError> {
     let outward = mesh.normals[group[0]].clone();
     let proj = Projection::along(&outward);
     let edges: Vec<(usize, usize)> = group
@@ -125,7 +131,7 @@ fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<Face>, Mes
     if let Some(cycle) = single_loop(&boundary_of(&edges)) {
         if is_convex_cycle(&mesh.vertices, &cycle, &proj) {
             let piece = Piece { cycle, sources };
-            return Ok(vec![face_of_piece(mesh, &piece, &outward, &proj)]);
+            return Ok(vec![keyed_face(mesh, &piece, &outward, &proj)]);
         }
     }
     let mut pieces = Vec::new();
@@ -148,7 +154,7 @@ fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<Face>, Mes
     let pieces = merge_greedily(&mesh.vertices, pieces, &proj);
     Ok(pieces
         .iter()
-        .map(|p| face_of_piece(mesh, p, &outward, &proj))
+        .map(|p| keyed_face(mesh, p, &outward, &proj))
         .collect())
 }
 
@@ -268,6 +274,14 @@ fn convex_union(vertices: &[Vec3], p: &Piece, q: &Piece, proj: &Projection) -> O
     let all: Vec<(usize, usize)> = ep.into_iter().chain(eq).collect();
     let cycle = single_loop(&boundary_of(&all))?;
     is_convex_cycle(vertices, &cycle, proj).then_some(cycle)
+}
+
+/// The face of a piece with its sort key.
+fn keyed_face(mesh: &CheckedMesh, piece: &Piece, outward: &Vec3, proj: &Projection) -> KeyedFace {
+    let face = face_of_piece(mesh, piece, outward, proj);
+    let mut indices = piece.cycle.clone();
+    indices.sort_unstable();
+    (face.source_polygons.clone(), indices, face)
 }
 
 /// The face of a convex piece: corners without collinear points, inward normal,
@@ -415,6 +429,72 @@ mod tests {
         assert_eq!(object.faces.len(), 6);
         assert_eq!(object.faces[0].source_polygons, vec![0, 1]);
         assert!(object.faces.iter().all(|f| f.corners.len() == 4));
+    }
+
+    #[test]
+    fn duplicate_vertices_are_welded() {
+        let (mut v, mut quads) = cube_quads();
+        // Vertex 0 given again as vertex 8, used by the z = 0 face only.
+        v.push(Vec3::from_ints(0, 0, 0));
+        quads[4] = vec![8, 2, 6, 4];
+        let object = object_from_polygons(v, quads).unwrap();
+        assert_eq!(object.vertices.len(), 8);
+        assert_eq!(object.faces.len(), 6);
+    }
+
+    #[test]
+    fn region_with_a_hole_splits_into_convex_pieces() {
+        // One planar region with a hole: the 3x3 square minus its middle unit square, as
+        // 8 unit squares (counter-clockwise about +z). It must split into convex pieces
+        // (fewer than 8, at least 4) of total vector area 2 * 8.
+        let mut v = Vec::new();
+        for y in 0..4 {
+            for x in 0..4 {
+                v.push(Vec3::from_ints(x, y, 0));
+            }
+        }
+        let id = |x: usize, y: usize| 4 * y + x;
+        let mut polygons = Vec::new();
+        for y in 0..3 {
+            for x in 0..3 {
+                if (x, y) != (1, 1) {
+                    polygons.push(vec![id(x, y), id(x + 1, y), id(x + 1, y + 1), id(x, y + 1)]);
+                }
+            }
+        }
+        let normals: Vec<Vec3> = polygons
+            .iter()
+            .map(|p| topology::newell_normal(&v, p))
+            .collect();
+        let n = polygons.len();
+        let mesh = CheckedMesh {
+            vertices: v,
+            polygons,
+            origins: vec![Origin::Memory; n],
+            normals,
+            volume6: Q::one(),
+        };
+        let group: Vec<usize> = (0..n).collect();
+        let faces = faces_of_region(&mesh, &group).unwrap();
+        assert!(faces.len() >= 4 && faces.len() < 8, "{}", faces.len());
+        let mut area = Q::zero();
+        for (_, _, face) in &faces {
+            let c = &face.corners;
+            for w in 1..c.len() - 1 {
+                area += c[w].sub(&c[0]).cross(&c[w + 1].sub(&c[0])).z().clone();
+            }
+            let proj = Projection::along(&Vec3::from_ints(0, 0, 1));
+            let pts: Vec<[Q; 2]> = c.iter().map(|p| proj.apply(p)).collect();
+            for i in 0..pts.len() {
+                for w in &pts {
+                    assert_ne!(
+                        orient(&pts[i], &pts[(i + 1) % pts.len()], w),
+                        Sign::Negative
+                    );
+                }
+            }
+        }
+        assert_eq!(area, Q::from_int(16));
     }
 
     #[test]
