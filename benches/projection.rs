@@ -52,10 +52,7 @@ fn installed(program: &str) -> bool {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let max_m: usize = args
-        .iter()
-        .find_map(|a| a.parse().ok())
-        .unwrap_or(8);
+    let max_m: usize = args.iter().find_map(|a| a.parse().ok()).unwrap_or(8);
     let run_fm = !args.iter().any(|a| a == "--no-fm");
     let lrs = installed("lrs");
     println!("Projection of the tetrahedron grasp polytope P_++++ (R^11 -> R^8), exact");

@@ -242,9 +242,11 @@ fn tampered_certificates_are_rejected() {
         verify_certificate(&w, &bad),
         Err(VerdictError::SeparatorViolated { .. })
     ));
-    // A tampered JSON certificate is rejected the same way.
-    let text = c.to_json().replacen("\"1\"", "\"2\"", 1);
-    let parsed = Certificate::from_json(&text).unwrap();
+    // A tampered JSON certificate is rejected the same way: multiplier 0 doubled.
+    let mut value: serde_json::Value = serde_json::from_str(&c.to_json()).unwrap();
+    let doubled = Q::parse(value["multipliers"][0].as_str().unwrap()).unwrap() * Q::from_int(2);
+    value["multipliers"][0] = serde_json::Value::String(doubled.to_string());
+    let parsed = Certificate::from_json(&value.to_string()).unwrap();
     assert!(verify_certificate(&w, &parsed).is_err());
 }
 

@@ -10,13 +10,25 @@
 //!   cone: h . (-h) < 0 while h . (any non-negative combination) >= 0).
 //! - `none`: no equilibrium. Certificate (Gordan): h with h . w_k > 0 for all k.
 //!
-//! The verdict is found by exact linear programs and exact elimination, with no assumption
-//! of general position: rank < 6, wrenches in a hyperplane, zero wrenches and repeated
-//! wrenches are all decided like any other input.
+//! The verdict is found by two exact LPs in the six coordinates of h (each wrench first
+//! scaled to a primitive integer vector, which keeps its ray) and exact elimination, with no
+//! assumption of general position: rank < 6, wrenches in a hyperplane, zero wrenches and
+//! repeated wrenches are all decided like any other input.
+//! 1. Gordan: -w_k . h <= -1 for all k. Feasible: `none`. Infeasible: the Farkas
+//!    multipliers are an equilibrium.
+//! 2. Maximise (sum_k w_k) . h s.t. 0 <= w_k . h <= 1. Optimum > 0: h supports, so
+//!    `marginal`. Optimum 0: the duals give a strictly positive combination; with rank 6
+//!    (pivot columns of the elimination) `force-closure`, else `marginal` with a left null
+//!    vector of the wrench matrix as h.
+//!
+//! Every certificate is re-checked by [`verify_certificate`] before it is returned.
 
 use super::wrench::{Grasp, Wrench};
-use crate::lp::{self, Constraint, LinearProgram, LpOutcome, Relation, Sense};
+use crate::lp::{self, LpOutcome};
 use crate::num::Q;
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Zero};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -407,36 +419,86 @@ pub fn decide_grasp(grasp: &Grasp) -> Result<Certificate, VerdictError> {
     decide(&grasp.primitive_wrenches())
 }
 
+/// The positive factor c making c w a primitive integer vector (1 for the zero wrench).
+fn primitive_scale(w: &Wrench) -> Q {
+    let lcm = w.0.iter().fold(BigInt::one(), |acc, x| acc.lcm(x.denom()));
+    let gcd = w.0.iter().fold(BigInt::zero(), |acc, x| {
+        acc.gcd(&(x.numer() * (&lcm / x.denom())))
+    });
+    if gcd.is_zero() {
+        Q::one()
+    } else {
+        Q::from_bigints(lcm, gcd).unwrap_or_else(Q::one)
+    }
+}
+
+/// Decides on the primitive integer multiples c_k w_k (the same rays, so the same
+/// verdict; the LPs stay small), then maps the multipliers back: lambda_k c_k.
 fn decide_unchecked(wrenches: &[Wrench]) -> Result<Certificate, VerdictError> {
-    if let Some(h) = gordan_separator(wrenches)? {
-        return Ok(Certificate::None { separating: h });
-    }
-    let profile = rank_profile(wrenches);
-    if let Ok(basis) = <[usize; 6]>::try_from(profile.pivots.as_slice()) {
-        if let Some(multipliers) = strictly_positive_combination(wrenches)? {
-            return Ok(Certificate::ForceClosure { basis, multipliers });
-        }
-    }
-    let equilibrium = equilibrium_combination(wrenches)?;
-    let separating = match profile.left_null {
-        Some(h) => h,
-        None => supporting_separator(wrenches)?,
+    let scales: Vec<Q> = wrenches.iter().map(primitive_scale).collect();
+    let scaled: Vec<Wrench> = wrenches
+        .iter()
+        .zip(&scales)
+        .map(|(w, c)| Wrench(w.0.clone().map(|x| x * c)))
+        .collect();
+    let back = |lambda: Vec<Q>| -> Vec<Q> {
+        lambda
+            .into_iter()
+            .zip(&scales)
+            .map(|(l, c)| l * c)
+            .collect()
     };
-    Ok(Certificate::Marginal {
-        equilibrium,
-        separating,
+    Ok(match decide_scaled(&scaled)? {
+        Certificate::ForceClosure { basis, multipliers } => Certificate::ForceClosure {
+            basis,
+            multipliers: back(multipliers),
+        },
+        Certificate::Marginal {
+            equilibrium,
+            separating,
+        } => Certificate::Marginal {
+            equilibrium: back(equilibrium),
+            separating,
+        },
+        none => none,
     })
 }
 
-/// The feasible point of an LP, `None` when it is infeasible.
-fn feasible_point(problem: &LinearProgram, what: &str) -> Result<Option<Vec<Q>>, VerdictError> {
-    match lp::solve(problem) {
-        LpOutcome::Optimal(solution) => Ok(Some(solution.x)),
-        LpOutcome::Infeasible(_) => Ok(None),
-        LpOutcome::Unbounded(_) => Err(VerdictError::Internal(format!(
-            "the bounded LP for {what} was reported unbounded"
-        ))),
+fn decide_scaled(wrenches: &[Wrench]) -> Result<Certificate, VerdictError> {
+    let equilibrium = match gordan(wrenches)? {
+        Gordan::Separator(h) => return Ok(Certificate::None { separating: *h }),
+        Gordan::Equilibrium(lambda) => lambda,
+    };
+    let profile = rank_profile(wrenches);
+    match supporting_or_strict(wrenches)? {
+        Support::Strict(multipliers) => match <[usize; 6]>::try_from(profile.pivots.as_slice()) {
+            Ok(basis) => Ok(Certificate::ForceClosure { basis, multipliers }),
+            // A strictly positive combination but rank < 6: the cone is a proper subspace.
+            Err(_) => Ok(Certificate::Marginal {
+                equilibrium: multipliers,
+                separating: profile.left_null.ok_or_else(|| {
+                    VerdictError::Internal("rank below 6 without a left null vector".into())
+                })?,
+            }),
+        },
+        Support::Separator(h) => Ok(Certificate::Marginal {
+            equilibrium,
+            separating: *h,
+        }),
     }
+}
+
+/// Gordan's alternative: an h with h . w_k > 0 for all k, or an equilibrium.
+enum Gordan {
+    Separator(Box<[Q; 6]>),
+    Equilibrium(Vec<Q>),
+}
+
+/// Either lambda > 0 with sum lambda_k w_k = 0, or h with h . w_k >= 0 for all k and > 0
+/// for some k.
+enum Support {
+    Strict(Vec<Q>),
+    Separator(Box<[Q; 6]>),
 }
 
 fn six(x: &[Q]) -> [Q; 6] {
@@ -447,83 +509,56 @@ fn six(x: &[Q]) -> [Q; 6] {
     h
 }
 
-/// Gordan: an h with h . w_k >= 1 for all k exists iff there is no equilibrium.
-fn gordan_separator(wrenches: &[Wrench]) -> Result<Option<[Q; 6]>, VerdictError> {
-    let mut problem = LinearProgram::new(6);
-    problem.constraints = wrenches
-        .iter()
-        .map(|w| Constraint {
-            coeffs: w.0.to_vec(),
-            relation: Relation::GreaterEq,
-            rhs: Q::one(),
-        })
-        .collect();
-    Ok(feasible_point(&problem, "Gordan's alternative")?.map(|x| six(&x)))
+fn negated(w: &Wrench) -> Vec<Q> {
+    w.0.iter().map(|x| -x).collect()
 }
 
-/// The six rows `sum_k lambda_k w_k = 0` over the variables lambda.
-fn zero_combination_rows(wrenches: &[Wrench]) -> Vec<Constraint> {
-    (0..6)
-        .map(|i| Constraint {
-            coeffs: wrenches.iter().map(|w| w.0[i].clone()).collect(),
-            relation: Relation::Equal,
-            rhs: Q::zero(),
-        })
-        .collect()
+/// The LP in h: -w_k . h <= -1 for all k. Feasible: h separates strictly. Infeasible: the
+/// Farkas multipliers y >= 0 have sum_k y_k (-w_k) = 0 and sum_k y_k (-1) < 0, i.e. they
+/// are a non-trivial non-negative combination of the wrenches equal to 0.
+fn gordan(wrenches: &[Wrench]) -> Result<Gordan, VerdictError> {
+    let rows: Vec<(Vec<Q>, Q)> = wrenches.iter().map(|w| (negated(w), -Q::one())).collect();
+    match lp::maximize_inequalities(
+        &[
+            Q::zero(),
+            Q::zero(),
+            Q::zero(),
+            Q::zero(),
+            Q::zero(),
+            Q::zero(),
+        ],
+        &rows,
+    ) {
+        LpOutcome::Optimal(solution) => Ok(Gordan::Separator(Box::new(six(&solution.x)))),
+        LpOutcome::Infeasible(farkas) => Ok(Gordan::Equilibrium(farkas.multipliers)),
+        LpOutcome::Unbounded(_) => Err(VerdictError::Internal(
+            "the LP of Gordan's alternative has a zero objective yet was reported unbounded".into(),
+        )),
+    }
 }
 
-/// lambda >= 1 (so > 0) with sum lambda_k w_k = 0, minimising sum lambda.
-fn strictly_positive_combination(wrenches: &[Wrench]) -> Result<Option<Vec<Q>>, VerdictError> {
+/// The LP in h: maximise (sum_k w_k) . h subject to 0 <= w_k . h <= 1. It is feasible (h = 0)
+/// and bounded (by the number of wrenches). An optimum > 0 gives a supporting h. At
+/// optimum 0 the duals y_k (rows -w_k . h <= 0) and y'_k (rows w_k . h <= 1) satisfy
+/// sum_k (y'_k - y_k) w_k = sum_k w_k and sum_k y'_k = 0, so y' = 0 and
+/// sum_k (1 + y_k) w_k = 0 with every multiplier 1 + y_k >= 1.
+fn supporting_or_strict(wrenches: &[Wrench]) -> Result<Support, VerdictError> {
     let n = wrenches.len();
-    let mut problem = LinearProgram::new(n);
-    problem.sense = Sense::Minimize;
-    problem.objective = vec![Q::one(); n];
-    problem.lower = vec![Some(Q::one()); n];
-    problem.constraints = zero_combination_rows(wrenches);
-    feasible_point(&problem, "a strictly positive combination")
-}
-
-/// lambda >= 0, sum lambda = 1, sum lambda_k w_k = 0: exists iff Gordan's h does not.
-fn equilibrium_combination(wrenches: &[Wrench]) -> Result<Vec<Q>, VerdictError> {
-    let n = wrenches.len();
-    let mut problem = LinearProgram::new(n);
-    problem.lower = vec![Some(Q::zero()); n];
-    problem.constraints = zero_combination_rows(wrenches);
-    problem.constraints.push(Constraint {
-        coeffs: vec![Q::one(); n],
-        relation: Relation::Equal,
-        rhs: Q::one(),
-    });
-    feasible_point(&problem, "an equilibrium")?.ok_or_else(|| {
-        VerdictError::Internal("neither an equilibrium nor Gordan's separator exists".into())
-    })
-}
-
-/// For rank 6 without force closure: h with h . w_k >= 0 and h . (sum_k w_k) = 1. The
-/// normalisation makes h non-zero; conversely any supporting h != 0 has h . w_k > 0 for
-/// some k (rank 6), so a scaled copy satisfies it.
-fn supporting_separator(wrenches: &[Wrench]) -> Result<[Q; 6], VerdictError> {
-    let mut problem = LinearProgram::new(6);
-    problem.constraints = wrenches
-        .iter()
-        .map(|w| Constraint {
-            coeffs: w.0.to_vec(),
-            relation: Relation::GreaterEq,
-            rhs: Q::zero(),
-        })
-        .collect();
+    let mut rows: Vec<(Vec<Q>, Q)> = wrenches.iter().map(|w| (negated(w), Q::zero())).collect();
+    rows.extend(wrenches.iter().map(|w| (w.0.to_vec(), Q::one())));
     let total: Vec<Q> = (0..6)
         .map(|i| wrenches.iter().map(|w| &w.0[i]).sum())
         .collect();
-    problem.constraints.push(Constraint {
-        coeffs: total,
-        relation: Relation::Equal,
-        rhs: Q::one(),
-    });
-    match feasible_point(&problem, "a supporting hyperplane")? {
-        Some(x) => Ok(six(&x)),
-        None => Err(VerdictError::Internal(
-            "rank 6, no strictly positive combination, yet no supporting hyperplane".into(),
+    match lp::maximize_inequalities(&total, &rows) {
+        LpOutcome::Optimal(solution) if solution.value.is_positive() => {
+            Ok(Support::Separator(Box::new(six(&solution.x))))
+        }
+        LpOutcome::Optimal(solution) if solution.duals.len() == 2 * n => {
+            let multipliers = solution.duals[..n].iter().map(|y| Q::one() + y).collect();
+            Ok(Support::Strict(multipliers))
+        }
+        _ => Err(VerdictError::Internal(
+            "the bounded LP for a supporting hyperplane gave no usable optimum".into(),
         )),
     }
 }

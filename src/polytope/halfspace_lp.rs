@@ -123,7 +123,10 @@ impl<'a> Simplex<'a> {
         let mut adj = vec![vec![BigInt::zero(); d]; d];
         let mut ybar = Vec::with_capacity(d);
         let mut det = BigInt::one();
-        let signs: Vec<i8> = c_int.iter().map(|c| if c.is_negative() { -1 } else { 1 }).collect();
+        let signs: Vec<i8> = c_int
+            .iter()
+            .map(|c| if c.is_negative() { -1 } else { 1 })
+            .collect();
         for &s in &signs {
             if s < 0 {
                 det = -det;
@@ -341,7 +344,12 @@ impl<'a> Simplex<'a> {
     }
 
     /// `(y, w)` in the original rows from scaled column multipliers `bar / (det * c_scale)`.
-    fn unscale(&self, entries: &[(usize, BigInt)], n_rows: usize, n_eqs: usize) -> (Vec<Q>, Vec<Q>) {
+    fn unscale(
+        &self,
+        entries: &[(usize, BigInt)],
+        n_rows: usize,
+        n_eqs: usize,
+    ) -> (Vec<Q>, Vec<Q>) {
         let mut y = vec![Q::zero(); n_rows];
         let mut w = vec![Q::zero(); n_eqs];
         let denom = Q::from_bigint(self.det.clone()) * &self.c_scale;
@@ -386,7 +394,10 @@ fn scale_to_integers(values: &[Q]) -> (Q, Vec<BigInt>) {
     for v in values {
         lcm = lcm.lcm(v.denom());
     }
-    let ints = values.iter().map(|v| v.numer() * (&lcm / v.denom())).collect();
+    let ints = values
+        .iter()
+        .map(|v| v.numer() * (&lcm / v.denom()))
+        .collect();
     (Q::from_bigint(lcm), ints)
 }
 
@@ -458,13 +469,21 @@ pub fn maximize_prepared(
             // The dual is unbounded: a Farkas certificate of primal infeasibility.
             // The ray is e_j - B^-1 a_j; pass |det| times it, which unscale divides by
             // det * c_scale: the sign of det is then corrected.
-            let flip = if s.det.is_negative() { -BigInt::one() } else { BigInt::one() };
+            let flip = if s.det.is_negative() {
+                -BigInt::one()
+            } else {
+                BigInt::one()
+            };
             let mut ray = vec![(j, &s.det * &flip)];
             for (k, uk) in u.iter().enumerate() {
                 ray.push((s.basis[k], -uk * &flip));
             }
             let (y, w) = s.unscale(&ray, n, q);
-            let fix = if s.det.is_negative() { -Q::one() } else { Q::one() };
+            let fix = if s.det.is_negative() {
+                -Q::one()
+            } else {
+                Q::one()
+            };
             let y = y.into_iter().map(|v| v * &fix).collect();
             let w = w.into_iter().map(|v| v * &fix).collect();
             return LpAnswer::Infeasible { y, w };
