@@ -216,6 +216,24 @@ fn is_convex_cycle(vertices: &[Vec3], cycle: &[usize], proj: &Projection) -> boo
     some_turn
 }
 
+/// Whether every corner of a counter-clockwise cycle turns left or goes straight on (never
+/// right, never back).
+fn has_no_reflex_corner(vertices: &[Vec3], cycle: &[usize], proj: &Projection) -> bool {
+    let points: Vec<[Q; 2]> = cycle.iter().map(|&i| proj.apply(&vertices[i])).collect();
+    let n = points.len();
+    (0..n).all(|i| {
+        let (a, b, c) = (&points[(i + n - 1) % n], &points[i], &points[(i + 1) % n]);
+        match orient(a, b, c) {
+            Sign::Positive => true,
+            Sign::Negative => false,
+            Sign::Zero => {
+                let forward = (&b[0] - &a[0]) * (&c[0] - &b[0]) + (&b[1] - &a[1]) * (&c[1] - &b[1]);
+                forward.is_positive()
+            }
+        }
+    })
+}
+
 /// Ear-clipping triangulation of a simple counter-clockwise polygon; `None` if no ear is
 /// found (the polygon is not simple).
 fn triangulate(vertices: &[Vec3], polygon: &[usize], proj: &Projection) -> Option<Vec<[usize; 3]>> {
@@ -247,20 +265,57 @@ fn triangulate(vertices: &[Vec3], polygon: &[usize], proj: &Projection) -> Optio
 
 /// Merges edge-adjacent pieces while their union is convex, in a fixed order, until no
 /// merge applies.
-fn merge_greedily(vertices: &[Vec3], mut pieces: Vec<Piece>, proj: &Projection) -> Vec<Piece> {
-    'again: loop {
+fn merge_greedily(vertices: &[Vec3], pieces: Vec<Piece>, proj: &Projection) -> Vec<Piece> {
+    let mut pieces: Vec<Option<Piece>> = pieces.into_iter().map(Some).collect();
+    // Undirected edge -> the pieces that have it.
+    let mut owners: BTreeMap<(usize, usize), Vec<usize>> = BTreeMap::new();
+    for (id, piece) in pieces.iter().enumerate() {
+        for (a, b) in piece.iter().flat_map(|p| cycle_edges(&p.cycle)) {
+            owners.entry((a.min(b), a.max(b))).or_default().push(id);
+        }
+    }
+    let mut changed = true;
+    while changed {
+        changed = false;
         for i in 0..pieces.len() {
-            for j in (i + 1)..pieces.len() {
-                if let Some(cycle) = convex_union(vertices, &pieces[i], &pieces[j], proj) {
-                    let absorbed = pieces.remove(j);
-                    pieces[i].cycle = cycle;
-                    pieces[i].sources.extend(absorbed.sources);
-                    continue 'again;
+            'grow: loop {
+                let Some(piece) = &pieces[i] else {
+                    break 'grow;
+                };
+                let neighbours: BTreeSet<usize> = cycle_edges(&piece.cycle)
+                    .iter()
+                    .flat_map(|&(a, b)| owners.get(&(a.min(b), a.max(b))).into_iter().flatten())
+                    .copied()
+                    .filter(|&j| j != i)
+                    .collect();
+                for j in neighbours {
+                    let (Some(p), Some(q)) = (&pieces[i], &pieces[j]) else {
+                        continue;
+                    };
+                    if let Some(cycle) = convex_union(vertices, p, q, proj) {
+                        let absorbed = pieces[j].take();
+                        if let (Some(absorbed), Some(p)) = (absorbed, pieces[i].as_mut()) {
+                            for (a, b) in cycle_edges(&absorbed.cycle) {
+                                if let Some(list) = owners.get_mut(&(a.min(b), a.max(b))) {
+                                    for owner in list.iter_mut() {
+                                        if *owner == j {
+                                            *owner = i;
+                                        }
+                                    }
+                                }
+                            }
+                            p.cycle = cycle;
+                            p.sources.extend(absorbed.sources);
+                        }
+                        changed = true;
+                        continue 'grow;
+                    }
                 }
+                break 'grow;
             }
         }
-        return pieces;
     }
+    pieces.into_iter().flatten().collect()
 }
 
 /// The union of two edge-adjacent pieces as one cycle, if it is convex.
@@ -273,7 +328,9 @@ fn convex_union(vertices: &[Vec3], p: &Piece, q: &Piece, proj: &Projection) -> O
     }
     let all: Vec<(usize, usize)> = ep.into_iter().chain(eq).collect();
     let cycle = single_loop(&boundary_of(&all))?;
-    is_convex_cycle(vertices, &cycle, proj).then_some(cycle)
+    // The pieces are interior-disjoint and their boundaries form one loop, so the union is
+    // a simple polygon: it is convex iff no corner is reflex.
+    has_no_reflex_corner(vertices, &cycle, proj).then_some(cycle)
 }
 
 /// The face of a piece with its sort key.
