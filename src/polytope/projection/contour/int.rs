@@ -1,0 +1,262 @@
+//! Exact integer linear algebra for contour tracking: every row is scaled to a primitive integer
+//! vector (a positive scaling keeps the half-space), so elimination is fraction-free (Bareiss)
+//! and every intermediate value is a minor of the input.
+
+use crate::num::Q;
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, Zero};
+
+/// `a . b`.
+pub fn dot(a: &[BigInt], b: &[BigInt]) -> BigInt {
+    let mut sum = BigInt::zero();
+    for (x, y) in a.iter().zip(b) {
+        if !x.is_zero() && !y.is_zero() {
+            sum += x * y;
+        }
+    }
+    sum
+}
+
+/// Divides the vector by the gcd of its entries (no-op for the zero vector). The direction and
+/// the orientation are kept.
+pub fn make_primitive(v: &mut [BigInt]) {
+    let mut g = BigInt::zero();
+    for x in v.iter() {
+        if !x.is_zero() {
+            g = g.gcd(x);
+            if g.is_one() {
+                return;
+            }
+        }
+    }
+    if g.is_zero() || g.is_one() {
+        return;
+    }
+    for x in v.iter_mut() {
+        *x /= &g;
+    }
+}
+
+/// The row `coeffs . x <= rhs` scaled by a positive number to primitive integers: returns
+/// `(integer coefficients, integer rhs)`.
+pub fn integer_row(coeffs: &[Q], rhs: &Q) -> (Vec<BigInt>, BigInt) {
+    let mut lcm = BigInt::one();
+    for q in coeffs.iter().chain(std::iter::once(rhs)) {
+        lcm = lcm.lcm(q.denom());
+    }
+    let mut all: Vec<BigInt> = coeffs
+        .iter()
+        .chain(std::iter::once(rhs))
+        .map(|q| q.numer() * (&lcm / q.denom()))
+        .collect();
+    make_primitive(&mut all);
+    let rhs = all.pop().unwrap_or_default();
+    (all, rhs)
+}
+
+/// The result of fraction-free Gauss-Jordan elimination.
+pub struct Reduced {
+    /// The reduced rows; the first `pivots.len()` rows are the pivot rows.
+    pub rows: Vec<Vec<BigInt>>,
+    /// The pivot column of each pivot row.
+    pub pivots: Vec<usize>,
+    /// The common value of every pivot entry (1 when there is no pivot).
+    pub pivot_value: BigInt,
+}
+
+/// Fraction-free Gauss-Jordan elimination (Bareiss): after it, pivot row `i` has the common
+/// pivot value at column `pivots[i]` and zero at every other pivot column; the rows below the
+/// pivot rows are zero. Every division is exact.
+pub fn gauss_jordan(mut rows: Vec<Vec<BigInt>>) -> Reduced {
+    let cols = rows.first().map_or(0, Vec::len);
+    let mut pivots = Vec::new();
+    let mut previous = BigInt::one();
+    let mut r = 0;
+    for c in 0..cols {
+        if r == rows.len() {
+            break;
+        }
+        let Some(p) = (r..rows.len()).find(|&i| !rows[i][c].is_zero()) else {
+            continue;
+        };
+        rows.swap(r, p);
+        let pivot_row = rows[r].clone();
+        let pivot = pivot_row[c].clone();
+        for (i, row) in rows.iter_mut().enumerate() {
+            if i == r {
+                continue;
+            }
+            let factor = row[c].clone();
+            for (x, y) in row.iter_mut().zip(&pivot_row) {
+                let value = &pivot * &*x - &factor * y;
+                *x = value / &previous;
+            }
+        }
+        previous = pivot;
+        pivots.push(c);
+        r += 1;
+    }
+    Reduced {
+        rows,
+        pivots,
+        pivot_value: previous,
+    }
+}
+
+/// When the rows (all of length `cols`) have rank exactly `cols - 1`, the primitive integer
+/// vector spanning their null space (orientation unspecified); otherwise `None`.
+pub fn null_vector_of_corank_one(rows: Vec<Vec<BigInt>>, cols: usize) -> Option<Vec<BigInt>> {
+    let reduced = gauss_jordan(rows);
+    if reduced.pivots.len() + 1 != cols {
+        return None;
+    }
+    let free = (0..cols).find(|c| !reduced.pivots.contains(c))?;
+    let mut lambda = vec![BigInt::zero(); cols];
+    lambda[free] = reduced.pivot_value.clone();
+    for (row, &pc) in reduced.rows.iter().zip(&reduced.pivots) {
+        lambda[pc] = -row[free].clone();
+    }
+    make_primitive(&mut lambda);
+    Some(lambda)
+}
+
+/// The columns of `-B^{-1}` (each made primitive) for a non-singular square `B`: the extreme
+/// rays of the simplicial cone `{ y : B y <= 0 }`, ray `j` leaving row `j` and keeping the
+/// others tight. `None` when `B` is singular.
+pub fn simplicial_rays(b: &[Vec<BigInt>]) -> Option<Vec<Vec<BigInt>>> {
+    let d = b.len();
+    let augmented: Vec<Vec<BigInt>> = b
+        .iter()
+        .enumerate()
+        .map(|(i, row)| {
+            let mut r = row.clone();
+            r.extend((0..d).map(|j| {
+                if i == j {
+                    BigInt::one()
+                } else {
+                    BigInt::zero()
+                }
+            }));
+            r
+        })
+        .collect();
+    let reduced = gauss_jordan(augmented);
+    if reduced.pivots.len() != d || reduced.pivots.iter().enumerate().any(|(i, &c)| i != c) {
+        return None;
+    }
+    // Left block is p I, right block is p B^{-1}.
+    let negate = reduced.pivot_value.is_positive();
+    let mut rays = Vec::with_capacity(d);
+    for j in 0..d {
+        let mut ray: Vec<BigInt> = reduced
+            .rows
+            .iter()
+            .map(|row| {
+                if negate {
+                    -row[d + j].clone()
+                } else {
+                    row[d + j].clone()
+                }
+            })
+            .collect();
+        make_primitive(&mut ray);
+        rays.push(ray);
+    }
+    Some(rays)
+}
+
+/// An incrementally built echelon basis of the span of integer vectors.
+#[derive(Clone, Debug, Default)]
+pub struct Span {
+    basis: Vec<(usize, Vec<BigInt>)>,
+}
+
+impl Span {
+    pub fn new() -> Span {
+        Span { basis: Vec::new() }
+    }
+
+    /// The dimension of the span so far.
+    pub fn rank(&self) -> usize {
+        self.basis.len()
+    }
+
+    /// Adds `v`; returns whether the rank grew.
+    pub fn add(&mut self, mut v: Vec<BigInt>) -> bool {
+        for (pivot, b) in &self.basis {
+            if v[*pivot].is_zero() {
+                continue;
+            }
+            let factor = v[*pivot].clone();
+            let scale = &b[*pivot];
+            for (x, y) in v.iter_mut().zip(b) {
+                *x = scale * &*x - &factor * y;
+            }
+            make_primitive(&mut v);
+        }
+        match v.iter().position(|x| !x.is_zero()) {
+            Some(pivot) => {
+                self.basis.push((pivot, v));
+                true
+            }
+            None => false,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn big(rows: &[&[i64]]) -> Vec<Vec<BigInt>> {
+        rows.iter()
+            .map(|r| r.iter().map(|&x| BigInt::from(x)).collect())
+            .collect()
+    }
+
+    #[test]
+    fn integer_row_is_primitive_and_positively_scaled() {
+        let coeffs = [Q::new(1, 2).unwrap(), Q::new(-3, 4).unwrap()];
+        let (a, b) = integer_row(&coeffs, &Q::new(5, 6).unwrap());
+        assert_eq!(a, vec![BigInt::from(6), BigInt::from(-9)]);
+        assert_eq!(b, BigInt::from(10));
+    }
+
+    #[test]
+    fn null_vector_of_a_rank_two_matrix() {
+        // x + y + z = 0, x - y = 0 -> (1, 1, -2).
+        let rows = big(&[&[1, 1, 1], &[1, -1, 0], &[2, 0, 1]]);
+        let v = null_vector_of_corank_one(rows, 3).unwrap();
+        let expected = [1, 1, -2].map(BigInt::from);
+        assert!(v == expected || v == expected.map(|x| -x));
+        assert!(null_vector_of_corank_one(big(&[&[1, 0, 0]]), 3).is_none());
+    }
+
+    #[test]
+    fn simplicial_rays_invert() {
+        let b = big(&[&[2, 1, 0], &[0, 1, 0], &[1, 0, 3]]);
+        let rays = simplicial_rays(&b).unwrap();
+        for (j, ray) in rays.iter().enumerate() {
+            for (i, row) in b.iter().enumerate() {
+                let value = dot(row, ray);
+                if i == j {
+                    assert!(value.is_negative());
+                } else {
+                    assert!(value.is_zero());
+                }
+            }
+        }
+        assert!(simplicial_rays(&big(&[&[1, 2], &[2, 4]])).is_none());
+    }
+
+    #[test]
+    fn span_rank() {
+        let mut span = Span::new();
+        assert!(span.add(vec![BigInt::from(0), BigInt::from(2), BigInt::from(4)]));
+        assert!(!span.add(vec![BigInt::from(0), BigInt::from(-1), BigInt::from(-2)]));
+        assert!(span.add(vec![BigInt::from(3), BigInt::from(1), BigInt::from(0)]));
+        assert!(!span.add(vec![BigInt::from(3), BigInt::from(2), BigInt::from(2)]));
+        assert_eq!(span.rank(), 2);
+    }
+}
