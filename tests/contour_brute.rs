@@ -311,6 +311,9 @@ fn unbounded_and_lower_dimensional_inputs_are_errors() {
         Err(ContourError::LowerDimensional { dim: 1, kept: 2 }) => {}
         other => panic!("expected a lower-dimensional error, got {other:?}"),
     }
+    // Empty: x <= -1 and -x <= 0.
+    let p2 = polytope(3, vec![row(&[1, 0, 0], -1), row(&[-1, 0, 0], 0)]);
+    assert_eq!(contour_project(&p2, &[0]).unwrap_err(), ContourError::Empty);
     assert!(matches!(
         contour_project(&p, &[3]),
         Err(ContourError::BadEliminate { index: 3, dim: 3 })
@@ -366,6 +369,11 @@ fn random_polytope() -> impl Strategy<Value = (HPolytope, Vec<usize>)> {
             }
             eliminate.truncate(k);
             eliminate.sort_unstable();
+            // Move the polytope off the origin: x -> x + shift.
+            let shift: Vec<Q> = (0..d).map(|i| Q::new(i as i64 - 1, 2).unwrap()).collect();
+            for r in out.iter_mut() {
+                r.rhs = &r.rhs + &dot(&r.coeffs, &shift);
+            }
             (polytope(d, out), eliminate)
         })
 }

@@ -49,7 +49,10 @@ mod start;
 use crate::num::Q;
 use crate::polytope::{HPolytope, Inequality};
 use bits::Bits;
-use int::{dot, integer_row, make_primitive, null_vector_of_corank_one, Span};
+use int::{
+    dot, integer_row, make_primitive, null_vector_of_corank_one, small_null_vector_of_corank_one,
+    Span,
+};
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
 use std::collections::{BTreeMap, HashMap, HashSet};
@@ -138,6 +141,8 @@ struct System {
     keep: Vec<usize>,
     /// Rows whose eliminated coefficients are all zero.
     vertical: Bits,
+    /// The eliminated coefficients of every row as machine integers, when they all fit.
+    small_eliminated: Option<Vec<Vec<i128>>>,
 }
 
 impl System {
@@ -189,6 +194,14 @@ impl System {
                 vertical.insert(i);
             }
         }
+        let small_eliminated = rows
+            .iter()
+            .map(|a| {
+                elim.iter()
+                    .map(|&e| i128::try_from(&a[e]).ok())
+                    .collect::<Option<Vec<i128>>>()
+            })
+            .collect::<Option<Vec<Vec<i128>>>>();
         Ok(System {
             d,
             rows,
@@ -196,6 +209,7 @@ impl System {
             eliminate: elim,
             keep,
             vertical,
+            small_eliminated,
         })
     }
 
@@ -221,25 +235,44 @@ struct Vertex {
     tight: Bits,
 }
 
-/// A vertical half-space `coeffs . x_F <= rhs` (primitive) and the span of the homogenised
-/// projections of the visited vertices on it.
+/// A vertical half-space `coeffs . x_F <= rhs` (primitive) and the visited vertices on it.
 struct Plane {
     coeffs: Vec<BigInt>,
     rhs: BigInt,
-    span: Span,
+    vertices: Vec<u32>,
+}
+
+/// The memo key of a row subset: up to eight row indices packed in 16 bits each, or the list.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+enum SubsetKey {
+    Packed(u128),
+    Wide(Vec<usize>),
+}
+
+impl SubsetKey {
+    fn of(rows: &[usize]) -> SubsetKey {
+        if rows.len() <= 8 && rows.iter().all(|&i| i < 0xffff) {
+            SubsetKey::Packed(
+                rows.iter()
+                    .fold(0u128, |key, &i| (key << 16) | (i as u128 + 1)),
+            )
+        } else {
+            SubsetKey::Wide(rows.to_vec())
+        }
+    }
 }
 
 /// The state of one traversal.
 struct Tracker<'a> {
     sys: &'a System,
-    /// Circuit support -> the support plane it gives (None: not a positive circuit).
-    circuits: HashMap<Bits, Option<usize>>,
+    /// Row subset -> the support plane it gives (None: not a positive circuit).
+    circuits: HashMap<SubsetKey, Option<usize>>,
     planes: Vec<Plane>,
     plane_index: HashMap<Vec<BigInt>, usize>,
     seen: HashSet<Bits>,
     stack: Vec<Vertex>,
-    /// Span of all homogenised projected vertices.
-    all: Span,
+    /// The homogenised projection `(x_F, den)` of every visited vertex.
+    projected: Vec<Vec<BigInt>>,
     directed_edges: usize,
     vertices: usize,
 }
@@ -253,7 +286,7 @@ impl<'a> Tracker<'a> {
             plane_index: HashMap::new(),
             seen: HashSet::new(),
             stack: Vec::new(),
-            all: Span::new(),
+            projected: Vec::new(),
             directed_edges: 0,
             vertices: 0,
         }
@@ -281,20 +314,15 @@ impl<'a> Tracker<'a> {
 
     fn visit(&mut self, v: Vertex) -> Result<(), ContourError> {
         self.vertices += 1;
-        let kept = self.sys.keep.len();
-        let projected = self.projection(&v);
-        if self.all.rank() <= kept {
-            self.all.add(projected.clone());
-        }
+        let id = u32::try_from(self.projected.len())
+            .map_err(|_| ContourError::Internal("too many vertices"))?;
+        self.projected.push(self.projection(&v));
         let supports = self.support_planes(&v.tight);
         let mut plane_ids: Vec<usize> = supports.iter().map(|(_, id)| *id).collect();
         plane_ids.sort_unstable();
         plane_ids.dedup();
-        for id in plane_ids {
-            let span = &mut self.planes[id].span;
-            if span.rank() < kept {
-                span.add(projected.clone());
-            }
+        for plane in plane_ids {
+            self.planes[plane].vertices.push(id);
         }
         if supports.is_empty() {
             return Ok(());
@@ -319,9 +347,8 @@ impl<'a> Tracker<'a> {
         let mut non_vertical = Vec::new();
         for i in tight.iter() {
             if self.sys.vertical.contains(i) {
-                let support = Bits::from_indices(n, &[i]);
-                if let Some(id) = self.circuit(&support, &[i]) {
-                    found.push((support, id));
+                if let Some(id) = self.circuit(&[i]) {
+                    found.push((Bits::from_indices(n, &[i]), id));
                 }
             } else {
                 non_vertical.push(i);
@@ -345,9 +372,8 @@ impl<'a> Tracker<'a> {
         found: &mut Vec<(Bits, usize)>,
     ) {
         if chosen.len() == size {
-            let support = Bits::from_indices(self.sys.n(), chosen);
-            if let Some(id) = self.circuit(&support, chosen) {
-                found.push((support, id));
+            if let Some(id) = self.circuit(chosen) {
+                found.push((Bits::from_indices(self.sys.n(), chosen), id));
             }
             return;
         }
@@ -360,8 +386,9 @@ impl<'a> Tracker<'a> {
     }
 
     /// The support plane of the row set, when it is a positive circuit (memoised).
-    fn circuit(&mut self, support: &Bits, rows: &[usize]) -> Option<usize> {
-        if let Some(&known) = self.circuits.get(support) {
+    fn circuit(&mut self, rows: &[usize]) -> Option<usize> {
+        let key = SubsetKey::of(rows);
+        if let Some(&known) = self.circuits.get(&key) {
             return known;
         }
         let result = positive_circuit_plane(self.sys, rows).map(|(coeffs, rhs)| {
@@ -373,12 +400,12 @@ impl<'a> Tracker<'a> {
                 self.planes.push(Plane {
                     coeffs,
                     rhs,
-                    span: Span::new(),
+                    vertices: Vec::new(),
                 });
             }
             id
         });
-        self.circuits.insert(support.clone(), result);
+        self.circuits.insert(key, result);
         result
     }
 
@@ -430,6 +457,38 @@ impl<'a> Tracker<'a> {
     }
 }
 
+/// The primitive null vector of the eliminated parts of `rows` when their null space is a
+/// line; machine integers first, `BigInt` when they might overflow.
+fn circuit_multipliers(sys: &System, rows: &[usize]) -> Option<Vec<BigInt>> {
+    let k = sys.eliminate.len();
+    if let Some(small) = &sys.small_eliminated {
+        let matrix: Vec<Vec<i128>> = (0..k)
+            .map(|e| rows.iter().map(|&i| small[i][e]).collect())
+            .collect();
+        if let Some(answer) = small_null_vector_of_corank_one(matrix, rows.len()) {
+            return answer.map(|v| v.into_iter().map(BigInt::from).collect());
+        }
+    }
+    let matrix: Vec<Vec<BigInt>> = sys
+        .eliminate
+        .iter()
+        .map(|&e| rows.iter().map(|&i| sys.rows[i][e].clone()).collect())
+        .collect();
+    null_vector_of_corank_one(matrix, rows.len())
+}
+
+/// The rank of the homogenised points `ids`, computed up to `cap`.
+fn rank_of(projected: &[Vec<BigInt>], ids: &[u32], cap: usize) -> usize {
+    let mut span = Span::new();
+    for &id in ids {
+        if span.rank() >= cap {
+            break;
+        }
+        span.add(projected[id as usize].clone());
+    }
+    span.rank()
+}
+
 /// When the rows form a positive circuit on the eliminated coordinates, the vertical
 /// inequality `(coeffs over the kept coordinates, rhs)` (primitive) of their positive
 /// combination; `None` otherwise, and for the trivial inequality `0 <= rhs`.
@@ -437,12 +496,7 @@ fn positive_circuit_plane(sys: &System, rows: &[usize]) -> Option<(Vec<BigInt>, 
     let lambda: Vec<BigInt> = if rows.len() == 1 {
         vec![BigInt::from(1)]
     } else {
-        let matrix: Vec<Vec<BigInt>> = sys
-            .eliminate
-            .iter()
-            .map(|&e| rows.iter().map(|&i| sys.rows[i][e].clone()).collect())
-            .collect();
-        let mut lambda = null_vector_of_corank_one(matrix, rows.len())?;
+        let mut lambda = circuit_multipliers(sys, rows)?;
         if lambda.iter().any(Zero::is_zero) {
             return None;
         }
@@ -509,15 +563,23 @@ pub fn contour_project(
         tracker.push(start::vertex(&sys, &objective)?);
     }
     tracker.run()?;
-    if tracker.all.rank() <= kept {
+    let every: Vec<u32> = (0..tracker.projected.len() as u32).collect();
+    let rank = rank_of(&tracker.projected, &every, kept + 1);
+    if rank <= kept {
         return Err(ContourError::LowerDimensional {
-            dim: tracker.all.rank().saturating_sub(1),
+            dim: rank.saturating_sub(1),
             kept,
         });
     }
+    // A plane is a facet iff its vertices span kept - 1 affine dimensions; planes with the
+    // same vertex set share the answer.
+    let mut ranks: HashMap<&[u32], usize> = HashMap::new();
     let mut facets: BTreeMap<(Vec<BigInt>, BigInt), ()> = BTreeMap::new();
     for plane in &tracker.planes {
-        if plane.span.rank() == kept {
+        let rank = *ranks
+            .entry(&plane.vertices)
+            .or_insert_with(|| rank_of(&tracker.projected, &plane.vertices, kept));
+        if rank == kept {
             facets.insert((plane.coeffs.clone(), plane.rhs.clone()), ());
         }
     }

@@ -121,6 +121,69 @@ pub fn null_vector_of_corank_one(rows: Vec<Vec<BigInt>>, cols: usize) -> Option<
     Some(lambda)
 }
 
+/// [`null_vector_of_corank_one`] in `i128` arithmetic: `Some(None)` when the rank is not
+/// `cols - 1`, `None` when an intermediate value overflows (the caller then uses `BigInt`).
+pub fn small_null_vector_of_corank_one(
+    mut rows: Vec<Vec<i128>>,
+    cols: usize,
+) -> Option<Option<Vec<i128>>> {
+    let mut pivots = Vec::new();
+    let mut previous: i128 = 1;
+    let mut r = 0;
+    for c in 0..cols {
+        if r == rows.len() {
+            break;
+        }
+        let Some(p) = (r..rows.len()).find(|&i| rows[i][c] != 0) else {
+            continue;
+        };
+        rows.swap(r, p);
+        let pivot_row = rows[r].clone();
+        let pivot = pivot_row[c];
+        for (i, row) in rows.iter_mut().enumerate() {
+            if i == r {
+                continue;
+            }
+            let factor = row[c];
+            for (x, y) in row.iter_mut().zip(&pivot_row) {
+                let value = pivot
+                    .checked_mul(*x)?
+                    .checked_sub(factor.checked_mul(*y)?)?;
+                *x = value / previous;
+            }
+        }
+        previous = pivot;
+        pivots.push(c);
+        r += 1;
+    }
+    if pivots.len() + 1 != cols {
+        return Some(None);
+    }
+    let Some(free) = (0..cols).find(|c| !pivots.contains(c)) else {
+        return Some(None);
+    };
+    let mut lambda = vec![0i128; cols];
+    lambda[free] = previous;
+    for (row, &pc) in rows.iter().zip(&pivots) {
+        lambda[pc] = row[free].checked_neg()?;
+    }
+    let g = lambda.iter().fold(0i128, |g, &x| gcd_i128(g, x));
+    if g > 1 {
+        for x in lambda.iter_mut() {
+            *x /= g;
+        }
+    }
+    Some(Some(lambda))
+}
+
+fn gcd_i128(a: i128, b: i128) -> i128 {
+    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    i128::try_from(a).unwrap_or(1)
+}
+
 /// The columns of `-B^{-1}` (each made primitive) for a non-singular square `B`: the extreme
 /// rays of the simplicial cone `{ y : B y <= 0 }`, ray `j` leaving row `j` and keeping the
 /// others tight. `None` when `B` is singular.
@@ -191,12 +254,16 @@ impl Span {
             let factor = v[*pivot].clone();
             let scale = &b[*pivot];
             for (x, y) in v.iter_mut().zip(b) {
-                *x = scale * &*x - &factor * y;
+                if y.is_zero() {
+                    *x *= scale;
+                } else {
+                    *x = scale * &*x - &factor * y;
+                }
             }
-            make_primitive(&mut v);
         }
         match v.iter().position(|x| !x.is_zero()) {
             Some(pivot) => {
+                make_primitive(&mut v);
                 self.basis.push((pivot, v));
                 true
             }
@@ -231,6 +298,29 @@ mod tests {
         let expected = [1, 1, -2].map(BigInt::from);
         assert!(v == expected || v == expected.map(|x| -x));
         assert!(null_vector_of_corank_one(big(&[&[1, 0, 0]]), 3).is_none());
+    }
+
+    #[test]
+    fn small_null_vector_agrees_with_the_big_one() {
+        let cases: [&[&[i64]]; 4] = [
+            &[&[1, 1, 1], &[1, -1, 0], &[2, 0, 1]],
+            &[&[3, -1, 4, 1], &[5, 9, -2, 6], &[5, 3, 5, 8]],
+            &[&[1, 2], &[2, 4], &[0, 0]],
+            &[&[0, 0, 0], &[1, 0, 0]],
+        ];
+        for rows in cases {
+            let cols = rows[0].len();
+            let small: Vec<Vec<i128>> = rows
+                .iter()
+                .map(|r| r.iter().map(|&x| i128::from(x)).collect())
+                .collect();
+            let fast = small_null_vector_of_corank_one(small, cols).unwrap();
+            let slow = null_vector_of_corank_one(big(rows), cols);
+            let fast: Option<Vec<BigInt>> = fast.map(|v| v.into_iter().map(BigInt::from).collect());
+            assert_eq!(fast, slow);
+        }
+        let huge = vec![vec![i128::MAX / 2, 3], vec![5, i128::MAX / 3]];
+        assert!(small_null_vector_of_corank_one(huge, 2).is_none());
     }
 
     #[test]

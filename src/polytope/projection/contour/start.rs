@@ -9,6 +9,7 @@ use super::bits::Bits;
 use super::cone::tangent_rays;
 use super::int::{dot, gauss_jordan, make_primitive};
 use super::{ContourError, System, Vertex};
+use crate::lp::{maximize_inequalities, LpOutcome};
 use crate::num::Q;
 use num_bigint::BigInt;
 use num_integer::Integer;
@@ -26,16 +27,34 @@ pub(super) fn vertex(sys: &System, objective: &[BigInt]) -> Result<Vertex, Conto
     improve(sys, objective, v)
 }
 
-/// An exact LP optimum of `objective` over P (or any feasible point), homogenised.
-/// Temporary: the origin, until the exact LP solver is available.
+/// An exact LP optimum of `objective` over P (any feasible point would do), homogenised.
 fn feasible_point(
     sys: &System,
-    _objective: &[BigInt],
+    objective: &[BigInt],
 ) -> Result<(Vec<BigInt>, BigInt), ContourError> {
-    let x = vec![Q::zero(); sys.d];
-    let (x, den) = homogenise(&x).ok_or(ContourError::Internal("empty point"))?;
-    tight_rows(sys, &x, &den)?;
-    Ok((x, den))
+    let c: Vec<Q> = objective.iter().cloned().map(Q::from_bigint).collect();
+    let rows: Vec<(Vec<Q>, Q)> = sys
+        .rows
+        .iter()
+        .zip(&sys.rhs)
+        .map(|(a, b)| {
+            (
+                a.iter().cloned().map(Q::from_bigint).collect(),
+                Q::from_bigint(b.clone()),
+            )
+        })
+        .collect();
+    let x = match maximize_inequalities(&c, &rows) {
+        LpOutcome::Optimal(solution) => solution.x,
+        LpOutcome::Unbounded(_) => return Err(ContourError::Unbounded),
+        LpOutcome::Infeasible(_) => return Err(ContourError::Empty),
+    };
+    if x.len() != sys.d {
+        return Err(ContourError::Lp(
+            "the LP solution has the wrong length".into(),
+        ));
+    }
+    homogenise(&x).ok_or(ContourError::Internal("empty point"))
 }
 
 /// `x` as `(integer vector, positive common denominator)`, primitive.
