@@ -46,7 +46,9 @@ mod cone;
 mod int;
 mod start;
 
+use super::{empty_polytope, Projection, ProjectionError, ProjectionStats};
 use crate::num::Q;
+use crate::polytope::canonical::canonical_form;
 use crate::polytope::{HPolytope, Inequality};
 use bits::Bits;
 use int::{
@@ -596,4 +598,35 @@ pub fn contour_project(
     stats.final_size = polytope.inequalities.len();
     stats.seconds = clock.elapsed().as_secs_f64();
     Ok(ContourProjection { polytope, stats })
+}
+
+/// [`contour_project`] behind the common projection API: the result in canonical form, an
+/// empty input as the empty polytope `0 <= -1`, the counters as [`ProjectionStats`]
+/// (`tuples_checked` = row subsets eliminated, `candidates` = distinct support planes).
+/// Unbounded inputs and lower-dimensional projections are [`ProjectionError::Contour`].
+pub fn project_contour(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, ProjectionError> {
+    let kept = p.dim.saturating_sub(eliminate.len());
+    match contour_project(p, eliminate) {
+        Ok(ContourProjection { polytope, stats }) => Ok(Projection {
+            polytope: canonical_form(&polytope),
+            stats: ProjectionStats {
+                rows_in: p.inequalities.len(),
+                tuples_checked: stats.combinations_checked,
+                candidates: stats.output_size,
+                final_facets: stats.final_size,
+                seconds: stats.seconds,
+                vertices_found: stats.vertices_found,
+                edges_found: stats.edges_found,
+                ..ProjectionStats::default()
+            },
+        }),
+        Err(ContourError::Empty) => Ok(Projection {
+            polytope: empty_polytope(kept),
+            stats: ProjectionStats {
+                rows_in: p.inequalities.len(),
+                ..ProjectionStats::default()
+            },
+        }),
+        Err(e) => Err(ProjectionError::Contour(e)),
+    }
 }
