@@ -42,6 +42,19 @@ fn random_polytope(rng: &mut Lcg, n: usize, m: usize, k: i64) -> Rows {
     rows
 }
 
+/// The polytope moved so that its interior point is `x0` (random, entries in [-30, 30]):
+/// the origin is then far outside and Phase 1 has work to do.
+fn shifted(rng: &mut Lcg, rows: Rows) -> Rows {
+    let n = rows.first().map_or(0, |r| r.0.len());
+    let x0: Vec<Q> = (0..n).map(|_| Q::from_int(rng.range(-30, 30))).collect();
+    rows.into_iter()
+        .map(|(a, b)| {
+            let shift = certify_grasp::linalg::dot(&a, &x0);
+            (a, b + shift)
+        })
+        .collect()
+}
+
 fn time<T>(repeats: u32, mut f: impl FnMut() -> T) -> (Duration, T) {
     let start = Instant::now();
     let mut last = f();
@@ -72,9 +85,12 @@ fn row(name: &str, exact: Duration, hinted: Duration, float: Duration, note: &st
     );
 }
 
-fn region_like(rng: &mut Lcg, rows_count: usize) {
+fn region_like(rng: &mut Lcg, rows_count: usize, shift: bool) {
     let n = 18;
-    let rows = random_polytope(rng, n, rows_count - n - 1, 6);
+    let mut rows = random_polytope(rng, n, rows_count - n - 1, 6);
+    if shift {
+        rows = shifted(rng, rows);
+    }
     let c: Vec<Q> = (0..n).map(|_| Q::from_int(rng.range(-3, 3))).collect();
     let (exact, outcome) = time(3, || lp::maximize_inequalities(&c, &rows));
     if let Err(e) = lp::verify_inequalities(&c, &rows, &outcome) {
@@ -91,7 +107,11 @@ fn region_like(rng: &mut Lcg, rows_count: usize) {
         fl.map_or(f64::NAN, |s| s.value)
     );
     row(
-        &format!("region-like 18 vars, {} rows", rows.len()),
+        &format!(
+            "region-like 18 vars, {} rows{}",
+            rows.len(),
+            if shift { ", shifted" } else { "" }
+        ),
         exact,
         hinted,
         float_t,
@@ -102,7 +122,8 @@ fn region_like(rng: &mut Lcg, rows_count: usize) {
 /// One LP per row: maximise the row over the others (the redundancy test).
 fn redundancy_like(rng: &mut Lcg, m: usize) {
     let n = 11;
-    let rows = random_polytope(rng, n, m - n - 1, 3);
+    let base = random_polytope(rng, n, m - n - 1, 3);
+    let rows = shifted(rng, base);
     let others = |i: usize| -> Rows {
         rows.iter()
             .enumerate()
@@ -150,8 +171,8 @@ fn main() {
         "problem", "exact ms", "hinted ms", "float ms", "ratio", "h-ratio"
     );
     let mut rng = Lcg(20261214);
-    for rows in [200, 800] {
-        region_like(&mut rng, rows);
+    for (rows, shift) in [(200, false), (800, false), (200, true), (800, true)] {
+        region_like(&mut rng, rows, shift);
     }
     for m in [28, 36, 44] {
         redundancy_like(&mut rng, m);

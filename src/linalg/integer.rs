@@ -42,6 +42,39 @@ pub fn int_dot(a: &[BigInt], b: &[BigInt]) -> BigInt {
     acc
 }
 
+/// `v` as machine integers when every entry has magnitude below `2^bits` (`bits <= 63`).
+pub fn to_small(v: &[BigInt], bits: u32) -> Option<Vec<i64>> {
+    let limit = 1i64 << bits.min(62);
+    v.iter()
+        .map(|x| {
+            i64::try_from(x)
+                .ok()
+                .filter(|y| y.unsigned_abs() < limit.unsigned_abs())
+        })
+        .collect()
+}
+
+/// `v` as `i128` when every entry has magnitude below `2^bits` (`bits <= 126`).
+pub fn to_wide(v: &[BigInt], bits: u32) -> Option<Vec<i128>> {
+    let limit = 1u128 << bits.min(126);
+    v.iter()
+        .map(|x| i128::try_from(x).ok().filter(|y| y.unsigned_abs() < limit))
+        .collect()
+}
+
+/// How many bits a vector's entries may have so that [`wide_dot`] with rows of entries
+/// below `2^31` cannot overflow for `terms` terms.
+pub fn wide_bits(terms: usize) -> u32 {
+    let log = usize::BITS - terms.leading_zeros();
+    126u32.saturating_sub(31 + log)
+}
+
+/// The dot product of a row with entries below `2^31` and a vector with entries below
+/// `2^wide_bits(len)`: every product is below `2^(126 - log2 len)`, so the sum fits `i128`.
+pub fn wide_dot(row: &[i64], v: &[i128]) -> i128 {
+    row.iter().zip(v).map(|(&a, &b)| i128::from(a) * b).sum()
+}
+
 /// The result of fraction-free forward elimination: the matrix is in row echelon form, the
 /// first `pivots.len()` rows are nonzero with their leading entries in the columns `pivots`.
 #[derive(Clone, Debug)]
@@ -216,6 +249,21 @@ mod tests {
 
     fn ints(v: &[i64]) -> Vec<BigInt> {
         v.iter().map(|&x| BigInt::from(x)).collect()
+    }
+
+    #[test]
+    fn wide_dot_agrees_with_big_dot() {
+        let a = ints(&[(1 << 31) - 1, -((1 << 31) - 1), 7]);
+        let bits = wide_bits(3);
+        assert_eq!(bits, 126 - 31 - 2);
+        let big: BigInt = (BigInt::one() << bits) - 1;
+        let b = vec![big.clone(), -big, BigInt::from(-5)];
+        let (sa, sb) = (to_small(&a, 31).unwrap(), to_wide(&b, bits).unwrap());
+        assert_eq!(BigInt::from(wide_dot(&sa, &sb)), int_dot(&a, &b));
+        assert!(to_small(&ints(&[1 << 31]), 31).is_none());
+        assert!(to_small(&[BigInt::from(i64::MIN)], 62).is_none());
+        let too_big: BigInt = BigInt::one() << bits;
+        assert!(to_wide(&[too_big], bits).is_none());
     }
 
     #[test]

@@ -25,7 +25,9 @@
 //! minimises it from the vertex made of the starting basis plus the most violated row; at
 //! `t = 0` the basis without the row `-t <= 0` is a feasible basis of the original system.
 
-use crate::linalg::integer::{adjugate, independent_rows, int_dot};
+use crate::linalg::integer::{
+    adjugate, independent_rows, int_dot, to_small, to_wide, wide_bits, wide_dot,
+};
 use crate::num::Q;
 use num_bigint::BigInt;
 use num_traits::{One, Signed, Zero};
@@ -39,9 +41,38 @@ pub(crate) struct System {
     pub n: usize,
     pub rows: Vec<Vec<BigInt>>,
     pub rhs: Vec<BigInt>,
+    /// The rows as machine integers when every coefficient is below `2^31` (fast path).
+    small: Option<Vec<Vec<i64>>>,
 }
 
 impl System {
+    pub(crate) fn new(n: usize, rows: Vec<Vec<BigInt>>, rhs: Vec<BigInt>) -> System {
+        let small = rows.iter().map(|r| to_small(r, 31)).collect();
+        System {
+            n,
+            rows,
+            rhs,
+            small,
+        }
+    }
+
+    /// `a_k . v` for every real row not in `skip`, by the machine-integer path when the
+    /// numbers allow (`None` entries are skipped rows).
+    fn dots(&self, v: &[BigInt], skip: &[bool]) -> Vec<Option<BigInt>> {
+        let fast = self.small.as_ref().zip(to_wide(v, wide_bits(self.n)));
+        (0..self.m())
+            .map(|k| {
+                if skip.get(k).copied().unwrap_or(false) {
+                    return None;
+                }
+                Some(match &fast {
+                    Some((rows, vs)) => BigInt::from(wide_dot(&rows[k], vs)),
+                    None => int_dot(&self.rows[k], v),
+                })
+            })
+            .collect()
+    }
+
     fn m(&self) -> usize {
         self.rows.len()
     }
@@ -111,10 +142,10 @@ impl Vertex {
         };
         let x_num = v.x_numerators(sys);
         v.slack = sys
-            .rows
-            .iter()
+            .dots(&x_num, &[])
+            .into_iter()
             .zip(&sys.rhs)
-            .map(|(a, b)| b * &v.det - int_dot(a, &x_num))
+            .map(|(ax, b)| b * &v.det - ax.unwrap_or_default())
             .collect();
         Some(v)
     }
@@ -222,11 +253,11 @@ fn walk(sys: &System, c: &[BigInt], mut v: Vertex, stop_row: Option<usize>) -> W
         }
         // Direction d = -cols[p]: row basis[p] loosens, the other basis rows stay tight.
         let mut enter: Option<usize> = None;
-        for k in 0..m {
-            if in_basis[k] {
+        for (k, dot) in sys.dots(&v.cols[p], &in_basis).into_iter().enumerate() {
+            let Some(dot) = dot else {
                 continue;
-            }
-            let gk = -int_dot(&sys.rows[k], &v.cols[p]);
+            };
+            let gk = -dot;
             let positive = gk.is_positive();
             g[k] = gk;
             if !positive {
@@ -340,11 +371,7 @@ fn find_feasible(sys: &System, start: Vertex) -> Result<Vertex, Vec<(usize, Q)>>
         rows.push(row);
         rhs.push(sys.rhs[k].clone());
     }
-    let aux = System {
-        n: n + 1,
-        rows,
-        rhs,
-    };
+    let aux = System::new(n + 1, rows, rhs);
     let mut objective = vec![BigInt::zero(); n + 1];
     objective[n] = BigInt::from(-1);
     let mut basis: Vec<usize> = start.basis.iter().map(|k| k + 1).collect();

@@ -55,11 +55,8 @@ pub fn maximize_inequalities<R: LpRow>(c: &[Q], rows: &[R]) -> LpOutcome {
 pub fn maximize_inequalities_from<R: LpRow>(c: &[Q], rows: &[R], basis: &[usize]) -> LpOutcome {
     let n = c.len();
     let m = rows.len();
-    let mut sys = System {
-        n,
-        rows: Vec::with_capacity(m),
-        rhs: Vec::with_capacity(m),
-    };
+    let mut sys_rows = Vec::with_capacity(m);
+    let mut sys_rhs = Vec::with_capacity(m);
     // origin[i] = (row index, scale): system row i is scale * (row).
     let mut origin: Vec<(usize, Q)> = Vec::with_capacity(m);
     let mut position = vec![None; m];
@@ -79,12 +76,13 @@ pub fn maximize_inequalities_from<R: LpRow>(c: &[Q], rows: &[R], basis: &[usize]
             }
             continue;
         }
-        position[k] = Some(sys.rows.len());
-        sys.rows.push(ints);
-        sys.rhs.push(b);
+        position[k] = Some(sys_rows.len());
+        sys_rows.push(ints);
+        sys_rhs.push(b);
         origin.push((k, scale));
     }
-    let real_rows = sys.rows.len();
+    let real_rows = sys_rows.len();
+    let sys = System::new(n, sys_rows, sys_rhs);
     let (c_int, c_scale) = integer_row(c);
     let preferred: Vec<usize> = basis
         .iter()
