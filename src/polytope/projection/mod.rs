@@ -1,5 +1,6 @@
 //! Projection of an H-polytope onto a coordinate subspace (elimination of chosen variables),
-//! exactly, by Fourier-Motzkin or by the paper's (k+1)-tuple elimination.
+//! exactly, by Fourier-Motzkin, by the paper's (k+1)-tuple elimination, or by the paper's
+//! contour tracking (bounded polytopes with full-dimensional projections; see [`contour`]).
 //!
 //! Both methods return the same thing: the minimal description of the projection in the
 //! remaining variables (their order kept), in [`canonical_form`].
@@ -16,6 +17,7 @@
 //! - *Unbounded input*: nothing assumes boundedness (the projection cone theorem behind
 //!   both methods holds for every polyhedron), so the projection is still exact.
 
+pub mod contour;
 pub mod fourier_motzkin;
 pub mod tuple_elimination;
 
@@ -35,17 +37,21 @@ pub enum Method {
     /// The paper's section 3.2.1: all variables at once from `(k+1)`-tuples of rows with a
     /// positive dependency of their eliminated coefficients, then redundancy removal.
     Tuple,
+    /// The paper's section 3.2.2: walk the vertices of the apparent contour, collecting
+    /// support planes (bounded polytopes only; see [`contour`]).
+    Contour,
 }
 
 impl Method {
     /// Every method, in the order the CLI lists them.
-    pub const ALL: &'static [Method] = &[Method::FourierMotzkin, Method::Tuple];
+    pub const ALL: &'static [Method] = &[Method::FourierMotzkin, Method::Tuple, Method::Contour];
 
-    /// The short name the CLI uses (`fm`, `tuple`).
+    /// The short name the CLI uses (`fm`, `tuple`, `contour`).
     pub fn name(self) -> &'static str {
         match self {
             Method::FourierMotzkin => "fm",
             Method::Tuple => "tuple",
+            Method::Contour => "contour",
         }
     }
 }
@@ -100,6 +106,9 @@ pub enum ProjectionError {
         found: usize,
     },
     Redundancy(RedundancyError),
+    /// Contour tracking cannot project this input (unbounded, or a lower-dimensional
+    /// projection).
+    Contour(contour::ContourError),
 }
 
 impl fmt::Display for ProjectionError {
@@ -119,6 +128,7 @@ impl fmt::Display for ProjectionError {
                 found,
             } => write!(f, "row {row} has {found} coefficients, expected {expected}"),
             ProjectionError::Redundancy(e) => write!(f, "redundancy removal: {e}"),
+            ProjectionError::Contour(e) => write!(f, "contour tracking: {e}"),
         }
     }
 }
@@ -142,6 +152,7 @@ pub fn project(
     let mut projection = match method {
         Method::FourierMotzkin => fourier_motzkin::project(p, eliminate)?,
         Method::Tuple => tuple_elimination::project(p, eliminate)?,
+        Method::Contour => contour::project_contour(p, eliminate)?,
     };
     projection.stats.rows_in = p.inequalities.len();
     projection.stats.final_facets = projection.polytope.inequalities.len();
