@@ -89,7 +89,8 @@ pub struct Redundancy {
     /// A combination summing to `0 . x <= 0` whose rows are exactly the implicit equalities
     /// (so each is tight on the whole polytope); `None` when there are none.
     pub implicit: Option<Combination>,
-    /// A point of the polytope strictly inside every row that is not an implicit equality.
+    /// A point of the polytope strictly inside every kept row (so no kept row is an
+    /// implicit equality).
     pub interior: Vec<Q>,
     /// The redundant rows in the order they were removed: a redundant row's certificate
     /// cites only rows that are kept, implicit equalities, or removed after it.
@@ -786,7 +787,8 @@ pub fn verify_redundancy_certificate(
         return Err(bad(None, "interior point is not in the polytope"));
     }
     for (i, row) in p.inequalities.iter().enumerate() {
-        if !is_implicit(i) && !row.slack(z).is_positive() {
+        let kept = matches!(red.verdicts[i], RowVerdict::Kept { .. });
+        if kept && !row.slack(z).is_positive() {
             return Err(bad(
                 Some(i),
                 "interior point is not strictly inside this row",
