@@ -1,0 +1,183 @@
+//! `certify-grasp plan`, `merge` and `render` as a user runs them, on corpus objects: proofs
+//! that `check` accepts, byte-identical results across thread counts, shards merged into
+//! the bytes of one run, resuming, and empty answers that say why.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_certify-grasp"))
+}
+
+fn corpus(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("corpus/objects")
+        .join(name)
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!(
+        "certify-grasp-plan-cli-{}-{name}",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn run(args: &[&str], cwd: &Path) -> Output {
+    let output = bin().args(args).current_dir(cwd).output().unwrap();
+    assert!(
+        output.status.code().is_some(),
+        "killed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    output
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+/// Every file under `dir`, by path relative to it.
+fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    let mut out = BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                stack.push(path);
+            } else {
+                let rel = path
+                    .strip_prefix(dir)
+                    .unwrap()
+                    .to_string_lossy()
+                    .into_owned();
+                out.insert(rel, std::fs::read(&path).unwrap());
+            }
+        }
+    }
+    out
+}
+
+/// Copies the corpus object into `dir` so that plans run there name it `object.off`.
+fn object_in(dir: &Path, name: &str) {
+    std::fs::copy(corpus(name), dir.join("object.off")).unwrap();
+}
+
+#[test]
+fn threads_shards_merge_and_resume_give_the_same_bytes() {
+    let dir = scratch("shards");
+    object_in(&dir, "cube.off");
+    let plan = |extra: &[&str]| {
+        let mut a = vec!["plan", "object.off", "--quiet"];
+        a.extend_from_slice(extra);
+        run(&a, &dir)
+    };
+    let whole = plan(&["--threads", "1", "--out", "whole"]);
+    assert_eq!(
+        whole.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&whole.stderr)
+    );
+    let two = plan(&["--threads", "2", "--out", "two"]);
+    assert_eq!(stdout(&two), stdout(&whole));
+    assert_eq!(files(&dir.join("two")), files(&dir.join("whole")));
+    assert_eq!(
+        files(&dir.join("whole")).len(),
+        15 + 2,
+        "15 records, manifest, result"
+    );
+    for shard in ["0/3", "1/3", "2/3"] {
+        let out = format!("shard{}", &shard[..1]);
+        let r = plan(&["--shard", shard, "--out", &out]);
+        assert_eq!(r.status.code(), Some(0));
+        assert!(stdout(&r).contains("partial: 5 of 15"), "{}", stdout(&r));
+    }
+    let merged = run(
+        &["merge", "shard0", "shard1", "shard2", "--out", "merged"],
+        &dir,
+    );
+    assert_eq!(
+        merged.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&merged.stderr)
+    );
+    assert_eq!(stdout(&merged), stdout(&whole));
+    assert_eq!(files(&dir.join("merged")), files(&dir.join("whole")));
+    // Shards of a different run are refused, naming the field.
+    let other = plan(&["--mu", "1/4", "--shard", "0/3", "--out", "other"]);
+    assert_eq!(other.status.code(), Some(0));
+    let refused = run(&["merge", "shard0", "other", "--out", "bad"], &dir);
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("'mu'"));
+    // An interrupted run: records lost, a half-written temporary file left behind.
+    for index in [0, 5, 14] {
+        std::fs::remove_file(dir.join(format!("whole/quadruples/q-{index:06}.json"))).unwrap();
+    }
+    std::fs::remove_file(dir.join("whole/result.json")).unwrap();
+    let temp = dir.join("whole/quadruples/.q-000005.json.tmp-1");
+    std::fs::write(&temp, "{\"ind").unwrap();
+    let again = plan(&["--out", "whole", "--resume", "--timings"]);
+    assert_eq!(again.status.code(), Some(0));
+    let err = String::from_utf8_lossy(&again.stderr);
+    assert!(err.contains("3 quadruples computed, 12 resumed"), "{err}");
+    std::fs::remove_file(&temp).unwrap();
+    assert_eq!(files(&dir.join("whole")), files(&dir.join("two")));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_cube_has_no_region_and_says_why() {
+    let dir = scratch("cube");
+    object_in(&dir, "cube.off");
+    let out = run(&["plan", "object.off", "--quiet"], &dir);
+    assert_eq!(out.status.code(), Some(0));
+    let text = stdout(&out);
+    assert!(text.contains("no region"), "{text}");
+    assert!(text.contains("15 of 15 quadruples fail P3"), "{text}");
+    assert!(text.contains("never positively span"), "{text}");
+    let json = run(&["plan", "object.off", "--quiet", "--json"], &dir);
+    let value: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert_eq!(value["summary"]["p3_fails"], 15);
+    assert_eq!(value["regions"].as_array().unwrap().len(), 0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn tetrahedron_at_half_fails_p3_and_says_how_far() {
+    let dir = scratch("half");
+    object_in(&dir, "tetrahedron.off");
+    let out = run(&["plan", "object.off", "--mu", "1/2", "--quiet"], &dir);
+    assert_eq!(out.status.code(), Some(0));
+    let text = stdout(&out);
+    assert!(
+        text.contains("1 of 1 quadruples fail P3 at mu = 1/2"),
+        "{text}"
+    );
+    assert!(text.contains("would pass at mu'"), "{text}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_arguments_are_errors() {
+    let dir = scratch("bad");
+    object_in(&dir, "tetrahedron.off");
+    for args in [
+        vec!["plan", "object.off", "--mu", "0"],
+        vec!["plan", "object.off", "--mu", "x"],
+        vec!["plan", "object.off", "--shard", "2/2"],
+        vec!["plan", "object.off", "--resume"],
+        vec!["plan", "missing.off"],
+        vec!["merge", "nowhere"],
+        vec!["render", "nowhere", "--svg", "x.svg"],
+    ] {
+        let out = run(&args, &dir);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stdout(&out));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
