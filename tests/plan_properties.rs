@@ -1,0 +1,284 @@
+//! Laws of the planner on random convex polyhedra (hulls of random small-integer points,
+//! built by brute force over triples with exact plane tests): every reported box vertex
+//! has an exact equilibrium certificate that the independent checker accepts, and every
+//! box vertex lies in the exact P_s (some focus point works, by an LP of its own).
+
+use certify_grasp::grasp::faces::{load_object, object_from_polygons};
+use certify_grasp::linalg::Vec3;
+use certify_grasp::num::Q;
+use certify_grasp::polytope::projection::{project, Method};
+use certify_grasp::proof::writer::{region_proof, RegionInput};
+use certify_grasp::regions::box_lp::{build_region_lp, VertexRows, Weights};
+use certify_grasp::regions::pipeline::{
+    fix_grasp, is_feasible, pattern_polytope, plan_quadruple_p3, pyramids as pyramids_at,
+    PlanOptions,
+};
+use certify_grasp::regions::quadruples;
+use certify_grasp::regions::record::{planned_mu, QuadrupleRecord};
+use certify_grasp::regions::solve::{solve_region_lp, Hint};
+use proptest::prelude::*;
+use std::cmp::Ordering;
+
+/// The convex hull of integer points as polygons (vertex cycles wound counter-clockwise
+/// seen from outside), by brute force: every triple spans a candidate plane, kept when all
+/// points lie on one side; each face keeps only its extreme points.
+fn hull(points: &[[i64; 3]]) -> Option<(Vec<Vec3>, Vec<Vec<usize>>)> {
+    let p: Vec<Vec3> = points
+        .iter()
+        .map(|c| Vec3::from_ints(c[0], c[1], c[2]))
+        .collect();
+    let n = p.len();
+    let mut planes: Vec<(Vec3, Q)> = Vec::new();
+    for i in 0..n {
+        for j in i + 1..n {
+            for k in j + 1..n {
+                let normal = p[j].sub(&p[i]).cross(&p[k].sub(&p[i]));
+                if normal.is_zero() {
+                    continue;
+                }
+                let offset = normal.dot(&p[i]);
+                let sides: Vec<Ordering> = p.iter().map(|x| normal.dot(x).cmp(&offset)).collect();
+                let (outward, offset) = if sides.iter().all(|s| *s != Ordering::Greater) {
+                    (normal, offset)
+                } else if sides.iter().all(|s| *s != Ordering::Less) {
+                    (normal.neg(), -offset)
+                } else {
+                    continue;
+                };
+                let same = planes.iter().any(|(m, d)| {
+                    m.cross(&outward).is_zero() && m.dot(&outward).is_positive() && {
+                        // Same plane: the offsets scale with the normals.
+                        let ratio = m.dot(&outward) / m.dot(m);
+                        (d * &ratio) == offset
+                    }
+                });
+                if !same {
+                    planes.push((outward, offset));
+                }
+            }
+        }
+    }
+    if planes.len() < 4 {
+        return None;
+    }
+    let mut used: Vec<usize> = Vec::new();
+    let mut polygons = Vec::new();
+    for (normal, offset) in &planes {
+        let on: Vec<usize> = (0..n).filter(|&i| &normal.dot(&p[i]) == offset).collect();
+        let face = extreme_cycle(&p, &on, normal);
+        if face.len() < 3 {
+            return None;
+        }
+        used.extend(&face);
+        polygons.push(face);
+    }
+    used.sort();
+    used.dedup();
+    let position = |v: usize| used.iter().position(|&u| u == v).unwrap_or(0);
+    let vertices = used.iter().map(|&i| p[i].clone()).collect();
+    let polygons = polygons
+        .into_iter()
+        .map(|f| f.into_iter().map(position).collect())
+        .collect();
+    Some((vertices, polygons))
+}
+
+/// The extreme points among `on` (coplanar, outward normal `normal`) in counter-clockwise
+/// order seen from outside: a gift-wrapping walk with exact orientation tests.
+fn extreme_cycle(p: &[Vec3], on: &[usize], normal: &Vec3) -> Vec<usize> {
+    // Orientation of (a, b, c) seen from outside: sign of ((b - a) x (c - a)) . normal.
+    let orient = |a: usize, b: usize, c: usize| p[b].sub(&p[a]).cross(&p[c].sub(&p[a])).dot(normal);
+    let Some(&start) = on.iter().min_by(|&&a, &&b| p[a].0.cmp(&p[b].0)) else {
+        return Vec::new();
+    };
+    let mut cycle = vec![start];
+    let mut current = start;
+    loop {
+        let mut next: Option<usize> = None;
+        for &c in on {
+            if c == current {
+                continue;
+            }
+            next = match next {
+                None => Some(c),
+                Some(b) => {
+                    let o = orient(current, b, c);
+                    // Keep the candidate with every other point to its left; on ties keep
+                    // the farther one, so collinear points are skipped.
+                    let farther =
+                        p[c].sub(&p[current]).norm_squared() > p[b].sub(&p[current]).norm_squared();
+                    if o.is_negative() || (o.is_zero() && farther) {
+                        Some(c)
+                    } else {
+                        Some(b)
+                    }
+                }
+            };
+        }
+        let Some(n) = next else { break };
+        if n == start || cycle.len() > on.len() {
+            break;
+        }
+        cycle.push(n);
+        current = n;
+    }
+    cycle
+}
+
+fn options(mu: Q) -> PlanOptions {
+    PlanOptions {
+        mu,
+        cone: 4,
+        weights: Weights::default(),
+        method: Method::Tuple,
+        shrink_cone: true,
+        rows: VertexRows::Worst,
+        hint: Hint::Float,
+    }
+}
+
+/// The polyhedron as an OFF file.
+fn off_text(vertices: &[Vec3], polygons: &[Vec<usize>]) -> String {
+    let mut text = format!("OFF\n{} {} 0\n", vertices.len(), polygons.len());
+    for v in vertices {
+        text.push_str(&format!("{} {} {}\n", v.0[0], v.0[1], v.0[2]));
+    }
+    for p in polygons {
+        let ids: Vec<String> = p.iter().map(|i| i.to_string()).collect();
+        text.push_str(&format!("{} {}\n", p.len(), ids.join(" ")));
+    }
+    text
+}
+
+/// For the first quadruple that P3 admits (shrinking the cone if needed) and the pattern
+/// `++++`: plans the region; if there is one, checks its 256 vertices against the exact P_s
+/// by an LP in the focus point alone, and builds its proof with the proof writer, which runs
+/// the independent checker. Returns whether a region was checked.
+fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, TestCaseError> {
+    let fail = |e: String| TestCaseError::fail(e);
+    let object = load_object(path).map_err(|e| fail(e.to_string()))?;
+    let mu = Q::new(1, 2).unwrap();
+    let options = options(mu.clone());
+    for (index, faces) in quadruples(object.faces.len()).into_iter().enumerate() {
+        let planned = plan_quadruple_p3(&object, index as u64, faces, &options)
+            .map_err(|e| fail(e.to_string()))?;
+        let Ok((p3, pyramids)) = planned else {
+            continue;
+        };
+        let mu_used = planned_mu(
+            &QuadrupleRecord {
+                index: 0,
+                faces,
+                p3,
+                patterns: Vec::new(),
+            },
+            &mu,
+        )
+        .ok_or_else(|| fail("no planned mu".to_string()))?;
+        let signs = [1, 1, 1, 1];
+        let polytope = pattern_polytope(&object, &faces, &signs, &pyramids)
+            .map_err(|e| fail(e.to_string()))?;
+        if !is_feasible(&polytope) {
+            return Ok(false);
+        }
+        let projected =
+            project(&polytope, &[8, 9, 10], Method::Tuple).map_err(|e| fail(e.to_string()))?;
+        let face_refs = std::array::from_fn(|i| &object.faces[faces[i]]);
+        let lp = build_region_lp(
+            &projected.polytope,
+            face_refs,
+            &object.centre_of_mass,
+            &options.weights,
+            VertexRows::Worst,
+        )
+        .map_err(|e| fail(e.to_string()))?;
+        let solution = solve_region_lp(&lp, Hint::Float).map_err(|e| fail(e.to_string()))?;
+        if !solution.u.is_positive() {
+            return Ok(false);
+        }
+        let grasp_box = &solution.grasp_box;
+        prop_assert!(grasp_box.inside(&projected.polytope));
+        for vertex in 0..256 {
+            let fixed = fix_grasp(&polytope, &grasp_box.vertex(vertex));
+            prop_assert!(
+                is_feasible(&fixed),
+                "faces {:?} vertex {}: no focus point",
+                faces,
+                vertex
+            );
+        }
+        let bounds: [[Q; 4]; 4] = std::array::from_fn(|i| {
+            [
+                grasp_box.lower[2 * i].clone(),
+                grasp_box.upper[2 * i].clone(),
+                grasp_box.lower[2 * i + 1].clone(),
+                grasp_box.upper[2 * i + 1].clone(),
+            ]
+        });
+        let pyramids_mu =
+            pyramids_at(&object, &faces, &mu_used, 4).map_err(|e| fail(e.to_string()))?;
+        let object_path = path.to_string_lossy().into_owned();
+        let input = RegionInput {
+            object: &object,
+            object_path: &object_path,
+            object_bytes: bytes,
+            mu: &mu,
+            faces,
+            signs,
+            pyramids: std::array::from_fn(|i| &pyramids_mu[i]),
+            bounds,
+        };
+        region_proof(&input).map_err(|e| fail(format!("faces {faces:?}: {e}")))?;
+        return Ok(true);
+    }
+    Ok(false)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1))]
+
+    #[test]
+    fn every_box_vertex_of_random_hulls_is_certified(
+        points in proptest::collection::vec(proptest::array::uniform3(-3i64..=3), 5..8)
+    ) {
+        let Some((vertices, polygons)) = hull(&points) else {
+            return Ok(());
+        };
+        if object_from_polygons(vertices.clone(), polygons.clone()).is_err() {
+            return Ok(());
+        }
+        let path = std::env::temp_dir().join(format!(
+            "certify-grasp-hull-{}-{}.off",
+            std::process::id(),
+            points.iter().flatten().map(|c| (c + 3).to_string()).collect::<String>()
+        ));
+        let text = off_text(&vertices, &polygons);
+        std::fs::write(&path, &text).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let result = check_first_region(&path, text.as_bytes());
+        let _ = std::fs::remove_file(&path);
+        result?;
+    }
+}
+
+#[test]
+fn hull_of_a_cube_with_extra_points_has_six_square_faces() {
+    let mut points = Vec::new();
+    for x in [0, 2] {
+        for y in [0, 2] {
+            for z in [0, 2] {
+                points.push([x, y, z]);
+            }
+        }
+    }
+    // Face centres, edge midpoints and the centre are not hull vertices.
+    points.extend([[1, 1, 0], [1, 0, 0], [1, 1, 1], [2, 1, 1]]);
+    let (vertices, polygons) = hull(&points).unwrap();
+    assert_eq!(vertices.len(), 8);
+    assert_eq!(polygons.len(), 6);
+    assert!(polygons.iter().all(|f| f.len() == 4));
+    let object = object_from_polygons(vertices, polygons).unwrap();
+    assert_eq!(object.faces.len(), 6);
+    assert!(object.is_convex);
+    // Centre of mass of the cube [0,2]^3, by hand.
+    assert_eq!(object.centre_of_mass, Vec3::from_ints(1, 1, 1));
+}
