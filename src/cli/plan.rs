@@ -79,7 +79,7 @@ pub struct PlanArgs {
     #[arg(long)]
     pub json: bool,
     /// Projection method.
-    #[arg(long, value_enum, default_value_t = MethodArg::Tuple)]
+    #[arg(long, value_enum, default_value_t = MethodArg::Contour)]
     pub method: MethodArg,
     /// Where P3 fails at mu but holds for a smaller mu', plan with the largest such mu'.
     #[arg(long)]

@@ -6,6 +6,7 @@ pub mod compare;
 pub mod driver;
 pub mod float_pipeline;
 pub mod float_plan;
+pub mod focus_bound;
 pub mod output;
 pub mod pipeline;
 pub mod quadruples;

@@ -3,11 +3,12 @@
 //! representative grasp's focus point and forces.
 
 use super::box_lp::{build_region_lp, GraspBox, RegionLpError, VertexRows, Weights, GRASP_DIM};
+use super::focus_bound::bound_focus_point;
 use super::record::{
     sign_patterns, P3Record, PatternOutcome, PatternRecord, Point, QuadrupleRecord, RegionRecord,
     Signs,
 };
-use super::solve::{solve_region_lp, Hint, RegionSolveError};
+use super::solve::{solve_region_lp, Hint, RegionSolution, RegionSolveError};
 use crate::grasp::concurrent::{concurrent_grasp_polytope, ConcurrentError};
 use crate::grasp::friction::{inscribed_pyramid, FrictionError, Pyramid};
 use crate::grasp::p3::{p3_holds_with_normals, P3Result};
@@ -15,6 +16,7 @@ use crate::grasp::Object;
 use crate::linalg::Vec3;
 use crate::lp::{maximize_inequalities, LpOutcome};
 use crate::num::{Sign, Q};
+use crate::polytope::projection::contour::ContourError;
 use crate::polytope::projection::{project, Method, ProjectionError};
 use crate::polytope::{HPolytope, Inequality};
 use std::fmt;
@@ -256,6 +258,31 @@ pub fn exact_signs(signs: &Signs) -> [Sign; 4] {
     })
 }
 
+/// Q_s, the projection of P_s onto the grasp space, or `None` when Q_s is lower-dimensional
+/// (found by contour tracking; it then holds no region). Contour tracking needs a bounded
+/// polytope: when the focus point is unbounded it runs on P_s with the focus box of
+/// [`bound_focus_point`], which has the same projection.
+pub fn project_pattern(
+    polytope: &HPolytope,
+    method: Method,
+) -> Result<Option<HPolytope>, ProjectionError> {
+    const FOCUS: [usize; 3] = [8, 9, 10];
+    let outcome = match project(polytope, &FOCUS, method) {
+        Err(ProjectionError::Contour(ContourError::Unbounded)) => {
+            match bound_focus_point(polytope, GRASP_DIM) {
+                Some(bounded) => project(&bounded, &FOCUS, method),
+                None => return Err(ProjectionError::Contour(ContourError::Unbounded)),
+            }
+        }
+        other => other,
+    };
+    match outcome {
+        Ok(projection) => Ok(Some(projection.polytope)),
+        Err(ProjectionError::Contour(ContourError::LowerDimensional { .. })) => Ok(None),
+        Err(error) => Err(error),
+    }
+}
+
 /// P_s of a pattern.
 pub fn pattern_polytope(
     object: &Object,
@@ -293,14 +320,24 @@ fn plan_pattern(
         return Ok((record, stats));
     }
     let started = Instant::now();
-    let projected = project(&polytope, &[8, 9, 10], options.method)
-        .map_err(|error| PlanError::Projection {
+    let projected =
+        project_pattern(&polytope, options.method).map_err(|error| PlanError::Projection {
             faces: *faces,
             signs,
             error,
-        })?
-        .polytope;
+        })?;
     stats.projection = started.elapsed();
+    let Some(projected) = projected else {
+        // Q_s has no interior, so no box with positive sides fits in it.
+        let record = PatternRecord {
+            signs,
+            outcome: PatternOutcome::EmptyBox {
+                facets: 0,
+                vertex_rows: 0,
+            },
+        };
+        return Ok((record, stats));
+    };
     let face_refs: [&crate::grasp::Face; 4] = std::array::from_fn(|i| &object.faces[faces[i]]);
     let lp = build_region_lp(
         &projected,
@@ -317,11 +354,44 @@ fn plan_pattern(
     stats.facets = lp.facets;
     stats.vertex_rows = lp.vertex_rows;
     let started = Instant::now();
-    let solution = solve_region_lp(&lp, options.hint).map_err(|error| PlanError::Solve {
-        faces: *faces,
-        signs,
-        error,
-    })?;
+    let solve = |lp: &_| {
+        solve_region_lp(lp, options.hint).map_err(|error| PlanError::Solve {
+            faces: *faces,
+            signs,
+            error,
+        })
+    };
+    let mut solution = solve(&lp)?;
+    if !solution.u.is_positive() && options.weights.wv.is_positive() {
+        // The weighted optimum may sit at u = 0 (a centring penalty larger than any box's
+        // gain) although boxes with u > 0 exist: maximise u alone to decide, and report that
+        // box with its value under the requested weights.
+        let widest = Weights {
+            wu: Q::one(),
+            wv: Q::zero(),
+        };
+        let lp_u = build_region_lp(
+            &projected,
+            face_refs,
+            &object.centre_of_mass,
+            &widest,
+            options.rows,
+        )
+        .map_err(|error| PlanError::RegionLp {
+            faces: *faces,
+            signs,
+            error,
+        })?;
+        let widest_solution = solve(&lp_u)?;
+        if widest_solution.u.is_positive() {
+            let v = centre_offset(object, faces, &widest_solution.grasp_box);
+            solution = RegionSolution {
+                optimum: &options.weights.wu * &widest_solution.u - &options.weights.wv * &v,
+                v,
+                ..widest_solution
+            };
+        }
+    }
     stats.region_lp = started.elapsed();
     if !solution.u.is_positive() {
         let record = PatternRecord {
@@ -351,6 +421,18 @@ fn plan_pattern(
         outcome: PatternOutcome::Region(Box::new(region)),
     };
     Ok((record, stats))
+}
+
+/// `v = max_k |x_c,k - g_p,k|` of a box: `x_c` the mean of the four rectangle centres.
+fn centre_offset(object: &Object, faces: &[usize; 4], grasp_box: &GraspBox) -> Q {
+    let centre = grasp_box.centre();
+    let mut sum = Vec3::zero();
+    for (i, &face) in faces.iter().enumerate() {
+        sum = sum.add(&object.faces[face].point(&centre[2 * i], &centre[2 * i + 1]));
+    }
+    let mean = sum.scale(&(Q::one() / Q::from_int(4)));
+    let offset = mean.sub(&object.centre_of_mass);
+    offset.0.iter().map(Q::abs).max().unwrap_or_else(Q::zero)
 }
 
 /// The rows of an H-polytope as `<=` rows (each equality as two).
