@@ -5,7 +5,8 @@ use super::failure::{ensure, Failure, Item};
 use super::vector::{self as vec, V};
 use crate::num::Q;
 
-/// A verified pyramid: its edges and recomputed inward facet normals.
+/// A verified pyramid: its edges and recomputed inward facet normals, both scaled to
+/// primitive integer vectors (positive multiples: the same cone, faster predicates).
 pub struct Pyramid {
     pub edges: Vec<V>,
     pub facets: Vec<V>,
@@ -60,10 +61,10 @@ pub fn check(edges: &[V], normal: &V, mu: &Q, m: usize, face: usize) -> Result<P
                 })?;
             }
         }
-        facets.push(n);
+        facets.push(vec::primitive(&n));
     }
     Ok(Pyramid {
-        edges: edges.to_vec(),
+        edges: edges.iter().map(vec::primitive).collect(),
         facets,
     })
 }

@@ -52,3 +52,48 @@ pub fn det(a: &V, b: &V, c: &V) -> Q {
 pub fn show(a: &V) -> String {
     format!("({}, {}, {})", a[0], a[1], a[2])
 }
+
+/// The greatest common divisor of two integers (as rationals), by Euclid's algorithm.
+fn gcd(a: &Q, b: &Q) -> Q {
+    let (mut a, mut b) = (a.abs(), b.abs());
+    while let Some(inv) = b.recip() {
+        let r = &a - &b * Q::from_bigint((&a * &inv).floor());
+        a = b;
+        b = r;
+    }
+    a
+}
+
+/// The primitive integer vector with the direction of `a` (a positive multiple of it), or
+/// `a` itself if it is zero. Predicates on signs are unchanged and integer arithmetic is
+/// much faster than arithmetic on fractions.
+pub fn primitive(a: &V) -> V {
+    let denominators = a.iter().fold(Q::one(), |acc, x| {
+        let d = Q::from_bigint(x.denom().clone());
+        let g = gcd(&acc, &d);
+        match g.recip() {
+            Some(inv) => &acc * &d * inv,
+            None => acc,
+        }
+    });
+    let ints = scale(a, &denominators);
+    let g = gcd(&gcd(&ints[0], &ints[1]), &ints[2]);
+    match g.recip() {
+        Some(inv) => scale(&ints, &inv),
+        None => ints,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn primitive_vectors_are_coprime_integer_positive_multiples() {
+        let q = |n, d| Q::new(n, d).unwrap();
+        let a = [q(3, 4), q(-9, 10), q(0, 1)];
+        assert_eq!(primitive(&a), [q(5, 1), q(-6, 1), q(0, 1)]);
+        assert_eq!(primitive(&zero()), zero());
+        assert_eq!(gcd(&q(12, 1), &q(-18, 1)), q(6, 1));
+    }
+}

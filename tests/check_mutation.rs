@@ -1,0 +1,213 @@
+//! Laws of the checker on the golden proof:
+//! - changing any one rational of the proof makes the checker reject it, unless the changed
+//!   claim is still true, which is then confirmed independently of the checker (with the
+//!   geometry code: the corpus object's own faces, its cone and pyramid predicates, its P3,
+//!   and a direct recomputation of the forces and moments at every vertex);
+//! - a single vertex's certificate checks on its own.
+
+mod proof_support;
+
+use certify_grasp::check::{check_object_and_faces, check_one_vertex, check_proof};
+use certify_grasp::grasp::faces::load_object;
+use certify_grasp::grasp::friction::{pyramid_from_edges, strictly_inside_cone};
+use certify_grasp::grasp::p3::p3_holds;
+use certify_grasp::linalg::Vec3;
+use certify_grasp::num::Q;
+use certify_grasp::proof::types::{Point, RegionsProof};
+use certify_grasp::proof::{read_proof, Proof};
+use proof_support::*;
+use proptest::prelude::*;
+use serde_json::Value;
+use std::sync::OnceLock;
+
+fn v3(p: &Point) -> Vec3 {
+    Vec3::new(p[0].0.clone(), p[1].0.clone(), p[2].0.clone())
+}
+
+struct Fixture {
+    golden: RegionsProof,
+    value: Value,
+    object: Vec<u8>,
+    /// JSON pointers of every rational in the golden proof.
+    rationals: Vec<String>,
+}
+
+fn collect(value: &Value, pointer: &str, out: &mut Vec<String>) {
+    match value {
+        Value::Object(map) => {
+            for (k, v) in map {
+                if k != "sha256" && k != "path" && k != "claim" && k != "format" && k != "kind" {
+                    collect(v, &format!("{pointer}/{k}"), out);
+                }
+            }
+        }
+        Value::Array(items) => {
+            for (i, v) in items.iter().enumerate() {
+                collect(v, &format!("{pointer}/{i}"), out);
+            }
+        }
+        Value::String(_) => out.push(pointer.to_string()),
+        _ => {}
+    }
+}
+
+fn fixture() -> &'static Fixture {
+    static FIXTURE: OnceLock<Fixture> = OnceLock::new();
+    FIXTURE.get_or_init(|| {
+        let bytes = std::fs::read(repo(GOLDEN)).unwrap();
+        let value: Value = serde_json::from_slice(&bytes).unwrap();
+        let golden = match read_proof(&bytes).unwrap() {
+            Proof::Regions(p) => *p,
+            Proof::GraspVerdict(_) => unreachable!("the golden proof is a region proof"),
+        };
+        let mut rationals = Vec::new();
+        collect(&value, "", &mut rationals);
+        Fixture {
+            golden,
+            value,
+            object: std::fs::read(repo(OBJECT)).unwrap(),
+            rationals,
+        }
+    })
+}
+
+/// Confirms the claims of `proof` without the checker. Only the golden's pyramids and mu
+/// may differ (anything else changed and accepted counts as a false acceptance): the faces
+/// must be the corpus object's faces as the geometry code builds them, the pyramids
+/// strictly inside the cone of mu and convex, P3 must hold, and at every box vertex the
+/// lines of force must meet at the focus point with the direction in the (signed) pyramid,
+/// the forces strictly inside the friction cones, and force and moment sums zero.
+fn confirmed(proof: &RegionsProof, golden: &RegionsProof) -> bool {
+    let object = load_object(&repo(OBJECT)).unwrap();
+    if proof.object != golden.object || proof.regions.len() != 1 || proof.m != golden.m {
+        return false;
+    }
+    let (region, old) = (&proof.regions[0], &golden.regions[0]);
+    if (region.faces, region.signs, &region.rects, &region.claim)
+        != (old.faces, old.signs, &old.rects, &old.claim)
+    {
+        return false;
+    }
+    let mu = &proof.mu.0;
+    let mut pyramids = Vec::new();
+    for (record, old) in proof.faces.iter().zip(&golden.faces) {
+        let mut unchanged = record.clone();
+        unchanged.pyramid = old.pyramid.clone();
+        let Some(face) = object.faces.get(record.index) else {
+            return false;
+        };
+        if unchanged != *old || v3(&record.normal) != face.normal || v3(&record.u) != face.u {
+            return false;
+        }
+        let edges: Vec<Vec3> = record.pyramid.iter().map(v3).collect();
+        if edges.len() != proof.m
+            || !edges
+                .iter()
+                .all(|e| strictly_inside_cone(e, &face.normal, mu))
+        {
+            return false;
+        }
+        match pyramid_from_edges(&face.normal, edges) {
+            Ok(p) => pyramids.push(p),
+            Err(_) => return false,
+        }
+    }
+    let edges: Vec<&[Vec3]> = region
+        .faces
+        .iter()
+        .map(|&f| pyramids[f].edges.as_slice())
+        .collect();
+    if !p3_holds([edges[0], edges[1], edges[2], edges[3]]).holds() {
+        return false;
+    }
+    for (k, cert) in region.vertices.iter().enumerate() {
+        let focus = v3(&cert.focus);
+        let mut force = Vec3::zero();
+        let mut moment = Vec3::zero();
+        for i in 0..4 {
+            let face = &object.faces[region.faces[i]];
+            let r = &region.rects[i];
+            let a = &r.a[(k >> (2 * i)) & 1].0;
+            let b = &r.b[(k >> (2 * i + 1)) & 1].0;
+            let x = face.point(a, b);
+            let f = v3(&cert.forces[i]);
+            let w = focus
+                .sub(&x)
+                .scale(&Q::from_int(i64::from(region.signs[i])));
+            let on_line = f.cross(&w).is_zero() && f.dot(&w).is_positive();
+            if !on_line
+                || !pyramids[region.faces[i]].contains(&w)
+                || !strictly_inside_cone(&f, &face.normal, mu)
+            {
+                return false;
+            }
+            force = force.add(&f);
+            moment = moment.add(&x.cross(&f));
+        }
+        if !force.is_zero() || !moment.is_zero() {
+            return false;
+        }
+    }
+    true
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(40))]
+
+    #[test]
+    fn one_changed_number_is_rejected_or_still_true(
+        pick in any::<prop::sample::Index>(),
+        numer in prop_oneof![-3i64..=-1, 1i64..=3],
+        denom in prop_oneof![Just(1i64), Just(2), Just(7), Just(1000), Just(1_000_000)],
+    ) {
+        let fx = fixture();
+        let pointer = &fx.rationals[pick.index(fx.rationals.len())];
+        let mut value = fx.value.clone();
+        let slot = value.pointer_mut(pointer).unwrap();
+        let old: Q = slot.as_str().unwrap().parse().unwrap();
+        let new = &old + Q::new(numer, denom).unwrap();
+        *slot = Value::String(new.to_string());
+        let bytes = serde_json::to_vec(&value).unwrap();
+        let proof = read_proof(&bytes).unwrap();
+        let verdict = check_proof(&proof, Some(("tetrahedron.off", &fx.object)));
+        if verdict.is_ok() {
+            let Proof::Regions(p) = proof else { unreachable!() };
+            prop_assert!(confirmed(&p, &fx.golden), "accepted a false claim after changing {pointer} to {new}");
+        }
+    }
+}
+
+#[test]
+fn the_confirmation_accepts_the_golden_and_a_larger_mu() {
+    let fx = fixture();
+    assert!(confirmed(&fx.golden, &fx.golden));
+    let mut larger = fx.golden.clone();
+    larger.mu.0 = q(1, 2);
+    assert!(confirmed(&larger, &fx.golden));
+    assert!(check_proof(
+        &Proof::Regions(Box::new(larger)),
+        Some(("t.off", &fx.object))
+    )
+    .is_ok());
+    let mut smaller = fx.golden.clone();
+    smaller.mu.0 = q(1, 8);
+    assert!(!confirmed(&smaller, &fx.golden));
+}
+
+#[test]
+fn a_single_vertex_certificate_checks_on_its_own() {
+    let fx = fixture();
+    let verified = check_object_and_faces(&fx.golden, "tetrahedron.off", &fx.object).unwrap();
+    for k in [0, 1, 100, 255] {
+        check_one_vertex(&fx.golden, &verified, 0, k).unwrap();
+    }
+    let mut broken = fx.golden.clone();
+    let f = &mut broken.regions[0].vertices[100].forces[2];
+    f[0].0 = &f[0].0 * Q::from_int(3);
+    let err = check_one_vertex(&broken, &verified, 0, 100).unwrap_err();
+    assert!(
+        err.to_string().starts_with("region 0, vertex 100: force 2"),
+        "{err}"
+    );
+    check_one_vertex(&broken, &verified, 0, 99).unwrap();
+}
