@@ -229,12 +229,15 @@ impl System {
     }
 }
 
-/// A vertex `x / den` of P (`den > 0`, the whole vector primitive) with its tight rows.
+/// A vertex `x / den` of P (`den > 0`, the whole vector primitive) with its tight rows and,
+/// when it was reached along a ray of a simplicial cone, that cone pivoted (a starting cone
+/// for the tangent cone here, saving an inversion).
 #[derive(Clone, Debug)]
 struct Vertex {
     x: Vec<BigInt>,
     den: BigInt,
     tight: Bits,
+    seed: Option<cone::Seed>,
 }
 
 /// A vertical half-space `coeffs . x_F <= rhs` (primitive) and the visited vertices on it.
@@ -314,7 +317,7 @@ impl<'a> Tracker<'a> {
         p
     }
 
-    fn visit(&mut self, v: Vertex) -> Result<(), ContourError> {
+    fn visit(&mut self, mut v: Vertex) -> Result<(), ContourError> {
         self.vertices += 1;
         let id = u32::try_from(self.projected.len())
             .map_err(|_| ContourError::Internal("too many vertices"))?;
@@ -329,13 +332,26 @@ impl<'a> Tracker<'a> {
         if supports.is_empty() {
             return Ok(());
         }
-        let rays = cone::tangent_rays(&self.sys.rows, &v.tight, self.sys.n())
-            .ok_or(ContourError::Internal("a visited point is not a vertex"))?;
+        let (seed, rays) =
+            cone::tangent_rays(&self.sys.rows, &v.tight, self.sys.n(), v.seed.take())
+                .ok_or(ContourError::Internal("a visited point is not a vertex"))?;
         let slacks = self.sys.slacks(&v);
         for ray in rays {
             if supports.iter().any(|(s, _)| s.is_subset(&ray.zero)) {
                 self.directed_edges += 1;
-                let w = self.shoot(&v, &slacks, &ray)?;
+                let (mut w, entering, alpha) = self.shoot(&v, &slacks, &ray)?;
+                if self.seen.contains(&w.tight) {
+                    continue;
+                }
+                if let Some(leaving) = ray.origin {
+                    w.seed = Some(cone::pivot(
+                        &self.sys.rows,
+                        &seed,
+                        leaving,
+                        entering,
+                        &alpha,
+                    ));
+                }
                 self.push(w);
             }
         }
@@ -411,13 +427,14 @@ impl<'a> Tracker<'a> {
         result
     }
 
-    /// Follows the edge from `v` along `ray` to its other end.
+    /// Follows the edge from `v` along `ray` to its other end; also returns the first
+    /// blocking row and its rate `a . ray`.
     fn shoot(
         &self,
         v: &Vertex,
         slacks: &[BigInt],
         ray: &cone::Ray,
-    ) -> Result<Vertex, ContourError> {
+    ) -> Result<(Vertex, usize, BigInt), ContourError> {
         let sys = self.sys;
         let mut best: Option<(usize, BigInt)> = None;
         let mut rates: Vec<(usize, BigInt)> = Vec::new();
@@ -455,7 +472,16 @@ impl<'a> Tracker<'a> {
         x.push(&v.den * &rate_j);
         make_primitive(&mut x);
         let den = x.pop().ok_or(ContourError::Internal("empty vertex"))?;
-        Ok(Vertex { x, den, tight })
+        Ok((
+            Vertex {
+                x,
+                den,
+                tight,
+                seed: None,
+            },
+            j,
+            rate_j,
+        ))
     }
 }
 

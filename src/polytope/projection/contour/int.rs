@@ -184,10 +184,11 @@ fn gcd_i128(a: i128, b: i128) -> i128 {
     i128::try_from(a).unwrap_or(1)
 }
 
-/// The columns of `-B^{-1}` (each made primitive) for a non-singular square `B`: the extreme
-/// rays of the simplicial cone `{ y : B y <= 0 }`, ray `j` leaving row `j` and keeping the
-/// others tight. `None` when `B` is singular.
-pub fn simplicial_rays(b: &[Vec<BigInt>]) -> Option<Vec<Vec<BigInt>>> {
+/// The columns of `-D B^{-1}` for a non-singular square `B`, with `D = |det B|`: integer
+/// vectors (the adjugate's columns, up to sign), the extreme rays of the simplicial cone
+/// `{ y : B y <= 0 }`, ray `j` leaving row `j` (`b_j . ray_j = -D`) and keeping the others
+/// tight. Returns `(rays, D)`, or `None` when `B` is singular.
+pub fn simplicial_rays(b: &[Vec<BigInt>]) -> Option<(Vec<Vec<BigInt>>, BigInt)> {
     let d = b.len();
     let augmented: Vec<Vec<BigInt>> = b
         .iter()
@@ -208,25 +209,24 @@ pub fn simplicial_rays(b: &[Vec<BigInt>]) -> Option<Vec<Vec<BigInt>>> {
     if reduced.pivots.len() != d || reduced.pivots.iter().enumerate().any(|(i, &c)| i != c) {
         return None;
     }
-    // Left block is p I, right block is p B^{-1}.
+    // Left block is p I with p = +-det B, right block is p B^{-1}.
     let negate = reduced.pivot_value.is_positive();
-    let mut rays = Vec::with_capacity(d);
-    for j in 0..d {
-        let mut ray: Vec<BigInt> = reduced
-            .rows
-            .iter()
-            .map(|row| {
-                if negate {
-                    -row[d + j].clone()
-                } else {
-                    row[d + j].clone()
-                }
-            })
-            .collect();
-        make_primitive(&mut ray);
-        rays.push(ray);
-    }
-    Some(rays)
+    let rays = (0..d)
+        .map(|j| {
+            reduced
+                .rows
+                .iter()
+                .map(|row| {
+                    if negate {
+                        -row[d + j].clone()
+                    } else {
+                        row[d + j].clone()
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    Some((rays, reduced.pivot_value.abs()))
 }
 
 /// An incrementally built echelon basis of the span of integer vectors.
@@ -326,12 +326,13 @@ mod tests {
     #[test]
     fn simplicial_rays_invert() {
         let b = big(&[&[2, 1, 0], &[0, 1, 0], &[1, 0, 3]]);
-        let rays = simplicial_rays(&b).unwrap();
+        let (rays, scale) = simplicial_rays(&b).unwrap();
+        assert_eq!(scale, BigInt::from(6));
         for (j, ray) in rays.iter().enumerate() {
             for (i, row) in b.iter().enumerate() {
                 let value = dot(row, ray);
                 if i == j {
-                    assert!(value.is_negative());
+                    assert_eq!(value, -scale.clone());
                 } else {
                     assert!(value.is_zero());
                 }

@@ -140,7 +140,12 @@ fn purify(
         let (slacks, tight) = tight_rows(sys, &x, &den)?;
         let rows: Vec<Vec<BigInt>> = tight.iter().map(|i| sys.rows[i].clone()).collect();
         let Some(mut direction) = null_direction(rows, sys.d) else {
-            return Ok(Vertex { x, den, tight });
+            return Ok(Vertex {
+                x,
+                den,
+                tight,
+                seed: None,
+            });
         };
         if dot(objective, &direction).is_negative() {
             direction.iter_mut().for_each(|y| *y = -y.clone());
@@ -188,7 +193,7 @@ fn null_direction(rows: Vec<Vec<BigInt>>, d: usize) -> Option<Vec<BigInt>> {
 /// Walks edges of P that raise the objective until none does: the vertex is then optimal.
 fn improve(sys: &System, objective: &[BigInt], mut v: Vertex) -> Result<Vertex, ContourError> {
     loop {
-        let rays = tangent_rays(&sys.rows, &v.tight, sys.n())
+        let (_, rays) = tangent_rays(&sys.rows, &v.tight, sys.n(), None)
             .ok_or(ContourError::Internal("purified point is not a vertex"))?;
         let Some(ray) = rays
             .iter()
@@ -200,6 +205,11 @@ fn improve(sys: &System, objective: &[BigInt], mut v: Vertex) -> Result<Vertex, 
         let (x, den) =
             step(sys, &v.x, &v.den, &slacks, &ray.direction).ok_or(ContourError::Unbounded)?;
         let (_, tight) = tight_rows(sys, &x, &den)?;
-        v = Vertex { x, den, tight };
+        v = Vertex {
+            x,
+            den,
+            tight,
+            seed: None,
+        };
     }
 }
