@@ -18,6 +18,8 @@ pub enum MethodArg {
     Fm,
     /// The paper's (k+1)-tuple Gaussian elimination, then redundancy removal.
     Tuple,
+    /// The paper's contour tracking (bounded input, full-dimensional projection).
+    Contour,
 }
 
 impl From<MethodArg> for Method {
@@ -25,6 +27,7 @@ impl From<MethodArg> for Method {
         match m {
             MethodArg::Fm => Method::FourierMotzkin,
             MethodArg::Tuple => Method::Tuple,
+            MethodArg::Contour => Method::Contour,
         }
     }
 }
