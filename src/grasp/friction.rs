@@ -13,7 +13,9 @@ use crate::num::{Sign, Q};
 use num_bigint::BigInt;
 use num_traits::ToPrimitive;
 use std::cmp::Ordering;
+use std::collections::BTreeMap;
 use std::fmt;
+use std::sync::{Mutex, OnceLock};
 
 /// The relative precision at which pyramid radii are rounded down: `r >= (1 - 1/1000) r_max`.
 pub const RADIUS_PRECISION: i64 = 1000;
@@ -101,9 +103,47 @@ pub fn inscribed_pyramid(face: &Face, mu: &Q, m: usize) -> Result<Pyramid, Frict
     inscribed_pyramid_about(&face.normal, &face.u, mu, m)
 }
 
+/// The key of a memoised pyramid: normal, first tangent, mu and number of sides.
+type PyramidKey = (Vec3, Vec3, Q, usize);
+
+/// Entries kept by the pyramid memo before it is emptied (a plan of one object asks for a
+/// few pyramids per face and bisection step, the same ones for every quadruple).
+const MEMO_CAPACITY: usize = 1 << 14;
+
+/// Memoised pyramids: the construction is a pure function of its arguments, and the P3
+/// stage of a plan asks for the same pyramids once per face quadruple and bisection step.
+fn pyramid_memo() -> &'static Mutex<BTreeMap<PyramidKey, Result<Pyramid, FrictionError>>> {
+    static MEMO: OnceLock<Mutex<BTreeMap<PyramidKey, Result<Pyramid, FrictionError>>>> =
+        OnceLock::new();
+    MEMO.get_or_init(|| Mutex::new(BTreeMap::new()))
+}
+
 /// The inscribed `m`-sided pyramid about `normal`, with first tangent `t1`
 /// (projected onto the plane orthogonal to `normal` if needed).
 pub fn inscribed_pyramid_about(
+    normal: &Vec3,
+    t1: &Vec3,
+    mu: &Q,
+    m: usize,
+) -> Result<Pyramid, FrictionError> {
+    let key = (normal.clone(), t1.clone(), mu.clone(), m);
+    if let Ok(memo) = pyramid_memo().lock() {
+        if let Some(found) = memo.get(&key) {
+            return found.clone();
+        }
+    }
+    let built = build_inscribed_pyramid(normal, t1, mu, m);
+    if let Ok(mut memo) = pyramid_memo().lock() {
+        if memo.len() >= MEMO_CAPACITY {
+            memo.clear();
+        }
+        memo.insert(key, built.clone());
+    }
+    built
+}
+
+/// The construction behind [`inscribed_pyramid_about`].
+fn build_inscribed_pyramid(
     normal: &Vec3,
     t1: &Vec3,
     mu: &Q,

@@ -12,6 +12,9 @@ use super::friction::{inscribed_pyramid, FrictionError, Pyramid};
 use super::object::Object;
 use crate::linalg::Vec3;
 use crate::num::{Sign, Q};
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::One;
 use std::fmt;
 
 /// The answer of a P3 test.
@@ -105,6 +108,80 @@ pub fn positively_span(u: [&Vec3; 4]) -> Result<Sign, P3Reason> {
     Ok(sign)
 }
 
+/// A positive multiple of `v` with integer coordinates (`v` times the least common multiple
+/// of its denominators): the signs of determinants are unchanged, and integer determinants
+/// need no gcd reductions.
+fn integer_direction(v: &Vec3) -> [BigInt; 3] {
+    let scale = v.0.iter().fold(BigInt::one(), |acc, c| acc.lcm(c.denom()));
+    std::array::from_fn(|k| v.0[k].numer() * (&scale / v.0[k].denom()))
+}
+
+fn integer_cross(a: &[BigInt; 3], b: &[BigInt; 3]) -> [BigInt; 3] {
+    [
+        &a[1] * &b[2] - &a[2] * &b[1],
+        &a[2] * &b[0] - &a[0] * &b[2],
+        &a[0] * &b[1] - &a[1] * &b[0],
+    ]
+}
+
+fn integer_dot_sign(a: &[BigInt; 3], b: &[BigInt; 3]) -> Sign {
+    let d = &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2];
+    Sign::from_ordering(d.sign().cmp(&num_bigint::Sign::NoSign))
+}
+
+/// The sign of `det(a, b, c)` when it is the same non-zero sign for every choice of one
+/// vector from each set, else `None`.
+fn constant_determinant_sign(
+    a: &[[BigInt; 3]],
+    b: &[[BigInt; 3]],
+    c: &[[BigInt; 3]],
+) -> Option<Sign> {
+    let crosses: Vec<[BigInt; 3]> = b
+        .iter()
+        .flat_map(|y| c.iter().map(move |z| integer_cross(y, z)))
+        .collect();
+    let mut common = None;
+    for x in a {
+        for cross in &crosses {
+            let sign = integer_dot_sign(x, cross);
+            if sign == Sign::Zero || common.is_some_and(|s| s != sign) {
+                return None;
+            }
+            common = Some(sign);
+        }
+    }
+    common
+}
+
+/// P3 as a yes/no answer, with `4 m^3` determinants instead of `4 m^4`: cofactor
+/// `lambda_i` does not depend on the edge chosen in pyramid `i`, so every one of the `m^4`
+/// choices has four non-zero cofactors of one common sign iff each `lambda_i` keeps one
+/// non-zero sign over the `m^3` choices of the other three edges and the four signs agree.
+/// `Some(sign)` (the common sign) iff P3 holds.
+pub fn p3_sign(edges: [&[Vec3]; 4]) -> Option<Sign> {
+    if edges.iter().any(|e| e.is_empty()) {
+        return None;
+    }
+    let integer: Vec<Vec<[BigInt; 3]>> = edges
+        .iter()
+        .map(|e| e.iter().map(integer_direction).collect())
+        .collect();
+    let mut common: Option<Sign> = None;
+    for i in 0..4 {
+        let others: Vec<&[[BigInt; 3]]> = (0..4)
+            .filter(|&j| j != i)
+            .map(|j| integer[j].as_slice())
+            .collect();
+        let det = constant_determinant_sign(others[0], others[1], others[2])?;
+        let lambda = if i % 2 == 0 { det } else { det.flip() };
+        if common.is_some_and(|s| s != lambda) {
+            return None;
+        }
+        common = Some(lambda);
+    }
+    common
+}
+
 /// P3 for four pyramids given by their edges: all m^4 edge choices must positively span R^3.
 pub fn p3_holds(edges: [&[Vec3]; 4]) -> P3Result {
     if let Some(pyramid) = edges.iter().position(|e| e.is_empty()) {
@@ -114,6 +191,10 @@ pub fn p3_holds(edges: [&[Vec3]; 4]) -> P3Result {
             reason: P3Reason::EmptyPyramid { pyramid },
         });
     }
+    if let Some(sign) = p3_sign(edges) {
+        return P3Result::Holds { sign };
+    }
+    // P3 fails: find the first failing choice to report, by the m^4 loop.
     let mut common = None;
     for (i, e0) in edges[0].iter().enumerate() {
         for (j, e1) in edges[1].iter().enumerate() {
@@ -283,15 +364,35 @@ pub fn largest_p3_mu(
     if !precision.is_positive() {
         return Err(P3Error::NonPositivePrecision(precision.clone()));
     }
+    let count = object.faces.len();
+    let mut chosen = Vec::with_capacity(4);
+    for face in faces {
+        chosen.push(
+            object
+                .faces
+                .get(face)
+                .ok_or(P3Error::NoSuchFace { face, count })?,
+        );
+    }
+    if positively_span([
+        &chosen[0].normal,
+        &chosen[1].normal,
+        &chosen[2].normal,
+        &chosen[3].normal,
+    ])
+    .is_err()
+    {
+        return Ok(None);
+    }
     let holds = |mu: &Q| -> Result<Option<bool>, P3Error> {
-        match p3_of_faces(object, faces, mu, m)? {
-            P3Result::Holds { .. } => Ok(Some(true)),
-            P3Result::Fails(P3Failure {
-                reason: P3Reason::NormalsDoNotSpan,
-                ..
-            }) => Ok(None),
-            P3Result::Fails(_) => Ok(Some(false)),
+        let mut pyramids = Vec::with_capacity(4);
+        for (&face, f) in faces.iter().zip(&chosen) {
+            pyramids.push(
+                inscribed_pyramid(f, mu, m).map_err(|error| P3Error::Friction { face, error })?,
+            );
         }
+        let edges: [&[Vec3]; 4] = std::array::from_fn(|i| pyramids[i].edges.as_slice());
+        Ok(Some(p3_sign(edges).is_some()))
     };
     match holds(mu)? {
         None => return Ok(None),
@@ -368,6 +469,63 @@ mod tests {
         }
         assert!(p3_holds([&a, &b, &c, &d[..1]]).holds());
         assert!(!p3_holds([&a, &b, &c, &[]]).holds());
+    }
+
+    /// The m^3 shortcut against the definition (every one of the m^4 choices positively
+    /// spans), on pseudo-random small edge sets with rational scalings, many of them
+    /// degenerate (zero and opposite cofactors).
+    #[test]
+    fn p3_sign_agrees_with_every_edge_choice() {
+        let mut state = 12345u64;
+        let mut next = |range: i64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 33) as i64).rem_euclid(2 * range + 1) - range
+        };
+        let (mut holds, mut fails) = (0, 0);
+        for trial in 0..400 {
+            let centres = [v(1, 0, 0), v(0, 1, 0), v(0, 0, 1), v(-1, -1, -1)];
+            let spread = if trial % 2 == 0 { 1 } else { 3 };
+            let sets: Vec<Vec<Vec3>> = centres
+                .iter()
+                .map(|c| {
+                    (0..1 + trial % 3)
+                        .map(|_| {
+                            let w = Q::new(next(4).abs() + 1, next(4).abs() + 1).unwrap();
+                            c.scale(&Q::from_int(4))
+                                .add(&v(next(spread), next(spread), next(spread)))
+                                .scale(&w)
+                        })
+                        .collect()
+                })
+                .collect();
+            let edges: [&[Vec3]; 4] = std::array::from_fn(|i| sets[i].as_slice());
+            let mut common = None;
+            let mut every = true;
+            for e0 in edges[0] {
+                for e1 in edges[1] {
+                    for e2 in edges[2] {
+                        for e3 in edges[3] {
+                            match positively_span([e0, e1, e2, e3]) {
+                                Ok(s) if common.is_none() || common == Some(s) => common = Some(s),
+                                _ => every = false,
+                            }
+                        }
+                    }
+                }
+            }
+            let expected = if every { common } else { None };
+            assert_eq!(p3_sign(edges), expected, "trial {trial}: {sets:?}");
+            assert_eq!(p3_holds(edges).holds(), every, "trial {trial}");
+            if every {
+                holds += 1;
+            } else {
+                fails += 1;
+            }
+        }
+        // Both answers occur, so the comparison tests something either way.
+        assert!(holds > 20 && fails > 20, "{holds} hold, {fails} fail");
     }
 
     /// Four of the six axis directions omit two. If the omitted pair is +-d, the four lie in
