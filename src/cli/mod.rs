@@ -9,6 +9,7 @@ pub mod faces;
 pub mod fc;
 pub mod merge;
 pub mod oracle;
+pub mod oracle_regions;
 pub mod plan;
 pub mod polytope;
 pub mod project;

@@ -3,7 +3,7 @@
 //! confusion table (claimed x exact).
 //!
 //! Exit codes: 0 every claim agrees with the exact verdict, 1 some claim disagrees,
-//! 2 bad input.
+//! 2 bad input. With `--regions`, the claims are about boxes (`oracle_regions`).
 
 use super::fc::{grasp_from_value, parse_json, read_text, ContactFileError};
 use super::{CliResult, Outcome};
@@ -17,6 +17,9 @@ use std::path::{Path, PathBuf};
 pub struct OracleArgs {
     /// Claims file about single grasps (JSON, see docs/FORMATS.md).
     pub input: Option<PathBuf>,
+    /// Claims file about regions (boxes) instead: each is decided at its 256 vertices.
+    #[arg(long, value_name = "CLAIMS", conflicts_with = "input")]
+    pub regions: Option<PathBuf>,
     /// Print the result as JSON.
     #[arg(long)]
     pub json: bool,
@@ -48,6 +51,9 @@ impl Judged {
 }
 
 pub fn run(args: OracleArgs) -> CliResult {
+    if let Some(regions) = &args.regions {
+        return super::oracle_regions::run(regions, args.json);
+    }
     let Some(input) = &args.input else {
         return Err("give a claims file (see docs/FORMATS.md)".into());
     };

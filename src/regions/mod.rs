@@ -2,6 +2,7 @@
 //! planning pipeline over all face quadruples.
 
 pub mod box_lp;
+pub mod claim;
 pub mod compare;
 pub mod driver;
 pub mod float_pipeline;
