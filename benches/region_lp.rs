@@ -11,8 +11,11 @@ use certify_grasp::regions::float_plan::{float_maximise, FloatLp, FloatRow};
 use certify_grasp::regions::pipeline::{is_feasible, pattern_polytope, pyramids};
 use certify_grasp::regions::record::{sign_patterns, signs_text};
 use certify_grasp::regions::solve::{solve_region_lp, Hint};
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, Zero};
 use std::path::Path;
-use std::process::Command;
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 /// Median wall-clock time of `runs` calls.
@@ -40,53 +43,177 @@ fn float_rows(lp: &RegionLp) -> (Vec<f64>, Vec<FloatRow>) {
     (lp.objective.iter().map(Q::to_f64).collect(), rows)
 }
 
-/// The LP in CPLEX LP format (coefficients rounded to 17 significant digits).
-fn cplex_lp(lp: &RegionLp) -> String {
-    let term = |c: f64, j: usize| {
-        format!(
-            " {} {:.17e} x{}",
-            if c < 0.0 { "-" } else { "+" },
-            c.abs(),
-            j
-        )
-    };
-    let mut text = String::from("Maximize\n obj:");
-    for (j, c) in lp.objective.iter().enumerate() {
+/// The largest integer every f64 holds exactly: glpsol reads numbers as doubles.
+const EXACT_IN_F64: i64 = 1 << 53;
+
+/// A positive multiple of the row `coeffs . x <= rhs` with coprime integer entries, and
+/// whether every entry is exact as an f64 (then glpsol reads exactly this row).
+fn integer_row(coeffs: &[Q], rhs: &Q) -> (Vec<BigInt>, BigInt, bool) {
+    let scale = coeffs
+        .iter()
+        .chain(std::iter::once(rhs))
+        .fold(BigInt::one(), |acc, c| acc.lcm(c.denom()));
+    let scaled: Vec<BigInt> = coeffs
+        .iter()
+        .chain(std::iter::once(rhs))
+        .map(|c| c.numer() * (&scale / c.denom()))
+        .collect();
+    let gcd = scaled
+        .iter()
+        .fold(BigInt::zero(), |acc, c| acc.gcd(c))
+        .max(BigInt::one());
+    let mut scaled: Vec<BigInt> = scaled.into_iter().map(|c| c / &gcd).collect();
+    let limit = BigInt::from(EXACT_IN_F64);
+    let exact = scaled.iter().all(|c| c.abs() <= limit);
+    let rhs = scaled.pop().unwrap_or_default();
+    (scaled, rhs, exact)
+}
+
+/// One linear form in CPLEX LP syntax with integer coefficients.
+fn lp_terms(coeffs: &[BigInt]) -> String {
+    let mut text = String::new();
+    for (j, c) in coeffs.iter().enumerate() {
         if !c.is_zero() {
-            text.push_str(&term(c.to_f64(), j));
+            let sign = if c.is_negative() { "-" } else { "+" };
+            text.push_str(&format!(" {sign} {} x{j}", c.abs()));
         }
     }
-    text.push_str("\nSubject To\n");
+    text
+}
+
+/// The region LP in CPLEX LP format, every row (and the objective) scaled to coprime
+/// integers: the same rows and the same optimal points, the objective value multiplied by
+/// the returned factor. `exact` says whether glpsol reads every number exactly.
+struct LpFile {
+    text: String,
+    objective_scale: Q,
+    exact: bool,
+}
+
+fn cplex_lp(lp: &RegionLp) -> LpFile {
+    let (objective, _, mut exact) = integer_row(&lp.objective, &Q::zero());
+    let objective_scale = lp
+        .objective
+        .iter()
+        .zip(&objective)
+        .find(|(q, _)| !q.is_zero())
+        .map(|(q, n)| Q::from_bigint(n.clone()) / q)
+        .unwrap_or_else(Q::one);
+    let mut text = format!("Maximize\n obj:{}\nSubject To\n", lp_terms(&objective));
     for (k, row) in lp.rows.iter().enumerate() {
-        text.push_str(&format!(" r{k}:"));
-        for (j, c) in row.coeffs.iter().enumerate() {
-            if !c.is_zero() {
-                text.push_str(&term(c.to_f64(), j));
-            }
-        }
-        text.push_str(&format!(" <= {:.17e}\n", row.rhs.to_f64()));
+        let (coeffs, rhs, row_exact) = integer_row(&row.coeffs, &row.rhs);
+        exact &= row_exact;
+        text.push_str(&format!(" r{k}:{} <= {rhs}\n", lp_terms(&coeffs)));
     }
     text.push_str("Bounds\n");
     for j in 0..lp.objective.len() {
         text.push_str(&format!(" x{j} free\n"));
     }
     text.push_str("End\n");
-    text
+    LpFile {
+        text,
+        objective_scale,
+        exact,
+    }
 }
 
-fn glpsol(file: &Path, exact: bool) -> Option<Duration> {
+/// glpsol runs longer than this are stopped (its exact simplex on the 15,000-row LP).
+const GLPSOL_LIMIT: Duration = Duration::from_secs(60);
+
+/// One glpsol run: wall time and the optimum it printed (`None` if absent), or that it was
+/// stopped at [`GLPSOL_LIMIT`].
+struct GlpsolRun {
+    wall: Duration,
+    objective: Option<f64>,
+    stopped: bool,
+}
+
+fn glpsol(file: &Path, mode: &str) -> Option<GlpsolRun> {
+    let solution = file.with_extension(format!("{}.sol", mode.trim_start_matches('-')));
+    let _ = std::fs::remove_file(&solution);
     let mut command = Command::new("glpsol");
-    command.arg("--lp").arg(file);
-    if exact {
-        command.arg("--exact");
+    command
+        .arg("--lp")
+        .arg(file)
+        .arg("-o")
+        .arg(&solution)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null());
+    if !mode.is_empty() {
+        command.arg(mode);
     }
     let start = Instant::now();
-    let output = command.output().ok()?;
-    output.status.success().then(|| start.elapsed())
+    let mut child = command.spawn().ok()?;
+    loop {
+        if let Some(status) = child.try_wait().ok()? {
+            if !status.success() {
+                return None;
+            }
+            break;
+        }
+        if start.elapsed() > GLPSOL_LIMIT {
+            let _ = child.kill();
+            let _ = child.wait();
+            return Some(GlpsolRun {
+                wall: start.elapsed(),
+                objective: None,
+                stopped: true,
+            });
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    let wall = start.elapsed();
+    let objective = std::fs::read_to_string(&solution).ok().and_then(|text| {
+        text.lines()
+            .find_map(|line| line.trim().strip_prefix("Objective:"))
+            .and_then(|rest| rest.split('=').nth(1))
+            .and_then(|rest| rest.split_whitespace().next())
+            .and_then(|value| value.parse().ok())
+    });
+    Some(GlpsolRun {
+        wall,
+        objective,
+        stopped: false,
+    })
+}
+
+/// Median wall time of `runs` glpsol runs (one if the first was stopped), and the optimum.
+fn glpsol_median(file: &Path, mode: &str, runs: usize) -> Option<GlpsolRun> {
+    let mut all = vec![glpsol(file, mode)?];
+    if all[0].stopped {
+        return all.pop();
+    }
+    for _ in 1..runs {
+        all.push(glpsol(file, mode)?);
+    }
+    all.sort_by_key(|r| r.wall);
+    let objective = all.iter().find_map(|r| r.objective);
+    all.get(runs / 2).map(|r| GlpsolRun {
+        wall: r.wall,
+        objective,
+        stopped: false,
+    })
+}
+
+fn show(run: Option<&GlpsolRun>) -> String {
+    match run {
+        Some(r) if r.stopped => format!(">{}", GLPSOL_LIMIT.as_secs()),
+        Some(r) => format!("{:.4}", r.wall.as_secs_f64()),
+        None => "-".to_string(),
+    }
+}
+
+fn ratio(a: Duration, b: Option<&GlpsolRun>) -> String {
+    match b {
+        Some(b) if b.stopped => format!("<{:.3}", a.as_secs_f64() / b.wall.as_secs_f64()),
+        Some(b) => format!("{:.3}", a.as_secs_f64() / b.wall.as_secs_f64().max(1e-9)),
+        None => "-".to_string(),
+    }
 }
 
 fn main() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/objects/tetrahedron.off");
+    let out_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/region-lp");
     let object = match load_object(&path) {
         Ok(o) => o,
         Err(e) => {
@@ -94,6 +221,10 @@ fn main() {
             return;
         }
     };
+    if let Err(e) = std::fs::create_dir_all(&out_dir) {
+        eprintln!("{}: {e}", out_dir.display());
+        return;
+    }
     let faces = [0, 1, 2, 3];
     let mu = Q::new(1, 4).unwrap_or_default();
     let Ok(pyramids) = pyramids(&object, &faces, &mu, 4) else {
@@ -101,21 +232,29 @@ fn main() {
         return;
     };
     let face_refs = std::array::from_fn(|i| &object.faces[faces[i]]);
-    println!("region LP, regular tetrahedron, m = 4, mu = 1/4 (median of runs)");
     println!(
-        "{:<6} {:>6} {:>7} {:>8} {:>11} {:>11} {:>11} {:>8} {:>11} {:>11}",
+        "region LP, regular tetrahedron, m = 4, mu = 1/4, contour projection (median of runs)"
+    );
+    println!("rows: `all` = every box vertex, deduplicated (the paper's LP); `worst` = worst vertex per facet");
+    println!(
+        "{:<6} {:<5} {:>6} {:>6} {:>9} {:>9} {:>9} {:>7} {:>9} {:>9} {:>9} {:>7} {:>7} {:>6}",
         "signs",
-        "facets",
         "rows",
-        "proj (s)",
-        "exact (s)",
-        "exact+hint",
-        "minilp (s)",
-        "ratio",
-        "glpsol -e",
-        "glpsol"
+        "facets",
+        "LP rows",
+        "exact",
+        "exact+h",
+        "minilp",
+        "ex/mini",
+        "glpk -e",
+        "glpk",
+        "glpk rd",
+        "ex/glpk",
+        "gl/mini",
+        "same"
     );
     let mut glpk_missing = false;
+    let mut inexact_files = false;
     for signs in sign_patterns() {
         let Ok(polytope) = pattern_polytope(&object, &faces, &signs, &pyramids) else {
             continue;
@@ -123,68 +262,97 @@ fn main() {
         if !is_feasible(&polytope) {
             continue;
         }
-        let start = Instant::now();
-        let Ok(projection) = project(&polytope, &[8, 9, 10], Method::Tuple) else {
+        let Ok(projection) = project(&polytope, &[8, 9, 10], Method::Contour) else {
             continue;
         };
-        let projection_time = start.elapsed();
         let q = projection.polytope;
-        let Ok(lp) = build_region_lp(
-            &q,
-            face_refs,
-            &object.centre_of_mass,
-            &Weights::default(),
-            VertexRows::All,
-        ) else {
-            continue;
-        };
-        let runs = 5;
-        let exact = time(runs, || solve_region_lp(&lp, Hint::None));
-        let hinted = time(runs, || solve_region_lp(&lp, Hint::Float));
-        let (objective, rows) = float_rows(&lp);
-        let lower = vec![None; objective.len()];
-        let float = time(runs, || float_maximise(&objective, &rows, &lower));
-        if !matches!(
-            float_maximise(&objective, &rows, &lower),
-            FloatLp::Optimal { .. }
-        ) {
-            eprintln!("{}: minilp found no optimum", signs_text(&signs));
+        for rows_kind in [VertexRows::All, VertexRows::Worst] {
+            let Ok(lp) = build_region_lp(
+                &q,
+                face_refs,
+                &object.centre_of_mass,
+                &Weights::default(),
+                rows_kind,
+            ) else {
+                continue;
+            };
+            let runs = 3;
+            let exact = time(runs, || solve_region_lp(&lp, Hint::None));
+            let hinted = time(runs, || solve_region_lp(&lp, Hint::Float));
+            let optimum = solve_region_lp(&lp, Hint::Float).ok().map(|s| s.optimum);
+            let (objective, rows) = float_rows(&lp);
+            let lower = vec![None; objective.len()];
+            let float = time(runs, || float_maximise(&objective, &rows, &lower));
+            if !matches!(
+                float_maximise(&objective, &rows, &lower),
+                FloatLp::Optimal { .. }
+            ) {
+                eprintln!("{}: minilp found no optimum", signs_text(&signs));
+            }
+            let kind = match rows_kind {
+                VertexRows::All => "all",
+                VertexRows::Worst => "worst",
+            };
+            let file = out_dir.join(format!("tetrahedron-{}-{kind}.lp", signs_text(&signs)));
+            let lp_file = cplex_lp(&lp);
+            inexact_files |= !lp_file.exact;
+            let (glpk_exact, glpk_float, glpk_read) =
+                if std::fs::write(&file, &lp_file.text).is_ok() {
+                    (
+                        glpsol_median(&file, "--exact", runs),
+                        glpsol_median(&file, "", runs),
+                        glpsol_median(&file, "--check", runs),
+                    )
+                } else {
+                    (None, None, None)
+                };
+            glpk_missing |= glpk_float.is_none();
+            // Whether glpsol's printed optimum (6 significant digits) is ours, scaled.
+            let same = match (&optimum, glpk_exact.as_ref().and_then(|r| r.objective)) {
+                (Some(ours), Some(theirs)) => {
+                    let ours = (ours * &lp_file.objective_scale).to_f64();
+                    if (ours - theirs).abs() <= 1e-5 * (1.0 + ours.abs()) {
+                        "yes"
+                    } else {
+                        "NO"
+                    }
+                }
+                _ => "-",
+            };
+            let glpk_float_wall = glpk_float.as_ref().map(|r| r.wall);
+            println!(
+                "{:<6} {:<5} {:>6} {:>6} {:>9.4} {:>9.4} {:>9.4} {:>7.2} {:>9} {:>9} {:>9} {:>7} {:>7} {:>6}",
+                signs_text(&signs),
+                kind,
+                lp.facets,
+                lp.rows.len(),
+                exact.as_secs_f64(),
+                hinted.as_secs_f64(),
+                float.as_secs_f64(),
+                hinted.as_secs_f64() / float.as_secs_f64().max(1e-9),
+                show(glpk_exact.as_ref()),
+                show(glpk_float.as_ref()),
+                show(glpk_read.as_ref()),
+                ratio(hinted, glpk_exact.as_ref()),
+                glpk_float_wall
+                    .map(|g| format!("{:.2}", g.as_secs_f64() / float.as_secs_f64().max(1e-9)))
+                    .unwrap_or_else(|| "-".to_string()),
+                same,
+            );
         }
-        let file =
-            std::env::temp_dir().join(format!("certify-grasp-region-{}.lp", signs_text(&signs)));
-        let (glpk_exact, glpk_float) = if std::fs::write(&file, cplex_lp(&lp)).is_ok() {
-            (glpsol(&file, true), glpsol(&file, false))
-        } else {
-            (None, None)
-        };
-        glpk_missing |= glpk_exact.is_none();
-        let show = |d: Option<Duration>| {
-            d.map(|d| format!("{:.4}", d.as_secs_f64()))
-                .unwrap_or_else(|| "-".to_string())
-        };
-        println!(
-            "{:<6} {:>6} {:>7} {:>8.3} {:>11.4} {:>11.4} {:>11.4} {:>8.2} {:>11} {:>11}",
-            signs_text(&signs),
-            lp.facets,
-            lp.vertex_rows,
-            projection_time.as_secs_f64(),
-            exact.as_secs_f64(),
-            hinted.as_secs_f64(),
-            float.as_secs_f64(),
-            hinted.as_secs_f64() / float.as_secs_f64().max(1e-9),
-            show(glpk_exact),
-            show(glpk_float),
-        );
-        let _ = std::fs::remove_file(&file);
     }
-    println!(
-        "ratio = exact (float-hinted start) / minilp; goal: within 3x of minilp and under 0.1 s"
-    );
+    println!("exact = our exact simplex (own start), exact+h = from the float basis hint; both verify the certificate against every row");
+    println!("ex/mini = exact+h / minilp (goal: <= 3 and exact+h < 0.1 s); ex/glpk = exact+h / glpsol --exact; gl/mini = glpsol / minilp");
     if glpk_missing {
-        println!(
-            "glpsol not installed (apt-get install -y glpk-utils) or failed: no glpsol columns"
-        );
+        println!("glpsol not installed (benches/peers/install.sh) or failed: no glpsol columns");
     } else {
-        println!("glpsol times include process start and reading the LP file; reference: glpsol --exact ~0.8 s, float 0.02 s");
+        println!("glpsol wall times include process start and reading the file (`glpk rd` = glpsol --check, reading only); same = glpsol --exact's optimum equals ours");
+        println!(
+            "LP files (rows scaled to coprime integers): {}",
+            out_dir.display()
+        );
+    }
+    if inexact_files {
+        println!("WARNING: some integer above 2^53: glpsol did not read exactly our LP");
     }
 }
