@@ -19,6 +19,7 @@
 
 pub mod contour;
 pub mod fourier_motzkin;
+pub mod lifted_facets;
 pub mod tuple_elimination;
 
 use super::canonical::canonical_form;

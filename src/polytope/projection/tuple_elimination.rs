@@ -18,15 +18,17 @@
 //! face, is removed). The result is therefore equal to Fourier-Motzkin's after
 //! canonicalisation.
 
+use super::lifted_facets::LiftedFaces;
 use super::{finish, substitute_equalities, Projection, ProjectionError, ProjectionStats};
 use crate::num::Q;
+use crate::polytope::canonical::canonical_form;
 use crate::polytope::gauss::{
     common_strict_sign, integer_determinant, primitive_scaling, unique_dependency,
 };
 use crate::polytope::hrep::{HPolytope, Inequality};
 use num_bigint::BigInt;
 use num_traits::Zero;
-use std::collections::BTreeSet;
+use std::collections::BTreeMap;
 
 /// Calls `f` on every increasing `r`-subset of `0..n`, in lexicographic order.
 pub fn for_each_combination(n: usize, r: usize, mut f: impl FnMut(&[usize])) {
@@ -106,11 +108,12 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
         .collect();
     let k = elim_cols.len();
     let rows: Vec<Vec<BigInt>> = q.inequalities.iter().map(integer_row).collect();
-    let mut candidates: BTreeSet<Vec<BigInt>> = BTreeSet::new();
+    // Each distinct candidate row with the first positive circuit that produced it.
+    let mut candidates: BTreeMap<Vec<BigInt>, Vec<usize>> = BTreeMap::new();
     let mut nonvertical: Vec<usize> = Vec::new();
     for (i, row) in rows.iter().enumerate() {
         if elim_cols.iter().all(|&v| row[v].is_zero()) {
-            candidates.insert(row.clone());
+            candidates.entry(row.clone()).or_insert_with(|| vec![i]);
         } else {
             nonvertical.push(i);
         }
@@ -159,7 +162,9 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
                 l.iter_mut().for_each(|x| *x = -x.clone());
             }
             let members: Vec<&Vec<BigInt>> = tuple.iter().map(|&t| &rows[nonvertical[t]]).collect();
-            candidates.insert(combine(&members, &l));
+            candidates
+                .entry(combine(&members, &l))
+                .or_insert_with(|| tuple.iter().map(|&t| nonvertical[t]).collect());
         });
         // Degenerate dependencies of smaller support.
         for s in 2..=k {
@@ -181,13 +186,26 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
                 }
                 let members: Vec<&Vec<BigInt>> =
                     tuple.iter().map(|&t| &rows[nonvertical[t]]).collect();
-                candidates.insert(combine(&members, &ints));
+                candidates
+                    .entry(combine(&members, &ints))
+                    .or_insert_with(|| tuple.iter().map(|&t| nonvertical[t]).collect());
             });
         }
     }
     stats.candidates = candidates.len();
+    if let Some(faces) = LiftedFaces::new(&q, &rows, &elim_cols)? {
+        let mut facets = Vec::new();
+        for (row, support) in &candidates {
+            if faces.is_facet(support)? {
+                facets.push(to_inequality(row).without_columns(eliminate));
+            }
+        }
+        let reduced = HPolytope::from_inequalities(p.dim - eliminate.len(), facets);
+        let polytope = canonical_form(&reduced);
+        return Ok(Projection { polytope, stats });
+    }
     let inequalities: Vec<Inequality> = candidates
-        .iter()
+        .keys()
         .map(|v| {
             debug_assert!(elim_cols.iter().all(|&c| v[c].is_zero()));
             to_inequality(v)

@@ -1,0 +1,328 @@
+//! The exact facet test of a projection candidate, decided in the lifted space (the
+//! paper's step 2 of section 3.2.1, refined as in 4.1.1 to reject planes touching only
+//! along a lower-dimensional face), with one small LP per candidate instead of an LP over
+//! all the candidates in the projected space.
+//!
+//! Let `P = { x : r_j . x <= b_j }` be full-dimensional in `Q^n`, with no equalities, and
+//! let `pi` drop the `k` eliminated coordinates, so `pi(P)` is full-dimensional in
+//! `Q^(n-k)`. A candidate is `c = sum_{i in S} l_i r_i` with every `l_i > 0` and zero
+//! eliminated coefficients (a positive circuit `S`). On `P`, `c . x <= sum l_i b_i`, with
+//! equality exactly on the face `F_S = { x in P : r_i . x = b_i, i in S }`; so the face of
+//! `pi(P)` that the candidate defines is `pi(F_S)`, and the candidate is a facet iff
+//! `dim pi(F_S) = n - k - 1` (its row then is the facet's, up to a positive factor).
+//!
+//! With `E` the equality set of `F_S` (the rows tight on all of it), `aff F_S` has the
+//! directions `L = ker A_E`, and `dim pi(F_S) = dim L - dim (L n ker pi)`, that is
+//! `n - k - (rank A_E - rank A_E[:, elim])`. The *excess* `rank A_E - rank A_E[:, elim]` is
+//! the dimension of the row space of `A_E` inside the vertical rows, so it never decreases
+//! as rows are added to `E`, and it is at least 1 (it holds `c`, which is not zero). The
+//! candidate is a facet iff `F_S` is not empty and the excess of its equality set is 1.
+//!
+//! `E` is found exactly: the LP `max t` subject to `r_i . x = b_i` (`i` in `E`),
+//! `r_j . x + t <= b_j` (the others) and `t <= 1`, starting from `E = S`, is infeasible or
+//! has `t* < 0` when `F_S` is empty, has `t* > 0` when `E` is the whole equality set, and
+//! when `t* = 0` the rows with a positive dual multiplier are tight on all of `F_S`
+//! (complementary slackness against every optimal point `(x, 0)`, `x` in `F_S`): they join
+//! `E`, the excess is checked (a rise to 2 rejects the candidate at once) and the LP runs
+//! again. Every decision is an exact LP answer or an exact rank.
+
+use crate::linalg::integer::bareiss_echelon;
+use crate::lp::{maximize_inequalities, LpOutcome};
+use crate::num::{Sign, Q};
+use crate::polytope::hrep::HPolytope;
+use crate::polytope::redundancy::RedundancyError;
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, Zero};
+
+/// The lifted system prepared for facet tests of candidates (see the module documentation).
+pub struct LiftedFaces {
+    /// Primitive integer rows `(r_j, b_j)` of the lifted polytope.
+    rows: Vec<Vec<BigInt>>,
+    dim: usize,
+    eliminated: Vec<usize>,
+}
+
+/// The rows of one facet LP: `(coefficients of x then t, rhs)`.
+type LpRows = Vec<(Vec<Q>, Q)>;
+
+impl LiftedFaces {
+    /// The test for `lifted` (rows as primitive integer vectors `(coeffs.., rhs)`), or `None`
+    /// when it does not apply: `lifted` has equalities, or is empty or lower-dimensional.
+    pub fn new(
+        lifted: &HPolytope,
+        rows: &[Vec<BigInt>],
+        eliminated: &[usize],
+    ) -> Result<Option<LiftedFaces>, RedundancyError> {
+        if !lifted.equalities.is_empty() {
+            return Ok(None);
+        }
+        let faces = LiftedFaces {
+            rows: rows.to_vec(),
+            dim: lifted.dim,
+            eliminated: eliminated.to_vec(),
+        };
+        // Full-dimensional iff the LP with no equalities has t* > 0.
+        let full = matches!(faces.interior_depth(&[])?, Depth::Positive);
+        Ok(full.then_some(faces))
+    }
+
+    /// Whether the candidate with positive circuit `support` (indices of lifted rows) is a
+    /// facet of the projection.
+    pub fn is_facet(&self, support: &[usize]) -> Result<bool, RedundancyError> {
+        let mut equal: Vec<usize> = support.to_vec();
+        equal.sort_unstable();
+        equal.dedup();
+        loop {
+            if self.excess(&equal) != 1 {
+                return Ok(false);
+            }
+            match self.interior_depth(&equal)? {
+                Depth::Positive => return Ok(true),
+                Depth::Empty => return Ok(false),
+                Depth::Zero(newly) => {
+                    equal.extend(newly);
+                    equal.sort_unstable();
+                }
+            }
+        }
+    }
+
+    /// `rank A_E - rank A_E[:, elim]` for the rows `equal`.
+    fn excess(&self, equal: &[usize]) -> usize {
+        let mut full: Vec<Vec<BigInt>> = equal
+            .iter()
+            .map(|&i| self.rows[i][..self.dim].to_vec())
+            .collect();
+        let mut elim: Vec<Vec<BigInt>> = equal
+            .iter()
+            .map(|&i| {
+                self.eliminated
+                    .iter()
+                    .map(|&v| self.rows[i][v].clone())
+                    .collect()
+            })
+            .collect();
+        let r_full = bareiss_echelon(&mut full, self.dim).pivots.len();
+        let r_elim = bareiss_echelon(&mut elim, self.eliminated.len())
+            .pivots
+            .len();
+        r_full - r_elim
+    }
+
+    /// The LP of the module documentation with the rows `equal` as equalities, solved in
+    /// the free variables of `aff { r_i . x = b_i, i in equal }` (the equalities are
+    /// substituted out through their reduced row echelon form).
+    fn interior_depth(&self, equal: &[usize]) -> Result<Depth, RedundancyError> {
+        let d = self.dim;
+        let Some(reduced) = echelon(equal.iter().map(|&i| self.rows[i].clone()), d) else {
+            return Ok(Depth::Empty);
+        };
+        let free: Vec<usize> = (0..d)
+            .filter(|v| reduced.iter().all(|(p, _)| p != v))
+            .collect();
+        // Rows `(coeffs over the free variables, rhs)` of the others, restricted.
+        let mut restricted: Vec<(Vec<BigInt>, BigInt)> = Vec::with_capacity(self.rows.len());
+        // owner[k] = j when LP row k is row j restricted to the affine space, plus t.
+        let mut owner: Vec<usize> = Vec::with_capacity(self.rows.len());
+        for (j, row) in self.rows.iter().enumerate() {
+            if equal.binary_search(&j).is_ok() {
+                continue;
+            }
+            let mut row = row.clone();
+            for (p, e) in &reduced {
+                eliminate_with(&mut row, *p, e);
+            }
+            let coeffs = free.iter().map(|&f| std::mem::take(&mut row[f])).collect();
+            restricted.push((coeffs, std::mem::take(&mut row[d])));
+            owner.push(j);
+        }
+        // t = s + t0 with t0 the least right-hand side (at most 1): the origin is feasible,
+        // so the solver needs no phase 1.
+        let t0 = restricted
+            .iter()
+            .map(|(_, b)| b)
+            .min()
+            .cloned()
+            .unwrap_or_else(BigInt::one)
+            .min(BigInt::one());
+        let mut lp: LpRows = restricted
+            .into_iter()
+            .map(|(coeffs, b)| {
+                let row = coeffs
+                    .into_iter()
+                    .map(Q::from_bigint)
+                    .chain([Q::one()])
+                    .collect();
+                (row, Q::from_bigint(b - &t0))
+            })
+            .collect();
+        let mut cap = vec![Q::zero(); free.len() + 1];
+        cap[free.len()] = Q::one();
+        lp.push((cap.clone(), Q::from_bigint(BigInt::one() - &t0)));
+        match maximize_inequalities(&cap, &lp) {
+            LpOutcome::Infeasible(_) => Ok(Depth::Empty),
+            LpOutcome::Optimal(s) => match (s.value + Q::from_bigint(t0)).sign() {
+                Sign::Negative => Ok(Depth::Empty),
+                Sign::Positive => Ok(Depth::Positive),
+                Sign::Zero => {
+                    let newly: Vec<usize> = owner
+                        .iter()
+                        .zip(&s.duals)
+                        .filter(|(_, y)| y.is_positive())
+                        .map(|(&j, _)| j)
+                        .collect();
+                    if newly.is_empty() {
+                        return Err(RedundancyError::Internal(
+                            "face LP optimum zero without a tight row".into(),
+                        ));
+                    }
+                    Ok(Depth::Zero(newly))
+                }
+            },
+            LpOutcome::Unbounded(_) => Err(RedundancyError::Internal(
+                "face LP unbounded although t <= 1".into(),
+            )),
+        }
+    }
+}
+
+/// `row := e[p] * row - row[p] * e` (with `e[p] > 0`, a positive scaling of `row`), which
+/// clears column `p`; then `row` is made primitive.
+fn eliminate_with(row: &mut [BigInt], p: usize, e: &[BigInt]) {
+    if row[p].is_zero() {
+        return;
+    }
+    let factor = std::mem::take(&mut row[p]);
+    for (x, y) in row.iter_mut().zip(e) {
+        if !y.is_zero() || !x.is_zero() {
+            *x = &e[p] * &*x - &factor * y;
+        }
+    }
+    row[p] = BigInt::zero();
+    make_primitive(row);
+}
+
+fn make_primitive(v: &mut [BigInt]) {
+    let mut g = BigInt::zero();
+    for x in v.iter() {
+        if !x.is_zero() {
+            g = g.gcd(x);
+            if g.is_one() {
+                return;
+            }
+        }
+    }
+    if g.is_zero() || g.is_one() {
+        return;
+    }
+    for x in v.iter_mut() {
+        *x /= &g;
+    }
+}
+
+/// Fraction-free Gauss-Jordan elimination of the equality rows `(coeffs.., rhs)` over the
+/// first `d` columns: `(pivot column, row)` pairs, each row primitive with a positive entry
+/// at its pivot and zeros at the other pivots. `None` when the rows are inconsistent
+/// (some combination reads `0 = nonzero`).
+fn echelon(rows: impl Iterator<Item = Vec<BigInt>>, d: usize) -> Option<Vec<(usize, Vec<BigInt>)>> {
+    let mut reduced: Vec<(usize, Vec<BigInt>)> = Vec::new();
+    for mut row in rows {
+        for (p, e) in &reduced {
+            eliminate_with(&mut row, *p, e);
+        }
+        let Some(p) = (0..d).find(|&v| !row[v].is_zero()) else {
+            if row[d].is_zero() {
+                continue;
+            }
+            return None;
+        };
+        if row[p].is_negative() {
+            row.iter_mut().for_each(|x| *x = -std::mem::take(x));
+        }
+        for (_, e) in reduced.iter_mut() {
+            eliminate_with(e, p, &row);
+        }
+        reduced.push((p, row));
+    }
+    Some(reduced)
+}
+
+/// The optimum of the face LP.
+enum Depth {
+    /// `t* > 0`: the equalities given are the whole equality set.
+    Positive,
+    /// `t* = 0`: these further rows are tight on the whole face.
+    Zero(Vec<usize>),
+    /// The face is empty.
+    Empty,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::polytope::hrep::Inequality;
+
+    fn setup(rows: &[(&[i64], i64)], eliminate: &[usize]) -> Option<LiftedFaces> {
+        let ineqs: Vec<Inequality> = rows
+            .iter()
+            .map(|(a, b)| Inequality::from_ints(a, *b))
+            .collect();
+        let ints: Vec<Vec<BigInt>> = rows
+            .iter()
+            .map(|(a, b)| a.iter().chain([b]).map(|&v| BigInt::from(v)).collect())
+            .collect();
+        let p = HPolytope::from_inequalities(rows[0].0.len(), ineqs);
+        LiftedFaces::new(&p, &ints, eliminate).unwrap()
+    }
+
+    #[test]
+    fn square_pyramid_shadow() {
+        // Base [-1, 1]^2 at z = 0, apex (0, 0, 1); eliminating z gives the square.
+        let rows: &[(&[i64], i64)] = &[
+            (&[0, 0, -1], 0), // 0: z >= 0
+            (&[1, 0, 1], 1),  // 1
+            (&[-1, 0, 1], 1), // 2
+            (&[0, 1, 1], 1),  // 3
+            (&[0, -1, 1], 1), // 4
+            (&[1, 1, 1], 2),  // 5: touches only the base corner (1, 1, 0)
+            (&[1, 0, 1], 3),  // 6: never tight
+        ];
+        let faces = setup(rows, &[2]).unwrap();
+        // x <= 1 from rows 0 and 1: the face is the base edge x = 1, a facet of the square.
+        assert!(faces.is_facet(&[0, 1]).unwrap());
+        // x + y <= 2 from rows 0 and 5: touches the square only at (1, 1).
+        assert!(!faces.is_facet(&[0, 5]).unwrap());
+        // x <= 3 from rows 0 and 6: never tight.
+        assert!(!faces.is_facet(&[0, 6]).unwrap());
+        // A non-vertical row alone: no vertical row in its span (excess 0).
+        assert!(!faces.is_facet(&[0]).unwrap());
+    }
+
+    #[test]
+    fn vertical_rows_and_hidden_equalities() {
+        // The unit cube in (x, y, z) with the extra row x + z <= 1, eliminating z: on the
+        // face x = 1 the rows x <= 1 and z >= 0 force z = 0 and x + z <= 1 is tight too.
+        let rows: &[(&[i64], i64)] = &[
+            (&[1, 0, 0], 1),
+            (&[-1, 0, 0], 0),
+            (&[0, 1, 0], 1),
+            (&[0, -1, 0], 0),
+            (&[0, 0, 1], 1),
+            (&[0, 0, -1], 0),
+            (&[1, 0, 1], 1),
+        ];
+        let faces = setup(rows, &[2]).unwrap();
+        for vertical in 0..4 {
+            assert!(faces.is_facet(&[vertical]).unwrap());
+        }
+        // x <= 1 again, from rows 5 and 6: its face {x = 1, z = 0} projects onto a facet.
+        assert!(faces.is_facet(&[5, 6]).unwrap());
+    }
+
+    #[test]
+    fn lower_dimensional_or_empty_input_is_not_handled() {
+        assert!(setup(&[(&[1, 0], 0), (&[-1, 0], 0), (&[0, 1], 1)], &[1]).is_none());
+        assert!(setup(&[(&[1, 0], -1), (&[-1, 0], -1)], &[1]).is_none());
+    }
+}
