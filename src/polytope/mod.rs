@@ -5,7 +5,6 @@
 pub mod canonical;
 pub mod cdd;
 pub mod gauss;
-pub mod halfspace_lp;
 pub mod hrep;
 pub mod projection;
 pub mod raycast;

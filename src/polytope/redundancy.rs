@@ -22,12 +22,83 @@
 //! with a right-hand side at most its own. [`verify_redundancy_certificate`] checks them.
 
 use super::gauss::{primitive_scaling, rank};
-use super::halfspace_lp::{maximize, LpAnswer};
 use super::hrep::{HPolytope, Inequality};
 use super::raycast::{FirstHit, PreparedRows, RayCaster};
+use crate::lp::{maximize_inequalities, LpOutcome, LpRow};
 use crate::num::Q;
 use std::collections::BTreeMap;
 use std::fmt;
+
+/// The answer of [`maximize`], with the multipliers split into rows and equalities.
+#[derive(Debug)]
+enum LpAnswer {
+    /// `x` is optimal with value `value`; `y >= 0` on the rows and free `w` on the
+    /// equalities combine to the objective with right-hand side `value`.
+    Optimal {
+        x: Vec<Q>,
+        value: Q,
+        y: Vec<Q>,
+        w: Vec<Q>,
+    },
+    /// The objective grows without bound along `z` (from a feasible point).
+    Ray { z: Vec<Q> },
+    /// `y >= 0` and free `w` combine to `0 . x <= negative`.
+    Infeasible { y: Vec<Q>, w: Vec<Q> },
+}
+
+/// A row of the LP: an inequality as given, or one side of an equality.
+enum Side<'a> {
+    Given(&'a Inequality),
+    Negated(Inequality),
+}
+
+impl LpRow for Side<'_> {
+    fn coeffs(&self) -> &[Q] {
+        match self {
+            Side::Given(r) => &r.coeffs,
+            Side::Negated(r) => &r.coeffs,
+        }
+    }
+    fn rhs(&self) -> &Q {
+        match self {
+            Side::Given(r) => &r.rhs,
+            Side::Negated(r) => &r.rhs,
+        }
+    }
+}
+
+/// Maximises `objective . x` subject to `rows` and `equalities` (each as two rows), `x`
+/// free, by the exact simplex of [`crate::lp`].
+fn maximize(rows: &[&Inequality], equalities: &[&Inequality], objective: &[Q]) -> LpAnswer {
+    let n = rows.len();
+    let mut lp: Vec<Side> = rows.iter().map(|r| Side::Given(r)).collect();
+    for e in equalities {
+        lp.push(Side::Given(e));
+        lp.push(Side::Negated(e.scaled(&-Q::one())));
+    }
+    let split = |m: Vec<Q>| -> (Vec<Q>, Vec<Q>) {
+        let w = m[n..].chunks(2).map(|pair| &pair[0] - &pair[1]).collect();
+        let mut y = m;
+        y.truncate(n);
+        (y, w)
+    };
+    match maximize_inequalities(objective, &lp) {
+        LpOutcome::Optimal(s) => {
+            let (y, w) = split(s.duals);
+            LpAnswer::Optimal {
+                x: s.x,
+                value: s.value,
+                y,
+                w,
+            }
+        }
+        LpOutcome::Infeasible(f) => {
+            let (y, w) = split(f.multipliers);
+            LpAnswer::Infeasible { y, w }
+        }
+        LpOutcome::Unbounded(u) => LpAnswer::Ray { z: u.ray },
+    }
+}
 
 /// A sparse non-negative combination of inequality rows plus free equality multipliers.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
@@ -315,7 +386,7 @@ fn find_interior(p: &HPolytope, active: &[usize]) -> Result<Interior, Redundancy
             .collect();
         let row_refs: Vec<&Inequality> = lp_rows.iter().collect();
         let eq_refs: Vec<&Inequality> = eqs.iter().collect();
-        match maximize(&row_refs, &eq_refs, &objective, None) {
+        match maximize(&row_refs, &eq_refs, &objective) {
             LpAnswer::Infeasible { y, w } => {
                 let draft = ctx.draft(&y[..remaining.len()], &remaining, &w);
                 return Ok(Interior::Empty(draft.finish()));
@@ -487,20 +558,8 @@ pub fn remove_redundancy_hinted(
         }
         loop {
             let kept_refs: Vec<&Inequality> = kept.iter().map(|&k| &p.inequalities[k]).collect();
-            let answer = maximize(&kept_refs, &eq_refs, &row.coeffs, Some(&row.rhs));
+            let answer = maximize(&kept_refs, &eq_refs, &row.coeffs);
             let dir: Vec<Q> = match answer {
-                LpAnswer::BoundReached { y, w, .. } => {
-                    let mut draft = ctx.draft(&y, &kept, &w);
-                    if let Some(g) = &global {
-                        draft.fix_with(g);
-                    }
-                    verdicts[i] = Some(RowVerdict::Redundant {
-                        certificate: draft.finish(),
-                    });
-                    alive[i] = false;
-                    removal_order.push(i);
-                    break;
-                }
                 LpAnswer::Optimal { x, value, y, w } => {
                     if value <= row.rhs {
                         let mut draft = ctx.draft(&y, &kept, &w);
@@ -599,14 +658,9 @@ fn hinted_test(
         return Some(RowVerdict::Kept { witness: y });
     }
     let refs: Vec<&Inequality> = tight.iter().map(|&j| &p.inequalities[j]).collect();
-    match maximize(&refs, &eq_refs, &row.coeffs, Some(&row.rhs)) {
+    match maximize(&refs, &eq_refs, &row.coeffs) {
         LpAnswer::Optimal {
             value, y: dual, w, ..
-        }
-        | LpAnswer::BoundReached {
-            bound: value,
-            y: dual,
-            w,
         } if value <= row.rhs => {
             let mut draft = ctx.draft(&dual, &tight, &w);
             if let Some(g) = global {
@@ -659,8 +713,7 @@ fn full_test(
             certificate: draft.finish(),
         }
     };
-    match maximize(&refs, &eq_refs, &row.coeffs, Some(&row.rhs)) {
-        LpAnswer::BoundReached { y, w, .. } => Ok(redundant(&y, &w)),
+    match maximize(&refs, &eq_refs, &row.coeffs) {
         LpAnswer::Optimal { x, value, y, w } => {
             if value <= row.rhs {
                 Ok(redundant(&y, &w))

@@ -23,9 +23,9 @@ pub mod lifted_facets;
 pub mod tuple_elimination;
 
 use super::canonical::canonical_form;
-use super::halfspace_lp::{maximize_prepared, IntRow, LpAnswer};
 use super::hrep::{HPolytope, Inequality};
 use super::redundancy::{remove_redundancy_hinted, RedundancyError, RedundancyOutcome};
+use crate::lp::{maximize_inequalities, LpOutcome};
 use crate::num::Q;
 use std::fmt;
 
@@ -223,8 +223,8 @@ pub fn substitute_equalities(p: &HPolytope, eliminate: &[usize]) -> HPolytope {
 /// maximised over `lifted` by the exact LP (few rows, so cheap) and the optimum, with the
 /// eliminated coordinates dropped, is a maximiser over the projection.
 pub struct LiftedHint {
-    rows: Vec<IntRow>,
-    equalities: Vec<IntRow>,
+    /// The inequalities of the lifted polytope, then each equality as two rows.
+    rows: Vec<Inequality>,
     dim: usize,
     eliminated: Vec<usize>,
 }
@@ -233,9 +233,13 @@ impl LiftedHint {
     /// Hints for rows in the variables of `lifted` except `eliminated` (which may be empty:
     /// then rows are in all the variables, with zeros at eliminated ones).
     pub fn new(lifted: &HPolytope, eliminated: &[usize]) -> LiftedHint {
+        let mut rows = lifted.inequalities.clone();
+        for e in &lifted.equalities {
+            rows.push(e.clone());
+            rows.push(e.scaled(&-Q::one()));
+        }
         LiftedHint {
-            rows: lifted.inequalities.iter().map(IntRow::new).collect(),
-            equalities: lifted.equalities.iter().map(IntRow::new).collect(),
+            rows,
             dim: lifted.dim,
             eliminated: eliminated.to_vec(),
         }
@@ -250,13 +254,11 @@ impl LiftedHint {
                 *slot = rest.next()?.clone();
             }
         }
-        let rows: Vec<&IntRow> = self.rows.iter().collect();
-        let eqs: Vec<&IntRow> = self.equalities.iter().collect();
-        match maximize_prepared(&rows, &eqs, &c, None) {
-            LpAnswer::Optimal { x, .. } => Some(if row.coeffs.len() == self.dim {
-                x
+        match maximize_inequalities(&c, &self.rows) {
+            LpOutcome::Optimal(s) => Some(if row.coeffs.len() == self.dim {
+                s.x
             } else {
-                x.into_iter()
+                s.x.into_iter()
                     .enumerate()
                     .filter(|(v, _)| !self.eliminated.contains(v))
                     .map(|(_, value)| value)
