@@ -2,11 +2,11 @@
 //! (11-D -> 8-D, m = 3..8), by Fourier-Motzkin and by tuple elimination, and by lrslib /
 //! cddlib when installed. Prints a table like the paper's Table 1.
 //!
-//! `cargo bench --bench projection [-- MAX_M] [--no-fm] [--write-ine DIR]`
+//! `cargo bench --bench projection [-- MAX_M] [--no-fm] [--fm-max M] [--write-ine DIR]`
+//! (Fourier-Motzkin runs for m <= 4 by default: at m = 5 it takes minutes.)
 
 mod common;
 
-use certify_grasp::polytope::canonical_form;
 use certify_grasp::polytope::cdd::write_ine;
 use certify_grasp::polytope::projection::{project, Method};
 use common::tetra::grasp_polytope;
@@ -52,8 +52,14 @@ fn installed(program: &str) -> bool {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let max_m: usize = args.iter().find_map(|a| a.parse().ok()).unwrap_or(8);
+    let max_m: usize = args.first().and_then(|a| a.parse().ok()).unwrap_or(8);
     let run_fm = !args.iter().any(|a| a == "--no-fm");
+    let fm_max: usize = args
+        .iter()
+        .position(|a| a == "--fm-max")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(4);
     if let Some(dir) = args
         .iter()
         .position(|a| a == "--write-ine")
@@ -73,34 +79,68 @@ fn main() {
     }
     let lrs = installed("lrs");
     println!("Projection of the tetrahedron grasp polytope P_++++ (R^11 -> R^8), exact");
+    println!("(the paper's Table 1 columns; tuples = (k+1)-tuples checked + smaller tuples for");
+    println!(" degenerate dependencies; cand = distinct candidate rows; same = equal canonical");
+    println!(" facets to contour tracking (tuple) or to tuple elimination (FM); times in seconds,");
+    println!(" wall clock, and cpu = the tuple projection's CPU time, to 0.01 s)");
+    if run_fm {
+        println!(
+            "Fourier-Motzkin runs for m <= {fm_max} only (beyond, it takes minutes; --fm-max M)"
+        );
+    }
     println!(
-        "{:>2} {:>5} | {:>7} {:>6} {:>6} {:>8} | {:>6} {:>6} {:>8} | {:>9}",
-        "m", "rows", "tuples", "cand", "facets", "tuple s", "FM cand", "facets", "FM s", "lrs s"
+        "{:>2} {:>5} | {:>13} {:>6} {:>6} {:>4} {:>7} {:>5} | {:>6} {:>6} {:>6} {:>4} {:>7} | {:>7}",
+        "m",
+        "rows",
+        "tuple tuples",
+        "cand",
+        "facets",
+        "same",
+        "s",
+        "cpu",
+        "FM prs",
+        "cand",
+        "facets",
+        "same",
+        "s",
+        "lrs s"
     );
     for m in 3..=max_m {
         let p = grasp_polytope(m);
-        let t = match project(&p, &[8, 9, 10], Method::Tuple) {
+        let cpu_before = cpu_seconds();
+        let tuple = project(&p, &[8, 9, 10], Method::Tuple);
+        let cpu = match (cpu_before, cpu_seconds()) {
+            (Some(a), Some(b)) => format!("{:.2}", b - a),
+            _ => "n/a".into(),
+        };
+        let t = match tuple {
             Ok(t) => t,
             Err(e) => {
                 println!("m = {m}: tuple elimination failed: {e}");
                 continue;
             }
         };
-        let (fm_cand, fm_facets, fm_time) = if run_fm {
+        let same_as_contour = match project(&p, &[8, 9, 10], Method::Contour) {
+            Ok(c) => yes_no(c.polytope == t.polytope),
+            Err(_) => "err",
+        };
+        let fm = if run_fm && m <= fm_max {
             match project(&p, &[8, 9, 10], Method::FourierMotzkin) {
-                Ok(f) => {
-                    let same = canonical_form(&f.polytope) == canonical_form(&t.polytope);
-                    let mark = if same { "" } else { " DIFFERENT" };
-                    (
-                        f.stats.candidates.to_string(),
-                        format!("{}{mark}", f.stats.final_facets),
-                        format!("{:.3}", f.stats.seconds),
-                    )
-                }
-                Err(e) => (String::new(), format!("error {e}"), String::new()),
+                Ok(f) => format!(
+                    "{:>6} {:>6} {:>6} {:>4} {:>7.3}",
+                    f.stats.tuples_checked,
+                    f.stats.candidates,
+                    f.stats.final_facets,
+                    yes_no(f.polytope == t.polytope),
+                    f.stats.seconds
+                ),
+                Err(e) => format!("error {e}"),
             }
         } else {
-            ("-".into(), "-".into(), "-".into())
+            format!(
+                "{:>6} {:>6} {:>6} {:>4} {:>7}",
+                "-", "-", "-", "-", "skipped"
+            )
         };
         let lrs_time = if lrs {
             let mut text = write_ine(&p, Some("tetrahedron"));
@@ -109,18 +149,40 @@ fn main() {
         } else {
             "n/a".into()
         };
+        let tuples = format!(
+            "{}+{}",
+            t.stats.tuples_checked, t.stats.small_tuples_checked
+        );
         println!(
-            "{:>2} {:>5} | {:>7} {:>6} {:>6} {:>8.3} | {:>6} {:>6} {:>8} | {:>9}",
+            "{:>2} {:>5} | {:>13} {:>6} {:>6} {:>4} {:>7.3} {:>5} | {} | {:>7}",
             m,
             t.stats.rows_in,
-            t.stats.tuples_checked,
+            tuples,
             t.stats.candidates,
             t.stats.final_facets,
+            same_as_contour,
             t.stats.seconds,
-            fm_cand,
-            fm_facets,
-            fm_time,
+            cpu,
+            fm,
             lrs_time
         );
+    }
+}
+
+/// CPU time of this process (user + system), from `/proc/self/stat`, in seconds.
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the parenthesised command name; utime and stime are fields 14 and 15.
+    let rest = stat.rsplit_once(')')?.1;
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
+}
+
+fn yes_no(same: bool) -> &'static str {
+    if same {
+        "yes"
+    } else {
+        "NO"
     }
 }
