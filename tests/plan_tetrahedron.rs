@@ -1,23 +1,129 @@
-//! The paper's tetrahedron: at mu = 1/2 P3 fails, and the answer says why and what would pass.
-//! (Planning mu = 1/4, which finds the paper's five grasps in 2 s in release, takes minutes in
-//! the test profile, so it is not run here yet; see README, Measurements.)
+//! The paper's tetrahedron (section 4.2, figure 11). At mu = 1/4 with m = 4, P3 holds and
+//! planning finds five concurrent grasps: one with the focus point in all four internal
+//! cones and four with it in exactly one external cone. Every region's proof must pass the
+//! independent checker. At mu = 1/2, P3 fails and the answer says why and what would pass.
 
+use certify_grasp::check::check_file;
+use certify_grasp::num::Q;
+use serde_json::Value;
+use std::path::Path;
 use std::process::Command;
+
+const TETRAHEDRON: &str = "corpus/objects/tetrahedron.off";
 
 fn binary() -> Command {
     Command::new(env!("CARGO_BIN_EXE_certify-grasp"))
 }
 
+fn plan(out: &Path, extra: &[&str]) -> Value {
+    let output = binary()
+        .args(["plan", TETRAHEDRON, "--quiet", "--out"])
+        .arg(out)
+        .args(extra)
+        .output()
+        .expect("the binary runs");
+    assert_eq!(
+        output.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let result = std::fs::read(out.join("result.json")).expect("result.json is written");
+    serde_json::from_slice(&result).expect("result.json is JSON")
+}
+
+/// The sign pattern of a result region, as `+`/`-` text.
+fn pattern(region: &Value) -> String {
+    region["signs"]
+        .as_array()
+        .expect("signs")
+        .iter()
+        .map(|s| if s.as_i64() == Some(1) { '+' } else { '-' })
+        .collect()
+}
+
+/// The face centroids of the tetrahedron, read from the OFF file itself (vertex lines 4..8,
+/// face lines 8..12), as exact points.
+fn face_centroids() -> Vec<[Q; 3]> {
+    let text = std::fs::read_to_string(TETRAHEDRON).unwrap();
+    let lines: Vec<&str> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .collect();
+    let vertices: Vec<Vec<Q>> = lines[2..6]
+        .iter()
+        .map(|l| l.split_whitespace().map(|t| Q::parse(t).unwrap()).collect())
+        .collect();
+    let third = Q::new(1, 3).unwrap();
+    lines[6..10]
+        .iter()
+        .map(|l| {
+            let corners: Vec<usize> = l
+                .split_whitespace()
+                .skip(1)
+                .map(|t| t.parse().unwrap())
+                .collect();
+            std::array::from_fn(|axis| {
+                corners
+                    .iter()
+                    .map(|&c| vertices[c][axis].clone())
+                    .fold(Q::zero(), |s, x| s + x)
+                    * &third
+            })
+        })
+        .collect()
+}
+
+fn exact_point(value: &Value) -> [Q; 3] {
+    let coords = value.as_array().expect("a point");
+    std::array::from_fn(|k| Q::parse(coords[k].as_str().expect("a rational")).unwrap())
+}
+
+#[test]
+fn tetrahedron_at_mu_one_quarter_has_the_papers_five_grasps_and_every_proof_verifies() {
+    let out = std::env::temp_dir().join(format!("cg-tetra-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let result = plan(&out, &["--mu", "1/4", "--cone", "4"]);
+    let regions = result["regions"].as_array().expect("regions");
+    let mut found: Vec<String> = regions.iter().map(pattern).collect();
+    found.sort();
+    let mut expected: Vec<String> = ["++++", "-+++", "+-++", "++-+", "+++-"]
+        .iter()
+        .map(|p| p.to_string())
+        .collect();
+    expected.sort();
+    assert_eq!(found, expected, "the paper's five grasps, no others");
+
+    // By symmetry the all-internal grasp touches the four face centroids (figure 11).
+    let internal = regions
+        .iter()
+        .find(|r| pattern(r) == "++++")
+        .expect("the ++++ region");
+    let mut contacts: Vec<[Q; 3]> = internal["contacts"]
+        .as_array()
+        .expect("contacts")
+        .iter()
+        .map(exact_point)
+        .collect();
+    let mut centroids = face_centroids();
+    contacts.sort();
+    centroids.sort();
+    assert_eq!(contacts, centroids);
+
+    for region in regions {
+        let proof = out.join(region["proof"].as_str().expect("a proof per region"));
+        let claims = check_file(&proof, None)
+            .unwrap_or_else(|failure| panic!("{}: {failure}", proof.display()));
+        assert_eq!(claims.len(), 1);
+        assert!(claims[0].contains("equilibrium"), "{claims:?}");
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
+
 #[test]
 fn tetrahedron_at_mu_one_half_fails_p3_and_says_what_would_pass() {
     let output = binary()
-        .args([
-            "plan",
-            "corpus/objects/tetrahedron.off",
-            "--quiet",
-            "--mu",
-            "1/2",
-        ])
+        .args(["plan", TETRAHEDRON, "--quiet", "--mu", "1/2"])
         .output()
         .expect("the binary runs");
     assert_eq!(

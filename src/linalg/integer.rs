@@ -31,6 +31,45 @@ pub fn integer_row(row: &[Q]) -> (Vec<BigInt>, Q) {
     (primitive, scale)
 }
 
+/// A rational point written as integer numerators over one positive common denominator,
+/// so that testing integer rows against it needs no rational arithmetic (no gcd per step).
+pub struct CommonDenominator {
+    values: Vec<Q>,
+    numerators: Vec<BigInt>,
+    denominator: BigInt,
+}
+
+impl CommonDenominator {
+    /// The point `x` over the least common denominator of its coordinates.
+    pub fn of(x: &[Q]) -> CommonDenominator {
+        let denominator = x.iter().fold(BigInt::one(), |acc, q| acc.lcm(q.denom()));
+        let numerators = x
+            .iter()
+            .map(|q| q.numer() * (&denominator / q.denom()))
+            .collect();
+        CommonDenominator {
+            values: x.to_vec(),
+            numerators,
+            denominator,
+        }
+    }
+
+    /// How `row . x` compares with `rhs`, exactly. Coefficients beyond the point's length
+    /// are ignored, missing ones count as zero (as in `linalg::dot`).
+    pub fn compare(&self, row: &[Q], rhs: &Q) -> std::cmp::Ordering {
+        if !rhs.is_integer() || row.iter().any(|a| !a.is_integer()) {
+            return super::dot(row, &self.values).cmp(rhs);
+        }
+        let mut lhs = BigInt::zero();
+        for (a, n) in row.iter().zip(&self.numerators) {
+            if !a.is_zero() && !n.is_zero() {
+                lhs += a.numer() * n;
+            }
+        }
+        lhs.cmp(&(rhs.numer() * &self.denominator))
+    }
+}
+
 /// The integer dot product.
 pub fn int_dot(a: &[BigInt], b: &[BigInt]) -> BigInt {
     let mut acc = BigInt::zero();

@@ -9,6 +9,7 @@
 
 use super::problem::{LinearProgram, LpOutcome, Relation, Sense};
 use crate::linalg::dot;
+use crate::linalg::integer::CommonDenominator;
 use crate::num::Q;
 use std::fmt;
 
@@ -133,6 +134,16 @@ impl Row<'_> {
         }
     }
 
+    /// Whether `lhs (relation) rhs` holds, given how `lhs` compares with `rhs`.
+    fn relation_holds(&self, order: std::cmp::Ordering) -> bool {
+        use std::cmp::Ordering::{Greater, Less};
+        match self.relation {
+            Relation::LessEq => order != Greater,
+            Relation::GreaterEq => order != Less,
+            Relation::Equal => order.is_eq(),
+        }
+    }
+
     /// Whether `y` may multiply this row in a `<=`-combination (`y (coeffs . x) <= y rhs`).
     fn sign_ok(&self, y: &Q) -> bool {
         if self.rhs.is_none() {
@@ -195,9 +206,14 @@ fn check_len(what: String, expected: usize, found: usize) -> Result<(), Certific
 }
 
 fn check_feasible(rows: &[Row<'_>], x: &[Q]) -> Result<(), CertificateError> {
+    let point = CommonDenominator::of(x);
     for (i, row) in rows.iter().enumerate() {
         if let Some(rhs) = row.rhs {
-            if !row.holds(&row.dot(x), rhs) {
+            let order = match row.coeffs {
+                RowCoeffs::Dense(a) => point.compare(a, rhs),
+                RowCoeffs::Unit(j) => x[j].cmp(rhs),
+            };
+            if !row.relation_holds(order) {
                 return Err(CertificateError::Infeasible { row: i });
             }
         }

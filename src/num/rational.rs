@@ -108,6 +108,22 @@ impl Q {
         self.0.floor().to_integer()
     }
 
+    /// The simplest rational in the closed interval `[lo, hi]`: the one with the smallest
+    /// denominator, and among those the smallest absolute numerator (found by continued
+    /// fractions); `None` if `lo > hi`.
+    pub fn simplest_between(lo: &Q, hi: &Q) -> Option<Q> {
+        if lo > hi {
+            return None;
+        }
+        if !lo.is_positive() && !hi.is_negative() {
+            return Some(Q::zero());
+        }
+        if hi.is_negative() {
+            return Q::simplest_between(&-hi, &-lo).map(|q| -q);
+        }
+        Some(simplest_positive(lo, hi))
+    }
+
     /// `self` raised to a non-negative integer power.
     pub fn pow(&self, exponent: u32) -> Q {
         Q(num_traits::Pow::pow(&self.0, exponent))
@@ -121,6 +137,35 @@ impl Q {
     pub fn from_big_rational(r: BigRational) -> Q {
         Q(r)
     }
+}
+
+/// [`Q::simplest_between`] for `0 < lo <= hi`: with `n = floor(lo)`, the integer `n` or
+/// `n + 1` if one lies in the interval, else `n + 1 / x` for the simplest `x` in
+/// `[1 / (hi - n), 1 / (lo - n)]` (iterated, building the continued fraction).
+fn simplest_positive(lo: &Q, hi: &Q) -> Q {
+    let mut terms: Vec<BigInt> = Vec::new();
+    let (mut lo, mut hi) = (lo.clone(), hi.clone());
+    let last = loop {
+        let n = lo.floor();
+        let whole = Q::from_bigint(n.clone());
+        if whole == lo {
+            break whole;
+        }
+        let next = &whole + Q::one();
+        if next <= hi {
+            break next;
+        }
+        terms.push(n);
+        // lo - n and hi - n lie in (0, 1), so both reciprocals exist.
+        let (Some(new_lo), Some(new_hi)) = ((&hi - &whole).recip(), (&lo - &whole).recip()) else {
+            break lo;
+        };
+        lo = new_lo;
+        hi = new_hi;
+    };
+    terms.into_iter().rev().fold(last, |x, n| {
+        Q::from_bigint(n) + x.recip().unwrap_or_else(Q::zero)
+    })
 }
 
 impl fmt::Display for Q {
@@ -261,5 +306,50 @@ mod tests {
     fn floor_rounds_towards_minus_infinity() {
         assert_eq!(q(-1, 2).floor(), BigInt::from(-1));
         assert_eq!(q(7, 2).floor(), BigInt::from(3));
+    }
+
+    /// The simplest fraction in `[lo, hi]` by brute force: denominators 1, 2, ... and the
+    /// numerator of least absolute value.
+    fn simplest_by_search(lo: &Q, hi: &Q) -> Q {
+        for d in 1..=400i64 {
+            let dq = Q::from_int(d);
+            let mut best: Option<Q> = None;
+            let first = (lo * &dq).floor();
+            let mut n = first;
+            while Q::from_bigint(n.clone()) <= hi * &dq {
+                let x = Q::from_bigint(n.clone()) / dq.clone();
+                if &x >= lo && best.as_ref().is_none_or(|b| x.abs() < b.abs()) {
+                    best = Some(x);
+                }
+                n += 1;
+            }
+            if let Some(b) = best {
+                return b;
+            }
+        }
+        unreachable!("the test intervals contain a fraction with denominator <= 400")
+    }
+
+    #[test]
+    fn simplest_between_matches_a_search_over_denominators() {
+        let ends: Vec<Q> = (-9..=9)
+            .flat_map(|n| [q(n, 7), q(n, 13), q(n * 5 + 1, 11), q(n * 17 + 3, 19)])
+            .collect();
+        for lo in &ends {
+            for hi in &ends {
+                if lo > hi {
+                    assert_eq!(Q::simplest_between(lo, hi), None);
+                    continue;
+                }
+                let got = Q::simplest_between(lo, hi).unwrap();
+                assert_eq!(got, simplest_by_search(lo, hi), "[{lo}, {hi}]");
+            }
+        }
+    }
+
+    #[test]
+    fn simplest_between_a_point_is_the_point() {
+        let x = q(-355, 113);
+        assert_eq!(Q::simplest_between(&x, &x), Some(x));
     }
 }

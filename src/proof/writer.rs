@@ -9,6 +9,7 @@ use crate::check;
 use crate::grasp::friction::Pyramid;
 use crate::grasp::Object;
 use crate::linalg::Vec3;
+use crate::lp::{self, LpOutcome};
 use crate::num::Q;
 use std::fmt;
 use std::path::Path;
@@ -78,35 +79,35 @@ fn pt(v: &Vec3) -> super::types::Point {
     point(v.0.clone())
 }
 
-/// A focus point for one box vertex: the mean of the vertices of the polyhedron
-/// `(c . x0 >= rhs)` for all rows, or `None` if it has no vertex (it is then empty, since
-/// the normals span R^3).
+/// A focus point for one box vertex, or `None` if the polyhedron `(c . x0 >= rhs)` over all
+/// rows is empty. One exact LP in `(x0, t)`: maximise `t` subject to `c . x0 - t >= rhs`
+/// and `t <= 1`, so the optimum is a point as deep inside the cell as the rows allow (the
+/// cap keeps it bounded when the cell is unbounded); then a nearby point with small dyadic
+/// coordinates is preferred when it is still feasible.
 fn focus_point(rows: &[(Vec3, Q)]) -> Option<Vec3> {
-    let mut vertices: Vec<Vec3> = Vec::new();
-    let n = rows.len();
-    for i in 0..n {
-        for j in i + 1..n {
-            for k in j + 1..n {
-                let (a, b, c) = (&rows[i].0, &rows[j].0, &rows[k].0);
-                let Some(inv) = Vec3::triple(a, b, c).recip() else {
-                    continue;
-                };
-                // Cramer: x = (r_i (b x c) + r_j (c x a) + r_k (a x b)) / det.
-                let x = b
-                    .cross(c)
-                    .scale(&rows[i].1)
-                    .add(&c.cross(a).scale(&rows[j].1))
-                    .add(&a.cross(b).scale(&rows[k].1))
-                    .scale(&inv);
-                if rows.iter().all(|(c, r)| c.dot(&x) >= *r) && !vertices.contains(&x) {
-                    vertices.push(x);
-                }
-            }
-        }
+    let mut lp_rows: Vec<(Vec<Q>, Q)> = rows
+        .iter()
+        .map(|(c, r)| {
+            // -(c . x0) + t <= -rhs
+            let mut coeffs: Vec<Q> = c.0.iter().map(|x| -x.clone()).collect();
+            coeffs.push(Q::one());
+            (coeffs, -r.clone())
+        })
+        .collect();
+    lp_rows.push((vec![Q::zero(), Q::zero(), Q::zero(), Q::one()], Q::one()));
+    let objective = [Q::zero(), Q::zero(), Q::zero(), Q::one()];
+    let LpOutcome::Optimal(optimum) = lp::maximize_inequalities(&objective, &lp_rows) else {
+        return None;
+    };
+    if optimum.value.is_negative() {
+        return None;
     }
-    let count = Q::from_int(i64::try_from(vertices.len()).ok()?).recip()?;
-    let sum = vertices.iter().fold(Vec3::zero(), |s, v| s.add(v));
-    Some(simplest_nearby(&sum.scale(&count), rows))
+    let x = Vec3::new(
+        optimum.x[0].clone(),
+        optimum.x[1].clone(),
+        optimum.x[2].clone(),
+    );
+    Some(simplest_nearby(&x, rows))
 }
 
 /// Whether `x` satisfies every row `c . x >= rhs`.
@@ -115,10 +116,10 @@ fn feasible(x: &Vec3, rows: &[(Vec3, Q)]) -> bool {
 }
 
 /// A point with small dyadic coordinates near `x` that is still feasible (the nearest
-/// multiple of 2^-k for the smallest k that works), or `x` itself.
+/// multiple of 2^-k for the smallest k in 0, 4, ..., 48 that works), or `x` itself.
 fn simplest_nearby(x: &Vec3, rows: &[(Vec3, Q)]) -> Vec3 {
     let half = Q::new(1, 2).unwrap_or_default();
-    for k in 0..48u32 {
+    for k in (0..=48u32).step_by(4) {
         let scale = Q::from_int(2).pow(k);
         let Some(unscale) = scale.recip() else {
             break;
@@ -185,13 +186,14 @@ fn vertex_certificate(
     input: &RegionInput,
     facets: &[Vec<Vec3>; 4],
     x: &[Vec3; 4],
-    shared: Option<&Vec3>,
+    candidates: &[Option<&Vec3>],
     vertex: usize,
 ) -> Result<VertexCertificate, BuildError> {
     let rows = focus_rows(&input.signs, facets, x);
-    let focus = match shared {
-        Some(p) if feasible(p, &rows) => p.clone(),
-        _ => focus_point(&rows).ok_or(BuildError::NoFocusPoint { vertex })?,
+    let reusable = candidates.iter().flatten().find(|p| feasible(p, &rows));
+    let focus = match reusable {
+        Some(p) => (*p).clone(),
+        None => focus_point(&rows).ok_or(BuildError::NoFocusPoint { vertex })?,
     };
     let mut directions = Vec::new();
     let mut w = Vec::new();
@@ -268,7 +270,7 @@ pub fn region_proof(input: &RegionInput) -> Result<RegionsProof, BuildError> {
     let centres = [centre(0), centre(1), centre(2), centre(3)];
     // A focus point found at the box centre serves every vertex where it is feasible.
     let shared = focus_point(&focus_rows(&input.signs, &facets, &centres));
-    let mut vertices = Vec::new();
+    let mut vertices: Vec<VertexCertificate> = Vec::new();
     for k in 0..256 {
         let x = |i: usize| {
             let b = &input.bounds[i];
@@ -277,7 +279,16 @@ pub fn region_proof(input: &RegionInput) -> Result<RegionsProof, BuildError> {
             input.object.faces[input.faces[i]].point(a, bb)
         };
         let x = [x(0), x(1), x(2), x(3)];
-        vertices.push(vertex_certificate(input, &facets, &x, shared.as_ref(), k)?);
+        // Neighbouring vertices often share a focus point: try the last one found first.
+        let previous = vertices.last().map(|v| {
+            Vec3::new(
+                v.focus[0].0.clone(),
+                v.focus[1].0.clone(),
+                v.focus[2].0.clone(),
+            )
+        });
+        let candidates = [shared.as_ref(), previous.as_ref()];
+        vertices.push(vertex_certificate(input, &facets, &x, &candidates, k)?);
     }
     let rect = |i: usize| {
         let b = &input.bounds[i];

@@ -330,6 +330,33 @@ impl GraspBox {
             .unwrap_or_else(Q::zero)
     }
 
+    /// A sub-box with simple ends: per side, its centre moves to the simplest rational
+    /// within `fraction` of the side's length, and its half-length shrinks to the simplest
+    /// rational that keeps the side inside the original one, so each side loses at most
+    /// `4 * fraction` of its length. Every sub-box of a certified box is certified (its
+    /// vertices lie in the box, and the projected polytope is convex); simple ends keep the
+    /// proofs small and quick to check, and a simple centre (such as a face's centroid) is
+    /// kept exactly.
+    pub fn simplified(&self, fraction: &Q) -> GraspBox {
+        let half = Q::one() / Q::from_int(2);
+        let sides: [(Q, Q); GRASP_DIM] = std::array::from_fn(|k| {
+            let (lo, hi) = (&self.lower[k], &self.upper[k]);
+            let centre = (lo + hi) * &half;
+            let half_length = (hi - lo) * &half;
+            let slack = (hi - lo) * fraction;
+            let new_centre = Q::simplest_between(&(&centre - &slack), &(&centre + &slack))
+                .unwrap_or_else(|| centre.clone());
+            let room = &half_length - (&new_centre - &centre).abs();
+            let new_half = Q::simplest_between(&(&half_length - &slack * Q::from_int(2)), &room)
+                .unwrap_or(room);
+            (&new_centre - &new_half, &new_centre + &new_half)
+        });
+        GraspBox {
+            lower: std::array::from_fn(|k| sides[k].0.clone()),
+            upper: std::array::from_fn(|k| sides[k].1.clone()),
+        }
+    }
+
     /// Vertex `index` (0..256): bit k chooses the upper end of coordinate k.
     pub fn vertex(&self, index: usize) -> [Q; GRASP_DIM] {
         std::array::from_fn(|k| {
@@ -554,5 +581,34 @@ mod tests {
         assert!(b.inside(&polytope));
         polytope.inequalities.push(row([1, 0, 0, 0, 0, 0, 0, 1], 8));
         assert!(!b.inside(&polytope));
+    }
+
+    #[test]
+    fn simplified_box_lies_inside_loses_little_and_keeps_a_simple_centre() {
+        let q = |n: i64, d: i64| Q::new(n, d).unwrap();
+        // Ugly ends around the simple centre 1/3 (coordinate 0) and around an ugly centre.
+        let ugly = GraspBox {
+            lower: std::array::from_fn(|k| q(1, 3) - q(1_000_003 + k as i64, 30_000_017)),
+            upper: std::array::from_fn(|k| {
+                q(1, 3) + q(1_000_003 + k as i64, 30_000_017) + q(k as i64 * 7, 1_000_003)
+            }),
+        };
+        let fraction = q(1, 4096);
+        let simple = ugly.simplified(&fraction);
+        for k in 0..GRASP_DIM {
+            assert!(ugly.lower[k] <= simple.lower[k] && simple.upper[k] <= ugly.upper[k]);
+            let side = &ugly.upper[k] - &ugly.lower[k];
+            let lost = &side - (&simple.upper[k] - &simple.lower[k]);
+            assert!(
+                lost <= &side * &fraction * Q::from_int(4),
+                "side {k} lost {lost}"
+            );
+            assert!(simple.lower[k].denom() < ugly.lower[k].denom());
+        }
+        assert_eq!(
+            (&simple.lower[0] + &simple.upper[0]) / Q::from_int(2),
+            q(1, 3),
+            "a simple centre is kept"
+        );
     }
 }

@@ -77,6 +77,7 @@ pub fn plan_quadruple_float(
                         u: exact(b.u),
                         v: exact(b.v),
                         optimum: exact(b.value),
+                        lp_optimum: exact(b.value),
                         focus,
                         forces,
                     }))

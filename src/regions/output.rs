@@ -10,6 +10,7 @@ use crate::grasp::Object;
 use crate::num::Q;
 use crate::proof::writer::{region_proof, write_proof, RegionInput};
 use crate::proof::Proof;
+use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Component, Path, PathBuf};
@@ -47,9 +48,15 @@ pub fn finish(
         error,
     })?;
     let object_path = relative_to(object.path, &regions_dir);
-    for region in &mut result.regions {
+    // Proofs are independent: build them in parallel, write them in rank order.
+    let proofs: Vec<Result<crate::proof::RegionsProof, String>> = result
+        .regions
+        .par_iter()
+        .map(|region| build_proof(manifest, region, object, &object_path))
+        .collect();
+    for (region, built) in result.regions.iter_mut().zip(proofs) {
         let name = format!("region-{:04}.json", region.rank);
-        match build_proof(manifest, region, object, &object_path) {
+        match built {
             Ok(proof) => {
                 let claim = proof.regions.first().map(|r| r.claim.clone());
                 let path = regions_dir.join(&name);

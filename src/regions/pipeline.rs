@@ -19,6 +19,7 @@ use crate::num::{Sign, Q};
 use crate::polytope::projection::contour::ContourError;
 use crate::polytope::projection::{project, Method, ProjectionError};
 use crate::polytope::{HPolytope, Inequality};
+use rayon::prelude::*;
 use std::fmt;
 use std::time::{Duration, Instant};
 
@@ -229,10 +230,15 @@ pub fn plan_quadruple(
         Ok(planned) => planned,
         Err(output) => return Ok(output),
     };
+    // The 16 patterns are independent: plan them in parallel, keep their order.
+    let planned: Vec<Result<(PatternRecord, PatternStats), PlanError>> = sign_patterns()
+        .into_par_iter()
+        .map(|signs| plan_pattern(object, &faces, signs, &pyramids, options))
+        .collect();
     let mut patterns = Vec::new();
     let mut stats = Vec::new();
-    for signs in sign_patterns() {
-        let (pattern, pattern_stats) = plan_pattern(object, &faces, signs, &pyramids, options)?;
+    for result in planned {
+        let (pattern, pattern_stats) = result?;
         patterns.push(pattern);
         stats.push(pattern_stats);
     }
@@ -403,16 +409,21 @@ fn plan_pattern(
         };
         return Ok((record, stats));
     }
-    let centre = solution.grasp_box.centre();
+    let grasp_box = solution.grasp_box.simplified(&box_rounding());
+    let u = grasp_box.shortest_side();
+    let v = centre_offset(object, faces, &grasp_box);
+    let optimum = &options.weights.wu * &u - &options.weights.wv * &v;
+    let centre = grasp_box.centre();
     let (focus, forces) = representative_forces(object, faces, &signs, &polytope, &centre);
     let region = RegionRecord {
         facets: lp.facets,
         vertex_rows: lp.vertex_rows,
-        lower: solution.grasp_box.lower.to_vec(),
-        upper: solution.grasp_box.upper.to_vec(),
-        u: solution.u,
-        v: solution.v,
-        optimum: solution.optimum,
+        lower: grasp_box.lower.to_vec(),
+        upper: grasp_box.upper.to_vec(),
+        u,
+        v,
+        optimum,
+        lp_optimum: solution.optimum,
         focus,
         forces,
     };
@@ -424,6 +435,12 @@ fn plan_pattern(
 }
 
 /// `v = max_k |x_c,k - g_p,k|` of a box: `x_c` the mean of the four rectangle centres.
+/// How far the reported box's centre may move from the LP optimal box's centre, as a
+/// fraction of each side (`GraspBox::simplified`): `1/4096`.
+pub fn box_rounding() -> Q {
+    Q::one() / Q::from_int(4096)
+}
+
 fn centre_offset(object: &Object, faces: &[usize; 4], grasp_box: &GraspBox) -> Q {
     let centre = grasp_box.centre();
     let mut sum = Vec3::zero();

@@ -248,6 +248,7 @@ mod tests {
             u: Q::one(),
             v: Q::zero(),
             optimum: Q::from_int(optimum),
+            lp_optimum: Q::from_int(optimum),
             focus: Point(vec![Q::zero(); 3]),
             forces: Vec::new(),
         }))

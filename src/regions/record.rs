@@ -142,9 +142,14 @@ pub struct RegionRecord {
     /// The L-infinity distance of the contact centroid from the centre of mass.
     #[serde(with = "q_text")]
     pub v: Q,
-    /// The exact optimum `w_u u - w_v v`.
+    /// The exact value `w_u u - w_v v` of this box (ranking uses it).
     #[serde(with = "q_text")]
     pub optimum: Q,
+    /// The region LP's exact optimum. The box above is the LP's optimal box shrunk to
+    /// simple ends (`GraspBox::simplified` with 1/4096: each side loses at most 1/1024 of
+    /// its length), so `optimum` is at most slightly below this.
+    #[serde(with = "q_text")]
+    pub lp_optimum: Q,
     /// A focus point of the representative grasp (the box centre): the four lines of
     /// force meet there.
     pub focus: Point,
@@ -239,6 +244,7 @@ mod tests {
                         u: Q::new(4, 3).unwrap(),
                         v: Q::zero(),
                         optimum: Q::new(2, 3).unwrap(),
+                        lp_optimum: Q::new(5, 7).unwrap(),
                         focus: Point(vec![Q::zero(); 3]),
                         forces: vec![Point(vec![Q::one(); 3]); 4],
                     })),

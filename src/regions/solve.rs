@@ -3,6 +3,7 @@
 
 use super::box_lp::{GraspBox, RegionLp, U, V};
 use super::float_plan::{float_maximise, FloatLp, FloatRow};
+use crate::linalg::integer::CommonDenominator;
 use crate::lp::{maximize_inequalities_from, verify_inequalities, LpOutcome, OptimalSolution};
 use crate::num::Q;
 use crate::polytope::Inequality;
@@ -82,10 +83,11 @@ pub fn solve_region_lp(lp: &RegionLp, hint: Hint) -> Result<RegionSolution, Regi
             LpOutcome::Infeasible(_) => return Err(RegionSolveError::Infeasible),
             LpOutcome::Unbounded(_) => return Err(RegionSolveError::Unbounded),
         };
+        let point = CommonDenominator::of(&solution.x);
         let violated: Vec<usize> = (0..lp.rows.len())
             .filter(|k| {
                 let row = &lp.rows[*k];
-                crate::linalg::dot(&row.coeffs, &solution.x) > row.rhs
+                point.compare(&row.coeffs, &row.rhs).is_gt()
             })
             .collect();
         if !violated.is_empty() {
