@@ -79,12 +79,8 @@ fn exact_point(value: &Value) -> [Q; 3] {
     std::array::from_fn(|k| Q::parse(coords[k].as_str().expect("a rational")).unwrap())
 }
 
-#[test]
-fn tetrahedron_at_mu_one_quarter_has_the_papers_five_grasps_and_every_proof_verifies() {
-    let out = std::env::temp_dir().join(format!("cg-tetra-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
-    let result = plan(&out, &["--mu", "1/4", "--cone", "4"]);
-    let regions = result["regions"].as_array().expect("regions");
+/// The sorted sign patterns of the regions, checked to be the paper's five.
+fn assert_papers_five_patterns(regions: &[Value]) {
     let mut found: Vec<String> = regions.iter().map(pattern).collect();
     found.sort();
     let mut expected: Vec<String> = ["++++", "-+++", "+-++", "++-+", "+++-"]
@@ -93,6 +89,26 @@ fn tetrahedron_at_mu_one_quarter_has_the_papers_five_grasps_and_every_proof_veri
         .collect();
     expected.sort();
     assert_eq!(found, expected, "the paper's five grasps, no others");
+}
+
+/// Every region's proof passes the independent checker and claims equilibrium.
+fn assert_every_proof_verifies(out: &Path, regions: &[Value]) {
+    for region in regions {
+        let proof = out.join(region["proof"].as_str().expect("a proof per region"));
+        let claims = check_file(&proof, None)
+            .unwrap_or_else(|failure| panic!("{}: {failure}", proof.display()));
+        assert_eq!(claims.len(), 1);
+        assert!(claims[0].contains("equilibrium"), "{claims:?}");
+    }
+}
+
+#[test]
+fn tetrahedron_at_mu_one_quarter_has_the_papers_five_grasps_and_every_proof_verifies() {
+    let out = std::env::temp_dir().join(format!("cg-tetra-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let result = plan(&out, &["--mu", "1/4", "--cone", "4"]);
+    let regions = result["regions"].as_array().expect("regions");
+    assert_papers_five_patterns(regions);
 
     // By symmetry the all-internal grasp touches the four face centroids (figure 11).
     let internal = regions
@@ -109,14 +125,29 @@ fn tetrahedron_at_mu_one_quarter_has_the_papers_five_grasps_and_every_proof_veri
     contacts.sort();
     centroids.sort();
     assert_eq!(contacts, centroids);
+    assert_every_proof_verifies(&out, regions);
+    let _ = std::fs::remove_dir_all(&out);
+}
 
+#[test]
+fn tetrahedron_at_mu_one_half_with_shrink_cone_finds_the_five_grasps_for_mu_one_half() {
+    let out = std::env::temp_dir().join(format!("cg-tetra-shrink-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let result = plan(&out, &["--mu", "1/2", "--shrink-cone"]);
+    let regions = result["regions"].as_array().expect("regions");
+    assert_papers_five_patterns(regions);
+    let half = Q::new(1, 2).unwrap();
     for region in regions {
-        let proof = out.join(region["proof"].as_str().expect("a proof per region"));
-        let claims = check_file(&proof, None)
-            .unwrap_or_else(|failure| panic!("{}: {failure}", proof.display()));
-        assert_eq!(claims.len(), 1);
-        assert!(claims[0].contains("equilibrium"), "{claims:?}");
+        let used = Q::parse(region["mu_used"].as_str().expect("mu_used")).unwrap();
+        assert!(used.is_positive() && used < half, "mu' = {used}");
     }
+    // The proofs are checked against the requested mu = 1/2 (their pyramids lie inside it).
+    for region in regions {
+        let path = out.join(region["proof"].as_str().expect("a proof"));
+        let proof: Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
+        assert_eq!(proof["mu"], "1/2");
+    }
+    assert_every_proof_verifies(&out, regions);
     let _ = std::fs::remove_dir_all(&out);
 }
 
