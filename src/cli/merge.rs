@@ -2,8 +2,8 @@
 //! into the result one run would have given, byte for byte.
 
 use super::{CliError, CliResult, Outcome};
-use crate::regions::output::{finish, table, ObjectFile};
-use crate::regions::store::{self, merge_records};
+use crate::regions::output::{finish, print_result, ObjectFile};
+use crate::regions::store::merge_records;
 use clap::Args;
 use std::path::PathBuf;
 
@@ -49,13 +49,6 @@ pub fn run(args: MergeArgs) -> CliResult {
         bytes: &bytes,
     };
     let result = finish(&manifest, &records, &file, args.top, args.out.as_deref())?;
-    if args.json {
-        println!(
-            "{}",
-            String::from_utf8_lossy(&store::to_json_bytes(&result)).trim_end()
-        );
-    } else {
-        print!("{}", table(&result));
-    }
+    print_result(&result, args.json);
     Ok(Outcome::Success)
 }

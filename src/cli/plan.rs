@@ -8,7 +8,7 @@ use crate::regions::box_lp::{VertexRows, Weights};
 use crate::regions::driver::{run_quadruples, RunOutput, RunSettings};
 use crate::regions::float_pipeline::plan_quadruple_float;
 use crate::regions::float_plan::DEFAULT_TOLERANCE;
-use crate::regions::output::{finish, table, ObjectFile};
+use crate::regions::output::{finish, print_result, ObjectFile};
 use crate::regions::pipeline::{plan_quadruple, PlanOptions};
 use crate::regions::quadruples::{quadruples, Shard};
 use crate::regions::solve::Hint;
@@ -202,14 +202,7 @@ pub fn run(args: PlanArgs) -> CliResult {
         args.top,
         args.out.as_deref(),
     )?;
-    if args.json {
-        println!(
-            "{}",
-            String::from_utf8_lossy(&store::to_json_bytes(&result)).trim_end()
-        );
-    } else {
-        print!("{}", table(&result));
-    }
+    print_result(&result, args.json);
     Ok(Outcome::Success)
 }
 

@@ -395,7 +395,7 @@ pub fn contact_centroid(faces: [&Face; 4], grasp: &[Q; GRASP_DIM]) -> Vec3 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::grasp::EdgeConstraint;
 
@@ -419,7 +419,9 @@ mod tests {
         }
     }
 
-    fn faces4() -> Vec<Face> {
+    /// Four faces at different origins with unit axes and one edge row `a <= 1` each (the
+    /// region LP tests here and in `solve`).
+    pub(crate) fn faces4() -> Vec<Face> {
         vec![
             face(
                 Vec3::from_ints(0, 0, 0),

@@ -73,6 +73,18 @@ pub fn finish(
     Ok(result)
 }
 
+/// Prints the result on stdout: the readable table, or with `json` the result's JSON.
+pub fn print_result(result: &PlanResult, json: bool) {
+    if json {
+        println!(
+            "{}",
+            String::from_utf8_lossy(&store::to_json_bytes(result)).trim_end()
+        );
+    } else {
+        print!("{}", table(result));
+    }
+}
+
 /// The proof of one ranked region, built and checked by the proof writer.
 fn build_proof(
     manifest: &Manifest,

@@ -345,18 +345,21 @@ fn plan_pattern(
         return Ok((record, stats));
     };
     let face_refs: [&crate::grasp::Face; 4] = std::array::from_fn(|i| &object.faces[faces[i]]);
-    let lp = build_region_lp(
-        &projected,
-        face_refs,
-        &object.centre_of_mass,
-        &options.weights,
-        options.rows,
-    )
-    .map_err(|error| PlanError::RegionLp {
-        faces: *faces,
-        signs,
-        error,
-    })?;
+    let region_lp = |weights: &Weights| {
+        build_region_lp(
+            &projected,
+            face_refs,
+            &object.centre_of_mass,
+            weights,
+            options.rows,
+        )
+        .map_err(|error| PlanError::RegionLp {
+            faces: *faces,
+            signs,
+            error,
+        })
+    };
+    let lp = region_lp(&options.weights)?;
     stats.facets = lp.facets;
     stats.vertex_rows = lp.vertex_rows;
     let started = Instant::now();
@@ -376,19 +379,7 @@ fn plan_pattern(
             wu: Q::one(),
             wv: Q::zero(),
         };
-        let lp_u = build_region_lp(
-            &projected,
-            face_refs,
-            &object.centre_of_mass,
-            &widest,
-            options.rows,
-        )
-        .map_err(|error| PlanError::RegionLp {
-            faces: *faces,
-            signs,
-            error,
-        })?;
-        let widest_solution = solve(&lp_u)?;
+        let widest_solution = solve(&region_lp(&widest)?)?;
         if widest_solution.u.is_positive() {
             let v = centre_offset(object, faces, &widest_solution.grasp_box);
             solution = RegionSolution {

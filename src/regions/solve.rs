@@ -160,22 +160,10 @@ pub fn float_basis(lp: &RegionLp) -> Option<Vec<usize>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grasp::{EdgeConstraint, Face};
     use crate::linalg::Vec3;
     use crate::polytope::HPolytope;
+    use crate::regions::box_lp::tests::faces4;
     use crate::regions::box_lp::{build_region_lp, contact_centroid, VertexRows, Weights};
-
-    fn face(origin: Vec3, u: Vec3, v: Vec3) -> Face {
-        Face {
-            corners: Vec::new(),
-            normal: u.cross(&v),
-            origin,
-            u,
-            v,
-            edges: Vec::<EdgeConstraint>::new(),
-            source_polygons: Vec::new(),
-        }
-    }
 
     fn unit_cube_8d() -> HPolytope {
         let mut p = HPolytope::new(8);
@@ -201,28 +189,7 @@ mod tests {
 
     #[test]
     fn unit_cube_with_centred_mass_gives_the_whole_cube() {
-        let f = [
-            face(
-                Vec3::from_ints(0, 0, 0),
-                Vec3::from_ints(1, 0, 0),
-                Vec3::from_ints(0, 1, 0),
-            ),
-            face(
-                Vec3::from_ints(4, 0, 0),
-                Vec3::from_ints(0, 1, 0),
-                Vec3::from_ints(0, 0, 1),
-            ),
-            face(
-                Vec3::from_ints(0, 8, 0),
-                Vec3::from_ints(0, 0, 1),
-                Vec3::from_ints(1, 0, 0),
-            ),
-            face(
-                Vec3::from_ints(0, 0, 12),
-                Vec3::from_ints(2, 0, 0),
-                Vec3::from_ints(0, 0, 2),
-            ),
-        ];
+        let f = faces4();
         let faces = [&f[0], &f[1], &f[2], &f[3]];
         let half = Q::new(1, 2).unwrap();
         // Hand reasoning: u <= 1 (the cube's side), v >= 0; with g the centroid of the
