@@ -167,6 +167,22 @@ fn tetrahedron_at_half_fails_p3_and_says_how_far() {
 fn bad_arguments_are_errors() {
     let dir = scratch("bad");
     object_in(&dir, "tetrahedron.off");
+    for (args, says) in [
+        (
+            vec!["plan", "object.off", "--mu", "-1/2"],
+            "--mu must be positive",
+        ),
+        (
+            vec!["plan", "object.off", "--cone", "2"],
+            "--cone must be at least 3",
+        ),
+        (vec!["plan", "object.off", "--wu", "-1"], "non-negative"),
+    ] {
+        let out = run(&args, &dir);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains(says), "{args:?}: {stderr}");
+    }
     for args in [
         vec!["plan", "object.off", "--mu", "0"],
         vec!["plan", "object.off", "--mu", "x"],

@@ -64,7 +64,7 @@ pub struct PlanArgs {
     /// The object (.off, .obj, .stl).
     pub object: PathBuf,
     /// Coulomb friction coefficient (exact: 1/2, 0.5).
-    #[arg(long, default_value = "1/2")]
+    #[arg(long, default_value = "1/2", allow_hyphen_values = true)]
     pub mu: String,
     /// Sides of each friction pyramid.
     #[arg(long, default_value_t = 4)]
@@ -97,10 +97,10 @@ pub struct PlanArgs {
     #[arg(long)]
     pub float: bool,
     /// Weight of the shortest box side u.
-    #[arg(long, default_value = "1/2")]
+    #[arg(long, default_value = "1/2", allow_hyphen_values = true)]
     pub wu: String,
     /// Weight of the centring distance v.
-    #[arg(long, default_value = "1/2")]
+    #[arg(long, default_value = "1/2", allow_hyphen_values = true)]
     pub wv: String,
     /// Box-vertex rows of the region LP.
     #[arg(long, value_enum, default_value_t = RowsArg::All)]
@@ -125,8 +125,21 @@ pub fn run(args: PlanArgs) -> CliResult {
     if !mu.is_positive() {
         return Err(format!("--mu must be positive, not {mu}").into());
     }
+    if args.cone < 3 {
+        return Err(format!(
+            "--cone must be at least 3 (pyramid sides), not {}",
+            args.cone
+        )
+        .into());
+    }
     let wu = parse_q("wu", &args.wu)?;
     let wv = parse_q("wv", &args.wv)?;
+    if wu.is_negative() || wv.is_negative() || (wu.is_zero() && wv.is_zero()) {
+        return Err(format!(
+            "--wu and --wv must be non-negative and not both zero, not {wu} and {wv}"
+        )
+        .into());
+    }
     let shard = match &args.shard {
         Some(text) => Shard::parse(text)?,
         None => Shard::all(),
