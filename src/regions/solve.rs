@@ -3,6 +3,7 @@
 
 use super::box_lp::{GraspBox, RegionLp, U, V};
 use super::float_plan::{float_maximise, FloatLp, FloatRow};
+use crate::linalg::integer::CommonDenominator;
 use crate::lp::{maximize_inequalities_from, verify_inequalities, LpOutcome, OptimalSolution};
 use crate::num::Q;
 use crate::polytope::Inequality;
@@ -82,10 +83,11 @@ pub fn solve_region_lp(lp: &RegionLp, hint: Hint) -> Result<RegionSolution, Regi
             LpOutcome::Infeasible(_) => return Err(RegionSolveError::Infeasible),
             LpOutcome::Unbounded(_) => return Err(RegionSolveError::Unbounded),
         };
+        let point = CommonDenominator::of(&solution.x);
         let violated: Vec<usize> = (0..lp.rows.len())
             .filter(|k| {
                 let row = &lp.rows[*k];
-                crate::linalg::dot(&row.coeffs, &solution.x) > row.rhs
+                point.compare(&row.coeffs, &row.rhs).is_gt()
             })
             .collect();
         if !violated.is_empty() {
@@ -158,22 +160,10 @@ pub fn float_basis(lp: &RegionLp) -> Option<Vec<usize>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grasp::{EdgeConstraint, Face};
     use crate::linalg::Vec3;
     use crate::polytope::HPolytope;
+    use crate::regions::box_lp::tests::faces4;
     use crate::regions::box_lp::{build_region_lp, contact_centroid, VertexRows, Weights};
-
-    fn face(origin: Vec3, u: Vec3, v: Vec3) -> Face {
-        Face {
-            corners: Vec::new(),
-            normal: u.cross(&v),
-            origin,
-            u,
-            v,
-            edges: Vec::<EdgeConstraint>::new(),
-            source_polygons: Vec::new(),
-        }
-    }
 
     fn unit_cube_8d() -> HPolytope {
         let mut p = HPolytope::new(8);
@@ -199,28 +189,7 @@ mod tests {
 
     #[test]
     fn unit_cube_with_centred_mass_gives_the_whole_cube() {
-        let f = [
-            face(
-                Vec3::from_ints(0, 0, 0),
-                Vec3::from_ints(1, 0, 0),
-                Vec3::from_ints(0, 1, 0),
-            ),
-            face(
-                Vec3::from_ints(4, 0, 0),
-                Vec3::from_ints(0, 1, 0),
-                Vec3::from_ints(0, 0, 1),
-            ),
-            face(
-                Vec3::from_ints(0, 8, 0),
-                Vec3::from_ints(0, 0, 1),
-                Vec3::from_ints(1, 0, 0),
-            ),
-            face(
-                Vec3::from_ints(0, 0, 12),
-                Vec3::from_ints(2, 0, 0),
-                Vec3::from_ints(0, 0, 2),
-            ),
-        ];
+        let f = faces4();
         let faces = [&f[0], &f[1], &f[2], &f[3]];
         let half = Q::new(1, 2).unwrap();
         // Hand reasoning: u <= 1 (the cube's side), v >= 0; with g the centroid of the
