@@ -298,10 +298,16 @@ fn main() {
             inexact_files |= !lp_file.exact;
             let (glpk_exact, glpk_float, glpk_read) =
                 if std::fs::write(&file, &lp_file.text).is_ok() {
+                    // glpsol --exact on the 15,000-row LPs takes minutes: only for `++++`.
+                    let slow = rows_kind == VertexRows::All && signs != [1, 1, 1, 1];
                     (
-                        glpsol_median(&file, "--exact", runs),
+                        if slow {
+                            None
+                        } else {
+                            glpsol_median(&file, "--exact", runs)
+                        },
                         glpsol_median(&file, "", runs),
-                        glpsol_median(&file, "--check", runs),
+                        glpsol_median(&file, "--check", 1),
                     )
                 } else {
                     (None, None, None)
@@ -353,6 +359,6 @@ fn main() {
         );
     }
     if inexact_files {
-        println!("WARNING: some integer above 2^53: glpsol did not read exactly our LP");
+        println!("NOTE: some coefficient above 2^53: glpsol reads numbers as doubles, so glpsol --exact solved the LP rounded to doubles, not ours");
     }
 }
