@@ -182,7 +182,7 @@ fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, Test
             return Ok(false);
         }
         let projected =
-            project(&polytope, &[8, 9, 10], Method::Tuple).map_err(|e| fail(e.to_string()))?;
+            project(&polytope, &[8, 9, 10], Method::Contour).map_err(|e| fail(e.to_string()))?;
         let face_refs = std::array::from_fn(|i| &object.faces[faces[i]]);
         let lp = build_region_lp(
             &projected.polytope,
@@ -235,7 +235,7 @@ fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, Test
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(1))]
+    #![proptest_config(ProptestConfig::with_cases(6))]
 
     #[test]
     fn every_box_vertex_of_random_hulls_is_certified(
