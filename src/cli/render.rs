@@ -295,10 +295,17 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
                 face.point(a0, b1),
             ];
             let points = polygon_points(corners.iter().map(approx).map(&map));
+            // A rectangle on a hidden face is drawn lighter, with a dashed outline.
+            let outward = scale(approx(&face.normal), -1.0);
+            let (opacity, dash) = if dot(outward, camera.towards_viewer) > 0.0 {
+                ("0.6", "")
+            } else {
+                ("0.3", " stroke-dasharray=\"3 2\"")
+            };
             let _ = writeln!(
                 svg,
-                "<polygon points=\"{points}\" fill=\"{c}\" fill-opacity=\"0.45\" stroke=\"{c}\" \
-                 stroke-width=\"2\"/>",
+                "<polygon points=\"{points}\" fill=\"{c}\" fill-opacity=\"{opacity}\" \
+                 stroke=\"{c}\" stroke-width=\"2\"{dash}/>",
                 c = FINGER_COLOURS[i]
             );
         }
@@ -318,7 +325,14 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
             );
         }
         if let Some(&f) = forces.get(i) {
-            let tip = add(x, scale(unit(f), reach));
+            // Stop short of the focus point so that the line of force shows beyond the arrow.
+            let to_focus = dot(sub(focus, x), sub(focus, x)).sqrt();
+            let length = if focus_visible {
+                reach.min(0.7 * to_focus).max(0.08 * size_of_object)
+            } else {
+                reach
+            };
+            let tip = add(x, scale(unit(f), length));
             let (x0, y0) = map(x);
             let (x1, y1) = map(tip);
             let _ = writeln!(
@@ -355,8 +369,9 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
     let signs = crate::regions::record::signs_text(&region.signs);
     let _ = writeln!(
         svg,
-        "<text x=\"16\" y=\"660\" font-size=\"14\">region {} of {}: faces {} {} {} {}, signs {}, \
-         mu' = {}, u = {:.4}, v = {:.4}, optimum = {:.5}</text>",
+        "<text x=\"16\" y=\"646\" font-size=\"13\">region {} (quadruple {}): faces {} {} {} {}, \
+         signs {}, mu' = {}</text>\n<text x=\"16\" y=\"664\" font-size=\"13\">u = {:.4}, \
+         v = {:.4}, optimum = {:.5}</text>",
         region.rank,
         region.quadruple,
         region.faces[0],
@@ -370,13 +385,14 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
         region.region.optimum.to_f64()
     );
     let note = if focus_visible {
-        "dashed: lines of force meeting at the focus point x0; arrows: forces; g: centre of mass"
+        "dashed: lines of force meeting at the focus point x0; arrows: forces; \
+         g: centre of mass; pale: on a hidden face"
     } else {
         "arrows: forces (the focus point lies far outside the picture); g: centre of mass"
     };
     let _ = writeln!(
         svg,
-        "<text x=\"16\" y=\"684\" font-size=\"12\" fill=\"#444\">{note}</text>"
+        "<text x=\"16\" y=\"684\" font-size=\"11\" fill=\"#444\">{note}</text>"
     );
     svg.push_str("</svg>\n");
     svg
