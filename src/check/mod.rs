@@ -254,7 +254,9 @@ pub fn check_regions(
                 },
             )?;
         }
-        if region.claim == CLAIM_FORCE_CLOSURE {
+        if region.claim == CLAIM_FORCE_CLOSURE
+            && region::non_collinear_triple(&contacts, &region.rects).is_none()
+        {
             let is_convex = *convex.get_or_insert_with(|| verified.mesh.is_convex(&verified.sigma));
             failure::ensure(is_convex, &item, || {
                 "claims force closure but the object is not convex".into()
@@ -263,7 +265,7 @@ pub fn check_regions(
                 face::check_maximal(&proof.faces[at], &verified.faces[at].1, &verified.mesh)?;
             }
             region::check_rects_apart(&contacts, &region.rects, &item)?;
-        } else {
+        } else if region.claim != CLAIM_FORCE_CLOSURE {
             failure::ensure(region.claim == CLAIM_EQUILIBRIUM, &item, || {
                 format!("unknown claim '{}'", region.claim)
             })?;

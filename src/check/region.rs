@@ -200,6 +200,44 @@ pub fn check_rects_apart(
     Ok(())
 }
 
+/// The contact points at the centre of the box.
+fn centre_contacts(contacts: &[Contact; 4], rects: &[Rect; 4]) -> [V; 4] {
+    let half = Q::from_int(2).recip().unwrap_or_default();
+    let mid = |interval: &[crate::proof::types::Rat; 2]| (&interval[0].0 + &interval[1].0) * &half;
+    let point = |i: usize| contacts[i].face.point(&mid(&rects[i].a), &mid(&rects[i].b));
+    [point(0), point(1), point(2), point(3)]
+}
+
+/// `(x_j - x_i) x (x_k - x_i)`: zero iff the three points are collinear.
+fn triangle_normal(x: &[V; 4], [i, j, k]: [usize; 3]) -> V {
+    vec::cross(&vec::sub(&x[j], &x[i]), &vec::sub(&x[k], &x[i]))
+}
+
+/// Item 6, second way: three contacts that are never collinear anywhere in the box, found
+/// from the 256 vertices alone. D = (x_j - x_i) x (x_k - x_i) = x_j x x_k - x_j x x_i -
+/// x_i x x_k has no product of two coordinates of one contact, so for a fixed direction c,
+/// c . D is affine in each box coordinate separately and its minimum over the box is at a
+/// vertex. With c = D at the box centre, c . D > 0 at all 256 vertices makes D non-zero on
+/// the whole box. Returns the first such triple.
+pub fn non_collinear_triple(contacts: &[Contact; 4], rects: &[Rect; 4]) -> Option<[usize; 3]> {
+    let centre = centre_contacts(contacts, rects);
+    let vertices: Vec<[V; 4]> = (0..256)
+        .map(|k| vertex_contacts(contacts, rects, k))
+        .collect();
+    [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]
+        .into_iter()
+        .find(|&triple| never_collinear(&centre, &vertices, triple))
+}
+
+/// Whether c . D > 0 at every vertex, c = D at the centre (so c != 0).
+fn never_collinear(centre: &[V; 4], vertices: &[[V; 4]], triple: [usize; 3]) -> bool {
+    let c = triangle_normal(centre, triple);
+    !vec::is_zero(&c)
+        && vertices
+            .iter()
+            .all(|x| vec::dot(&c, &triangle_normal(x, triple)).is_positive())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -214,6 +252,99 @@ mod tests {
             a: [Rat(q(a0)), Rat(q(a1))],
             b: [Rat(q(b0)), Rat(q(b1))],
         }
+    }
+
+    fn v(x: i64, y: i64, z: i64) -> V {
+        [q(x), q(y), q(z)]
+    }
+
+    /// A face through `origin` with coordinates along y (a) and z (b); corners unused here.
+    fn face(origin: V) -> Face {
+        Face {
+            corners: Vec::new(),
+            normal: v(1, 0, 0),
+            origin,
+            u: v(0, 1, 0),
+            v: v(0, 0, 1),
+        }
+    }
+
+    fn half(n: i64) -> Q {
+        Q::new(n, 2).unwrap()
+    }
+
+    /// Contacts x_i = (i, a_i, b_i) (x_2 = (2, 3/2 + a_2, b_2)) with the given rectangles,
+    /// and whether triple (0, 1, 2) is certified never collinear.
+    fn triple_012(rects: [Rect; 4]) -> (bool, Option<[usize; 3]>) {
+        let faces = [
+            face(v(0, 0, 0)),
+            face(v(1, 0, 0)),
+            face([q(2), half(3), q(0)]),
+            face(v(0, 0, 5)),
+        ];
+        let pyramid = Pyramid {
+            edges: Vec::new(),
+            facets: Vec::new(),
+        };
+        let contacts = faces.each_ref().map(|f| Contact {
+            face: f,
+            pyramid: &pyramid,
+        });
+        let centre = centre_contacts(&contacts, &rects);
+        let vertices: Vec<[V; 4]> = (0..256)
+            .map(|k| vertex_contacts(&contacts, &rects, k))
+            .collect();
+        (
+            never_collinear(&centre, &vertices, [0, 1, 2]),
+            non_collinear_triple(&contacts, &rects),
+        )
+    }
+
+    fn rect_q(a: [Q; 2], b: [Q; 2]) -> Rect {
+        Rect {
+            a: a.map(Rat),
+            b: b.map(Rat),
+        }
+    }
+
+    #[test]
+    fn a_triangle_that_degenerates_inside_the_box_is_not_certified() {
+        // In the plane z = 0 (b = 0), x0 = (0, a0, 0), x1 = (1, a1, 0), x2 = (2, 3/2, 0) are
+        // collinear iff a1 = (a0 + 3/2) / 2: at a0 = -1/2, a1 = 1/2, inside the box
+        // a0 in [-1, 1], a1 in [0, 1], though not at its centre (0, 1/2).
+        let zero = [q(0), q(0)];
+        let rects = [
+            rect(-1, 1, 0, 0),
+            rect_q([q(0), q(1)], zero.clone()),
+            rect(0, 0, 0, 0),
+            rect(0, 0, 0, 0),
+        ];
+        let x0 = [q(0), half(-1), q(0)];
+        let x1 = [q(1), half(1), q(0)];
+        let x2 = [q(2), half(3), q(0)];
+        assert!(vec::is_zero(&vec::cross(
+            &vec::sub(&x1, &x0),
+            &vec::sub(&x2, &x0)
+        )));
+        let (certified, _) = triple_012(rects);
+        assert!(!certified);
+    }
+
+    #[test]
+    fn a_triangle_that_stays_fat_is_certified() {
+        // x0 = (0, a0, b0), x1 = (1, a1, b1), x2 = (2, 3/2, 0) with |a_i|, |b_i| <= 1/4: the
+        // z component of D is 3/2 + a0 - 2 a1 >= 3/4 on the whole box (and D = (0, 0, 3/2)
+        // at the centre).
+        let small = [half(-1) * half(1), half(1) * half(1)];
+        let rects = [
+            rect_q(small.clone(), small.clone()),
+            rect_q(small.clone(), small.clone()),
+            rect(0, 0, 0, 0),
+            rect(0, 0, 0, 0),
+        ];
+        let (certified, first) = triple_012(rects);
+        assert!(certified);
+        assert_eq!(first, Some([0, 1, 2]));
     }
 
     #[test]

@@ -386,9 +386,8 @@ fn whole_box_force_closure(
     match proof.regions.first() {
         Some(r) if r.claim == CLAIM_FORCE_CLOSURE => Ok(()),
         _ => Err(
-            "the checker accepts only non-marginal equilibrium (SPEC 6, item 6 fails: \
-             the object is not convex, a face is not maximal, or a rectangle meets another \
-             face of the quadruple)"
+            "the checker accepts only non-marginal equilibrium: no certificate that the \
+             contacts are never collinear (docs/PROOF_FORMAT.md, item 6)"
                 .to_string(),
         ),
     }
@@ -502,8 +501,8 @@ fn equilibrium_line(d: &BoxDecision) -> String {
 fn force_closure_line(j: &Judged) -> String {
     match &j.whole_box_force_closure {
         Ok(()) => "the whole box (Proposition 1: the region proof with the force-closure claim \
-                   passes the checker: convex object, maximal faces, no rectangle meets another \
-                   face of the quadruple)"
+                   passes the checker: non-marginal equilibrium, and the contacts are never \
+                   collinear)"
             .to_string(),
         Err(why) => format!("only the vertices were checked inside the box ({why})"),
     }
