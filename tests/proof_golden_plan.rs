@@ -5,10 +5,14 @@
 //! file relative to `proofs/`). Set CERTIFY_GRASP_REGENERATE=1 to rewrite the files. Then
 //! the committed file must pass the checker with the expected claim.
 //!
-//! Corpus objects without a golden plan proof, and why: the cubes, prisms, boxes, the thin
-//! plate, the L-prism and the frame have no quadruple whose normals positively span R^3
-//! (no region for any mu); the octahedron (mu = 1/4: 2 quadruples pass P3, 10 regions) and
-//! the chamfered cube take from over a minute to several minutes to plan.
+//! The goldens: the regular tetrahedron (mu = 1/4), the far tetrahedron (irregular, all
+//! coordinates near 10^6; P3 needs mu < 0.1434, so mu = 1/8) and the octahedron (mu = 1/4,
+//! only quadruple 0 = faces 0 1 2 3 planned, by `--shard 0/70`; its best region is the
+//! plan's best overall). Corpus objects without one, and why: the cubes, the prism, the
+//! decimal box, the thin plate, the L-prism and the frame have no four faces whose normals
+//! positively span R^3 (no region for any mu: not a proof, so no golden); the irregular
+//! 20-face hull and the chamfered cube take minutes to plan (P3 fails for every chamfered
+//! cube quadruple at mu = 1/2).
 
 use certify_grasp::check::check_file;
 use certify_grasp::proof::types::CLAIM_FORCE_CLOSURE;
@@ -21,35 +25,35 @@ fn repo(path: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
 }
 
-/// One golden proof: the plan that produces it and the claim it must carry.
+/// Golden proofs of one plan: the plan, the ranks kept, the claim they must carry.
 struct Golden {
     object: &'static str,
     mu: &'static str,
     cone: &'static str,
-    rank: usize,
+    ranks: &'static [usize],
+    /// `--shard i/n`, to plan only the quadruple of the region.
+    shard: Option<&'static str>,
     claim: &'static str,
 }
 
 impl Golden {
-    fn file(&self) -> String {
-        format!(
-            "proofs/{}-plan-region-{}.proof.json",
-            self.object, self.rank
-        )
+    fn file(&self, rank: usize) -> String {
+        format!("proofs/{}-plan-region-{rank}.proof.json", self.object)
     }
 
-    /// Runs the plan and returns its proof of region `rank`, the object path rewritten as
-    /// seen from `proofs/`.
-    fn regenerate(&self) -> Proof {
+    /// Runs the plan once and returns its proofs of the regions `ranks`, the object path
+    /// rewritten as seen from `proofs/`.
+    fn regenerate(&self) -> Vec<Proof> {
         let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
-            .join(format!("proof_golden_plan_{}_{}", self.object, self.rank));
+            .join(format!("proof_golden_plan_{}", self.object));
         let _ = std::fs::remove_dir_all(&dir);
         let object = repo(&format!("corpus/objects/{}.off", self.object));
-        let rank = self.rank.to_string();
+        let top = self.ranks.iter().max().copied().unwrap_or(1).to_string();
         let out = Command::new(env!("CARGO_BIN_EXE_certify-grasp"))
             .args(["plan", object.to_str().unwrap(), "--mu", self.mu])
-            .args(["--cone", self.cone, "--top", &rank, "--quiet", "--out"])
+            .args(["--cone", self.cone, "--top", &top, "--quiet", "--out"])
             .arg(&dir)
+            .args(self.shard.map(|s| ["--shard", s]).into_iter().flatten())
             .output()
             .unwrap();
         assert_eq!(
@@ -58,44 +62,77 @@ impl Golden {
             "{}",
             String::from_utf8_lossy(&out.stderr)
         );
-        let written = dir.join(format!("regions/region-{:04}.json", self.rank));
-        let mut proof = read_proof(&std::fs::read(&written).unwrap()).unwrap();
-        let Proof::Regions(regions) = &mut proof else {
-            panic!("{}: not a regions proof", written.display());
+        let read = |rank: &usize| {
+            let written = dir.join(format!("regions/region-{rank:04}.json"));
+            let mut proof = read_proof(&std::fs::read(&written).unwrap()).unwrap();
+            let Proof::Regions(regions) = &mut proof else {
+                panic!("{}: not a regions proof", written.display());
+            };
+            // The recorded path must lead from DIR/regions to the corpus object.
+            assert_eq!(
+                std::fs::canonicalize(dir.join("regions").join(&regions.object.path)).unwrap(),
+                std::fs::canonicalize(&object).unwrap()
+            );
+            regions.object.path = format!("../corpus/objects/{}.off", self.object);
+            proof
         };
-        // The recorded path must lead from DIR/regions to the corpus object.
-        assert_eq!(
-            std::fs::canonicalize(dir.join("regions").join(&regions.object.path)).unwrap(),
-            std::fs::canonicalize(&object).unwrap()
-        );
-        regions.object.path = format!("../corpus/objects/{}.off", self.object);
-        proof
+        self.ranks.iter().map(read).collect()
     }
 
     fn assert_golden(&self) {
-        let proof = self.regenerate();
-        let path = repo(&self.file());
-        if std::env::var_os("CERTIFY_GRASP_REGENERATE").is_some() {
-            write_proof(&path, &proof).unwrap();
+        for (proof, &rank) in self.regenerate().iter().zip(self.ranks) {
+            let path = repo(&self.file(rank));
+            if std::env::var_os("CERTIFY_GRASP_REGENERATE").is_some() {
+                write_proof(&path, proof).unwrap();
+            }
+            let committed = std::fs::read(&path).unwrap();
+            assert!(
+                committed == to_bytes(proof),
+                "{} differs from the plan's output",
+                self.file(rank)
+            );
+            let claims = check_file(&path, None).unwrap();
+            assert_eq!(claims, vec![format!("region 0: {}", self.claim)]);
         }
-        let committed = std::fs::read(&path).unwrap();
-        assert!(
-            committed == to_bytes(&proof),
-            "{} differs from the plan's output",
-            self.file()
-        );
-        let claims = check_file(&path, None).unwrap();
-        assert_eq!(claims, vec![format!("region 0: {}", self.claim)]);
     }
 }
 
+/// Region 2 (signs +-++) has its contacts near the corners, its rectangles 1/65783 from a
+/// face edge (tests/check_triangle.rs moves them onto it).
 #[test]
-fn tetrahedron_plan_region_1_is_reproduced_byte_for_byte_and_verifies() {
+fn tetrahedron_plan_regions_1_and_2_are_reproduced_byte_for_byte_and_verify() {
     Golden {
         object: "tetrahedron",
         mu: "1/4",
         cone: "4",
-        rank: 1,
+        ranks: &[1, 2],
+        shard: None,
+        claim: CLAIM_FORCE_CLOSURE,
+    }
+    .assert_golden();
+}
+
+#[test]
+fn far_tetrahedron_plan_region_1_is_reproduced_byte_for_byte_and_verifies() {
+    Golden {
+        object: "far-tetrahedron",
+        mu: "1/8",
+        cone: "4",
+        ranks: &[1],
+        shard: None,
+        claim: CLAIM_FORCE_CLOSURE,
+    }
+    .assert_golden();
+}
+
+#[test]
+fn octahedron_plan_region_1_is_reproduced_byte_for_byte_and_verifies() {
+    Golden {
+        object: "octahedron",
+        mu: "1/4",
+        cone: "4",
+        ranks: &[1],
+        shard: Some("0/70"),
         claim: CLAIM_FORCE_CLOSURE,
     }
     .assert_golden();
