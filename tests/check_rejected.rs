@@ -1,5 +1,5 @@
 //! The adversarial proofs in `proofs/rejected/`: one per mutation class, each derived from
-//! the golden proof by a mutation written here, with the checker's expected message (a
+//! a golden proof (the tetrahedron box, or a single-grasp verdict) by a mutation written here, with the checker's expected message (a
 //! substring, predicted from the mutation) in `NAME.expected`. The files are regenerated and
 //! compared byte for byte (CERTIFY_GRASP_REGENERATE=1 rewrites them), and each must be
 //! rejected with its expected message.
@@ -120,7 +120,53 @@ fn cases() -> Vec<(&'static str, String, Vec<u8>)> {
         "unknown version 2".to_string(),
         mutate(&|v| v["version"] = json!(2)),
     ));
+    out.extend(verdict_cases());
     out
+}
+
+/// Mutations of the golden single-grasp verdict proofs (`proofs/grasp-NAME.proof.json`).
+fn verdict_cases() -> Vec<(&'static str, String, Vec<u8>)> {
+    let mutate = |name: &str, f: &dyn Fn(&mut Value)| {
+        let bytes = std::fs::read(repo(&format!("proofs/grasp-{name}.proof.json"))).unwrap();
+        let mut v: Value = serde_json::from_slice(&bytes).unwrap();
+        if let Some(path) = v["object"]["path"].as_str() {
+            let deeper = format!("../{path}");
+            v["object"]["path"] = json!(deeper);
+        }
+        f(&mut v);
+        certify_grasp::proof::layout::to_vec(&v).unwrap()
+    };
+    vec![
+        // A force-closure certificate whose claim sentence says something else.
+        (
+            "verdict-claim-mismatch",
+            "claim 'the grasp is not in equilibrium' does not match verdict 'force-closure'"
+                .to_string(),
+            mutate("tetrahedron-centres", &|v| {
+                v["claim"] = json!("the grasp is not in equilibrium")
+            }),
+        ),
+        // One positive multiplier doubled: the combination moves by a non-zero wrench.
+        (
+            "verdict-multiplier-doubled",
+            "the positive combination of the wrenches is not 0".to_string(),
+            mutate("tetrahedron-centres", &|v| {
+                let m = &mut v["certificate"]["multipliers"][0];
+                *m = text(&(rat(m) * Q::from_int(2)));
+            }),
+        ),
+        // The Gordan wrench negated. Wrench 0 is the edge (0, 4999/10000, 1) at
+        // (1/4, 1/4, 0): force z 1, moment x 1/4, so h . w = -(1/80000 + 1/80000).
+        (
+            "verdict-separator-negated",
+            "separating wrench has h . w = -1/40000 at primitive wrench 0".to_string(),
+            mutate("cube-one-face", &|v| {
+                for h in v["certificate"]["separator"].as_array_mut().unwrap() {
+                    *h = text(&-rat(h));
+                }
+            }),
+        ),
+    ]
 }
 
 #[test]
@@ -128,7 +174,7 @@ fn adversarial_proofs_are_reproduced_and_rejected_with_their_message() {
     let dir = repo("proofs/rejected");
     let regenerate = std::env::var_os("CERTIFY_GRASP_REGENERATE").is_some();
     let cases = cases();
-    assert_eq!(cases.len(), 10);
+    assert_eq!(cases.len(), 13);
     for (name, expected, bytes) in cases {
         let path = dir.join(format!("{name}.json"));
         let expected_path = dir.join(format!("{name}.expected"));
@@ -178,5 +224,5 @@ fn every_committed_adversarial_proof_has_an_expected_message_and_is_rejected() {
             count += 1;
         }
     }
-    assert_eq!(count, 10);
+    assert_eq!(count, 13);
 }

@@ -83,6 +83,35 @@ fn the_plan_box_is_verified_at_every_vertex_and_over_the_whole_box() {
     assert_eq!(code(&check), 0, "{}", stdout(&check));
 }
 
+#[test]
+fn proofs_are_written_for_concurrent_boxes_only_and_pass_the_checker() {
+    let dir = scratch("proofs");
+    let out = dir.join("out");
+    let o = run(&[
+        "oracle",
+        "--regions",
+        &claims("true.json"),
+        "--proofs",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
+    let proof = out.join("region-0001.proof.json");
+    let check = run(&["check", proof.to_str().unwrap()]);
+    assert_eq!(code(&check), 0, "{}", stdout(&check));
+    assert!(stdout(&check).contains("and in force closure"));
+    // The grown box is no concurrent region: nothing is written.
+    let out = dir.join("none");
+    let o = run(&[
+        "oracle",
+        "--regions",
+        &claims("too-large.json"),
+        "--proofs",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code(&o), 1);
+    assert_eq!(std::fs::read_dir(&out).unwrap().count(), 0);
+}
+
 /// The (a, b) of contact i at box vertex k, computed here from the claims file's decimals.
 fn vertex_ab(rect: &Value, k: usize, i: usize) -> (Q, Q) {
     let end = |key: &str, bit: usize| Q::parse(rect[key][bit].as_str().unwrap()).unwrap();

@@ -20,6 +20,10 @@ pub struct OracleArgs {
     /// Claims file about regions (boxes) instead: each is decided at its 256 vertices.
     #[arg(long, value_name = "CLAIMS", conflicts_with = "input")]
     pub regions: Option<PathBuf>,
+    /// With --regions: write the region proof of every box that is a concurrent-grasp
+    /// region to DIR/region-NNNN.proof.json.
+    #[arg(long, value_name = "DIR", requires = "regions")]
+    pub proofs: Option<PathBuf>,
     /// Print the result as JSON.
     #[arg(long)]
     pub json: bool,
@@ -52,7 +56,7 @@ impl Judged {
 
 pub fn run(args: OracleArgs) -> CliResult {
     if let Some(regions) = &args.regions {
-        return super::oracle_regions::run(regions, args.json);
+        return super::oracle_regions::run(regions, args.json, args.proofs.as_deref());
     }
     let Some(input) = &args.input else {
         return Err("give a claims file (see docs/FORMATS.md)".into());

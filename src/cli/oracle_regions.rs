@@ -12,10 +12,12 @@ use crate::grasp::verdict::Verdict;
 use crate::grasp::Object;
 use crate::num::Q;
 use crate::proof::types::CLAIM_FORCE_CLOSURE;
-use crate::proof::writer::{region_proof, RegionInput};
+use crate::proof::writer::{region_proof, write_proof, RegionInput};
+use crate::proof::{Proof, RegionsProof};
 use crate::regions::claim::{
     box_vertex, claim_pyramids, decide_box, BoxClaim, BoxDecision, Concurrency, VERTICES,
 };
+use crate::regions::output::relative_to;
 use serde_json::{json, Map, Value};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -42,7 +44,10 @@ impl RegionClaimKind {
 /// A region claims file, parsed.
 struct ClaimsFile {
     object: Object,
+    /// The object path as the proofs record it.
     object_path: String,
+    /// The object file as opened.
+    object_file: PathBuf,
     object_bytes: Vec<u8>,
     mu: Q,
     m: usize,
@@ -229,6 +234,7 @@ fn read_claims(path: &Path) -> Result<ClaimsFile, Box<dyn std::error::Error>> {
     Ok(ClaimsFile {
         object,
         object_path,
+        object_file: full,
         object_bytes,
         mu,
         // Bounded by 64 above.
@@ -273,6 +279,8 @@ struct Judged {
     undecided: Option<String>,
     /// Whether a region proof with the force-closure claim passes the checker.
     whole_box_force_closure: Result<(), String>,
+    /// The region proof the checker accepts, when the box is a concurrent-grasp region.
+    proof: Option<RegionsProof>,
 }
 
 fn signs_text(signs: &[i8; 4]) -> String {
@@ -361,14 +369,14 @@ fn equilibrium_status(
     }
 }
 
-/// Builds the region proof of a concurrent box and runs the checker on it: `Ok` when the
-/// force-closure claim over the whole box is accepted.
-fn whole_box_force_closure(
+/// Builds the region proof of a concurrent box (the builder runs the checker on it and keeps
+/// the strongest claim accepted).
+fn concurrent_region_proof(
     file: &ClaimsFile,
     claim: &BoxClaim,
     decision: &BoxDecision,
     pyramids: &[Pyramid],
-) -> Result<(), String> {
+) -> Result<RegionsProof, String> {
     let Concurrency::Certified { signs } = decision.concurrency else {
         return Err("the box is not certified as a concurrent-grasp region".to_string());
     };
@@ -382,7 +390,12 @@ fn whole_box_force_closure(
         pyramids: [&pyramids[0], &pyramids[1], &pyramids[2], &pyramids[3]],
         bounds: claim.bounds.clone(),
     };
-    let proof = region_proof(&input).map_err(|e| format!("no region proof: {e}"))?;
+    region_proof(&input).map_err(|e| format!("no region proof: {e}"))
+}
+
+/// `Ok` when the proof's claim is force closure over the whole box.
+fn whole_box_force_closure(proof: &Result<RegionsProof, String>) -> Result<(), String> {
+    let proof = proof.as_ref().map_err(Clone::clone)?;
     match proof.regions.first() {
         Some(r) if r.claim == CLAIM_FORCE_CLOSURE => Ok(()),
         _ => Err(
@@ -413,7 +426,8 @@ fn judge(path: &Path, file: &ClaimsFile, named: &NamedClaim) -> Result<Judged, R
         }
         RegionClaimKind::Equilibrium => equilibrium_status(&decision, &claim.faces),
     };
-    let whole = whole_box_force_closure(file, claim, &decision, &pyramids);
+    let proof = concurrent_region_proof(file, claim, &decision, &pyramids);
+    let whole = whole_box_force_closure(&proof);
     Ok(Judged {
         label: named.label.clone(),
         kind: named.kind,
@@ -423,15 +437,26 @@ fn judge(path: &Path, file: &ClaimsFile, named: &NamedClaim) -> Result<Judged, R
         counterexample,
         undecided,
         whole_box_force_closure: whole,
+        proof: proof.ok(),
     })
 }
 
-/// Runs `oracle --regions`.
-pub fn run(path: &Path, as_json: bool) -> CliResult {
-    let file = read_claims(path)?;
+/// Runs `oracle --regions`; with `proofs`, writes the region proof of every box that is a
+/// concurrent-grasp region to `proofs/region-NNNN.proof.json` (NNNN from 0001, in file order).
+pub fn run(path: &Path, as_json: bool, proofs: Option<&Path>) -> CliResult {
+    let mut file = read_claims(path)?;
+    if let Some(dir) = proofs {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("{}: cannot create: {e}", dir.display()))?;
+        file.object_path = relative_to(&file.object_file, dir);
+    }
     let mut judged = Vec::with_capacity(file.regions.len());
     for named in &file.regions {
         judged.push(judge(path, &file, named)?);
+    }
+    if let Some(dir) = proofs {
+        let written = write_proofs(dir, &judged)?;
+        eprintln!("wrote {written} region proofs to {}", dir.display());
     }
     if as_json {
         let list: Vec<Value> = judged.iter().map(|j| judged_json(&file, j)).collect();
@@ -457,6 +482,20 @@ pub fn run(path: &Path, as_json: bool) -> CliResult {
     } else {
         Outcome::Refuted
     })
+}
+
+/// Writes the proofs of the concurrent regions; returns how many.
+fn write_proofs(dir: &Path, judged: &[Judged]) -> Result<usize, String> {
+    let mut written = 0;
+    for (i, j) in judged.iter().enumerate() {
+        if let Some(proof) = &j.proof {
+            let path = dir.join(format!("region-{:04}.proof.json", i + 1));
+            write_proof(&path, &Proof::Regions(Box::new(proof.clone())))
+                .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+            written += 1;
+        }
+    }
+    Ok(written)
 }
 
 /// What was checked at the vertices, as one line.
@@ -569,6 +608,7 @@ fn judged_json(file: &ClaimsFile, j: &Judged) -> Value {
         "equilibrium_signs": certified_signs,
         "equilibrium": equilibrium_line(d),
         "force_closure_whole_box": j.whole_box_force_closure.is_ok(),
+        "proof_claim": j.proof.as_ref().and_then(|p| p.regions.first()).map(|r| r.claim.clone()),
         "force_closure": force_closure_line(j),
     })
 }
