@@ -11,7 +11,8 @@ use certify_grasp::polytope::projection::{project, Method};
 
 #[test]
 fn tuple_equals_contour_on_tetrahedron_m3_to_m5() {
-    // Facet counts found independently by Fourier-Motzkin (benchmark, m = 3..5).
+    // Facet counts found by Fourier-Motzkin for m = 3 and 4 (the projection benchmark and
+    // `project --method fm`, minutes each) and by contour tracking for m = 5.
     for (m, facets) in [(3, 81), (4, 164), (5, 267)] {
         let p = tetra::grasp_polytope(m);
         let tuple = project(&p, &[8, 9, 10], Method::Tuple).unwrap();

@@ -39,12 +39,20 @@ use num_traits::{One, Signed, Zero};
 pub struct LiftedFaces {
     /// Primitive integer rows `(r_j, b_j)` of the lifted polytope.
     rows: Vec<Vec<BigInt>>,
+    /// The same rows in machine integers, when every entry is below [`SMALL_LIMIT`].
+    small: Option<Vec<Vec<i128>>>,
     dim: usize,
     eliminated: Vec<usize>,
 }
 
 /// The rows of one facet LP: `(coefficients of x then t, rhs)`.
 type LpRows = Vec<(Vec<Q>, Q)>;
+
+/// See [`LiftedFaces::restrict`].
+type Restricted = (usize, Vec<(Vec<BigInt>, BigInt)>, Vec<usize>);
+
+/// Entries of magnitude below this take the machine-integer path.
+const SMALL_LIMIT: i64 = 1 << 31;
 
 impl LiftedFaces {
     /// The test for `lifted` (rows as primitive integer vectors `(coeffs.., rhs)`), or `None`
@@ -57,8 +65,22 @@ impl LiftedFaces {
         if !lifted.equalities.is_empty() {
             return Ok(None);
         }
+        let small = rows
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|x| {
+                        i64::try_from(x)
+                            .ok()
+                            .filter(|v| v.abs() < SMALL_LIMIT)
+                            .map(i128::from)
+                    })
+                    .collect::<Option<Vec<i128>>>()
+            })
+            .collect();
         let faces = LiftedFaces {
             rows: rows.to_vec(),
+            small,
             dim: lifted.dim,
             eliminated: eliminated.to_vec(),
         };
@@ -88,6 +110,61 @@ impl LiftedFaces {
         }
     }
 
+    /// The rows other than `equal`, restricted to `aff { r_i . x = b_i, i in equal }`: the
+    /// number of free variables, the rows `(coefficients over the free variables, rhs)`, each
+    /// a positive multiple of the restricted row, and the lifted row each comes from. `None`
+    /// when the equalities are inconsistent.
+    fn restrict(&self, equal: &[usize]) -> Option<Restricted> {
+        let d = self.dim;
+        let reduced = echelon(equal.iter().map(|&i| self.rows[i].clone()), d)?;
+        let free: Vec<usize> = (0..d)
+            .filter(|v| reduced.iter().all(|(p, _)| p != v))
+            .collect();
+        let mut restricted = Vec::with_capacity(self.rows.len());
+        let mut owner = Vec::with_capacity(self.rows.len());
+        for (j, row) in self.rows.iter().enumerate() {
+            if equal.binary_search(&j).is_ok() {
+                continue;
+            }
+            let mut row = row.clone();
+            for (p, e) in &reduced {
+                eliminate_with(&mut row, *p, e);
+            }
+            let coeffs = free.iter().map(|&f| std::mem::take(&mut row[f])).collect();
+            restricted.push((coeffs, std::mem::take(&mut row[d])));
+            owner.push(j);
+        }
+        Some((free.len(), restricted, owner))
+    }
+
+    /// [`Self::restrict`] in machine integers; `None` when a number would not fit (the
+    /// caller then uses big integers), `Some(None)` when the equalities are inconsistent.
+    fn restrict_small(&self, equal: &[usize]) -> Option<Option<Restricted>> {
+        let small = self.small.as_ref()?;
+        let d = self.dim;
+        let Some(reduced) = small_echelon(equal.iter().map(|&i| small[i].clone()), d)? else {
+            return Some(None);
+        };
+        let free: Vec<usize> = (0..d)
+            .filter(|v| reduced.iter().all(|(p, _)| p != v))
+            .collect();
+        let mut restricted = Vec::with_capacity(small.len());
+        let mut owner = Vec::with_capacity(small.len());
+        for (j, row) in small.iter().enumerate() {
+            if equal.binary_search(&j).is_ok() {
+                continue;
+            }
+            let mut row = row.clone();
+            for (p, e) in &reduced {
+                small_eliminate_with(&mut row, *p, e)?;
+            }
+            let coeffs = free.iter().map(|&f| BigInt::from(row[f])).collect();
+            restricted.push((coeffs, BigInt::from(row[d])));
+            owner.push(j);
+        }
+        Some(Some((free.len(), restricted, owner)))
+    }
+
     /// `rank A_E - rank A_E[:, elim]` for the rows `equal`.
     fn excess(&self, equal: &[usize]) -> usize {
         let mut full: Vec<Vec<BigInt>> = equal
@@ -114,29 +191,13 @@ impl LiftedFaces {
     /// the free variables of `aff { r_i . x = b_i, i in equal }` (the equalities are
     /// substituted out through their reduced row echelon form).
     fn interior_depth(&self, equal: &[usize]) -> Result<Depth, RedundancyError> {
-        let d = self.dim;
-        let Some(reduced) = echelon(equal.iter().map(|&i| self.rows[i].clone()), d) else {
+        let restricted = match self.restrict_small(equal) {
+            Some(r) => r,
+            None => self.restrict(equal),
+        };
+        let Some((free_len, restricted, owner)) = restricted else {
             return Ok(Depth::Empty);
         };
-        let free: Vec<usize> = (0..d)
-            .filter(|v| reduced.iter().all(|(p, _)| p != v))
-            .collect();
-        // Rows `(coeffs over the free variables, rhs)` of the others, restricted.
-        let mut restricted: Vec<(Vec<BigInt>, BigInt)> = Vec::with_capacity(self.rows.len());
-        // owner[k] = j when LP row k is row j restricted to the affine space, plus t.
-        let mut owner: Vec<usize> = Vec::with_capacity(self.rows.len());
-        for (j, row) in self.rows.iter().enumerate() {
-            if equal.binary_search(&j).is_ok() {
-                continue;
-            }
-            let mut row = row.clone();
-            for (p, e) in &reduced {
-                eliminate_with(&mut row, *p, e);
-            }
-            let coeffs = free.iter().map(|&f| std::mem::take(&mut row[f])).collect();
-            restricted.push((coeffs, std::mem::take(&mut row[d])));
-            owner.push(j);
-        }
         // t = s + t0 with t0 the least right-hand side (at most 1): the origin is feasible,
         // so the solver needs no phase 1.
         let t0 = restricted
@@ -157,8 +218,8 @@ impl LiftedFaces {
                 (row, Q::from_bigint(b - &t0))
             })
             .collect();
-        let mut cap = vec![Q::zero(); free.len() + 1];
-        cap[free.len()] = Q::one();
+        let mut cap = vec![Q::zero(); free_len + 1];
+        cap[free_len] = Q::one();
         lp.push((cap.clone(), Q::from_bigint(BigInt::one() - &t0)));
         match maximize_inequalities(&cap, &lp) {
             LpOutcome::Infeasible(_) => Ok(Depth::Empty),
@@ -248,6 +309,62 @@ fn echelon(rows: impl Iterator<Item = Vec<BigInt>>, d: usize) -> Option<Vec<(usi
     Some(reduced)
 }
 
+/// [`eliminate_with`] in `i128`; `None` on overflow.
+fn small_eliminate_with(row: &mut [i128], p: usize, e: &[i128]) -> Option<()> {
+    let factor = row[p];
+    if factor == 0 {
+        return Some(());
+    }
+    for (x, &y) in row.iter_mut().zip(e) {
+        *x = e[p].checked_mul(*x)?.checked_sub(factor.checked_mul(y)?)?;
+    }
+    row[p] = 0;
+    let g = row.iter().fold(0i128, |g, &x| gcd(g, x));
+    if g > 1 {
+        row.iter_mut().for_each(|x| *x /= g);
+    }
+    Some(())
+}
+
+/// The gcd of `|a|` and `|b|` (`gcd(0, 0) = 0`); 1 when it does not fit (`2^127`, only for
+/// entries `i128::MIN`), which leaves the row unscaled.
+fn gcd(a: i128, b: i128) -> i128 {
+    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    i128::try_from(a).unwrap_or(1)
+}
+
+/// [`echelon`] in `i128`; `None` on overflow, `Some(None)` when inconsistent.
+fn small_echelon(
+    rows: impl Iterator<Item = Vec<i128>>,
+    d: usize,
+) -> Option<Option<Vec<(usize, Vec<i128>)>>> {
+    let mut reduced: Vec<(usize, Vec<i128>)> = Vec::new();
+    for mut row in rows {
+        for (p, e) in &reduced {
+            small_eliminate_with(&mut row, *p, e)?;
+        }
+        let Some(p) = (0..d).find(|&v| row[v] != 0) else {
+            if row[d] == 0 {
+                continue;
+            }
+            return Some(None);
+        };
+        if row[p] < 0 {
+            for x in row.iter_mut() {
+                *x = x.checked_neg()?;
+            }
+        }
+        for (_, e) in reduced.iter_mut() {
+            small_eliminate_with(e, p, &row)?;
+        }
+        reduced.push((p, row));
+    }
+    Some(Some(reduced))
+}
+
 /// The optimum of the face LP.
 enum Depth {
     /// `t* > 0`: the equalities given are the whole equality set.
@@ -318,6 +435,48 @@ mod tests {
         }
         // x <= 1 again, from rows 5 and 6: its face {x = 1, z = 0} projects onto a facet.
         assert!(faces.is_facet(&[5, 6]).unwrap());
+    }
+
+    #[test]
+    fn machine_and_big_integer_paths_agree() {
+        let rows: &[(&[i64], i64)] = &[
+            (&[0, 0, -1], 0),
+            (&[1, 0, 1], 1),
+            (&[-1, 0, 1], 1),
+            (&[0, 1, 1], 1),
+            (&[0, -1, 1], 1),
+            (&[1, 1, 1], 2),
+            (&[1, 0, 1], 3),
+            (&[2, 3, -5], 7),
+        ];
+        let small = setup(rows, &[2]).unwrap();
+        let mut big = setup(rows, &[2]).unwrap();
+        big.small = None;
+        for equal in [
+            &[][..],
+            &[0],
+            &[0, 1],
+            &[0, 5],
+            &[1, 2, 3],
+            &[0, 1, 2],
+            &[0, 6],
+        ] {
+            assert_eq!(
+                small.restrict_small(equal),
+                Some(big.restrict(equal)),
+                "{equal:?}"
+            );
+        }
+        for support in [&[0, 1][..], &[0, 5], &[0, 6], &[0, 7]] {
+            assert_eq!(
+                small.is_facet(support).unwrap(),
+                big.is_facet(support).unwrap(),
+                "{support:?}"
+            );
+        }
+        // Overflow falls back: entries near 2^126 cannot be multiplied in i128.
+        let mut row = vec![1i128 << 100, 1];
+        assert_eq!(small_eliminate_with(&mut row, 0, &[1i128 << 100, 3]), None);
     }
 
     #[test]
