@@ -336,12 +336,12 @@ fn gcd(a: i128, b: i128) -> i128 {
     i128::try_from(a).unwrap_or(1)
 }
 
+/// Pivot rows `(pivot column, row)` in machine integers.
+type SmallEchelon = Vec<(usize, Vec<i128>)>;
+
 /// [`echelon`] in `i128`; `None` on overflow, `Some(None)` when inconsistent.
-fn small_echelon(
-    rows: impl Iterator<Item = Vec<i128>>,
-    d: usize,
-) -> Option<Option<Vec<(usize, Vec<i128>)>>> {
-    let mut reduced: Vec<(usize, Vec<i128>)> = Vec::new();
+fn small_echelon(rows: impl Iterator<Item = Vec<i128>>, d: usize) -> Option<Option<SmallEchelon>> {
+    let mut reduced: SmallEchelon = Vec::new();
     for mut row in rows {
         for (p, e) in &reduced {
             small_eliminate_with(&mut row, *p, e)?;
