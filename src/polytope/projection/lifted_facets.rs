@@ -18,13 +18,17 @@
 //! as rows are added to `E`, and it is at least 1 (it holds `c`, which is not zero). The
 //! candidate is a facet iff `F_S` is not empty and the excess of its equality set is 1.
 //!
-//! `E` is found exactly: the LP `max t` subject to `r_i . x = b_i` (`i` in `E`),
-//! `r_j . x + t <= b_j` (the others) and `t <= 1`, starting from `E = S`, is infeasible or
-//! has `t* < 0` when `F_S` is empty, has `t* > 0` when `E` is the whole equality set, and
-//! when `t* = 0` the rows with a positive dual multiplier are tight on all of `F_S`
-//! (complementary slackness against every optimal point `(x, 0)`, `x` in `F_S`): they join
-//! `E`, the excess is checked (a rise to 2 rejects the candidate at once) and the LP runs
-//! again. Every decision is an exact LP answer or an exact rank.
+//! `E` is found exactly. The rows outside `E` are first restricted to `aff F_S` (the
+//! equalities substituted out, fraction-free); a restricted row reading `0 <= negative`
+//! proves `F_S` empty, one reading `0 <= 0` is tight on all of `F_S`, and so are both rows of
+//! a pair reading `w . y <= beta` and `-w . y <= -beta`: these join `E` without an LP (in
+//! the grasp polytopes most zero-distance candidates are rejected this way). Otherwise the
+//! LP `max t` subject to `r_j . x + t <= b_j` over the restricted rows and `t <= 1` is
+//! infeasible or has `t* < 0` when `F_S` is empty, has `t* > 0` when `E` is the whole
+//! equality set, and when `t* = 0` the rows with a positive dual multiplier are tight on all
+//! of `F_S` (complementary slackness against every optimal point `(x, 0)`, `x` in `F_S`).
+//! Whenever `E` grows the excess is checked again (a rise to 2 rejects the candidate at
+//! once). Every decision is an exact LP answer, an exact rank or an exact comparison.
 
 use crate::linalg::integer::bareiss_echelon;
 use crate::lp::{maximize_inequalities, LpOutcome};
@@ -34,6 +38,7 @@ use crate::polytope::redundancy::RedundancyError;
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
+use std::collections::BTreeMap;
 
 /// The lifted system prepared for facet tests of candidates (see the module documentation).
 pub struct LiftedFaces {
@@ -85,7 +90,14 @@ impl LiftedFaces {
             eliminated: eliminated.to_vec(),
         };
         // Full-dimensional iff the LP with no equalities has t* > 0.
-        let full = matches!(faces.interior_depth(&[])?, Depth::Positive);
+        let restricted = match faces.restrict_small(&[]) {
+            Some(r) => r,
+            None => faces.restrict(&[]),
+        };
+        let full = match restricted {
+            Some(r) => matches!(faces.interior_depth(r)?, Depth::Positive),
+            None => false,
+        };
         Ok(full.then_some(faces))
     }
 
@@ -99,7 +111,23 @@ impl LiftedFaces {
             if self.excess(&equal) != 1 {
                 return Ok(false);
             }
-            match self.interior_depth(&equal)? {
+            let restricted = match self.restrict_small(&equal) {
+                Some(r) => r,
+                None => self.restrict(&equal),
+            };
+            let Some(mut restricted) = restricted else {
+                return Ok(false);
+            };
+            match implied_equalities(&mut restricted) {
+                Implied::Empty => return Ok(false),
+                Implied::Rows(rows) if !rows.is_empty() => {
+                    equal.extend(rows);
+                    equal.sort_unstable();
+                    continue;
+                }
+                Implied::Rows(_) => {}
+            }
+            match self.interior_depth(restricted)? {
                 Depth::Positive => return Ok(true),
                 Depth::Empty => return Ok(false),
                 Depth::Zero(newly) => {
@@ -187,17 +215,10 @@ impl LiftedFaces {
         r_full - r_elim
     }
 
-    /// The LP of the module documentation with the rows `equal` as equalities, solved in
-    /// the free variables of `aff { r_i . x = b_i, i in equal }` (the equalities are
-    /// substituted out through their reduced row echelon form).
-    fn interior_depth(&self, equal: &[usize]) -> Result<Depth, RedundancyError> {
-        let restricted = match self.restrict_small(equal) {
-            Some(r) => r,
-            None => self.restrict(equal),
-        };
-        let Some((free_len, restricted, owner)) = restricted else {
-            return Ok(Depth::Empty);
-        };
+    /// The LP of the module documentation over the rows restricted to the affine hull of
+    /// the current equalities (see [`Self::restrict`]).
+    fn interior_depth(&self, restricted: Restricted) -> Result<Depth, RedundancyError> {
+        let (free_len, restricted, owner) = restricted;
         // t = s + t0 with t0 the least right-hand side (at most 1): the origin is feasible,
         // so the solver needs no phase 1.
         let t0 = restricted
@@ -365,6 +386,44 @@ fn small_echelon(rows: impl Iterator<Item = Vec<i128>>, d: usize) -> Option<Opti
     Some(Some(reduced))
 }
 
+/// What the restricted rows alone show.
+enum Implied {
+    /// Some row reads `0 <= negative` on the affine hull: the face is empty.
+    Empty,
+    /// These lifted rows are tight on the whole face: a row that reads `0 <= 0`, and both
+    /// rows of every pair reading `w . y <= beta` and `-w . y <= -beta` (so `w . y = beta`).
+    Rows(Vec<usize>),
+}
+
+/// The implied equalities of [`Implied`], found by exact comparison of primitive rows (the
+/// rows are made primitive in place).
+fn implied_equalities(restricted: &mut Restricted) -> Implied {
+    let (_, rows, owner) = restricted;
+    let mut tight = Vec::new();
+    let mut seen: BTreeMap<Vec<BigInt>, usize> = BTreeMap::new();
+    for (k, (coeffs, rhs)) in rows.iter_mut().enumerate() {
+        if coeffs.iter().all(Zero::is_zero) {
+            match rhs.sign() {
+                num_bigint::Sign::Minus => return Implied::Empty,
+                num_bigint::Sign::NoSign => tight.push(owner[k]),
+                num_bigint::Sign::Plus => {}
+            }
+            continue;
+        }
+        let mut key: Vec<BigInt> = coeffs.iter().chain([&*rhs]).cloned().collect();
+        make_primitive(&mut key);
+        let negated: Vec<BigInt> = key.iter().map(|x| -x).collect();
+        if let Some(&other) = seen.get(&negated) {
+            tight.push(owner[k]);
+            tight.push(owner[other]);
+        }
+        seen.entry(key).or_insert(k);
+    }
+    tight.sort_unstable();
+    tight.dedup();
+    Implied::Rows(tight)
+}
+
 /// The optimum of the face LP.
 enum Depth {
     /// `t* > 0`: the equalities given are the whole equality set.
@@ -435,6 +494,29 @@ mod tests {
         }
         // x <= 1 again, from rows 5 and 6: its face {x = 1, z = 0} projects onto a facet.
         assert!(faces.is_facet(&[5, 6]).unwrap());
+    }
+
+    #[test]
+    fn hidden_equalities_found_by_the_lp() {
+        // x in [-1, 0], y <= -x, z <= -x, y + z >= x: on x = 0 the last three force
+        // y = z = 0 with no two of them opposite, so only the LP (t* = 0) sees it. The
+        // shadow in (x, y) is the triangle (0, 0), (-1, -2), (-1, 1).
+        let rows: &[(&[i64], i64)] = &[
+            (&[1, 0, 0], 0),
+            (&[1, 1, 0], 0),
+            (&[1, 0, 1], 0),
+            (&[1, -1, -1], 0),
+            (&[-1, 0, 0], 1),
+        ];
+        let faces = setup(rows, &[2]).unwrap();
+        // x <= 0 touches the triangle at its vertex (0, 0) only.
+        assert!(!faces.is_facet(&[0]).unwrap());
+        // x >= -1 is the edge from (-1, -2) to (-1, 1).
+        assert!(faces.is_facet(&[4]).unwrap());
+        // y <= -x (rows 1 alone: vertical) is the edge from (0, 0) to (-1, 1).
+        assert!(faces.is_facet(&[1]).unwrap());
+        // y >= 2x from rows 2 and 3 (z eliminated) is the edge from (0, 0) to (-1, -2).
+        assert!(faces.is_facet(&[2, 3]).unwrap());
     }
 
     #[test]
