@@ -135,6 +135,12 @@ fn the_grown_box_is_refuted_at_a_vertex_that_fc_confirms() {
         .as_str()
         .unwrap()
         .starts_with("not force closure"));
+    // What the certificate shows for the true cones is reported (one of the four names).
+    let cones = ce["cones"].as_str().unwrap();
+    assert!(
+        ["force-closure", "not-force-closure", "none", "undecided"].contains(&cones),
+        "{cones}"
+    );
     // Not every vertex fails: the box is only slightly too large.
     assert!(region["verdicts"]["force-closure"].as_u64().unwrap() > 0);
 

@@ -6,16 +6,18 @@
 
 use super::fc::{number, parse_json, read_text};
 use super::{CliResult, Outcome};
+use crate::grasp::coulomb::{cone_verdict, ConeContact, ConeVerdict};
 use crate::grasp::faces::load_object;
 use crate::grasp::friction::Pyramid;
-use crate::grasp::verdict::Verdict;
+use crate::grasp::verdict::{self, Verdict};
 use crate::grasp::Object;
 use crate::num::Q;
 use crate::proof::types::CLAIM_FORCE_CLOSURE;
 use crate::proof::writer::{region_proof, write_proof, RegionInput};
 use crate::proof::{Proof, RegionsProof};
 use crate::regions::claim::{
-    box_vertex, claim_pyramids, decide_box, BoxClaim, BoxDecision, Concurrency, VERTICES,
+    box_vertex, claim_pyramids, decide_box, vertex_grasp, BoxClaim, BoxDecision, Concurrency,
+    VERTICES,
 };
 use crate::regions::output::relative_to;
 use serde_json::{json, Map, Value};
@@ -267,6 +269,39 @@ struct Counterexample {
     reason: String,
 }
 
+/// What the exact certificate at a counterexample vertex shows for the true Coulomb cones of
+/// mu (the verdicts are for the inscribed pyramids, which lie strictly inside them).
+fn cone_conclusion(file: &ClaimsFile, claim: &BoxClaim, vertex: usize) -> Option<ConeVerdict> {
+    let pyramids = claim_pyramids(&file.object, claim, &file.mu, file.m).ok()?;
+    let v = box_vertex(&file.object, claim, vertex);
+    let certificate = verdict::decide_grasp(&vertex_grasp(&v, &pyramids)).ok()?;
+    let cones: Vec<ConeContact> = (0..4)
+        .map(|i| ConeContact {
+            point: v.points[i].clone(),
+            normal: file.object.faces[claim.faces[i]].normal.clone(),
+            mu: file.mu.clone(),
+        })
+        .collect();
+    Some(cone_verdict(&certificate, &cones))
+}
+
+fn describe_cones(c: ConeVerdict) -> &'static str {
+    match c {
+        ConeVerdict::ForceClosure => {
+            "force closure: the refutation holds for the inscribed pyramids only"
+        }
+        ConeVerdict::NotForceClosure => {
+            "not force closure either (h . w >= 0 on every cone force): refuted for the cones too"
+        }
+        ConeVerdict::None => {
+            "no equilibrium either (h . w > 0 on every cone force): refuted for the cones too"
+        }
+        ConeVerdict::Undecided => {
+            "undecided (the certificate holds for the pyramids only; the cones are larger)"
+        }
+    }
+}
+
 /// A decided claim with everything the report says.
 struct Judged {
     label: String,
@@ -281,6 +316,9 @@ struct Judged {
     whole_box_force_closure: Result<(), String>,
     /// The region proof the checker accepts, when the box is a concurrent-grasp region.
     proof: Option<RegionsProof>,
+    /// For a counterexample vertex whose contacts are in their faces: the conclusion for
+    /// the true Coulomb cones.
+    cones: Option<ConeVerdict>,
 }
 
 fn signs_text(signs: &[i8; 4]) -> String {
@@ -426,6 +464,10 @@ fn judge(path: &Path, file: &ClaimsFile, named: &NamedClaim) -> Result<Judged, R
         }
         RegionClaimKind::Equilibrium => equilibrium_status(&decision, &claim.faces),
     };
+    let cones = match (&counterexample, &decision.outside) {
+        (Some(c), None) => cone_conclusion(file, claim, c.vertex),
+        _ => None,
+    };
     let proof = concurrent_region_proof(file, claim, &decision, &pyramids);
     let whole = whole_box_force_closure(&proof);
     Ok(Judged {
@@ -438,6 +480,7 @@ fn judge(path: &Path, file: &ClaimsFile, named: &NamedClaim) -> Result<Judged, R
         undecided,
         whole_box_force_closure: whole,
         proof: proof.ok(),
+        cones,
     })
 }
 
@@ -563,6 +606,9 @@ fn print_judged(file: &ClaimsFile, j: &Judged) {
                 j.claim.faces[i], v.ab[i].0, v.ab[i].1, v.points[i]
             );
         }
+        if let Some(cones) = j.cones {
+            println!("    Coulomb cones: {}", describe_cones(cones));
+        }
     }
     if let Some(why) = &j.undecided {
         println!("  undecided: {why}");
@@ -585,7 +631,12 @@ fn judged_json(file: &ClaimsFile, j: &Judged) -> Value {
                 })
             })
             .collect();
-        json!({ "vertex": c.vertex, "reason": c.reason, "contacts": contacts })
+        json!({
+            "vertex": c.vertex,
+            "reason": c.reason,
+            "contacts": contacts,
+            "cones": j.cones.map(ConeVerdict::name),
+        })
     });
     let d = &j.decision;
     let certified_signs = match &d.concurrency {
