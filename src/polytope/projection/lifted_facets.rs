@@ -18,13 +18,17 @@
 //! as rows are added to `E`, and it is at least 1 (it holds `c`, which is not zero). The
 //! candidate is a facet iff `F_S` is not empty and the excess of its equality set is 1.
 //!
-//! `E` is found exactly: the LP `max t` subject to `r_i . x = b_i` (`i` in `E`),
-//! `r_j . x + t <= b_j` (the others) and `t <= 1`, starting from `E = S`, is infeasible or
-//! has `t* < 0` when `F_S` is empty, has `t* > 0` when `E` is the whole equality set, and
-//! when `t* = 0` the rows with a positive dual multiplier are tight on all of `F_S`
-//! (complementary slackness against every optimal point `(x, 0)`, `x` in `F_S`): they join
-//! `E`, the excess is checked (a rise to 2 rejects the candidate at once) and the LP runs
-//! again. Every decision is an exact LP answer or an exact rank.
+//! `E` is found exactly. The rows outside `E` are first restricted to `aff F_S` (the
+//! equalities substituted out, fraction-free); a restricted row reading `0 <= negative`
+//! proves `F_S` empty, one reading `0 <= 0` is tight on all of `F_S`, and so are both rows of
+//! a pair reading `w . y <= beta` and `-w . y <= -beta`: these join `E` without an LP (in
+//! the grasp polytopes most zero-distance candidates are rejected this way). Otherwise the
+//! LP `max t` subject to `r_j . x + t <= b_j` over the restricted rows and `t <= 1` is
+//! infeasible or has `t* < 0` when `F_S` is empty, has `t* > 0` when `E` is the whole
+//! equality set, and when `t* = 0` the rows with a positive dual multiplier are tight on all
+//! of `F_S` (complementary slackness against every optimal point `(x, 0)`, `x` in `F_S`).
+//! Whenever `E` grows the excess is checked again (a rise to 2 rejects the candidate at
+//! once). Every decision is an exact LP answer, an exact rank or an exact comparison.
 
 use crate::linalg::integer::bareiss_echelon;
 use crate::lp::{maximize_inequalities, LpOutcome};
@@ -34,17 +38,26 @@ use crate::polytope::redundancy::RedundancyError;
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
+use std::collections::BTreeMap;
 
 /// The lifted system prepared for facet tests of candidates (see the module documentation).
 pub struct LiftedFaces {
     /// Primitive integer rows `(r_j, b_j)` of the lifted polytope.
     rows: Vec<Vec<BigInt>>,
+    /// The same rows in machine integers, when every entry is below [`SMALL_LIMIT`].
+    small: Option<Vec<Vec<i128>>>,
     dim: usize,
     eliminated: Vec<usize>,
 }
 
 /// The rows of one facet LP: `(coefficients of x then t, rhs)`.
 type LpRows = Vec<(Vec<Q>, Q)>;
+
+/// See [`LiftedFaces::restrict`].
+type Restricted = (usize, Vec<(Vec<BigInt>, BigInt)>, Vec<usize>);
+
+/// Entries of magnitude below this take the machine-integer path.
+const SMALL_LIMIT: i64 = 1 << 31;
 
 impl LiftedFaces {
     /// The test for `lifted` (rows as primitive integer vectors `(coeffs.., rhs)`), or `None`
@@ -57,13 +70,34 @@ impl LiftedFaces {
         if !lifted.equalities.is_empty() {
             return Ok(None);
         }
+        let small = rows
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|x| {
+                        i64::try_from(x)
+                            .ok()
+                            .filter(|v| v.abs() < SMALL_LIMIT)
+                            .map(i128::from)
+                    })
+                    .collect::<Option<Vec<i128>>>()
+            })
+            .collect();
         let faces = LiftedFaces {
             rows: rows.to_vec(),
+            small,
             dim: lifted.dim,
             eliminated: eliminated.to_vec(),
         };
         // Full-dimensional iff the LP with no equalities has t* > 0.
-        let full = matches!(faces.interior_depth(&[])?, Depth::Positive);
+        let restricted = match faces.restrict_small(&[]) {
+            Some(r) => r,
+            None => faces.restrict(&[]),
+        };
+        let full = match restricted {
+            Some(r) => matches!(faces.interior_depth(r)?, Depth::Positive),
+            None => false,
+        };
         Ok(full.then_some(faces))
     }
 
@@ -77,7 +111,23 @@ impl LiftedFaces {
             if self.excess(&equal) != 1 {
                 return Ok(false);
             }
-            match self.interior_depth(&equal)? {
+            let restricted = match self.restrict_small(&equal) {
+                Some(r) => r,
+                None => self.restrict(&equal),
+            };
+            let Some(mut restricted) = restricted else {
+                return Ok(false);
+            };
+            match implied_equalities(&mut restricted) {
+                Implied::Empty => return Ok(false),
+                Implied::Rows(rows) if !rows.is_empty() => {
+                    equal.extend(rows);
+                    equal.sort_unstable();
+                    continue;
+                }
+                Implied::Rows(_) => {}
+            }
+            match self.interior_depth(restricted)? {
                 Depth::Positive => return Ok(true),
                 Depth::Empty => return Ok(false),
                 Depth::Zero(newly) => {
@@ -86,6 +136,61 @@ impl LiftedFaces {
                 }
             }
         }
+    }
+
+    /// The rows other than `equal`, restricted to `aff { r_i . x = b_i, i in equal }`: the
+    /// number of free variables, the rows `(coefficients over the free variables, rhs)`, each
+    /// a positive multiple of the restricted row, and the lifted row each comes from. `None`
+    /// when the equalities are inconsistent.
+    fn restrict(&self, equal: &[usize]) -> Option<Restricted> {
+        let d = self.dim;
+        let reduced = echelon(equal.iter().map(|&i| self.rows[i].clone()), d)?;
+        let free: Vec<usize> = (0..d)
+            .filter(|v| reduced.iter().all(|(p, _)| p != v))
+            .collect();
+        let mut restricted = Vec::with_capacity(self.rows.len());
+        let mut owner = Vec::with_capacity(self.rows.len());
+        for (j, row) in self.rows.iter().enumerate() {
+            if equal.binary_search(&j).is_ok() {
+                continue;
+            }
+            let mut row = row.clone();
+            for (p, e) in &reduced {
+                eliminate_with(&mut row, *p, e);
+            }
+            let coeffs = free.iter().map(|&f| std::mem::take(&mut row[f])).collect();
+            restricted.push((coeffs, std::mem::take(&mut row[d])));
+            owner.push(j);
+        }
+        Some((free.len(), restricted, owner))
+    }
+
+    /// [`Self::restrict`] in machine integers; `None` when a number would not fit (the
+    /// caller then uses big integers), `Some(None)` when the equalities are inconsistent.
+    fn restrict_small(&self, equal: &[usize]) -> Option<Option<Restricted>> {
+        let small = self.small.as_ref()?;
+        let d = self.dim;
+        let Some(reduced) = small_echelon(equal.iter().map(|&i| small[i].clone()), d)? else {
+            return Some(None);
+        };
+        let free: Vec<usize> = (0..d)
+            .filter(|v| reduced.iter().all(|(p, _)| p != v))
+            .collect();
+        let mut restricted = Vec::with_capacity(small.len());
+        let mut owner = Vec::with_capacity(small.len());
+        for (j, row) in small.iter().enumerate() {
+            if equal.binary_search(&j).is_ok() {
+                continue;
+            }
+            let mut row = row.clone();
+            for (p, e) in &reduced {
+                small_eliminate_with(&mut row, *p, e)?;
+            }
+            let coeffs = free.iter().map(|&f| BigInt::from(row[f])).collect();
+            restricted.push((coeffs, BigInt::from(row[d])));
+            owner.push(j);
+        }
+        Some(Some((free.len(), restricted, owner)))
     }
 
     /// `rank A_E - rank A_E[:, elim]` for the rows `equal`.
@@ -110,33 +215,10 @@ impl LiftedFaces {
         r_full - r_elim
     }
 
-    /// The LP of the module documentation with the rows `equal` as equalities, solved in
-    /// the free variables of `aff { r_i . x = b_i, i in equal }` (the equalities are
-    /// substituted out through their reduced row echelon form).
-    fn interior_depth(&self, equal: &[usize]) -> Result<Depth, RedundancyError> {
-        let d = self.dim;
-        let Some(reduced) = echelon(equal.iter().map(|&i| self.rows[i].clone()), d) else {
-            return Ok(Depth::Empty);
-        };
-        let free: Vec<usize> = (0..d)
-            .filter(|v| reduced.iter().all(|(p, _)| p != v))
-            .collect();
-        // Rows `(coeffs over the free variables, rhs)` of the others, restricted.
-        let mut restricted: Vec<(Vec<BigInt>, BigInt)> = Vec::with_capacity(self.rows.len());
-        // owner[k] = j when LP row k is row j restricted to the affine space, plus t.
-        let mut owner: Vec<usize> = Vec::with_capacity(self.rows.len());
-        for (j, row) in self.rows.iter().enumerate() {
-            if equal.binary_search(&j).is_ok() {
-                continue;
-            }
-            let mut row = row.clone();
-            for (p, e) in &reduced {
-                eliminate_with(&mut row, *p, e);
-            }
-            let coeffs = free.iter().map(|&f| std::mem::take(&mut row[f])).collect();
-            restricted.push((coeffs, std::mem::take(&mut row[d])));
-            owner.push(j);
-        }
+    /// The LP of the module documentation over the rows restricted to the affine hull of
+    /// the current equalities (see [`Self::restrict`]).
+    fn interior_depth(&self, restricted: Restricted) -> Result<Depth, RedundancyError> {
+        let (free_len, restricted, owner) = restricted;
         // t = s + t0 with t0 the least right-hand side (at most 1): the origin is feasible,
         // so the solver needs no phase 1.
         let t0 = restricted
@@ -157,8 +239,8 @@ impl LiftedFaces {
                 (row, Q::from_bigint(b - &t0))
             })
             .collect();
-        let mut cap = vec![Q::zero(); free.len() + 1];
-        cap[free.len()] = Q::one();
+        let mut cap = vec![Q::zero(); free_len + 1];
+        cap[free_len] = Q::one();
         lp.push((cap.clone(), Q::from_bigint(BigInt::one() - &t0)));
         match maximize_inequalities(&cap, &lp) {
             LpOutcome::Infeasible(_) => Ok(Depth::Empty),
@@ -248,6 +330,100 @@ fn echelon(rows: impl Iterator<Item = Vec<BigInt>>, d: usize) -> Option<Vec<(usi
     Some(reduced)
 }
 
+/// [`eliminate_with`] in `i128`; `None` on overflow.
+fn small_eliminate_with(row: &mut [i128], p: usize, e: &[i128]) -> Option<()> {
+    let factor = row[p];
+    if factor == 0 {
+        return Some(());
+    }
+    for (x, &y) in row.iter_mut().zip(e) {
+        *x = e[p].checked_mul(*x)?.checked_sub(factor.checked_mul(y)?)?;
+    }
+    row[p] = 0;
+    let g = row.iter().fold(0i128, |g, &x| gcd(g, x));
+    if g > 1 {
+        row.iter_mut().for_each(|x| *x /= g);
+    }
+    Some(())
+}
+
+/// The gcd of `|a|` and `|b|` (`gcd(0, 0) = 0`); 1 when it does not fit (`2^127`, only for
+/// entries `i128::MIN`), which leaves the row unscaled.
+fn gcd(a: i128, b: i128) -> i128 {
+    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    i128::try_from(a).unwrap_or(1)
+}
+
+/// Pivot rows `(pivot column, row)` in machine integers.
+type SmallEchelon = Vec<(usize, Vec<i128>)>;
+
+/// [`echelon`] in `i128`; `None` on overflow, `Some(None)` when inconsistent.
+fn small_echelon(rows: impl Iterator<Item = Vec<i128>>, d: usize) -> Option<Option<SmallEchelon>> {
+    let mut reduced: SmallEchelon = Vec::new();
+    for mut row in rows {
+        for (p, e) in &reduced {
+            small_eliminate_with(&mut row, *p, e)?;
+        }
+        let Some(p) = (0..d).find(|&v| row[v] != 0) else {
+            if row[d] == 0 {
+                continue;
+            }
+            return Some(None);
+        };
+        if row[p] < 0 {
+            for x in row.iter_mut() {
+                *x = x.checked_neg()?;
+            }
+        }
+        for (_, e) in reduced.iter_mut() {
+            small_eliminate_with(e, p, &row)?;
+        }
+        reduced.push((p, row));
+    }
+    Some(Some(reduced))
+}
+
+/// What the restricted rows alone show.
+enum Implied {
+    /// Some row reads `0 <= negative` on the affine hull: the face is empty.
+    Empty,
+    /// These lifted rows are tight on the whole face: a row that reads `0 <= 0`, and both
+    /// rows of every pair reading `w . y <= beta` and `-w . y <= -beta` (so `w . y = beta`).
+    Rows(Vec<usize>),
+}
+
+/// The implied equalities of [`Implied`], found by exact comparison of primitive rows (the
+/// rows are made primitive in place).
+fn implied_equalities(restricted: &mut Restricted) -> Implied {
+    let (_, rows, owner) = restricted;
+    let mut tight = Vec::new();
+    let mut seen: BTreeMap<Vec<BigInt>, usize> = BTreeMap::new();
+    for (k, (coeffs, rhs)) in rows.iter_mut().enumerate() {
+        if coeffs.iter().all(Zero::is_zero) {
+            match rhs.sign() {
+                num_bigint::Sign::Minus => return Implied::Empty,
+                num_bigint::Sign::NoSign => tight.push(owner[k]),
+                num_bigint::Sign::Plus => {}
+            }
+            continue;
+        }
+        let mut key: Vec<BigInt> = coeffs.iter().chain([&*rhs]).cloned().collect();
+        make_primitive(&mut key);
+        let negated: Vec<BigInt> = key.iter().map(|x| -x).collect();
+        if let Some(&other) = seen.get(&negated) {
+            tight.push(owner[k]);
+            tight.push(owner[other]);
+        }
+        seen.entry(key).or_insert(k);
+    }
+    tight.sort_unstable();
+    tight.dedup();
+    Implied::Rows(tight)
+}
+
 /// The optimum of the face LP.
 enum Depth {
     /// `t* > 0`: the equalities given are the whole equality set.
@@ -318,6 +494,71 @@ mod tests {
         }
         // x <= 1 again, from rows 5 and 6: its face {x = 1, z = 0} projects onto a facet.
         assert!(faces.is_facet(&[5, 6]).unwrap());
+    }
+
+    #[test]
+    fn hidden_equalities_found_by_the_lp() {
+        // x in [-1, 0], y <= -x, z <= -x, y + z >= x: on x = 0 the last three force
+        // y = z = 0 with no two of them opposite, so only the LP (t* = 0) sees it. The
+        // shadow in (x, y) is the triangle (0, 0), (-1, -2), (-1, 1).
+        let rows: &[(&[i64], i64)] = &[
+            (&[1, 0, 0], 0),
+            (&[1, 1, 0], 0),
+            (&[1, 0, 1], 0),
+            (&[1, -1, -1], 0),
+            (&[-1, 0, 0], 1),
+        ];
+        let faces = setup(rows, &[2]).unwrap();
+        // x <= 0 touches the triangle at its vertex (0, 0) only.
+        assert!(!faces.is_facet(&[0]).unwrap());
+        // x >= -1 is the edge from (-1, -2) to (-1, 1).
+        assert!(faces.is_facet(&[4]).unwrap());
+        // y <= -x (rows 1 alone: vertical) is the edge from (0, 0) to (-1, 1).
+        assert!(faces.is_facet(&[1]).unwrap());
+        // y >= 2x from rows 2 and 3 (z eliminated) is the edge from (0, 0) to (-1, -2).
+        assert!(faces.is_facet(&[2, 3]).unwrap());
+    }
+
+    #[test]
+    fn machine_and_big_integer_paths_agree() {
+        let rows: &[(&[i64], i64)] = &[
+            (&[0, 0, -1], 0),
+            (&[1, 0, 1], 1),
+            (&[-1, 0, 1], 1),
+            (&[0, 1, 1], 1),
+            (&[0, -1, 1], 1),
+            (&[1, 1, 1], 2),
+            (&[1, 0, 1], 3),
+            (&[2, 3, -5], 7),
+        ];
+        let small = setup(rows, &[2]).unwrap();
+        let mut big = setup(rows, &[2]).unwrap();
+        big.small = None;
+        for equal in [
+            &[][..],
+            &[0],
+            &[0, 1],
+            &[0, 5],
+            &[1, 2, 3],
+            &[0, 1, 2],
+            &[0, 6],
+        ] {
+            assert_eq!(
+                small.restrict_small(equal),
+                Some(big.restrict(equal)),
+                "{equal:?}"
+            );
+        }
+        for support in [&[0, 1][..], &[0, 5], &[0, 6], &[0, 7]] {
+            assert_eq!(
+                small.is_facet(support).unwrap(),
+                big.is_facet(support).unwrap(),
+                "{support:?}"
+            );
+        }
+        // Overflow falls back: entries near 2^126 cannot be multiplied in i128.
+        let mut row = vec![1i128 << 100, 1];
+        assert_eq!(small_eliminate_with(&mut row, 0, &[1i128 << 100, 3]), None);
     }
 
     #[test]
