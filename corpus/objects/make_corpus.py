@@ -85,6 +85,19 @@ def main():
     used = sorted({q for f in faces for q in f})
     assert len(used) == len(pts)
     write_off("irregular.off", pts, faces, f"hull of 12 random rational points (seed 1997), {len(faces)} faces")
+    # The icosahedron's vertices (0, +-10, +-16) cyclically (16/10 ~ the golden ratio), each
+    # coordinate moved by a random multiple of 1/6 in [-1, 1]: 20 triangles, no symmetry, and
+    # normals spread like a dodecahedron's vertices (many quadruples satisfy P3 at mu = 1/4).
+    random.seed(2026)
+    ico = []
+    for sy, sz in itertools.product((10, -10), (16, -16)):
+        for k in range(3):
+            base = (0, sy, sz)
+            ico.append(tuple(F(base[(a - k) % 3]) + F(random.randint(-6, 6), 6) for a in range(3)))
+    faces = hull_faces(ico)
+    assert len(faces) == 20 and all(len(f) == 3 for f in faces)
+    write_off("perturbed-icosahedron.off", ico, faces,
+              "icosahedron (0, +-10, +-16) cyclically, coordinates moved by random sixths in [-1, 1] (seed 2026), 20 faces")
     # STL cube [0,1]^3: 12 triangles, counter-clockwise from outside.
     tris = []
     for face in hull_faces(cube):
