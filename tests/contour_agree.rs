@@ -62,8 +62,10 @@ fn assert_contour_gives(p: &HPolytope, eliminate: &[usize], expected: &HPolytope
     }
 }
 
-// Fourier-Motzkin takes about half a minute on m = 3 and tuple elimination ten seconds on
-// m = 4, so the suite checks these; the benchmark compares all of m = 3..8.
+// Fourier-Motzkin takes about ten seconds on m = 3 and half a minute on m = 4, so the suite
+// runs all three methods on m = 3 only and contour against tuple elimination on more
+// patterns (tests/polytope_tuple_contour.rs goes to m = 5); the projection benchmark
+// compares all of m = 3..8.
 
 #[test]
 fn tetrahedron_grasp_polytope_m3_all_three_methods() {
