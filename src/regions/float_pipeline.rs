@@ -3,7 +3,7 @@
 
 use super::box_lp::GraspBox;
 use super::float_plan::{
-    float_feasible, float_region_lp, float_tuple_projection, FloatFrame, FloatPolytope,
+    float_feasible, float_region_lp, float_tuple_projection, FloatBox, FloatFrame, FloatPolytope,
 };
 use super::pipeline::{
     pattern_polytope, plan_quadruple_p3, representative_forces, PatternStats, PlanError,
@@ -18,6 +18,34 @@ use std::time::Instant;
 /// an optimum minilp reports).
 fn exact(x: f64) -> Q {
     Q::from_f64_exact(x).unwrap_or_else(Q::zero)
+}
+
+/// The float region LP under weights `wu`, `wv`; where its optimum has `u` at most
+/// `tolerance`, the LP of `u` alone decides, as in the exact pipeline (a centring penalty
+/// can put the weighted optimum at `u = 0` although boxes exist), and its box is reported
+/// with its value under the requested weights.
+fn float_region_lp_widest(
+    projected: &FloatPolytope,
+    frame: &FloatFrame,
+    wu: f64,
+    wv: f64,
+    tolerance: f64,
+) -> Option<FloatBox> {
+    let weighted = float_region_lp(projected, frame, wu, wv)?;
+    if weighted.u > tolerance || wv <= 0.0 {
+        return Some(weighted);
+    }
+    match float_region_lp(projected, frame, 1.0, 0.0) {
+        Some(widest) if widest.u > tolerance => {
+            let v = frame.centre_offset(&widest.lower, &widest.upper);
+            Some(FloatBox {
+                value: wu * widest.u - wv * v,
+                v,
+                ..widest
+            })
+        }
+        _ => Some(weighted),
+    }
 }
 
 /// Plans quadruple `index` as the float planner would: the exact P3 filter and the exact
@@ -57,7 +85,7 @@ pub fn plan_quadruple_float(
             pattern_stats.projection = started.elapsed();
             pattern_stats.facets = projected.rows.len();
             let started = Instant::now();
-            let found = float_region_lp(&projected, &frame, wu, wv);
+            let found = float_region_lp_widest(&projected, &frame, wu, wv, tolerance);
             pattern_stats.region_lp = started.elapsed();
             match found {
                 Some(b) if b.u > tolerance => {

@@ -281,6 +281,24 @@ impl FloatFrame {
             centre_of_mass: f(centre_of_mass),
         }
     }
+
+    /// The L-infinity distance of the mean of the four rectangle centres of a box from the
+    /// centre of mass (`v` of the region LP at that box).
+    pub fn centre_offset(&self, lower: &[f64; GRASP_DIM], upper: &[f64; GRASP_DIM]) -> f64 {
+        (0..3)
+            .map(|axis| {
+                let mean: f64 = (0..4)
+                    .map(|i| {
+                        let a = (lower[2 * i] + upper[2 * i]) / 2.0;
+                        let b = (lower[2 * i + 1] + upper[2 * i + 1]) / 2.0;
+                        self.origins[i][axis] + a * self.us[i][axis] + b * self.vs[i][axis]
+                    })
+                    .sum::<f64>()
+                    / 4.0;
+                (mean - self.centre_of_mass[axis]).abs()
+            })
+            .fold(0.0, f64::max)
+    }
 }
 
 /// A box found by the float region LP.
