@@ -399,3 +399,54 @@ pub fn grasp_verdict_proof(
         certificate: data,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(c: [i64; 3], rhs: i64) -> (Vec3, Q) {
+        (Vec3::from_ints(c[0], c[1], c[2]), Q::from_int(rhs))
+    }
+
+    #[test]
+    fn focus_point_lies_in_a_bounded_cell_and_is_simple() {
+        // The simplex x, y, z >= 0, x + y + z <= 3 (written c . x >= rhs).
+        let rows = [
+            row([1, 0, 0], 0),
+            row([0, 1, 0], 0),
+            row([0, 0, 1], 0),
+            row([-1, -1, -1], -3),
+        ];
+        let x = focus_point(&rows).expect("the simplex is not empty");
+        assert!(feasible(&x, &rows));
+        assert!(x
+            .0
+            .iter()
+            .all(|c| c.denom() <= &num_bigint::BigInt::from(1 << 16)));
+    }
+
+    #[test]
+    fn focus_point_of_an_unbounded_cell_and_of_a_single_point() {
+        // An unbounded cone x, y, z >= 0: the cap t <= 1 keeps the LP bounded.
+        let cone = [row([1, 0, 0], 0), row([0, 1, 0], 0), row([0, 0, 1], 0)];
+        assert!(feasible(&focus_point(&cone).unwrap(), &cone));
+        // The single point (1, 2, 3): x >= 1, -x >= -1, and so on.
+        let point: Vec<(Vec3, Q)> = (0..3)
+            .flat_map(|k| {
+                let mut e = [0; 3];
+                e[k] = 1;
+                let m = [-e[0], -e[1], -e[2]];
+                let v = k as i64 + 1;
+                [row(e, v), row(m, -v)]
+            })
+            .collect();
+        assert_eq!(focus_point(&point), Some(Vec3::from_ints(1, 2, 3)));
+    }
+
+    #[test]
+    fn focus_point_of_an_empty_cell_is_none() {
+        // x >= 1 and x <= 0.
+        let rows = [row([1, 0, 0], 1), row([-1, 0, 0], 0)];
+        assert_eq!(focus_point(&rows), None);
+    }
+}
