@@ -70,6 +70,26 @@ impl CommonDenominator {
     }
 }
 
+/// Divides the vector by the gcd of its entries (no-op for the zero vector). The direction and
+/// the orientation are kept.
+pub fn make_primitive(v: &mut [BigInt]) {
+    let mut g = BigInt::zero();
+    for x in v.iter() {
+        if !x.is_zero() {
+            g = g.gcd(x);
+            if g.is_one() {
+                return;
+            }
+        }
+    }
+    if g.is_zero() || g.is_one() {
+        return;
+    }
+    for x in v.iter_mut() {
+        *x /= &g;
+    }
+}
+
 /// The integer dot product.
 pub fn int_dot(a: &[BigInt], b: &[BigInt]) -> BigInt {
     let mut acc = BigInt::zero();

@@ -30,13 +30,12 @@
 //! Whenever `E` grows the excess is checked again (a rise to 2 rejects the candidate at
 //! once). Every decision is an exact LP answer, an exact rank or an exact comparison.
 
-use crate::linalg::integer::bareiss_echelon;
+use crate::linalg::integer::{bareiss_echelon, make_primitive};
 use crate::lp::{maximize_inequalities, LpOutcome};
 use crate::num::{Sign, Q};
 use crate::polytope::hrep::HPolytope;
 use crate::polytope::redundancy::RedundancyError;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 use std::collections::BTreeMap;
 
@@ -283,24 +282,6 @@ fn eliminate_with(row: &mut [BigInt], p: usize, e: &[BigInt]) {
     }
     row[p] = BigInt::zero();
     make_primitive(row);
-}
-
-fn make_primitive(v: &mut [BigInt]) {
-    let mut g = BigInt::zero();
-    for x in v.iter() {
-        if !x.is_zero() {
-            g = g.gcd(x);
-            if g.is_one() {
-                return;
-            }
-        }
-    }
-    if g.is_zero() || g.is_one() {
-        return;
-    }
-    for x in v.iter_mut() {
-        *x /= &g;
-    }
 }
 
 /// Fraction-free Gauss-Jordan elimination of the equality rows `(coeffs.., rhs)` over the

@@ -18,25 +18,7 @@ pub fn dot(a: &[BigInt], b: &[BigInt]) -> BigInt {
     sum
 }
 
-/// Divides the vector by the gcd of its entries (no-op for the zero vector). The direction and
-/// the orientation are kept.
-pub fn make_primitive(v: &mut [BigInt]) {
-    let mut g = BigInt::zero();
-    for x in v.iter() {
-        if !x.is_zero() {
-            g = g.gcd(x);
-            if g.is_one() {
-                return;
-            }
-        }
-    }
-    if g.is_zero() || g.is_one() {
-        return;
-    }
-    for x in v.iter_mut() {
-        *x /= &g;
-    }
-}
+pub use crate::linalg::integer::make_primitive;
 
 /// The row `coeffs . x <= rhs` scaled by a positive number to primitive integers: returns
 /// `(integer coefficients, integer rhs)`.
