@@ -7,10 +7,10 @@ use certify_grasp::grasp::faces::load_object;
 use certify_grasp::num::Q;
 use certify_grasp::polytope::projection::{project, Method};
 use certify_grasp::regions::box_lp::{build_region_lp, RegionLp, VertexRows, Weights};
-use certify_grasp::regions::float_plan::{float_maximise, FloatLp, FloatRow};
+use certify_grasp::regions::float_plan::{float_maximise, FloatLp};
 use certify_grasp::regions::pipeline::{is_feasible, pattern_polytope, pyramids};
 use certify_grasp::regions::record::{sign_patterns, signs_text};
-use certify_grasp::regions::solve::{solve_region_lp, Hint};
+use certify_grasp::regions::solve::{float_rows, solve_region_lp, Hint};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
@@ -29,18 +29,6 @@ fn time<T>(runs: usize, mut f: impl FnMut() -> T) -> Duration {
         .collect();
     times.sort();
     times[runs / 2]
-}
-
-fn float_rows(lp: &RegionLp) -> (Vec<f64>, Vec<FloatRow>) {
-    let rows = lp
-        .rows
-        .iter()
-        .map(|r| FloatRow {
-            coeffs: r.coeffs.iter().map(Q::to_f64).collect(),
-            rhs: r.rhs.to_f64(),
-        })
-        .collect();
-    (lp.objective.iter().map(Q::to_f64).collect(), rows)
 }
 
 /// The largest integer every f64 holds exactly: glpsol reads numbers as doubles.

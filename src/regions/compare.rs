@@ -12,7 +12,8 @@ use std::fmt;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Difference {
     /// Both found a region and every float box vertex is in exact equilibrium; the optimum
-    /// differs by `optimum_gap = exact - float` (the float optimum read exactly).
+    /// differs by `optimum_gap = exact - float` (the exact region LP's optimum, before its
+    /// box is shrunk to simple ends, minus the float optimum read exactly).
     Agree { optimum_gap: Q },
     /// The float box has `bad` of 256 vertices with no exact focus point (the first is
     /// `first`): the float planner's claim is wrong there.
@@ -114,37 +115,30 @@ pub fn compare_records(
     };
     let mut comparisons = Vec::new();
     for (e, f) in exact.patterns.iter().zip(&float.patterns) {
-        let difference = match (&e.outcome, &f.outcome) {
-            (PatternOutcome::Region(er), PatternOutcome::Region(fr)) => {
+        let exact_region = match &e.outcome {
+            PatternOutcome::Region(er) => Some(er),
+            _ => None,
+        };
+        let difference = match (&f.outcome, exact_region) {
+            (PatternOutcome::Region(fr), _) => {
                 let bad =
                     vertices_without_focus(object, &exact.faces, &f.signs, &mu_used, cone, fr)?;
-                match bad.first() {
-                    Some(&first) => Difference::Wrong {
+                match (bad.first(), exact_region) {
+                    (Some(&first), _) => Difference::Wrong {
                         bad: bad.len(),
                         first,
-                        exact_has_region: true,
+                        exact_has_region: exact_region.is_some(),
                     },
-                    None => Difference::Agree {
-                        optimum_gap: &er.optimum - &fr.optimum,
+                    (None, Some(er)) => Difference::Agree {
+                        optimum_gap: &er.lp_optimum - &fr.optimum,
                     },
+                    (None, None) => Difference::Extra,
                 }
             }
-            (PatternOutcome::Region(_), other) => Difference::Missing {
+            (other, Some(_)) => Difference::Missing {
                 float_outcome: outcome_name(other),
             },
-            (_, PatternOutcome::Region(fr)) => {
-                let bad =
-                    vertices_without_focus(object, &exact.faces, &f.signs, &mu_used, cone, fr)?;
-                match bad.first() {
-                    Some(&first) => Difference::Wrong {
-                        bad: bad.len(),
-                        first,
-                        exact_has_region: false,
-                    },
-                    None => Difference::Extra,
-                }
-            }
-            _ => Difference::BothEmpty,
+            (_, None) => Difference::BothEmpty,
         };
         comparisons.push(Comparison {
             quadruple: exact.index,

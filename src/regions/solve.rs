@@ -121,10 +121,9 @@ pub fn solve_region_lp(lp: &RegionLp, hint: Hint) -> Result<RegionSolution, Regi
     }
 }
 
-/// The rows the float optimum of the same LP makes tight (relative slack below 1e-9),
-/// tightest first, at most one per variable.
-pub fn float_basis(lp: &RegionLp) -> Option<Vec<usize>> {
-    let rows: Vec<FloatRow> = lp
+/// The LP's objective and rows rounded to `f64`, for the float solver (a hint only).
+pub fn float_rows(lp: &RegionLp) -> (Vec<f64>, Vec<FloatRow>) {
+    let rows = lp
         .rows
         .iter()
         .map(|r| FloatRow {
@@ -132,7 +131,13 @@ pub fn float_basis(lp: &RegionLp) -> Option<Vec<usize>> {
             rhs: r.rhs.to_f64(),
         })
         .collect();
-    let objective: Vec<f64> = lp.objective.iter().map(Q::to_f64).collect();
+    (lp.objective.iter().map(Q::to_f64).collect(), rows)
+}
+
+/// The rows the float optimum of the same LP makes tight (relative slack below 1e-9),
+/// tightest first, at most one per variable.
+pub fn float_basis(lp: &RegionLp) -> Option<Vec<usize>> {
+    let (objective, rows) = float_rows(lp);
     let lower = vec![None; objective.len()];
     let FloatLp::Optimal { x, .. } = float_maximise(&objective, &rows, &lower) else {
         return None;
