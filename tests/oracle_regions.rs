@@ -2,34 +2,11 @@
 //! plan's box is verified, a box grown by 10% is refuted at a vertex that the single-grasp
 //! `fc` path confirms independently, a wrong face is refuted, and malformed files exit 2.
 
+mod cli_support;
+
 use certify_grasp::num::Q;
+use cli_support::*;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_certify-grasp"))
-}
-
-fn repo(path: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("run the binary")
-}
-
-fn code(o: &Output) -> i32 {
-    o.status.code().unwrap_or(-1)
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 fn claims(name: &str) -> String {
     repo("corpus/claims/regions")
@@ -37,13 +14,6 @@ fn claims(name: &str) -> String {
         .to_str()
         .unwrap()
         .to_string()
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("oracle_regions_{name}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }
 
 fn oracle_json(file: &str) -> (i32, Value) {
@@ -85,7 +55,7 @@ fn the_plan_box_is_verified_at_every_vertex_and_over_the_whole_box() {
 
 #[test]
 fn proofs_are_written_for_concurrent_boxes_only_and_pass_the_checker() {
-    let dir = scratch("proofs");
+    let dir = scratch("oracle_regions", "proofs");
     let out = dir.join("out");
     let o = run(&[
         "oracle",
@@ -148,7 +118,7 @@ fn the_grown_box_is_refuted_at_a_vertex_that_fc_confirms() {
     let text = std::fs::read_to_string(&file).unwrap();
     let claim: Value = serde_json::from_str(&text).unwrap();
     let rects = &claim["regions"][0]["box"];
-    let dir = scratch("confirm");
+    let dir = scratch("oracle_regions", "confirm");
     let mut contacts = Vec::new();
     for i in 0..4 {
         let (a, b) = vertex_ab(&rects[i], k, i);
@@ -210,7 +180,7 @@ fn a_wrong_face_is_refuted() {
 fn an_equilibrium_claim_is_decided_by_focus_points() {
     // The plan box claimed as an equilibrium region, without a sign pattern: the oracle
     // finds ++++ at every vertex.
-    let dir = scratch("equilibrium");
+    let dir = scratch("oracle_regions", "equilibrium");
     let text = std::fs::read_to_string(claims("true.json"))
         .unwrap()
         .replace("\"force-closure\"", "\"equilibrium\"")
@@ -242,7 +212,7 @@ fn an_equilibrium_claim_is_decided_by_focus_points() {
 
 #[test]
 fn malformed_claims_exit_2_naming_the_file_and_field() {
-    let dir = scratch("malformed");
+    let dir = scratch("oracle_regions", "malformed");
     let object = repo("corpus/objects/tetrahedron.off");
     let good = std::fs::read_to_string(claims("too-large.json"))
         .unwrap()

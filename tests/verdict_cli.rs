@@ -1,13 +1,11 @@
 //! `certify-grasp fc` and `certify-grasp oracle` run as a user would, on corpus files and on
 //! files written here; bad input must give exit code 2 with a clear message, never a panic.
 
-use certify_grasp::grasp::faces::load_object;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod cli_support;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_certify-grasp"))
-}
+use certify_grasp::grasp::faces::load_object;
+use cli_support::*;
+use std::path::{Path, PathBuf};
 
 fn corpus(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -19,30 +17,6 @@ fn object_file(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("corpus/objects")
         .join(name)
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("run the binary")
-}
-
-fn code(o: &Output) -> i32 {
-    o.status.code().unwrap_or(-1)
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// A fresh scratch directory under the target directory, named after the test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("verdict_cli_{name}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }
 
 fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
@@ -76,7 +50,7 @@ fn fc_verdicts_and_exit_codes_on_the_corpus() {
 
 #[test]
 fn fc_json_output_and_certificate_round_trip() {
-    let dir = scratch("certificate");
+    let dir = scratch("verdict_cli", "certificate");
     let cert = dir.join("cert.json");
     let grasp = corpus("tetrahedron-centres.json");
     let o = run(&[
@@ -124,7 +98,7 @@ fn fc_json_output_and_certificate_round_trip() {
 /// force closure.
 #[test]
 fn fc_face_contacts_through_the_object() {
-    let dir = scratch("faces");
+    let dir = scratch("verdict_cli", "faces");
     let object = load_object(&object_file("tetrahedron.off")).unwrap();
     let mut contacts = Vec::new();
     for (i, f) in object.faces.iter().enumerate() {
@@ -153,7 +127,7 @@ fn fc_face_contacts_through_the_object() {
 
 #[test]
 fn fc_bad_input_is_an_error_with_a_clear_message() {
-    let dir = scratch("bad");
+    let dir = scratch("verdict_cli", "bad");
     let obj = path_str(&object_file("tetrahedron.off")).to_string();
     let p = "\"point\": [\"0\", \"0\", \"0\"]";
     let cases: Vec<(&str, String, &str)> = vec![
@@ -215,7 +189,7 @@ const CLAIMS: &str = r#"{
 
 #[test]
 fn oracle_agreement_disagreement_and_the_confusion_table() {
-    let dir = scratch("oracle");
+    let dir = scratch("verdict_cli", "oracle");
     // All claims right (antipodal pair: marginal): exit 0.
     let good = write(&dir, "good.json", &CLAIMS.replace("CLAIM", "marginal"));
     let o = run(&["oracle", path_str(&good)]);
@@ -246,7 +220,7 @@ fn oracle_agreement_disagreement_and_the_confusion_table() {
 
 #[test]
 fn oracle_bad_input_is_an_error() {
-    let dir = scratch("oracle_bad");
+    let dir = scratch("verdict_cli", "oracle_bad");
     let cases = [
         (
             "unknown-claim",
