@@ -10,7 +10,6 @@ use super::object::{EdgeConstraint, Face, Object};
 use crate::linalg::Vec3;
 use crate::num::{Sign, Q};
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -62,9 +61,13 @@ pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
 
 /// The positive multiple of `v` with coprime integer coordinates (zero stays zero).
 pub fn primitive_direction(v: &Vec3) -> Vec3 {
-    let lcm = v.0.iter().fold(BigInt::one(), |acc, c| acc.lcm(c.denom()));
+    let lcm =
+        v.0.iter()
+            .fold(BigInt::one(), |acc, c| crate::num::lcm(&acc, c.denom()));
     let ints: Vec<BigInt> = v.0.iter().map(|c| c.numer() * (&lcm / c.denom())).collect();
-    let gcd = ints.iter().fold(BigInt::zero(), |acc, c| acc.gcd(c));
+    let gcd = ints
+        .iter()
+        .fold(BigInt::zero(), |acc, c| crate::num::gcd(&acc, c));
     if gcd.is_zero() {
         return v.clone();
     }

@@ -13,7 +13,6 @@ use super::object::Object;
 use crate::linalg::Vec3;
 use crate::num::{Sign, Q};
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::One;
 use std::fmt;
 
@@ -112,7 +111,9 @@ pub fn positively_span(u: [&Vec3; 4]) -> Result<Sign, P3Reason> {
 /// of its denominators): the signs of determinants are unchanged, and integer determinants
 /// need no gcd reductions.
 fn integer_direction(v: &Vec3) -> [BigInt; 3] {
-    let scale = v.0.iter().fold(BigInt::one(), |acc, c| acc.lcm(c.denom()));
+    let scale =
+        v.0.iter()
+            .fold(BigInt::one(), |acc, c| crate::num::lcm(&acc, c.denom()));
     std::array::from_fn(|k| v.0[k].numer() * (&scale / v.0[k].denom()))
 }
 

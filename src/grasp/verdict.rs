@@ -27,7 +27,6 @@ use super::wrench::{Grasp, Wrench};
 use crate::lp::{self, LpOutcome};
 use crate::num::Q;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Zero};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -421,9 +420,11 @@ pub fn decide_grasp(grasp: &Grasp) -> Result<Certificate, VerdictError> {
 
 /// The positive factor c making c w a primitive integer vector (1 for the zero wrench).
 fn primitive_scale(w: &Wrench) -> Q {
-    let lcm = w.0.iter().fold(BigInt::one(), |acc, x| acc.lcm(x.denom()));
+    let lcm =
+        w.0.iter()
+            .fold(BigInt::one(), |acc, x| crate::num::lcm(&acc, x.denom()));
     let gcd = w.0.iter().fold(BigInt::zero(), |acc, x| {
-        acc.gcd(&(x.numer() * (&lcm / x.denom())))
+        crate::num::gcd(&acc, &(x.numer() * (&lcm / x.denom())))
     });
     if gcd.is_zero() {
         Q::one()

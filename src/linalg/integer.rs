@@ -6,7 +6,6 @@
 
 use crate::num::Q;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 /// A primitive integer row `v` and the positive rational `scale` with `v = scale * row`
@@ -15,13 +14,13 @@ pub fn integer_row(row: &[Q]) -> (Vec<BigInt>, Q) {
     let mut lcm = BigInt::one();
     for q in row {
         if !q.is_zero() {
-            lcm = lcm.lcm(q.denom());
+            lcm = crate::num::lcm(&lcm, q.denom());
         }
     }
     let scaled: Vec<BigInt> = row.iter().map(|q| q.numer() * (&lcm / q.denom())).collect();
     let mut gcd = BigInt::zero();
     for v in &scaled {
-        gcd = gcd.gcd(v);
+        gcd = crate::num::gcd(&gcd, v);
     }
     if gcd.is_zero() {
         return (scaled, Q::one());
@@ -42,7 +41,9 @@ pub struct CommonDenominator {
 impl CommonDenominator {
     /// The point `x` over the least common denominator of its coordinates.
     pub fn of(x: &[Q]) -> CommonDenominator {
-        let denominator = x.iter().fold(BigInt::one(), |acc, q| acc.lcm(q.denom()));
+        let denominator = x
+            .iter()
+            .fold(BigInt::one(), |acc, q| crate::num::lcm(&acc, q.denom()));
         let numerators = x
             .iter()
             .map(|q| q.numer() * (&denominator / q.denom()))
@@ -76,7 +77,7 @@ pub fn make_primitive(v: &mut [BigInt]) {
     let mut g = BigInt::zero();
     for x in v.iter() {
         if !x.is_zero() {
-            g = g.gcd(x);
+            g = crate::num::gcd(&g, x);
             if g.is_one() {
                 return;
             }
@@ -286,7 +287,7 @@ pub fn independent_rows(
             }
             let mut gcd = BigInt::zero();
             for x in &v {
-                gcd = gcd.gcd(x);
+                gcd = crate::num::gcd(&gcd, x);
             }
             if !gcd.is_zero() && !gcd.is_one() {
                 for x in v.iter_mut() {

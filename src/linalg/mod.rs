@@ -10,7 +10,6 @@ pub use vec3::Vec3;
 
 use crate::num::Q;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Zero};
 
 /// The dot product of two equally long vectors.
@@ -32,7 +31,7 @@ pub fn dot(a: &[Q], b: &[Q]) -> Q {
         } else if pd.is_one() {
             num += pn * &den;
         } else {
-            let g = den.gcd(&pd);
+            let g = crate::num::gcd(&den, &pd);
             num = num * (&pd / &g) + pn * (&den / &g);
             den = den / &g * pd;
         }

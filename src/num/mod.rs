@@ -4,10 +4,12 @@
 //! without touching callers. Nothing here goes through `f64`, except [`Q::to_f64`], which
 //! exists only for the float hint path and for display of approximate values.
 
+mod gcd;
 mod parse;
 mod rational;
 mod sign;
 
+pub use gcd::{gcd, lcm};
 pub use parse::ParseError;
 pub use rational::Q;
 pub use sign::Sign;

@@ -1,5 +1,6 @@
 //! `Q`, the exact rational number every decision of the tool is made in.
 
+use super::gcd::gcd;
 use super::Sign;
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -41,7 +42,13 @@ impl Q {
         if denom.is_zero() {
             None
         } else {
-            Some(Q(BigRational::new(numer, denom)))
+            let g = gcd(&numer, &denom);
+            let (numer, denom) = if denom.is_negative() {
+                (-numer / &g, -denom / &g)
+            } else {
+                (numer / &g, denom / &g)
+            };
+            Some(Q(lowest(numer, denom)))
         }
     }
 
@@ -203,50 +210,113 @@ impl From<BigInt> for Q {
     }
 }
 
+/// `x + y` in lowest terms (Knuth, TAOCP vol. 2, 4.5.1): gcds of denominators only, none
+/// at all when one side is an integer.
+fn add(x: &BigRational, y: &BigRational) -> BigRational {
+    let (a, b) = (x.numer(), x.denom());
+    let (c, d) = (y.numer(), y.denom());
+    if b.is_one() {
+        return BigRational::new_raw(a * d + c, d.clone());
+    }
+    if d.is_one() {
+        return BigRational::new_raw(a + c * b, b.clone());
+    }
+    let g = gcd(b, d);
+    if g.is_one() {
+        return lowest(a * d + b * c, b * d);
+    }
+    let t = a * (d / &g) + c * (b / &g);
+    let h = gcd(&t, &g);
+    let den = (b / &g) * (d / &h);
+    lowest(t / &h, den)
+}
+
+/// `x * y` in lowest terms: cross-cancel first, so the product needs no further gcd.
+fn mul(x: &BigRational, y: &BigRational) -> BigRational {
+    let (a, b) = (x.numer(), x.denom());
+    let (c, d) = (y.numer(), y.denom());
+    if a.is_zero() || c.is_zero() {
+        return BigRational::zero();
+    }
+    let g1 = if d.is_one() { BigInt::one() } else { gcd(a, d) };
+    let g2 = if b.is_one() { BigInt::one() } else { gcd(c, b) };
+    let (num, den) = if g1.is_one() && g2.is_one() {
+        (a * c, b * d)
+    } else {
+        ((a / &g1) * (c / &g2), (b / &g2) * (d / &g1))
+    };
+    BigRational::new_raw(num, den)
+}
+
+/// `x / y` in lowest terms. Division by zero panics like integer division; callers divide
+/// only by values they checked.
+fn div(x: &BigRational, y: &BigRational) -> BigRational {
+    assert!(!y.is_zero(), "division by zero");
+    let (c, d) = (y.numer(), y.denom());
+    let reciprocal = if c.is_negative() {
+        BigRational::new_raw(-d, -c)
+    } else {
+        BigRational::new_raw(d.clone(), c.clone())
+    };
+    mul(x, &reciprocal)
+}
+
+fn sub(x: &BigRational, y: &BigRational) -> BigRational {
+    add(x, &-y)
+}
+
+/// `num / den` for coprime `num` and positive `den`, with zero as `0/1`.
+fn lowest(num: BigInt, den: BigInt) -> BigRational {
+    if num.is_zero() {
+        BigRational::zero()
+    } else {
+        BigRational::new_raw(num, den)
+    }
+}
+
 macro_rules! binary_op {
-    ($trait:ident, $method:ident, $assign_trait:ident, $assign_method:ident) => {
+    ($trait:ident, $method:ident, $assign_trait:ident, $assign_method:ident, $op:ident) => {
         impl $trait<Q> for Q {
             type Output = Q;
             fn $method(self, rhs: Q) -> Q {
-                Q(self.0.$method(rhs.0))
+                Q($op(&self.0, &rhs.0))
             }
         }
         impl<'a> $trait<&'a Q> for Q {
             type Output = Q;
             fn $method(self, rhs: &'a Q) -> Q {
-                Q(self.0.$method(&rhs.0))
+                Q($op(&self.0, &rhs.0))
             }
         }
         impl<'a> $trait<Q> for &'a Q {
             type Output = Q;
             fn $method(self, rhs: Q) -> Q {
-                Q((&self.0).$method(rhs.0))
+                Q($op(&self.0, &rhs.0))
             }
         }
         impl<'a, 'b> $trait<&'b Q> for &'a Q {
             type Output = Q;
             fn $method(self, rhs: &'b Q) -> Q {
-                Q((&self.0).$method(&rhs.0))
+                Q($op(&self.0, &rhs.0))
             }
         }
         impl $assign_trait<Q> for Q {
             fn $assign_method(&mut self, rhs: Q) {
-                self.0.$assign_method(rhs.0);
+                self.0 = $op(&self.0, &rhs.0);
             }
         }
         impl<'a> $assign_trait<&'a Q> for Q {
             fn $assign_method(&mut self, rhs: &'a Q) {
-                self.0.$assign_method(&rhs.0);
+                self.0 = $op(&self.0, &rhs.0);
             }
         }
     };
 }
 
-binary_op!(Add, add, AddAssign, add_assign);
-binary_op!(Sub, sub, SubAssign, sub_assign);
-binary_op!(Mul, mul, MulAssign, mul_assign);
-// Division by zero panics like integer division; callers divide only by values they checked.
-binary_op!(Div, div, DivAssign, div_assign);
+binary_op!(Add, add, AddAssign, add_assign, add);
+binary_op!(Sub, sub, SubAssign, sub_assign, sub);
+binary_op!(Mul, mul, MulAssign, mul_assign, mul);
+binary_op!(Div, div, DivAssign, div_assign, div);
 
 impl Neg for Q {
     type Output = Q;
@@ -292,6 +362,45 @@ mod tests {
         assert_eq!(q(1, 2).recip(), Some(q(2, 1)));
         assert_eq!(Q::zero().recip(), None);
         assert_eq!(Q::new(1, 0), None);
+    }
+
+    /// num-rational's own operators (reduce after every operation) are the reference.
+    fn reference(x: &Q, y: &Q, op: u8) -> Q {
+        let (a, b) = (x.as_big_rational(), y.as_big_rational());
+        Q::from_big_rational(match op {
+            0 => a + b,
+            1 => a - b,
+            2 => a * b,
+            _ => a / b,
+        })
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn operators_agree_with_num_rational(
+            n in proptest::collection::vec(-10_000_000_000i64..10_000_000_000, 4),
+            d in proptest::collection::vec(1i64..1_000_000, 4),
+            scale in 0u32..40,
+        ) {
+            // Shared factors in the denominators exercise every branch of `add`.
+            let k = Q::from_int(6).pow(scale);
+            let x = Q::new(n[0], d[0]).unwrap() * &k + Q::new(n[1], d[1]).unwrap();
+            let y = Q::new(n[2], d[2]).unwrap() / &k + Q::new(n[3], d[3]).unwrap();
+            for op in 0..4u8 {
+                if op == 3 && y.is_zero() {
+                    continue;
+                }
+                let got = match op {
+                    0 => &x + &y,
+                    1 => &x - &y,
+                    2 => &x * &y,
+                    _ => &x / &y,
+                };
+                let want = reference(&x, &y, op);
+                proptest::prop_assert_eq!(got.numer(), want.numer());
+                proptest::prop_assert_eq!(got.denom(), want.denom());
+            }
+        }
     }
 
     #[test]

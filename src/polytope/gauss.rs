@@ -3,7 +3,6 @@
 
 use crate::num::Q;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 /// The positive factor `s` that turns `values` into a primitive integer vector (integers
@@ -11,7 +10,7 @@ use num_traits::{One, Signed, Zero};
 pub fn primitive_scaling(values: &[Q]) -> (Q, Vec<BigInt>) {
     let mut lcm = BigInt::one();
     for v in values {
-        lcm = lcm.lcm(v.denom());
+        lcm = crate::num::lcm(&lcm, v.denom());
     }
     let scaled: Vec<BigInt> = values
         .iter()
@@ -19,7 +18,7 @@ pub fn primitive_scaling(values: &[Q]) -> (Q, Vec<BigInt>) {
         .collect();
     let mut gcd = BigInt::zero();
     for v in &scaled {
-        gcd = gcd.gcd(v);
+        gcd = crate::num::gcd(&gcd, v);
     }
     if gcd.is_zero() {
         return (Q::one(), scaled);

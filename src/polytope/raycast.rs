@@ -5,7 +5,6 @@ use super::gauss::primitive_scaling;
 use super::hrep::Inequality;
 use crate::num::Q;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Signed};
 
 /// Rows as primitive integer vectors `(a, b)`, prepared once for many points.
@@ -64,7 +63,7 @@ pub enum FirstHit {
 fn to_integers(values: &[Q]) -> (BigInt, Vec<BigInt>) {
     let mut lcm = BigInt::one();
     for v in values {
-        lcm = lcm.lcm(v.denom());
+        lcm = crate::num::lcm(&lcm, v.denom());
     }
     let ints = values
         .iter()

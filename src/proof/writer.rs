@@ -149,14 +149,13 @@ fn focus_rows(signs: &[i8; 4], facets: &[Vec<Vec3>; 4], x: &[Vec3; 4]) -> Vec<(V
 
 /// The smallest positive integer multiple of `l` (clears denominators, divides out the gcd).
 fn primitive(l: [Q; 4]) -> [Q; 4] {
-    use num_integer::Integer;
-    let lcm = l
-        .iter()
-        .fold(num_bigint::BigInt::from(1), |acc, x| acc.lcm(x.denom()));
+    let lcm = l.iter().fold(num_bigint::BigInt::from(1), |acc, x| {
+        crate::num::lcm(&acc, x.denom())
+    });
     let ints: Vec<Q> = l.iter().map(|x| x * Q::from_bigint(lcm.clone())).collect();
-    let gcd = ints
-        .iter()
-        .fold(num_bigint::BigInt::from(0), |acc, x| acc.gcd(x.numer()));
+    let gcd = ints.iter().fold(num_bigint::BigInt::from(0), |acc, x| {
+        crate::num::gcd(&acc, x.numer())
+    });
     match Q::from_bigint(gcd).recip() {
         Some(inv) => [0, 1, 2, 3].map(|i| &ints[i] * &inv),
         None => l,

@@ -4,7 +4,6 @@
 
 use crate::num::Q;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 /// `a . b`.
@@ -25,7 +24,7 @@ pub use crate::linalg::integer::make_primitive;
 pub fn integer_row(coeffs: &[Q], rhs: &Q) -> (Vec<BigInt>, BigInt) {
     let mut lcm = BigInt::one();
     for q in coeffs.iter().chain(std::iter::once(rhs)) {
-        lcm = lcm.lcm(q.denom());
+        lcm = crate::num::lcm(&lcm, q.denom());
     }
     let mut all: Vec<BigInt> = coeffs
         .iter()

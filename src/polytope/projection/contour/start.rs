@@ -12,7 +12,6 @@ use super::{ContourError, System, Vertex};
 use crate::lp::{maximize_inequalities, LpOutcome};
 use crate::num::Q;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 /// Checks that P is not empty.
@@ -61,7 +60,7 @@ fn feasible_point(
 fn homogenise(x: &[Q]) -> Option<(Vec<BigInt>, BigInt)> {
     let mut den = BigInt::one();
     for q in x {
-        den = den.lcm(q.denom());
+        den = crate::num::lcm(&den, q.denom());
     }
     let mut v: Vec<BigInt> = x.iter().map(|q| q.numer() * (&den / q.denom())).collect();
     v.push(den);
