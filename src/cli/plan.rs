@@ -5,7 +5,7 @@ use super::{CliError, CliResult, Outcome};
 use crate::num::Q;
 use crate::polytope::projection::Method;
 use crate::regions::box_lp::{VertexRows, Weights};
-use crate::regions::driver::{run_quadruples, RunOutput, RunSettings};
+use crate::regions::driver::{run_quadruples, thread_pool, RunOutput, RunSettings};
 use crate::regions::float_pipeline::plan_quadruple_float;
 use crate::regions::float_plan::DEFAULT_TOLERANCE;
 use crate::regions::output::{finish, print_result, ObjectFile};
@@ -78,8 +78,9 @@ pub struct PlanArgs {
     /// Print the result as JSON instead of the table.
     #[arg(long)]
     pub json: bool,
-    /// Projection method.
-    #[arg(long, value_enum, default_value_t = MethodArg::Contour)]
+    /// Projection method (tuple elimination is the fastest on grasp polytopes: 2-5x
+    /// contour tracking's plan time on the corpus).
+    #[arg(long, value_enum, default_value_t = MethodArg::Tuple)]
     pub method: MethodArg,
     /// Where P3 fails at mu but holds for a smaller mu', plan with the largest such mu'.
     #[arg(long)]
@@ -208,13 +209,15 @@ pub fn run(args: PlanArgs) -> CliResult {
         path: &args.object,
         bytes: &bytes,
     };
-    let result = finish(
-        &manifest,
-        &output.records,
-        &file,
-        args.top,
-        args.out.as_deref(),
-    )?;
+    let result = thread_pool(args.threads)?.install(|| {
+        finish(
+            &manifest,
+            &output.records,
+            &file,
+            args.top,
+            args.out.as_deref(),
+        )
+    })?;
     print_result(&result, args.json);
     Ok(Outcome::Success)
 }

@@ -77,6 +77,18 @@ fn region_count(record: &QuadrupleRecord) -> u64 {
         .count() as u64
 }
 
+/// A pool of `threads` worker threads (none: all cores). Every parallel stage of a run
+/// (quadruples, sign patterns, proofs) runs inside one, so `--threads` bounds all of them.
+pub fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, RunError> {
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        builder = builder.num_threads(n);
+    }
+    builder
+        .build()
+        .map_err(|e| RunError::Threads(e.to_string()))
+}
+
 /// Plans every quadruple of the shard among `face_count` faces with `plan_one`.
 pub fn run_quadruples<F>(
     face_count: usize,
@@ -95,13 +107,7 @@ where
         .collect();
     let bar = progress_bar(todo.len() as u64, settings.progress);
     let regions = AtomicU64::new(0);
-    let mut builder = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = settings.threads {
-        builder = builder.num_threads(n);
-    }
-    let pool = builder
-        .build()
-        .map_err(|e| RunError::Threads(e.to_string()))?;
+    let pool = thread_pool(settings.threads)?;
     type Done = (u64, QuadrupleRecord, Option<Vec<PatternStats>>);
     let results: Vec<Result<Done, RunError>> = pool.install(|| {
         todo.par_iter()

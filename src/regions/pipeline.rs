@@ -17,6 +17,7 @@ use crate::linalg::Vec3;
 use crate::lp::{maximize_inequalities, LpOutcome};
 use crate::num::{Sign, Q};
 use crate::polytope::projection::contour::ContourError;
+use crate::polytope::projection::lifted_facets::projection_is_full_dimensional;
 use crate::polytope::projection::{project, Method, ProjectionError};
 use crate::polytope::{HPolytope, Inequality};
 use rayon::prelude::*;
@@ -265,7 +266,8 @@ pub fn exact_signs(signs: &Signs) -> [Sign; 4] {
 }
 
 /// Q_s, the projection of P_s onto the grasp space, or `None` when Q_s is lower-dimensional
-/// (found by contour tracking; it then holds no region). Contour tracking needs a bounded
+/// or P_s empty (decided from the equality set of P_s before any projection; Q_s then
+/// holds no region). Contour tracking needs a bounded
 /// polytope: when the focus point is unbounded it runs on P_s with the focus box of
 /// [`bound_focus_point`], which has the same projection.
 pub fn project_pattern(
@@ -273,6 +275,11 @@ pub fn project_pattern(
     method: Method,
 ) -> Result<Option<HPolytope>, ProjectionError> {
     const FOCUS: [usize; 3] = [8, 9, 10];
+    // A lower-dimensional Q_s holds no box; deciding that first (one LP when Q_s is
+    // full-dimensional) spares every method a projection with equalities.
+    if projection_is_full_dimensional(polytope, &FOCUS)? != Some(true) {
+        return Ok(None);
+    }
     let outcome = match project(polytope, &FOCUS, method) {
         Err(ProjectionError::Contour(ContourError::Unbounded)) => {
             match bound_focus_point(polytope, GRASP_DIM) {

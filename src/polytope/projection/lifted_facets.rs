@@ -30,7 +30,7 @@
 //! Whenever `E` grows the excess is checked again (a rise to 2 rejects the candidate at
 //! once). Every decision is an exact LP answer, an exact rank or an exact comparison.
 
-use crate::linalg::integer::{bareiss_echelon, make_primitive};
+use crate::linalg::integer::{bareiss_echelon, integer_row, make_primitive};
 use crate::lp::{maximize_inequalities, LpOutcome};
 use crate::num::{Sign, Q};
 use crate::polytope::hrep::HPolytope;
@@ -69,6 +69,21 @@ impl LiftedFaces {
         if !lifted.equalities.is_empty() {
             return Ok(None);
         }
+        let faces = LiftedFaces::prepare(rows, lifted.dim, eliminated);
+        // Full-dimensional iff the LP with no equalities has t* > 0.
+        let restricted = match faces.restrict_small(&[]) {
+            Some(r) => r,
+            None => faces.restrict(&[]),
+        };
+        let full = match restricted {
+            Some(r) => matches!(faces.interior_depth(r)?, Depth::Positive),
+            None => false,
+        };
+        Ok(full.then_some(faces))
+    }
+
+    /// The rows (primitive integer vectors `(coeffs.., rhs)`) prepared for face tests.
+    fn prepare(rows: &[Vec<BigInt>], dim: usize, eliminated: &[usize]) -> LiftedFaces {
         let small = rows
             .iter()
             .map(|row| {
@@ -82,43 +97,45 @@ impl LiftedFaces {
                     .collect::<Option<Vec<i128>>>()
             })
             .collect();
-        let faces = LiftedFaces {
+        LiftedFaces {
             rows: rows.to_vec(),
             small,
-            dim: lifted.dim,
+            dim,
             eliminated: eliminated.to_vec(),
-        };
-        // Full-dimensional iff the LP with no equalities has t* > 0.
-        let restricted = match faces.restrict_small(&[]) {
-            Some(r) => r,
-            None => faces.restrict(&[]),
-        };
-        let full = match restricted {
-            Some(r) => matches!(faces.interior_depth(r)?, Depth::Positive),
-            None => false,
-        };
-        Ok(full.then_some(faces))
+        }
     }
 
     /// Whether the candidate with positive circuit `support` (indices of lifted rows) is a
     /// facet of the projection.
     pub fn is_facet(&self, support: &[usize]) -> Result<bool, RedundancyError> {
+        Ok(self.face_excess(support, 1)? == Some(1))
+    }
+
+    /// The excess of the face `F_S` (rows `support` tight), `None` when the face is empty.
+    /// The search stops early, with `Some(e)` for some `e > limit`, once the excess exceeds
+    /// `limit` (it only grows as `E` does); the face may then be empty too.
+    fn face_excess(
+        &self,
+        support: &[usize],
+        limit: usize,
+    ) -> Result<Option<usize>, RedundancyError> {
         let mut equal: Vec<usize> = support.to_vec();
         equal.sort_unstable();
         equal.dedup();
         loop {
-            if self.excess(&equal) != 1 {
-                return Ok(false);
+            let excess = self.excess(&equal);
+            if excess > limit {
+                return Ok(Some(excess));
             }
             let restricted = match self.restrict_small(&equal) {
                 Some(r) => r,
                 None => self.restrict(&equal),
             };
             let Some(mut restricted) = restricted else {
-                return Ok(false);
+                return Ok(None);
             };
             match implied_equalities(&mut restricted) {
-                Implied::Empty => return Ok(false),
+                Implied::Empty => return Ok(None),
                 Implied::Rows(rows) if !rows.is_empty() => {
                     equal.extend(rows);
                     equal.sort_unstable();
@@ -127,8 +144,8 @@ impl LiftedFaces {
                 Implied::Rows(_) => {}
             }
             match self.interior_depth(restricted)? {
-                Depth::Positive => return Ok(true),
-                Depth::Empty => return Ok(false),
+                Depth::Positive => return Ok(Some(excess)),
+                Depth::Empty => return Ok(None),
                 Depth::Zero(newly) => {
                     equal.extend(newly);
                     equal.sort_unstable();
@@ -266,6 +283,44 @@ impl LiftedFaces {
             )),
         }
     }
+}
+
+/// Whether the projection of `p` dropping the coordinates `eliminated` is full-dimensional,
+/// or `None` when `p` is empty. With `E` the equality set of `p` (found as in the module
+/// documentation, starting from no tight row), the projection of `aff p` is the whole
+/// space iff `rank A_E = rank A_E[:, elim]` (excess 0), and `p` is full-dimensional in
+/// `aff p`, so its projection is full-dimensional exactly then. One LP when `p` is
+/// full-dimensional; bounded or not does not matter (`t <= 1` bounds the LP).
+pub fn projection_is_full_dimensional(
+    p: &HPolytope,
+    eliminated: &[usize],
+) -> Result<Option<bool>, RedundancyError> {
+    let mut rows = Vec::new();
+    let both_sides = p
+        .equalities
+        .iter()
+        .flat_map(|e| [(e, Q::one()), (e, -Q::one())]);
+    let one_side = p.inequalities.iter().map(|r| (r, Q::one()));
+    for (row, sign) in one_side.chain(both_sides) {
+        let values: Vec<Q> = row
+            .coeffs
+            .iter()
+            .chain([&row.rhs])
+            .map(|x| x * &sign)
+            .collect();
+        let (ints, _) = integer_row(&values);
+        if ints[..p.dim].iter().all(Zero::is_zero) {
+            if ints[p.dim].is_negative() {
+                return Ok(None);
+            }
+            continue;
+        }
+        rows.push(ints);
+    }
+    let faces = LiftedFaces::prepare(&rows, p.dim, eliminated);
+    Ok(faces
+        .face_excess(&[], usize::MAX)?
+        .map(|excess| excess == 0))
 }
 
 /// `row := e[p] * row - row[p] * e` (with `e[p] > 0`, a positive scaling of `row`), which
@@ -431,6 +486,70 @@ mod tests {
             .collect();
         let p = HPolytope::from_inequalities(rows[0].0.len(), ineqs);
         LiftedFaces::new(&p, &ints, eliminate).unwrap()
+    }
+
+    fn polytope(rows: &[(&[i64], i64)]) -> HPolytope {
+        let ineqs = rows
+            .iter()
+            .map(|(a, b)| Inequality::from_ints(a, *b))
+            .collect();
+        HPolytope::from_inequalities(rows[0].0.len(), ineqs)
+    }
+
+    #[test]
+    fn full_dimensional_projections_are_told_from_flat_ones() {
+        // The unit square in the plane z = 0 of R^3 (z = 0 as two inequalities).
+        let flat: &[(&[i64], i64)] = &[
+            (&[-1, 0, 0], 0),
+            (&[1, 0, 0], 1),
+            (&[0, -1, 0], 0),
+            (&[0, 1, 0], 1),
+            (&[0, 0, 1], 0),
+            (&[0, 0, -1], 0),
+        ];
+        let p = polytope(flat);
+        // Onto (x, y): the square itself; onto (y, z) or (x, z): a segment.
+        assert_eq!(
+            projection_is_full_dimensional(&p, &[2]).unwrap(),
+            Some(true)
+        );
+        assert_eq!(
+            projection_is_full_dimensional(&p, &[0]).unwrap(),
+            Some(false)
+        );
+        assert_eq!(
+            projection_is_full_dimensional(&p, &[1]).unwrap(),
+            Some(false)
+        );
+        // The same plane as an equality, and tilted: z = x + y is flat over (x, y, z) but
+        // every projection onto two coordinates is full-dimensional.
+        let mut q = polytope(&flat[..4]);
+        q.equalities.push(Inequality::from_ints(&[1, 1, -1], 0));
+        for drop in 0..3 {
+            assert_eq!(
+                projection_is_full_dimensional(&q, &[drop]).unwrap(),
+                Some(true)
+            );
+        }
+        // A full-dimensional box: one LP, true for any projection.
+        let cube: Vec<(&[i64], i64)> = vec![
+            (&[-1, 0, 0], 0),
+            (&[1, 0, 0], 1),
+            (&[0, -1, 0], 0),
+            (&[0, 1, 0], 1),
+            (&[0, 0, -1], 0),
+            (&[0, 0, 1], 1),
+        ];
+        assert_eq!(
+            projection_is_full_dimensional(&polytope(&cube), &[0, 1]).unwrap(),
+            Some(true)
+        );
+        // x <= 0 and x >= 1: empty.
+        let empty: &[(&[i64], i64)] = &[(&[1, 0, 0], 0), (&[-1, 0, 0], -1)];
+        assert_eq!(
+            projection_is_full_dimensional(&polytope(empty), &[2]).unwrap(),
+            None
+        );
     }
 
     #[test]
