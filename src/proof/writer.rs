@@ -80,18 +80,24 @@ fn pt(v: &Vec3) -> super::types::Point {
 }
 
 /// A focus point for one box vertex, or `None` if the polyhedron `(c . x0 >= rhs)` over all
-/// rows is empty. One exact LP in `(x0, t)`: maximise `t` subject to `c . x0 - t >= rhs`
-/// and `t <= 1`, so the optimum is a point as deep inside the cell as the rows allow (the
-/// cap keeps it bounded when the cell is unbounded); then a nearby point with small dyadic
-/// coordinates is preferred when it is still feasible.
+/// rows is empty. One exact LP in `(x0, t)`: maximise `t` subject to
+/// `(c . x0 - rhs) / |c| >= t` and `t <= 1`, so the optimum is a point as deep inside the
+/// cell as the rows allow, up to depth 1 (the cap keeps it bounded when the cell is
+/// unbounded); then a nearby point with small dyadic coordinates is preferred when it is
+/// still feasible. (With unscaled rows, depth 1 could mean 1e-15 from a facet: the point
+/// then sat in the apex of a narrow cone and no rounding stayed inside.)
 fn focus_point(rows: &[(Vec3, Q)]) -> Option<Vec3> {
     let mut lp_rows: Vec<(Vec<Q>, Q)> = rows
         .iter()
         .map(|(c, r)| {
-            // -(c . x0) + t <= -rhs
-            let mut coeffs: Vec<Q> = c.0.iter().map(|x| -x.clone()).collect();
+            // -(c . x0) / |c| + t <= -rhs / |c|, with |c| the largest |c_j|: so t is a
+            // distance (up to a factor sqrt 3) whatever the rows' scale, and the optimum is
+            // a point that a coarse rounding keeps inside.
+            let norm = c.0.iter().map(Q::abs).max().unwrap_or_else(Q::one);
+            let scale = norm.recip().unwrap_or_else(Q::one);
+            let mut coeffs: Vec<Q> = c.0.iter().map(|x| -(x * &scale)).collect();
             coeffs.push(Q::one());
-            (coeffs, -r.clone())
+            (coeffs, -(r * &scale))
         })
         .collect();
     lp_rows.push((vec![Q::zero(), Q::zero(), Q::zero(), Q::one()], Q::one()));
@@ -422,6 +428,27 @@ mod tests {
             .0
             .iter()
             .all(|c| c.denom() <= &num_bigint::BigInt::from(1 << 16)));
+    }
+
+    #[test]
+    fn focus_point_is_deep_whatever_the_scale_of_the_rows() {
+        // The simplex x, y, z >= 0, x + y + z <= 30 with every row scaled by 10^12 (pyramid
+        // facet normals are large integers): the point must still be at depth >= 1/2 from
+        // every facet, and simple, not a point 1e-12 from the corner.
+        let big = 1_000_000_000_000i64;
+        let rows = [
+            row([big, 0, 0], 0),
+            row([0, big, 0], 0),
+            row([0, 0, big], 0),
+            row([-big, -big, -big], -30 * big),
+        ];
+        let x = focus_point(&rows).expect("the simplex is not empty");
+        let half = Q::new(1, 2).unwrap();
+        for c in &x.0 {
+            assert!(c >= &half, "coordinate {c} is within 1/2 of a facet");
+            assert!(c.denom() <= &num_bigint::BigInt::from(16));
+        }
+        assert!(x.x() + x.y() + x.z() <= Q::from_int(30) - &half);
     }
 
     #[test]
