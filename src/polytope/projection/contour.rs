@@ -339,10 +339,13 @@ impl<'a> Tracker<'a> {
         for ray in rays {
             if supports.iter().any(|(s, _)| s.is_subset(&ray.zero)) {
                 self.directed_edges += 1;
-                let (mut w, entering, alpha) = self.shoot(&v, &slacks, &ray)?;
-                if self.seen.contains(&w.tight) {
+                let (tight, entering, alpha) = self.shoot(&v, &slacks, &ray)?;
+                // Most edges lead to a vertex already visited: its coordinates (and their
+                // gcd) are only computed for a new one.
+                if self.seen.contains(&tight) {
                     continue;
                 }
+                let mut w = edge_end(&v, &slacks[entering], &alpha, &ray, tight)?;
                 if let Some(leaving) = ray.origin {
                     w.seed = Some(cone::pivot(
                         &self.sys.rows,
@@ -427,14 +430,14 @@ impl<'a> Tracker<'a> {
         result
     }
 
-    /// Follows the edge from `v` along `ray` to its other end; also returns the first
+    /// Follows the edge from `v` along `ray`: the rows tight at its other end, the first
     /// blocking row and its rate `a . ray`.
     fn shoot(
         &self,
         v: &Vertex,
         slacks: &[BigInt],
         ray: &cone::Ray,
-    ) -> Result<(Vertex, usize, BigInt), ContourError> {
+    ) -> Result<(Bits, usize, BigInt), ContourError> {
         let sys = self.sys;
         let mut best: Option<(usize, BigInt)> = None;
         let mut rates: Vec<(usize, BigInt)> = Vec::new();
@@ -464,25 +467,32 @@ impl<'a> Tracker<'a> {
                 tight.insert(*i);
             }
         }
-        let mut x: Vec<BigInt> =
-            v.x.iter()
-                .zip(&ray.direction)
-                .map(|(xi, ri)| xi * &rate_j + slack_j * ri)
-                .collect();
-        x.push(&v.den * &rate_j);
-        make_primitive(&mut x);
-        let den = x.pop().ok_or(ContourError::Internal("empty vertex"))?;
-        Ok((
-            Vertex {
-                x,
-                den,
-                tight,
-                seed: None,
-            },
-            j,
-            rate_j,
-        ))
+        Ok((tight, j, rate_j))
     }
+}
+
+/// The vertex `v + (slack / rate) ray` at the other end of an edge, with its tight rows.
+fn edge_end(
+    v: &Vertex,
+    slack: &BigInt,
+    rate: &BigInt,
+    ray: &cone::Ray,
+    tight: Bits,
+) -> Result<Vertex, ContourError> {
+    let mut x: Vec<BigInt> =
+        v.x.iter()
+            .zip(&ray.direction)
+            .map(|(xi, ri)| xi * rate + slack * ri)
+            .collect();
+    x.push(&v.den * rate);
+    make_primitive(&mut x);
+    let den = x.pop().ok_or(ContourError::Internal("empty vertex"))?;
+    Ok(Vertex {
+        x,
+        den,
+        tight,
+        seed: None,
+    })
 }
 
 /// The primitive null vector of the eliminated parts of `rows` when their null space is a
