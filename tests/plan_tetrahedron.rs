@@ -166,3 +166,27 @@ fn tetrahedron_at_mu_one_half_fails_p3_and_says_what_would_pass() {
     assert!(text.contains("fail P3 at mu = 1/2"), "{text}");
     assert!(text.contains("--shrink-cone"), "{text}");
 }
+
+/// The pipeline with contour tracking (the paper's method) and with tuple elimination (the
+/// default) must rank the same regions with the same boxes and proofs: two independent
+/// projections of every pattern, and two ways of telling a flat Q_s (contour tracking's
+/// own span test never runs on the default path, which decides flatness before projecting).
+#[test]
+fn tetrahedron_plan_is_the_same_with_contour_tracking_and_tuple_elimination() {
+    let base = std::env::temp_dir().join(format!("cg-tetra-methods-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    let tuple = plan(&base.join("tuple"), &["--mu", "1/4"]);
+    let contour = plan(
+        &base.join("contour"),
+        &["--mu", "1/4", "--method", "contour"],
+    );
+    assert_eq!(tuple["regions"], contour["regions"]);
+    assert_eq!(tuple["regions"].as_array().map(Vec::len), Some(5));
+    for k in 1..=5 {
+        let name = format!("regions/region-{k:04}.json");
+        let a = std::fs::read(base.join("tuple").join(&name)).expect("proof written");
+        let b = std::fs::read(base.join("contour").join(&name)).expect("proof written");
+        assert!(a == b, "{name} differs between the methods");
+    }
+    let _ = std::fs::remove_dir_all(&base);
+}
