@@ -132,8 +132,8 @@ fn leading_cofactors(xh: u64, yh: u64) -> (i128, i128, i128, i128) {
 fn combine(x: &[u64], y: &[u64], a: i128, b: i128) -> Option<Vec<u64>> {
     let mut out = Vec::with_capacity(x.len());
     let mut carry: i128 = 0;
-    for i in 0..x.len() {
-        let xi = i128::from(x[i]);
+    for (i, &xi) in x.iter().enumerate() {
+        let xi = i128::from(xi);
         let yi = i128::from(y.get(i).copied().unwrap_or(0));
         let acc = a * xi + b * yi + carry;
         out.push(acc as u64);
