@@ -5,7 +5,7 @@
 //!
 //! Let `P = { x : r_j . x <= b_j }` be full-dimensional in `Q^n`, with no equalities, and
 //! let `pi` drop the `k` eliminated coordinates, so `pi(P)` is full-dimensional in
-//! `Q^(n-k)`. A candidate is `c = sum_{i in S} l_i r_i` with every `l_i > 0` and zero
+//! `Q^(n-k)` (the general case, [`LiftedFaces::general`], is at the end of this text). A candidate is `c = sum_{i in S} l_i r_i` with every `l_i > 0` and zero
 //! eliminated coefficients (a positive circuit `S`). On `P`, `c . x <= sum l_i b_i`, with
 //! equality exactly on the face `F_S = { x in P : r_i . x = b_i, i in S }`; so the face of
 //! `pi(P)` that the candidate defines is `pi(F_S)`, and the candidate is a facet iff
@@ -29,6 +29,14 @@
 //! of `F_S` (complementary slackness against every optimal point `(x, 0)`, `x` in `F_S`).
 //! Whenever `E` grows the excess is checked again (a rise to 2 rejects the candidate at
 //! once). Every decision is an exact LP answer, an exact rank or an exact comparison.
+//!
+//! In general (equalities given as pairs of rows, `P` lower-dimensional or not), the same
+//! search from the equalities alone gives the equality set `E0` of `P`; then
+//! `dim pi(P) = n - k - excess(E0)`, every face `F_S` has `E_S` containing `E0`, and the
+//! candidate is a facet iff `F_S` is non-empty and `excess(E_S) = excess(E0) + 1`
+//! (`excess(E0)` itself means the candidate holds with equality on all of `pi(P)`). The
+//! affine hull of `pi(P)` is `pi(aff P)`: the combinations of the rows of `E0` with zero
+//! eliminated coefficients.
 
 use crate::linalg::integer::{bareiss_echelon, integer_row, make_primitive};
 use crate::lp::{maximize_inequalities, LpOutcome};
@@ -47,6 +55,10 @@ pub struct LiftedFaces {
     small: Option<Vec<Vec<i128>>>,
     dim: usize,
     eliminated: Vec<usize>,
+    /// The equality set `E0` of the lifted polytope (empty when it is full-dimensional).
+    base: Vec<usize>,
+    /// `rank A_E0 - rank A_E0[:, elim]`: the projection has dimension `n - k - base_excess`.
+    base_excess: usize,
 }
 
 /// The rows of one facet LP: `(coefficients of x then t, rhs)`.
@@ -102,13 +114,64 @@ impl LiftedFaces {
             small,
             dim,
             eliminated: eliminated.to_vec(),
+            base: Vec::new(),
+            base_excess: 0,
         }
+    }
+
+    /// The test for any polyhedron, with equalities or lower-dimensional: `rows` are
+    /// primitive integer vectors `(coeffs.., rhs)`, each equality given as two rows whose
+    /// indices are `equalities`. `None` when the polyhedron is empty. Its equality set `E0` is
+    /// found first; a candidate is then a facet of the projection iff its face is non-empty
+    /// and has excess `base_excess + 1` (dimension one below the projection's), and the
+    /// projection's affine hull is [`Self::hull_equalities`].
+    pub fn general(
+        rows: &[Vec<BigInt>],
+        dim: usize,
+        eliminated: &[usize],
+        equalities: &[usize],
+    ) -> Result<Option<LiftedFaces>, RedundancyError> {
+        let mut faces = LiftedFaces::prepare(rows, dim, eliminated);
+        let Some((base, base_excess)) = faces.face_equality_set(equalities, usize::MAX)? else {
+            return Ok(None);
+        };
+        faces.base = base;
+        faces.base_excess = base_excess;
+        Ok(Some(faces))
     }
 
     /// Whether the candidate with positive circuit `support` (indices of lifted rows) is a
     /// facet of the projection.
     pub fn is_facet(&self, support: &[usize]) -> Result<bool, RedundancyError> {
-        Ok(self.face_excess(support, 1)? == Some(1))
+        let facet = self.base_excess + 1;
+        let with_base: Vec<usize> = support.iter().chain(&self.base).copied().collect();
+        Ok(self.face_excess(&with_base, facet)? == Some(facet))
+    }
+
+    /// The equalities of the projection's affine hull: the part of the row space of
+    /// `(A_E0 | b_E0)` with zero eliminated coefficients (Gaussian elimination on the
+    /// eliminated columns; the rows left with none are a basis), over the kept and the
+    /// eliminated columns (the latter zero) with the right-hand side last.
+    pub fn hull_equalities(&self) -> Vec<Vec<BigInt>> {
+        let mut pivots: Vec<(usize, Vec<BigInt>)> = Vec::new();
+        let mut vertical = Vec::new();
+        for &i in &self.base {
+            let mut row = self.rows[i].clone();
+            for (p, e) in &pivots {
+                eliminate_with(&mut row, *p, e);
+            }
+            match self.eliminated.iter().find(|&&v| !row[v].is_zero()) {
+                Some(&p) => {
+                    if row[p].is_negative() {
+                        row.iter_mut().for_each(|x| *x = -std::mem::take(x));
+                    }
+                    pivots.push((p, row));
+                }
+                None if row.iter().any(|x| !x.is_zero()) => vertical.push(row),
+                None => {}
+            }
+        }
+        vertical
     }
 
     /// The excess of the face `F_S` (rows `support` tight), `None` when the face is empty.
@@ -119,13 +182,24 @@ impl LiftedFaces {
         support: &[usize],
         limit: usize,
     ) -> Result<Option<usize>, RedundancyError> {
+        Ok(self
+            .face_equality_set(support, limit)?
+            .map(|(_, excess)| excess))
+    }
+
+    /// [`Self::face_excess`] with the equality set found (complete unless it stopped early).
+    fn face_equality_set(
+        &self,
+        support: &[usize],
+        limit: usize,
+    ) -> Result<Option<(Vec<usize>, usize)>, RedundancyError> {
         let mut equal: Vec<usize> = support.to_vec();
         equal.sort_unstable();
         equal.dedup();
         loop {
             let excess = self.excess(&equal);
             if excess > limit {
-                return Ok(Some(excess));
+                return Ok(Some((equal, excess)));
             }
             let restricted = match self.restrict_small(&equal) {
                 Some(r) => r,
@@ -144,7 +218,7 @@ impl LiftedFaces {
                 Implied::Rows(_) => {}
             }
             match self.interior_depth(restricted)? {
-                Depth::Positive => return Ok(Some(excess)),
+                Depth::Positive => return Ok(Some((equal, excess))),
                 Depth::Empty => return Ok(None),
                 Depth::Zero(newly) => {
                     equal.extend(newly);

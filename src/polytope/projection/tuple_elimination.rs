@@ -12,14 +12,16 @@
 //! rays of the projection cone `{u >= 0 : u^T A_elim = 0}`, so the candidates describe the
 //! projection exactly (bounded or not, empty or not).
 //!
-//! The candidates are deduplicated by canonical form; then exact redundancy removal in the
-//! projected space, over the candidates and vertical rows only, keeps exactly the facets
-//! (a candidate at zero distance, touching the projection only along a lower-dimensional
-//! face, is removed). The result is therefore equal to Fourier-Motzkin's after
-//! canonicalisation.
+//! The candidates are deduplicated; each is then decided in the lifted space
+//! ([`LiftedFaces`]): the equality set `E0` of the lifted polyhedron is found first (one LP
+//! when it is full-dimensional), a candidate is a facet iff its face has excess
+//! `excess(E0) + 1`, and the projection's equalities are the vertical part of the row space
+//! of `E0`. This holds with equalities in the input, a lower-dimensional lift, or an
+//! unbounded one, so no LP over the candidates in the projected space is needed. The result
+//! is equal to Fourier-Motzkin's after canonicalisation.
 
 use super::lifted_facets::LiftedFaces;
-use super::{finish, substitute_equalities, Projection, ProjectionError, ProjectionStats};
+use super::{empty_polytope, substitute_equalities, Projection, ProjectionError, ProjectionStats};
 use crate::num::Q;
 use crate::polytope::canonical::canonical_form;
 use crate::polytope::gauss::{
@@ -193,26 +195,36 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
         }
     }
     stats.candidates = candidates.len();
-    if let Some(faces) = LiftedFaces::new(&q, &rows, &elim_cols)? {
-        let mut facets = Vec::new();
-        for (row, support) in &candidates {
-            if faces.is_facet(support)? {
-                facets.push(to_inequality(row).without_columns(eliminate));
-            }
-        }
-        let reduced = HPolytope::from_inequalities(p.dim - eliminate.len(), facets);
-        let polytope = canonical_form(&reduced);
-        return Ok(Projection { polytope, stats });
+    // The faces are decided in the lifted space, over the inequalities and each remaining
+    // equality (in kept variables only, after the substitution) as two rows.
+    let mut lifted_rows = rows;
+    let mut equality_rows = Vec::new();
+    for e in &q.equalities {
+        let row = integer_row(e);
+        let negated: Vec<BigInt> = row.iter().map(|x| -x).collect();
+        equality_rows.extend([lifted_rows.len(), lifted_rows.len() + 1]);
+        lifted_rows.extend([row, negated]);
     }
-    let inequalities: Vec<Inequality> = candidates
-        .keys()
-        .map(|v| {
-            debug_assert!(elim_cols.iter().all(|&c| v[c].is_zero()));
-            to_inequality(v)
-        })
+    let kept_dim = p.dim - eliminate.len();
+    let Some(faces) = LiftedFaces::general(&lifted_rows, q.dim, &elim_cols, &equality_rows)? else {
+        return Ok(Projection {
+            polytope: empty_polytope(kept_dim),
+            stats,
+        });
+    };
+    let mut facets = Vec::new();
+    for (row, support) in &candidates {
+        if faces.is_facet(support)? {
+            facets.push(to_inequality(row).without_columns(eliminate));
+        }
+    }
+    let mut reduced = HPolytope::from_inequalities(kept_dim, facets);
+    reduced.equalities = faces
+        .hull_equalities()
+        .iter()
+        .map(|row| to_inequality(row).without_columns(eliminate))
         .collect();
-    let equalities = q.equalities.clone();
-    let polytope = finish(&q, inequalities, equalities, eliminate)?;
+    let polytope = canonical_form(&reduced);
     Ok(Projection { polytope, stats })
 }
 
