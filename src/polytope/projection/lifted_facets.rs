@@ -153,25 +153,32 @@ impl LiftedFaces {
     /// eliminated columns; the rows left with none are a basis), over the kept and the
     /// eliminated columns (the latter zero) with the right-hand side last.
     pub fn hull_equalities(&self) -> Vec<Vec<BigInt>> {
+        // Pivots on eliminated columns first, then the vertical rows in echelon form among
+        // themselves, so that dependent rows (such as both rows of an equality) vanish.
         let mut pivots: Vec<(usize, Vec<BigInt>)> = Vec::new();
-        let mut vertical = Vec::new();
+        let mut vertical: Vec<(usize, Vec<BigInt>)> = Vec::new();
         for &i in &self.base {
             let mut row = self.rows[i].clone();
-            for (p, e) in &pivots {
+            for (p, e) in pivots.iter().chain(&vertical) {
                 eliminate_with(&mut row, *p, e);
             }
-            match self.eliminated.iter().find(|&&v| !row[v].is_zero()) {
-                Some(&p) => {
-                    if row[p].is_negative() {
-                        row.iter_mut().for_each(|x| *x = -std::mem::take(x));
-                    }
-                    pivots.push((p, row));
-                }
-                None if row.iter().any(|x| !x.is_zero()) => vertical.push(row),
-                None => {}
+            let on_eliminated = self.eliminated.iter().find(|&&v| !row[v].is_zero());
+            let pivot = on_eliminated
+                .copied()
+                .or_else(|| (0..self.dim).find(|&v| !row[v].is_zero()));
+            let Some(p) = pivot else {
+                continue;
+            };
+            if row[p].is_negative() {
+                row.iter_mut().for_each(|x| *x = -std::mem::take(x));
+            }
+            if on_eliminated.is_some() {
+                pivots.push((p, row));
+            } else {
+                vertical.push((p, row));
             }
         }
-        vertical
+        vertical.into_iter().map(|(_, row)| row).collect()
     }
 
     /// The excess of the face `F_S` (rows `support` tight), `None` when the face is empty.
@@ -568,6 +575,42 @@ mod tests {
             .map(|(a, b)| Inequality::from_ints(a, *b))
             .collect();
         HPolytope::from_inequalities(rows[0].0.len(), ineqs)
+    }
+
+    #[test]
+    fn flat_lift_facets_and_hull_equalities() {
+        // The unit square in the plane z = 0 (rows 4 and 5 are the equality z = 0 as a pair),
+        // eliminating x: the segment 0 <= y <= 1 at z = 0.
+        let rows: Vec<Vec<BigInt>> = [
+            [-1, 0, 0, 0],
+            [1, 0, 0, 1],
+            [0, -1, 0, 0],
+            [0, 1, 0, 1],
+            [0, 0, 1, 0],
+            [0, 0, -1, 0],
+        ]
+        .iter()
+        .map(|r| r.iter().map(|&v| BigInt::from(v)).collect())
+        .collect();
+        let faces = LiftedFaces::general(&rows, 3, &[0], &[4, 5])
+            .unwrap()
+            .unwrap();
+        assert_eq!(faces.base_excess, 1);
+        let hull = faces.hull_equalities();
+        assert_eq!(hull.len(), 1);
+        let z: Vec<BigInt> = [0, 0, 1, 0].iter().map(|&v| BigInt::from(v)).collect();
+        let minus_z: Vec<BigInt> = z.iter().map(|v| -v).collect();
+        assert!(hull[0] == z || hull[0] == minus_z, "{:?}", hull[0]);
+        // y >= 0 and y <= 1 are facets of the segment; z <= 0 holds with equality on it.
+        assert!(faces.is_facet(&[2]).unwrap());
+        assert!(faces.is_facet(&[3]).unwrap());
+        assert!(!faces.is_facet(&[4]).unwrap());
+        // x <= 0 and x >= 1 together: empty.
+        let mut empty = rows.clone();
+        empty[1] = [1, 0, 0, -1].iter().map(|&v| BigInt::from(v)).collect();
+        assert!(LiftedFaces::general(&empty, 3, &[0], &[4, 5])
+            .unwrap()
+            .is_none());
     }
 
     #[test]
