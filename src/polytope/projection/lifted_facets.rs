@@ -71,29 +71,6 @@ type Restricted = (usize, Vec<(Vec<BigInt>, BigInt)>, Vec<usize>);
 const SMALL_LIMIT: i64 = 1 << 31;
 
 impl LiftedFaces {
-    /// The test for `lifted` (rows as primitive integer vectors `(coeffs.., rhs)`), or `None`
-    /// when it does not apply: `lifted` has equalities, or is empty or lower-dimensional.
-    pub fn new(
-        lifted: &HPolytope,
-        rows: &[Vec<BigInt>],
-        eliminated: &[usize],
-    ) -> Result<Option<LiftedFaces>, RedundancyError> {
-        if !lifted.equalities.is_empty() {
-            return Ok(None);
-        }
-        let faces = LiftedFaces::prepare(rows, lifted.dim, eliminated);
-        // Full-dimensional iff the LP with no equalities has t* > 0.
-        let restricted = match faces.restrict_small(&[]) {
-            Some(r) => r,
-            None => faces.restrict(&[]),
-        };
-        let full = match restricted {
-            Some(r) => matches!(faces.interior_depth(r)?, Depth::Positive),
-            None => false,
-        };
-        Ok(full.then_some(faces))
-    }
-
     /// The rows (primitive integer vectors `(coeffs.., rhs)`) prepared for face tests.
     fn prepare(rows: &[Vec<BigInt>], dim: usize, eliminated: &[usize]) -> LiftedFaces {
         let small = rows
@@ -376,32 +353,28 @@ pub fn projection_is_full_dimensional(
     p: &HPolytope,
     eliminated: &[usize],
 ) -> Result<Option<bool>, RedundancyError> {
-    let mut rows = Vec::new();
-    let both_sides = p
-        .equalities
-        .iter()
-        .flat_map(|e| [(e, Q::one()), (e, -Q::one())]);
-    let one_side = p.inequalities.iter().map(|r| (r, Q::one()));
-    for (row, sign) in one_side.chain(both_sides) {
-        let values: Vec<Q> = row
-            .coeffs
-            .iter()
-            .chain([&row.rhs])
-            .map(|x| x * &sign)
-            .collect();
-        let (ints, _) = integer_row(&values);
-        if ints[..p.dim].iter().all(Zero::is_zero) {
-            if ints[p.dim].is_negative() {
-                return Ok(None);
-            }
-            continue;
-        }
-        rows.push(ints);
+    let (rows, equalities) = integer_system(p);
+    let faces = LiftedFaces::general(&rows, p.dim, eliminated, &equalities)?;
+    Ok(faces.map(|f| f.base_excess == 0))
+}
+
+/// The rows of `p` as primitive integer vectors `(coeffs.., rhs)`: the inequalities in order,
+/// then each equality as two rows, whose indices are returned too (the input of
+/// [`LiftedFaces::general`]).
+pub fn integer_system(p: &HPolytope) -> (Vec<Vec<BigInt>>, Vec<usize>) {
+    let row_of = |r: &crate::polytope::Inequality| {
+        let values: Vec<Q> = r.coeffs.iter().chain([&r.rhs]).cloned().collect();
+        integer_row(&values).0
+    };
+    let mut rows: Vec<Vec<BigInt>> = p.inequalities.iter().map(row_of).collect();
+    let mut equalities = Vec::new();
+    for e in &p.equalities {
+        let row = row_of(e);
+        let negated: Vec<BigInt> = row.iter().map(|x| -x).collect();
+        equalities.extend([rows.len(), rows.len() + 1]);
+        rows.extend([row, negated]);
     }
-    let faces = LiftedFaces::prepare(&rows, p.dim, eliminated);
-    Ok(faces
-        .face_excess(&[], usize::MAX)?
-        .map(|excess| excess == 0))
+    (rows, equalities)
 }
 
 /// `row := e[p] * row - row[p] * e` (with `e[p] > 0`, a positive scaling of `row`), which
@@ -556,17 +529,11 @@ mod tests {
     use super::*;
     use crate::polytope::hrep::Inequality;
 
+    /// The prepared test for the polytope of `rows`, built as tuple elimination builds it.
     fn setup(rows: &[(&[i64], i64)], eliminate: &[usize]) -> Option<LiftedFaces> {
-        let ineqs: Vec<Inequality> = rows
-            .iter()
-            .map(|(a, b)| Inequality::from_ints(a, *b))
-            .collect();
-        let ints: Vec<Vec<BigInt>> = rows
-            .iter()
-            .map(|(a, b)| a.iter().chain([b]).map(|&v| BigInt::from(v)).collect())
-            .collect();
-        let p = HPolytope::from_inequalities(rows[0].0.len(), ineqs);
-        LiftedFaces::new(&p, &ints, eliminate).unwrap()
+        let p = polytope(rows);
+        let (ints, equalities) = integer_system(&p);
+        LiftedFaces::general(&ints, p.dim, eliminate, &equalities).unwrap()
     }
 
     fn polytope(rows: &[(&[i64], i64)]) -> HPolytope {
@@ -779,8 +746,10 @@ mod tests {
     }
 
     #[test]
-    fn lower_dimensional_or_empty_input_is_not_handled() {
-        assert!(setup(&[(&[1, 0], 0), (&[-1, 0], 0), (&[0, 1], 1)], &[1]).is_none());
+    fn lower_dimensional_input_has_a_base_excess_and_empty_input_none() {
+        // x = 0, y <= 1, eliminating y: the point x = 0, of dimension 2 - 1 - 1 = 0.
+        let flat = setup(&[(&[1, 0], 0), (&[-1, 0], 0), (&[0, 1], 1)], &[1]).unwrap();
+        assert_eq!((flat.base.clone(), flat.base_excess), (vec![0, 1], 1));
         assert!(setup(&[(&[1, 0], -1), (&[-1, 0], -1)], &[1]).is_none());
     }
 }

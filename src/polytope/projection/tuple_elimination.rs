@@ -20,7 +20,7 @@
 //! unbounded one, so no LP over the candidates in the projected space is needed. The result
 //! is equal to Fourier-Motzkin's after canonicalisation.
 
-use super::lifted_facets::LiftedFaces;
+use super::lifted_facets::{integer_system, LiftedFaces};
 use super::{empty_polytope, substitute_equalities, Projection, ProjectionError, ProjectionStats};
 use crate::num::Q;
 use crate::polytope::canonical::canonical_form;
@@ -71,13 +71,6 @@ fn combination_rank(c: &[usize], binom: &[Vec<usize>]) -> usize {
 /// Largest number of `k x k` minors stored at once; beyond it they are recomputed.
 const MINOR_TABLE_LIMIT: usize = 4_000_000;
 
-/// The rows as primitive integer vectors `(coeffs.., rhs)`.
-fn integer_row(row: &Inequality) -> Vec<BigInt> {
-    let mut values = row.coeffs.clone();
-    values.push(row.rhs.clone());
-    primitive_scaling(&values).1
-}
-
 /// `sum l_i rows_i`, made primitive.
 fn combine(rows: &[&Vec<BigInt>], l: &[BigInt]) -> Vec<BigInt> {
     let width = rows.first().map_or(0, |r| r.len());
@@ -109,7 +102,10 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
         .filter(|&v| q.inequalities.iter().any(|r| r.involves(v)))
         .collect();
     let k = elim_cols.len();
-    let rows: Vec<Vec<BigInt>> = q.inequalities.iter().map(integer_row).collect();
+    // The inequalities' primitive integer rows, then each remaining equality (in kept
+    // variables only, after the substitution) as two rows: the faces are decided over all.
+    let (lifted_rows, equality_rows) = integer_system(&q);
+    let rows = &lifted_rows[..q.inequalities.len()];
     // Each distinct candidate row with the first positive circuit that produced it.
     let mut candidates: BTreeMap<Vec<BigInt>, Vec<usize>> = BTreeMap::new();
     let mut nonvertical: Vec<usize> = Vec::new();
@@ -195,16 +191,6 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
         }
     }
     stats.candidates = candidates.len();
-    // The faces are decided in the lifted space, over the inequalities and each remaining
-    // equality (in kept variables only, after the substitution) as two rows.
-    let mut lifted_rows = rows;
-    let mut equality_rows = Vec::new();
-    for e in &q.equalities {
-        let row = integer_row(e);
-        let negated: Vec<BigInt> = row.iter().map(|x| -x).collect();
-        equality_rows.extend([lifted_rows.len(), lifted_rows.len() + 1]);
-        lifted_rows.extend([row, negated]);
-    }
     let kept_dim = p.dim - eliminate.len();
     let Some(faces) = LiftedFaces::general(&lifted_rows, q.dim, &elim_cols, &equality_rows)? else {
         return Ok(Projection {
