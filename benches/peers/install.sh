@@ -1,11 +1,12 @@
 #!/usr/bin/env sh
 # Installs the external tools the benchmarks and the render check compare against or use
-# (Debian/Ubuntu): glpsol (GLPK, exact and float simplex, for `cargo bench --bench region_lp`)
-# and rsvg-convert (to turn `certify-grasp render` SVG output into PNG).
+# (Debian/Ubuntu): glpsol (GLPK, exact and float simplex, for `cargo bench --bench region_lp`),
+# lrs (lrslib, for `cargo bench --bench projection` and `lrs_projection_check.sh`) and
+# rsvg-convert (to turn `certify-grasp render` SVG output into PNG).
 # The benchmarks run without them and print "-" in the columns that need them.
 set -eu
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
 $SUDO apt-get update
-$SUDO apt-get install -y glpk-utils librsvg2-bin
+$SUDO apt-get install -y glpk-utils lrslib librsvg2-bin
 glpsol --version | head -n 1
 rsvg-convert --version
