@@ -267,9 +267,9 @@ pub fn exact_signs(signs: &Signs) -> [Sign; 4] {
 
 /// Q_s, the projection of P_s onto the grasp space, or `None` when Q_s is lower-dimensional
 /// or P_s empty (decided from the equality set of P_s before any projection; Q_s then
-/// holds no region). Contour tracking needs a bounded
-/// polytope: when the focus point is unbounded it runs on P_s with the focus box of
-/// [`bound_focus_point`], which has the same projection.
+/// holds no region). Contour tracking needs a bounded polytope: when the focus point is
+/// unbounded it runs on P_s with the focus box of [`bound_focus_point`], which has the
+/// same projection.
 pub fn project_pattern(
     polytope: &HPolytope,
     method: Method,
