@@ -78,8 +78,8 @@ pub struct PlanArgs {
     /// Print the result as JSON instead of the table.
     #[arg(long)]
     pub json: bool,
-    /// Projection method (tuple elimination is the fastest on grasp polytopes: 2-5x
-    /// contour tracking's plan time on the corpus).
+    /// Projection method (tuple elimination is the fastest on grasp polytopes: up to 5x
+    /// faster than contour tracking on the corpus).
     #[arg(long, value_enum, default_value_t = MethodArg::Tuple)]
     pub method: MethodArg,
     /// Where P3 fails at mu but holds for a smaller mu', plan with the largest such mu'.

@@ -265,21 +265,15 @@ pub fn exact_signs(signs: &Signs) -> [Sign; 4] {
     })
 }
 
-/// Q_s, the projection of P_s onto the grasp space, or `None` when Q_s is lower-dimensional
-/// or P_s empty (decided from the equality set of P_s before any projection; Q_s then
-/// holds no region). Contour tracking needs a bounded polytope: when the focus point is
-/// unbounded it runs on P_s with the focus box of [`bound_focus_point`], which has the
-/// same projection.
-pub fn project_pattern(
-    polytope: &HPolytope,
-    method: Method,
-) -> Result<Option<HPolytope>, ProjectionError> {
-    const FOCUS: [usize; 3] = [8, 9, 10];
-    // A lower-dimensional Q_s holds no box; deciding that first (one LP when Q_s is
-    // full-dimensional) spares every method a projection with equalities.
-    if projection_is_full_dimensional(polytope, &FOCUS)? != Some(true) {
-        return Ok(None);
-    }
+/// The focus-point coordinates of P_s, eliminated by the projection.
+const FOCUS: [usize; 3] = [8, 9, 10];
+
+/// Q_s, the projection of P_s onto the grasp space, for a Q_s known to be full-dimensional
+/// (the planner decides that first, in `plan_pattern`; contour tracking finding it
+/// lower-dimensional anyway is an error, not an empty answer). Contour tracking needs a
+/// bounded polytope: when the focus point is unbounded it runs on P_s with the focus box of
+/// [`bound_focus_point`], which has the same projection.
+pub fn project_pattern(polytope: &HPolytope, method: Method) -> Result<HPolytope, ProjectionError> {
     let outcome = match project(polytope, &FOCUS, method) {
         Err(ProjectionError::Contour(ContourError::Unbounded)) => {
             match bound_focus_point(polytope, GRASP_DIM) {
@@ -289,11 +283,7 @@ pub fn project_pattern(
         }
         other => other,
     };
-    match outcome {
-        Ok(projection) => Ok(Some(projection.polytope)),
-        Err(ProjectionError::Contour(ContourError::LowerDimensional { .. })) => Ok(None),
-        Err(error) => Err(error),
-    }
+    outcome.map(|projection| projection.polytope)
 }
 
 /// P_s of a pattern.
@@ -325,32 +315,30 @@ fn plan_pattern(
         polytope_rows: polytope.inequalities.len() + polytope.equalities.len(),
         ..PatternStats::default()
     };
-    if !is_feasible(&polytope) {
-        let record = PatternRecord {
-            signs,
-            outcome: PatternOutcome::EmptyPolytope,
-        };
-        return Ok((record, stats));
+    // One LP on the equality set of P_s tells an empty P_s and a lower-dimensional Q_s (which
+    // holds no box with positive sides) from the rest, so that no method has to project a
+    // polytope with equalities.
+    let projection_error = |error: ProjectionError| PlanError::Projection {
+        faces: *faces,
+        signs,
+        error,
+    };
+    let full = projection_is_full_dimensional(&polytope, &FOCUS)
+        .map_err(|e| projection_error(e.into()))?;
+    let flat_outcome = match full {
+        None => Some(PatternOutcome::EmptyPolytope),
+        Some(false) => Some(PatternOutcome::EmptyBox {
+            facets: 0,
+            vertex_rows: 0,
+        }),
+        Some(true) => None,
+    };
+    if let Some(outcome) = flat_outcome {
+        return Ok((PatternRecord { signs, outcome }, stats));
     }
     let started = Instant::now();
-    let projected =
-        project_pattern(&polytope, options.method).map_err(|error| PlanError::Projection {
-            faces: *faces,
-            signs,
-            error,
-        })?;
+    let projected = project_pattern(&polytope, options.method).map_err(projection_error)?;
     stats.projection = started.elapsed();
-    let Some(projected) = projected else {
-        // Q_s has no interior, so no box with positive sides fits in it.
-        let record = PatternRecord {
-            signs,
-            outcome: PatternOutcome::EmptyBox {
-                facets: 0,
-                vertex_rows: 0,
-            },
-        };
-        return Ok((record, stats));
-    };
     let face_refs: [&crate::grasp::Face; 4] = std::array::from_fn(|i| &object.faces[faces[i]]);
     let region_lp = |weights: &Weights| {
         build_region_lp(

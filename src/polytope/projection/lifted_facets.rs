@@ -122,7 +122,8 @@ impl LiftedFaces {
     pub fn is_facet(&self, support: &[usize]) -> Result<bool, RedundancyError> {
         let facet = self.base_excess + 1;
         let with_base: Vec<usize> = support.iter().chain(&self.base).copied().collect();
-        Ok(self.face_excess(&with_base, facet)? == Some(facet))
+        let found = self.face_equality_set(&with_base, facet)?;
+        Ok(found.is_some_and(|(_, excess)| excess == facet))
     }
 
     /// The equalities of the projection's affine hull: the part of the row space of
@@ -158,20 +159,10 @@ impl LiftedFaces {
         vertical.into_iter().map(|(_, row)| row).collect()
     }
 
-    /// The excess of the face `F_S` (rows `support` tight), `None` when the face is empty.
-    /// The search stops early, with `Some(e)` for some `e > limit`, once the excess exceeds
-    /// `limit` (it only grows as `E` does); the face may then be empty too.
-    fn face_excess(
-        &self,
-        support: &[usize],
-        limit: usize,
-    ) -> Result<Option<usize>, RedundancyError> {
-        Ok(self
-            .face_equality_set(support, limit)?
-            .map(|(_, excess)| excess))
-    }
-
-    /// [`Self::face_excess`] with the equality set found (complete unless it stopped early).
+    /// The equality set `E` of the face `F_S` (rows `support` tight) and its excess, `None`
+    /// when the face is empty. The search stops early, with an excess above `limit` (and `E`
+    /// incomplete), once the excess exceeds `limit` (it only grows as `E` does); the face may
+    /// then be empty too.
     fn face_equality_set(
         &self,
         support: &[usize],
