@@ -9,7 +9,11 @@
 //!   entry count as zero) is 6; else `marginal`.
 
 use super::verdict::Verdict;
-use good_lp::{constraint, microlp, variable, Expression, ProblemVariables, Solution, SolverModel};
+use crate::lp::float::FLOAT_TIME_LIMIT_SECONDS;
+use good_lp::{
+    constraint, microlp, variable, Expression, ProblemVariables, Solution, SolverModel,
+    WithTimeLimit,
+};
 use std::fmt;
 
 /// The default tolerance of the float test.
@@ -150,7 +154,10 @@ pub fn float_verdict(wrenches: &[[f64; 6]], tolerance: f64) -> Result<FloatRepor
         .map(|_| vars.add(variable().min(0.0)))
         .collect();
     let t = vars.add(variable().min(-1.0).max(1.0));
-    let mut model = vars.maximise(t).using(microlp);
+    let mut model = vars
+        .maximise(t)
+        .using(microlp)
+        .with_time_limit(FLOAT_TIME_LIMIT_SECONDS);
     for i in 0..6 {
         let row: Expression = lambda.iter().zip(wrenches).map(|(&l, w)| w[i] * l).sum();
         model = model.with(constraint::eq(row, 0.0));

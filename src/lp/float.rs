@@ -8,7 +8,9 @@
 use super::inequality::{maximize_inequalities_from, LpRow};
 use super::problem::{LinearProgram, LpOutcome, Relation, Sense};
 use super::simplex::solve_from;
-use good_lp::{microlp, variable, Expression, ProblemVariables, Solution, SolverModel};
+use good_lp::{
+    microlp, variable, Expression, ProblemVariables, Solution, SolverModel, WithTimeLimit,
+};
 
 /// What the float solver concluded.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -44,7 +46,15 @@ struct FloatLp {
     upper: Vec<Option<f64>>,
 }
 
+/// The float solver's time budget per LP, for every microlp solve in the crate. microlp can
+/// cycle on degenerate LPs (a random case of `tests/lp_hint.rs` ran for over 13 minutes);
+/// out of time it gives no answer, which as a hint only means the exact simplex starts from
+/// its own basis, and in the float implementations is reported as a failed float solve. Our
+/// LPs take it well under a second.
+pub const FLOAT_TIME_LIMIT_SECONDS: f64 = 10.0;
+
 impl FloatLp {
+    /// The float optimum, or `None` when the solver fails or runs out of time.
     fn solve(&self) -> Option<FloatSolution> {
         let mut vars = ProblemVariables::new();
         let xs: Vec<good_lp::Variable> = (0..self.objective.len())
@@ -74,7 +84,9 @@ impl FloatLp {
         } else {
             vars.minimise(objective)
         };
-        let mut model = unsolved.using(microlp);
+        let mut model = unsolved
+            .using(microlp)
+            .with_time_limit(FLOAT_TIME_LIMIT_SECONDS);
         for (coeffs, relation, rhs) in &self.rows {
             let e = linear(coeffs);
             model = model.with(match relation {

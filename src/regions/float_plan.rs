@@ -9,8 +9,11 @@
 use super::box_lp::{lower_var, upper_var, GRASP_DIM, NUM_VARS, U, V};
 use crate::grasp::Face;
 use crate::linalg::Vec3;
+use crate::lp::float::FLOAT_TIME_LIMIT_SECONDS;
 use crate::polytope::HPolytope;
-use good_lp::{variable, Expression, ProblemVariables, ResolutionError, Solution, SolverModel};
+use good_lp::{
+    variable, Expression, ProblemVariables, ResolutionError, Solution, SolverModel, WithTimeLimit,
+};
 
 /// The default tolerance of the float planner.
 pub const DEFAULT_TOLERANCE: f64 = 1e-9;
@@ -87,7 +90,8 @@ pub fn float_maximise(objective: &[f64], rows: &[FloatRow], lower: &[Option<f64>
     }
     let mut model = vars
         .maximise(goal)
-        .using(good_lp::solvers::microlp::microlp);
+        .using(good_lp::solvers::microlp::microlp)
+        .with_time_limit(FLOAT_TIME_LIMIT_SECONDS);
     for row in rows {
         let mut lhs = Expression::with_capacity(row.coeffs.len());
         for (j, &c) in row.coeffs.iter().enumerate() {
