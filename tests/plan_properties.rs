@@ -6,6 +6,7 @@
 use certify_grasp::grasp::faces::{load_object, object_from_polygons};
 use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
+use certify_grasp::polytope::projection::lifted_facets::projection_is_full_dimensional;
 use certify_grasp::polytope::projection::{project, Method};
 use certify_grasp::proof::writer::{region_proof, RegionInput};
 use certify_grasp::regions::box_lp::{build_region_lp, VertexRows, Weights};
@@ -178,7 +179,11 @@ fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, Test
         let signs = [1, 1, 1, 1];
         let polytope = pattern_polytope(&object, &faces, &signs, &pyramids)
             .map_err(|e| fail(e.to_string()))?;
-        if !is_feasible(&polytope) {
+        // As the planner does: an empty P_s or a flat Q_s (no box with positive sides) has
+        // no region; contour tracking would report the flat one as an error.
+        let full = projection_is_full_dimensional(&polytope, &[8, 9, 10])
+            .map_err(|e| fail(e.to_string()))?;
+        if full != Some(true) {
             return Ok(false);
         }
         let projected =
