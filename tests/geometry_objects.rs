@@ -80,8 +80,23 @@ fn every_face_is_a_parametrised_strictly_convex_polygon() {
                 face.u.dot(n).is_zero() && !face.u.is_zero(),
                 "{name} face {k}"
             );
-            assert_eq!(face.v, n.cross(&face.u), "{name} face {k}");
-            assert_eq!(face.origin, face.corners[0], "{name} face {k}");
+            // The frame: origin a corner, u the edge to the next corner, v orthogonal to u
+            // in the plane, pointing into the face; so u x v points out of the object (the
+            // corners turn counter-clockwise seen from outside).
+            assert!(face.v.dot(n).is_zero() && face.v.dot(&face.u).is_zero());
+            let at = face.corners.iter().position(|c| c == &face.origin);
+            let at = at.unwrap_or_else(|| panic!("{name} face {k}: origin is not a corner"));
+            let next = &face.corners[(at + 1) % face.corners.len()];
+            assert_eq!(&face.origin.add(&face.u), next, "{name} face {k}");
+            assert!(
+                face.u.cross(&face.v).dot(n).is_negative(),
+                "{name} face {k}"
+            );
+            assert_eq!(
+                face.frame_normal(),
+                face.v.cross(&face.u),
+                "{name} face {k}"
+            );
             assert_eq!(face.edges.len(), face.corners.len(), "{name} face {k}");
             // Corners counter-clockwise seen from outside: vector area against N.
             let c = &face.corners;

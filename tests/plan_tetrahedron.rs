@@ -32,6 +32,19 @@ fn plan(out: &Path, extra: &[&str]) -> Value {
     serde_json::from_slice(&result).expect("result.json is JSON")
 }
 
+/// Whether `p` lies in the rectangle with corners `c[0..4]` (c1 - c0 and c3 - c0 its sides):
+/// `p - c0 = s (c1 - c0) + t (c3 - c0)` with `s`, `t` in `[0, 1]`, exactly.
+fn in_rectangle(p: &[Q; 3], c: &[[Q; 3]]) -> bool {
+    let sub = |x: &[Q; 3], y: &[Q; 3]| -> [Q; 3] { std::array::from_fn(|k| &x[k] - &y[k]) };
+    let dot = |x: &[Q; 3], y: &[Q; 3]| -> Q { (0..3).map(|k| &x[k] * &y[k]).sum() };
+    let (d, e1, e2) = (sub(p, &c[0]), sub(&c[1], &c[0]), sub(&c[3], &c[0]));
+    let s = dot(&d, &e1) / dot(&e1, &e1);
+    let t = dot(&d, &e2) / dot(&e2, &e2);
+    let back: [Q; 3] = std::array::from_fn(|k| &s * &e1[k] + &t * &e2[k]);
+    let unit = |x: &Q| !x.is_negative() && x <= &Q::one();
+    back == d && unit(&s) && unit(&t)
+}
+
 /// The sign pattern of a result region, as `+`/`-` text.
 fn pattern(region: &Value) -> String {
     region["signs"]
@@ -110,21 +123,33 @@ fn tetrahedron_at_mu_one_quarter_has_the_papers_five_grasps_and_every_proof_veri
     let regions = result["regions"].as_array().expect("regions");
     assert_papers_five_patterns(regions);
 
-    // By symmetry the all-internal grasp touches the four face centroids (figure 11).
+    // The paper's all-internal grasp touches the four face centroids (figure 11): each of
+    // the region's rectangles (in object coordinates) holds one of the centroids.
     let internal = regions
         .iter()
         .find(|r| pattern(r) == "++++")
         .expect("the ++++ region");
-    let mut contacts: Vec<[Q; 3]> = internal["contacts"]
+    let rectangles: Vec<Vec<[Q; 3]>> = internal["rectangles"]
         .as_array()
-        .expect("contacts")
+        .expect("rectangles")
         .iter()
-        .map(exact_point)
+        .map(|r| {
+            r.as_array()
+                .expect("corners")
+                .iter()
+                .map(exact_point)
+                .collect()
+        })
         .collect();
-    let mut centroids = face_centroids();
-    contacts.sort();
-    centroids.sort();
-    assert_eq!(contacts, centroids);
+    assert_eq!(rectangles.len(), 4);
+    let centroids = face_centroids();
+    for (i, rectangle) in rectangles.iter().enumerate() {
+        let holding = centroids
+            .iter()
+            .filter(|c| in_rectangle(c, rectangle))
+            .count();
+        assert_eq!(holding, 1, "rectangle {i} holds {holding} face centroids");
+    }
     assert_every_proof_verifies(&out, regions);
     let _ = std::fs::remove_dir_all(&out);
 }

@@ -18,12 +18,16 @@ pub struct MergeArgs {
     /// Keep only the best K regions.
     #[arg(long)]
     pub top: Option<usize>,
+    /// Drop regions whose shortest side is below LEN, in object units.
+    #[arg(long, value_name = "LEN")]
+    pub min_side: Option<String>,
     /// Print the result as JSON instead of the table.
     #[arg(long)]
     pub json: bool,
 }
 
 pub fn run(args: MergeArgs) -> CliResult {
+    let selection = super::plan::selection(args.top, args.min_side.as_deref())?;
     let (manifest, records) = merge_records(&args.dirs)?;
     let object_path = PathBuf::from(&manifest.object);
     let bytes = std::fs::read(&object_path).map_err(|e| -> CliError {
@@ -48,7 +52,7 @@ pub fn run(args: MergeArgs) -> CliResult {
         path: &object_path,
         bytes: &bytes,
     };
-    let result = finish(&manifest, &records, &file, args.top, args.out.as_deref())?;
+    let result = finish(&manifest, &records, &file, &selection, args.out.as_deref())?;
     print_result(&result, args.json);
     Ok(Outcome::Success)
 }

@@ -11,6 +11,7 @@ use crate::regions::float_plan::DEFAULT_TOLERANCE;
 use crate::regions::output::{finish, print_result, ObjectFile};
 use crate::regions::pipeline::{plan_quadruple, PlanOptions};
 use crate::regions::quadruples::{quadruples, Shard};
+use crate::regions::ranking::Selection;
 use crate::regions::solve::Hint;
 use crate::regions::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
 use clap::{Args, ValueEnum};
@@ -72,6 +73,10 @@ pub struct PlanArgs {
     /// Keep only the best K regions.
     #[arg(long)]
     pub top: Option<usize>,
+    /// Drop regions whose shortest side is below LEN, in object units (a finger's
+    /// placement tolerance); the output says how many were dropped.
+    #[arg(long, value_name = "LEN")]
+    pub min_side: Option<String>,
     /// Write records, proofs and result.json to this directory.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -121,6 +126,17 @@ fn parse_q(name: &str, text: &str) -> Result<Q, CliError> {
     Q::parse(text).map_err(|e| -> CliError { format!("--{name}: {e}").into() })
 }
 
+/// The regions `--top` and `--min-side` keep (shared with `merge`).
+pub fn selection(top: Option<usize>, min_side: Option<&str>) -> Result<Selection, CliError> {
+    let min_side = min_side.map(|text| parse_q("min-side", text)).transpose()?;
+    if let Some(len) = &min_side {
+        if len.is_negative() {
+            return Err(format!("--min-side must be a length, not {len}").into());
+        }
+    }
+    Ok(Selection { top, min_side })
+}
+
 pub fn run(args: PlanArgs) -> CliResult {
     let mu = parse_q("mu", &args.mu)?;
     if !mu.is_positive() {
@@ -141,6 +157,7 @@ pub fn run(args: PlanArgs) -> CliResult {
         )
         .into());
     }
+    let selection = selection(args.top, args.min_side.as_deref())?;
     let shard = match &args.shard {
         Some(text) => Shard::parse(text)?,
         None => Shard::all(),
@@ -214,7 +231,7 @@ pub fn run(args: PlanArgs) -> CliResult {
             &manifest,
             &output.records,
             &file,
-            args.top,
+            &selection,
             args.out.as_deref(),
         )
     })?;

@@ -37,15 +37,15 @@ pub fn object_from_polygons(
 /// Checks a raw mesh and builds its object.
 pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
     let mesh = topology::check(raw)?;
+    let centre_of_mass = centre_of_mass(&mesh);
     // Faces sorted by their source polygons, then by their vertex indices (both
     // independent of the coordinates, so the order survives rigid motions).
     let mut keyed: Vec<KeyedFace> = Vec::new();
     for group in coplanar_groups(&mesh) {
-        keyed.extend(faces_of_region(&mesh, &group)?);
+        keyed.extend(faces_of_region(&mesh, &group, &centre_of_mass)?);
     }
     keyed.sort_by(|f, g| (&f.0, &f.1).cmp(&(&g.0, &g.1)));
     let faces: Vec<Face> = keyed.into_iter().map(|(_, _, face)| face).collect();
-    let centre_of_mass = centre_of_mass(&mesh);
     let is_convex = faces.iter().all(|face| {
         mesh.vertices
             .iter()
@@ -123,7 +123,11 @@ struct Piece {
 type KeyedFace = (Vec<usize>, Vec<usize>, Face);
 
 /// The convex faces of one planar region (a group of coplanar polygons).
-fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<KeyedFace>, MeshError> {
+fn faces_of_region(
+    mesh: &CheckedMesh,
+    group: &[usize],
+    centre_of_mass: &Vec3,
+) -> Result<Vec<KeyedFace>, MeshError> {
     let outward = mesh.normals[group[0]].clone();
     let proj = Projection::along(&outward);
     let edges: Vec<(usize, usize)> = group
@@ -134,7 +138,13 @@ fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<KeyedFace>
     if let Some(cycle) = single_loop(&boundary_of(&edges)) {
         if is_convex_cycle(&mesh.vertices, &cycle, &proj) {
             let piece = Piece { cycle, sources };
-            return Ok(vec![keyed_face(mesh, &piece, &outward, &proj)]);
+            return Ok(vec![keyed_face(
+                mesh,
+                &piece,
+                &outward,
+                &proj,
+                centre_of_mass,
+            )]);
         }
     }
     let mut pieces = Vec::new();
@@ -157,7 +167,7 @@ fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<KeyedFace>
     let pieces = merge_greedily(&mesh.vertices, pieces, &proj);
     Ok(pieces
         .iter()
-        .map(|p| keyed_face(mesh, p, &outward, &proj))
+        .map(|p| keyed_face(mesh, p, &outward, &proj, centre_of_mass))
         .collect())
 }
 
@@ -337,44 +347,89 @@ fn convex_union(vertices: &[Vec3], p: &Piece, q: &Piece, proj: &Projection) -> O
 }
 
 /// The face of a piece with its sort key.
-fn keyed_face(mesh: &CheckedMesh, piece: &Piece, outward: &Vec3, proj: &Projection) -> KeyedFace {
-    let face = face_of_piece(mesh, piece, outward, proj);
+fn keyed_face(
+    mesh: &CheckedMesh,
+    piece: &Piece,
+    outward: &Vec3,
+    proj: &Projection,
+    centre_of_mass: &Vec3,
+) -> KeyedFace {
+    let face = face_of_piece(mesh, piece, outward, proj, centre_of_mass);
     let mut indices = piece.cycle.clone();
     indices.sort_unstable();
     (face.source_polygons.clone(), indices, face)
 }
 
-/// The face of a convex piece: corners without collinear points, inward normal,
-/// parametrisation and edge constraints.
-fn face_of_piece(mesh: &CheckedMesh, piece: &Piece, outward: &Vec3, proj: &Projection) -> Face {
+/// The face of a convex piece: corners without collinear points, inward normal, frame
+/// and edge constraints.
+fn face_of_piece(
+    mesh: &CheckedMesh,
+    piece: &Piece,
+    outward: &Vec3,
+    proj: &Projection,
+    centre_of_mass: &Vec3,
+) -> Face {
     let n = piece.cycle.len();
     let pts: Vec<[Q; 2]> = piece
         .cycle
         .iter()
         .map(|&i| proj.apply(&mesh.vertices[i]))
         .collect();
-    let corners: Vec<Vec3> = (0..n)
+    let ids: Vec<usize> = (0..n)
         .filter(|&i| orient(&pts[(i + n - 1) % n], &pts[i], &pts[(i + 1) % n]) == Sign::Positive)
-        .map(|i| mesh.vertices[piece.cycle[i]].clone())
+        .map(|i| piece.cycle[i])
         .collect();
+    let corners: Vec<Vec3> = ids.iter().map(|&i| mesh.vertices[i].clone()).collect();
+    let start = frame_corner(&corners, &ids, centre_of_mass);
     let normal = primitive_direction(&outward.neg());
-    parametrised_face(corners, normal, piece.sources.iter().copied().collect())
+    parametrised_face(
+        corners,
+        start,
+        normal,
+        piece.sources.iter().copied().collect(),
+    )
 }
 
-/// A face from its strictly convex corners (counter-clockwise seen from outside) and
-/// inward normal: origin = first corner, u = first edge, v = N x u, one constraint per edge.
-pub fn parametrised_face(corners: Vec<Vec3>, normal: Vec3, source_polygons: Vec<usize>) -> Face {
-    let origin = corners[0].clone();
-    let u = corners[1].sub(&origin);
-    let v = normal.cross(&u);
-    let count = Q::from_int(corners.len() as i64);
+/// The corner a face's frame starts at: the start of its longest edge; among equally
+/// long edges, the one whose start is nearest the centre of mass, then the one whose
+/// start has the smallest vertex index. Lengths and distances do not change when the
+/// object is rotated or translated, and scale together, so the frame moves with the
+/// object (and does not depend on where a polygon's vertex list starts).
+fn frame_corner(corners: &[Vec3], ids: &[usize], centre_of_mass: &Vec3) -> usize {
+    let n = corners.len();
+    let key = |k: usize| {
+        let length = corners[(k + 1) % n].sub(&corners[k]).norm_squared();
+        let distance = corners[k].sub(centre_of_mass).norm_squared();
+        (std::cmp::Reverse(length), distance, ids[k])
+    };
+    (0..n).min_by_key(|&k| key(k)).unwrap_or(0)
+}
+
+/// A face from its strictly convex corners (counter-clockwise seen from outside), the
+/// corner `start` its frame starts at, and its inward normal: origin = that corner,
+/// `u` = the edge to the next corner, `v` = the part of the edge to the corner after that
+/// orthogonal to `u` (in the face's plane, pointing into the face), one constraint per
+/// edge. `u` and `v` are rational, exactly orthogonal, and move with the object under
+/// rotations, translations and scalings; their lengths are [`Face::axis_lengths`].
+pub fn parametrised_face(
+    corners: Vec<Vec3>,
+    start: usize,
+    normal: Vec3,
+    source_polygons: Vec<usize>,
+) -> Face {
+    let n = corners.len();
+    let origin = corners[start % n].clone();
+    let u = corners[(start + 1) % n].sub(&origin);
+    let w = corners[(start + 2) % n].sub(&origin);
+    let v = w.sub(&u.scale(&(w.dot(&u) / u.norm_squared())));
+    let count = Q::from_int(n as i64);
     let centroid = corners
         .iter()
         .fold(Vec3::zero(), |acc, c| acc.add(c))
         .scale(&(Q::one() / count));
-    let mut edges = Vec::with_capacity(corners.len());
-    for k in 0..corners.len() {
-        let (c, d) = (&corners[k], &corners[(k + 1) % corners.len()]);
+    let mut edges = Vec::with_capacity(n);
+    for k in 0..n {
+        let (c, d) = (&corners[k], &corners[(k + 1) % n]);
         // In-plane normal of the edge; the face lies on the side where w.(x - c) <= 0.
         let mut w = d.sub(c).cross(&normal);
         if w.dot(&centroid.sub(c)).is_positive() {
@@ -535,7 +590,7 @@ mod tests {
             volume6: Q::one(),
         };
         let group: Vec<usize> = (0..n).collect();
-        let faces = faces_of_region(&mesh, &group).unwrap();
+        let faces = faces_of_region(&mesh, &group, &Vec3::zero()).unwrap();
         assert!(faces.len() >= 4 && faces.len() < 8, "{}", faces.len());
         let mut area = Q::zero();
         for (_, _, face) in &faces {

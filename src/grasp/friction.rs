@@ -1,16 +1,20 @@
 //! Coulomb friction cones and the rational pyramids inscribed in them (SPEC section 2).
 //!
-//! An inscribed pyramid has edges `e_j = N + r1 c_j t1 + r2 s_j t2` with `t1 = u`,
-//! `t2 = N x t1`, `(c_j, s_j)` exact rational points of the unit circle near angle
-//! `2 pi j / m`, and `r_k` rational strictly below `mu |N| / |t_k|` (within a relative
-//! [`RADIUS_PRECISION`]). Every edge is verified strictly inside the true cone, so the
-//! pyramid is a subset of it.
+//! An inscribed pyramid is built in an orthogonal frame `(axis, t1, t2)` with `axis` along
+//! the inward normal: edges `e_j = axis + x_j t1 + y_j t2` near angle `(2j + 1) pi / m`
+//! (half a step off the `t1` axis, placed symmetrically about both axes), with
+//! `x_j^2 |t1|^2 + y_j^2 |t2|^2` strictly below `mu^2 |axis|^2` (within a relative
+//! [`RADIUS_PRECISION`]; see [`CircleDirection`]). The half step puts the pyramid's *sides*,
+//! not its edges, on the axes: two edges with the same `y_j` span a facet whose normal is
+//! orthogonal to `t1`. For a face, `t1 = u` and `t2 = v` (the face frame), so with m = 4
+//! the edges lie on the diagonals and every facet involves one face coordinate only, as in
+//! the paper. Every edge is verified strictly inside the true cone, so the pyramid is a
+//! subset of it.
 
 use super::faces::primitive_direction;
 use super::object::Face;
 use crate::linalg::Vec3;
-use crate::num::{Sign, Q};
-use num_bigint::BigInt;
+use crate::num::{sqrt_strictly_below, Sign, Q};
 use num_traits::ToPrimitive;
 use std::cmp::Ordering;
 use std::collections::BTreeMap;
@@ -18,7 +22,7 @@ use std::fmt;
 use std::sync::{Mutex, OnceLock};
 
 /// The relative precision at which pyramid radii are rounded down: `r >= (1 - 1/1000) r_max`.
-pub const RADIUS_PRECISION: i64 = 1000;
+pub const RADIUS_PRECISION: u64 = 1000;
 
 /// A polyhedral cone: its edges in cyclic order and the inward facet normals `n_j`, the
 /// positive multiple with coprime integer coordinates of `+-(e_j x e_(j+1))`, oriented so
@@ -45,6 +49,8 @@ pub enum FrictionError {
     TooFewSides(usize),
     /// The contact normal is zero.
     ZeroNormal,
+    /// A tangent of the pyramid's frame is zero.
+    DegenerateFrame,
     /// An edge does not point into the open half-space `f . N > 0`.
     EdgeNotInHalfSpace { edge: usize },
     /// The edges do not form a strictly convex cone (edge `edge` is not extreme).
@@ -63,6 +69,7 @@ impl fmt::Display for FrictionError {
                 write!(f, "a friction pyramid needs at least 3 sides, got {m}")
             }
             FrictionError::ZeroNormal => write!(f, "the contact normal is zero"),
+            FrictionError::DegenerateFrame => write!(f, "a tangent of the contact frame is zero"),
             FrictionError::EdgeNotInHalfSpace { edge } => {
                 write!(
                     f,
@@ -97,14 +104,37 @@ pub fn strictly_inside_cone(f: &Vec3, normal: &Vec3, mu: &Q) -> bool {
     tangential < mu * mu * fn2
 }
 
-/// The inscribed `m`-sided pyramid of the cone of coefficient `mu` at `face`
-/// (normal `N`, `t1 = u`).
+/// The inscribed `m`-sided pyramid of the cone of coefficient `mu` at `face`, in the
+/// face's frame (`axis` = [`Face::frame_normal`], `t1 = u`, `t2 = v`): it moves with the
+/// object under rotations and scalings.
 pub fn inscribed_pyramid(face: &Face, mu: &Q, m: usize) -> Result<Pyramid, FrictionError> {
-    inscribed_pyramid_about(&face.normal, &face.u, mu, m)
+    pyramid_in_frame(&face.frame_normal(), &face.u, &face.v, mu, m)
 }
 
-/// The key of a memoised pyramid: normal, first tangent, mu and number of sides.
-type PyramidKey = (Vec3, Vec3, Q, usize);
+/// The inscribed `m`-sided pyramid about `normal`, with first tangent `t1` (projected onto
+/// the plane orthogonal to `normal` if needed) and `t2 = normal x t1`.
+pub fn inscribed_pyramid_about(
+    normal: &Vec3,
+    t1: &Vec3,
+    mu: &Q,
+    m: usize,
+) -> Result<Pyramid, FrictionError> {
+    let n2 = normal.norm_squared();
+    if n2.is_zero() {
+        return Err(FrictionError::ZeroNormal);
+    }
+    let t1 = t1.sub(&normal.scale(&(t1.dot(normal) / &n2)));
+    let t1 = if t1.is_zero() {
+        any_tangent(normal)
+    } else {
+        t1
+    };
+    let t2 = normal.cross(&t1);
+    pyramid_in_frame(normal, &t1, &t2, mu, m)
+}
+
+/// The key of a memoised pyramid: axis, tangents, mu and number of sides.
+type PyramidKey = (Vec3, Vec3, Vec3, Q, usize);
 
 /// Entries kept by the pyramid memo before it is emptied (a plan of one object asks for a
 /// few pyramids per face and bisection step, the same ones for every quadruple).
@@ -118,21 +148,22 @@ fn pyramid_memo() -> &'static Mutex<BTreeMap<PyramidKey, Result<Pyramid, Frictio
     MEMO.get_or_init(|| Mutex::new(BTreeMap::new()))
 }
 
-/// The inscribed `m`-sided pyramid about `normal`, with first tangent `t1`
-/// (projected onto the plane orthogonal to `normal` if needed).
-pub fn inscribed_pyramid_about(
-    normal: &Vec3,
+/// The inscribed pyramid in the frame `(axis, t1, t2)` (pairwise orthogonal, `axis` along
+/// the inward normal), memoised.
+fn pyramid_in_frame(
+    axis: &Vec3,
     t1: &Vec3,
+    t2: &Vec3,
     mu: &Q,
     m: usize,
 ) -> Result<Pyramid, FrictionError> {
-    let key = (normal.clone(), t1.clone(), mu.clone(), m);
+    let key = (axis.clone(), t1.clone(), t2.clone(), mu.clone(), m);
     if let Ok(memo) = pyramid_memo().lock() {
         if let Some(found) = memo.get(&key) {
             return found.clone();
         }
     }
-    let built = build_inscribed_pyramid(normal, t1, mu, m);
+    let built = build_pyramid_in_frame(axis, t1, t2, mu, m);
     if let Ok(mut memo) = pyramid_memo().lock() {
         if memo.len() >= MEMO_CAPACITY {
             memo.clear();
@@ -142,10 +173,11 @@ pub fn inscribed_pyramid_about(
     built
 }
 
-/// The construction behind [`inscribed_pyramid_about`].
-fn build_inscribed_pyramid(
-    normal: &Vec3,
+/// The construction behind [`pyramid_in_frame`].
+fn build_pyramid_in_frame(
+    axis: &Vec3,
     t1: &Vec3,
+    t2: &Vec3,
     mu: &Q,
     m: usize,
 ) -> Result<Pyramid, FrictionError> {
@@ -155,36 +187,34 @@ fn build_inscribed_pyramid(
     if m < 3 {
         return Err(FrictionError::TooFewSides(m));
     }
-    let n2 = normal.norm_squared();
-    if n2.is_zero() {
+    let a2 = axis.norm_squared();
+    if a2.is_zero() {
         return Err(FrictionError::ZeroNormal);
     }
-    // Make t1 exactly tangent.
-    let t1 = t1.sub(&normal.scale(&(t1.dot(normal) / &n2)));
-    let t1 = if t1.is_zero() {
-        any_tangent(normal)
-    } else {
-        t1
-    };
-    let t2 = normal.cross(&t1);
+    if t1.is_zero() || t2.is_zero() {
+        return Err(FrictionError::DegenerateFrame);
+    }
+    // Squared bounds of the two tangential components: mu^2 |axis|^2 / |t_k|^2.
     let mu2 = mu * mu;
-    let r1 = rational_below_sqrt(&(&mu2 * &n2 / t1.norm_squared()));
-    let r2 = rational_below_sqrt(&(&mu2 * &n2 / t2.norm_squared()));
+    let bound1 = &mu2 * &a2 / t1.norm_squared();
+    let bound2 = &mu2 * &a2 / t2.norm_squared();
     let edges: Vec<Vec3> = (0..m)
         .map(|j| {
-            let (c, s) = unit_circle_point(j, m);
-            normal
-                .add(&t1.scale(&(&r1 * &c)))
-                .add(&t2.scale(&(&r2 * &s)))
+            let direction = circle_direction(j, m);
+            let x = sqrt_strictly_below(&(&bound1 * &direction.cos2), RADIUS_PRECISION);
+            let y = sqrt_strictly_below(&(&bound2 * &direction.sin2), RADIUS_PRECISION);
+            let x = if direction.cos_negative { -x } else { x };
+            let y = if direction.sin_negative { -y } else { y };
+            axis.add(&t1.scale(&x)).add(&t2.scale(&y))
         })
         .collect();
     if let Some(bad) = edges
         .iter()
-        .position(|e| !strictly_inside_cone(e, normal, mu))
+        .position(|e| !strictly_inside_cone(e, axis, mu))
     {
         return Err(FrictionError::EdgeOutsideCone { edge: bad });
     }
-    let facet_normals = facets_in_order(&edges, normal)?;
+    let facet_normals = facets_in_order(&edges, axis)?;
     Ok(Pyramid {
         edges,
         facet_normals,
@@ -283,48 +313,51 @@ fn any_tangent(n: &Vec3) -> Vec3 {
         .unwrap_or_else(Vec3::zero)
 }
 
-/// An exact rational point of the unit circle near angle `2 pi j / m`: exact at multiples
-/// of a quarter turn, otherwise `((1 - t^2) / (1 + t^2), 2 t / (1 + t^2))` with `t` the
-/// rational with denominator `1000 m` nearest `tan(pi j / m)` (a float only chooses `t`).
-pub fn unit_circle_point(j: usize, m: usize) -> (Q, Q) {
-    let j = j % m.max(1);
-    if (4 * j).is_multiple_of(m) {
-        return match 4 * j / m {
-            0 => (Q::one(), Q::zero()),
-            1 => (Q::zero(), Q::one()),
-            2 => (-Q::one(), Q::zero()),
-            _ => (Q::zero(), -Q::one()),
-        };
-    }
-    let denom = 1000 * m as i64;
-    let half_angle = std::f64::consts::PI * j as f64 / m as f64;
-    let numer = (half_angle.tan() * denom as f64)
-        .round()
-        .to_i64()
-        .unwrap_or(0);
-    let t = Q::new(numer, denom).unwrap_or_else(Q::zero);
-    let t2 = &t * &t;
-    let d = Q::one() + &t2;
-    ((Q::one() - t2) / &d, Q::from_int(2) * t / d)
+/// The direction of edge `j` of an `m`-sided pyramid, near angle `(2j + 1) pi / m` in its
+/// tangent plane: rational `cos2 + sin2 = 1` close to the squared cosine and sine, and the
+/// signs. The edge's tangential components are then rounded square roots of
+/// `cos2 mu^2 |axis|^2 / |t1|^2` and `sin2 mu^2 |axis|^2 / |t2|^2`, which keeps the
+/// numbers small, makes the pyramid scale with the frame (the squares are constants), and
+/// lands exactly on the diagonals for m = 4 (`cos2 = sin2 = 1/2`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CircleDirection {
+    pub cos2: Q,
+    pub sin2: Q,
+    pub cos_negative: bool,
+    pub sin_negative: bool,
 }
 
-/// A positive rational `r` with `r^2 < x` and `r >= (1 - 1/RADIUS_PRECISION) sqrt(x)`,
-/// for positive `x`: `r = isqrt(floor(K^2 x)) / K` with `K` a power of ten large enough,
-/// lowered by `1/K` when that is exactly `sqrt(x)`.
-pub fn rational_below_sqrt(x: &Q) -> Q {
-    let target = Q::from_int(4 * RADIUS_PRECISION * RADIUS_PRECISION);
-    let mut k = BigInt::from(1);
-    let kq = |k: &BigInt| Q::from_bigint(k.clone());
-    while &(kq(&k) * kq(&k)) * x < target {
-        k *= 10;
+/// [`CircleDirection`] of edge `j` of `m`: the angle reflected into the first quadrant,
+/// `cos2` the rational with denominator `1000 m` nearest its squared cosine (a float only
+/// chooses it; exact 0, 1/4, 1/2, 3/4, 1 at multiples of 30 and 45 degrees), reflected
+/// back by signs. Angles `theta`, `-theta` and `pi - theta` share `cos2` and `sin2`, so
+/// the pyramid is exactly symmetric about both tangent axes.
+pub fn circle_direction(j: usize, m: usize) -> CircleDirection {
+    let m = m.max(1);
+    // The angle is `pi * odd / m`.
+    let odd = 2 * (j % m) + 1;
+    let quadrant = 2 * odd / m;
+    // The first-quadrant angle `pi * first / m`.
+    let first = match quadrant {
+        0 => odd,
+        1 => m - odd,
+        2 => odd - m,
+        _ => 2 * m - odd,
+    };
+    let denom = 1000 * m as i64;
+    let angle = std::f64::consts::PI * first as f64 / m as f64;
+    let numer = (angle.cos().powi(2) * denom as f64)
+        .round()
+        .to_i64()
+        .unwrap_or(0)
+        .clamp(0, denom);
+    let cos2 = Q::new(numer, denom).unwrap_or_else(Q::zero);
+    CircleDirection {
+        sin2: Q::one() - &cos2,
+        cos2,
+        cos_negative: quadrant == 1 || quadrant == 2,
+        sin_negative: quadrant >= 2,
     }
-    let scaled = (kq(&k) * kq(&k) * x).floor();
-    let s = scaled.sqrt();
-    let mut r = Q::from_bigints(s, k.clone()).unwrap_or_else(Q::zero);
-    if &(&r * &r) >= x {
-        r -= Q::from_bigints(BigInt::from(1), k).unwrap_or_else(Q::zero);
-    }
-    r
 }
 
 #[cfg(test)]
@@ -336,24 +369,65 @@ mod tests {
     }
 
     #[test]
-    fn square_pyramid_is_axis_aligned_and_inside() {
+    fn square_pyramid_has_its_sides_on_the_axes_and_lies_inside() {
         let n = Vec3::from_ints(0, 0, 1);
         let u = Vec3::from_ints(1, 0, 0);
         let p = inscribed_pyramid_about(&n, &u, &q(1, 2), 4).unwrap();
-        // r1 = r2 just below 1/2: edges (r,0,1), (0,r,1), (-r,0,1), (0,-r,1).
-        let r = p.edges[0].x().clone();
-        assert!(r < q(1, 2) && r >= q(999, 2000));
-        assert_eq!(p.edges[0], Vec3::new(r.clone(), Q::zero(), Q::one()));
-        assert_eq!(p.edges[1], Vec3::new(Q::zero(), r.clone(), Q::one()));
-        assert_eq!(p.edges[2], Vec3::new(-r.clone(), Q::zero(), Q::one()));
-        for (j, f) in p.facet_normals.iter().enumerate() {
+        // Edges (+-x, +-y, 1) near the diagonals, with |(x, y)| just below 1/2.
+        let (x, y) = (p.edges[0].x().clone(), p.edges[0].y().clone());
+        assert!(x.is_positive() && y.is_positive());
+        let r2 = &x * &x + &y * &y;
+        assert!(r2 < q(1, 4) && r2 >= q(999 * 999, 4_000_000), "{r2}");
+        assert!((&x - &y).abs() < q(1, 100), "near the diagonal: {x} {y}");
+        let signs = [(1, 1), (-1, 1), (-1, -1), (1, -1)];
+        for (e, (sx, sy)) in p.edges.iter().zip(signs) {
+            let want = Vec3::new(&x * &Q::from_int(sx), &y * &Q::from_int(sy), Q::one());
+            assert_eq!(e, &want);
+        }
+        // Each facet involves one tangent only: its normal is orthogonal to x or to y.
+        for f in &p.facet_normals {
+            assert!(f.x().is_zero() != f.y().is_zero(), "{f:?}");
             assert!(f.dot(&n).is_positive());
             for e in &p.edges {
-                assert!(!f.dot(e).is_negative(), "facet {j}");
+                assert!(!f.dot(e).is_negative());
             }
         }
         assert!(p.contains(&n));
         assert!(!p.contains(&Vec3::from_ints(1, 0, 1)));
+    }
+
+    #[test]
+    fn face_pyramid_facets_each_involve_one_face_coordinate() {
+        // A face frame with axes of very different lengths (u = (3, 0, 0), v = (0, 1/7, 0)).
+        let face = Face {
+            corners: Vec::new(),
+            normal: Vec3::from_ints(0, 0, 5),
+            origin: Vec3::zero(),
+            u: Vec3::from_ints(3, 0, 0),
+            v: Vec3::new(Q::zero(), q(1, 7), Q::zero()),
+            edges: Vec::new(),
+            source_polygons: Vec::new(),
+        };
+        let mu = q(1, 3);
+        let p = inscribed_pyramid(&face, &mu, 4).unwrap();
+        for f in &p.facet_normals {
+            assert!(f.dot(&face.u).is_zero() != f.dot(&face.v).is_zero());
+        }
+        for e in &p.edges {
+            assert!(strictly_inside_cone(e, &face.normal, &mu));
+            // Tangential part within 1/1000 of the cone: |e_t|^2 >= (999/1000)^2 mu^2 e_n^2.
+            let en = e.z().clone();
+            let et2 = e.x() * e.x() + e.y() * e.y();
+            assert!(et2 * Q::from_int(1_000_000) >= Q::from_int(998_001) * &mu * &mu * &en * &en);
+        }
+        // m = 8: four of the eight sides lie on the axes.
+        let p = inscribed_pyramid(&face, &mu, 8).unwrap();
+        let aligned = p
+            .facet_normals
+            .iter()
+            .filter(|f| f.dot(&face.u).is_zero() || f.dot(&face.v).is_zero())
+            .count();
+        assert_eq!(aligned, 4);
     }
 
     #[test]
@@ -374,19 +448,22 @@ mod tests {
     }
 
     #[test]
-    fn radius_is_strictly_below_even_for_rational_roots() {
-        let r = rational_below_sqrt(&q(1, 4));
-        assert!(r < q(1, 2) && r * Q::from_int(1000) >= q(999, 2));
-        let r = rational_below_sqrt(&Q::from_int(2));
-        assert!(&r * &r < Q::from_int(2) && r > q(1412, 1000));
-    }
-
-    #[test]
-    fn circle_points_are_exact_and_ordered() {
+    fn edge_directions_are_symmetric_and_near_their_angles() {
         for m in 3..13 {
             for j in 0..m {
-                let (c, s) = unit_circle_point(j, m);
-                assert_eq!(&c * &c + &s * &s, Q::one(), "m {m} j {j}");
+                let d = circle_direction(j, m);
+                assert_eq!(&d.cos2 + &d.sin2, Q::one(), "m {m} j {j}");
+                // Mirror image: the angle -theta has the same squares, the other sine sign.
+                // (A sign is irrelevant where its square is 0.)
+                let mirror = circle_direction(m - 1 - j, m);
+                assert_eq!(&mirror.cos2, &d.cos2);
+                assert!(d.cos2.is_zero() || mirror.cos_negative == d.cos_negative);
+                assert!(d.sin2.is_zero() || mirror.sin_negative != d.sin_negative);
+                // Close to (2j + 1) pi / m.
+                let angle = std::f64::consts::PI * (2 * j + 1) as f64 / m as f64;
+                assert!((d.cos2.to_f64() - angle.cos().powi(2)).abs() < 0.001);
+                assert!(d.cos2.is_zero() || d.cos_negative == (angle.cos() < 0.0));
+                assert!(d.sin2.is_zero() || d.sin_negative == (angle.sin() < 0.0));
             }
             let p = inscribed_pyramid_about(
                 &Vec3::from_ints(1, 2, 2),

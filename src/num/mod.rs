@@ -8,8 +8,10 @@ mod gcd;
 mod parse;
 mod rational;
 mod sign;
+mod sqrt;
 
 pub use gcd::{gcd, lcm};
 pub use parse::ParseError;
 pub use rational::Q;
 pub use sign::Sign;
+pub use sqrt::{sqrt_below, sqrt_strictly_below, SMOOTH_BOUND};

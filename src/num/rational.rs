@@ -131,6 +131,59 @@ impl Q {
         Some(simplest_positive(lo, hi))
     }
 
+    /// `self` in decimal with `significant` significant digits (at least 1), rounded to
+    /// nearest (halves away from zero), trailing zeros after the point dropped: `1/3` with
+    /// 4 digits is `0.3333`, `-2/3` is `-0.6667`, `12345` with 2 digits is `12000`. For
+    /// display and reports; computed exactly, without floats.
+    pub fn to_decimal(&self, significant: usize) -> String {
+        let significant = significant.max(1);
+        if self.is_zero() {
+            return "0".to_string();
+        }
+        let a = self.abs();
+        let ten = BigInt::from(10);
+        let pow10 = |e: i64| -> Q {
+            let p = Q::from_bigint(num_traits::Pow::pow(&ten, e.unsigned_abs()));
+            if e >= 0 {
+                p
+            } else {
+                Q::one() / p
+            }
+        };
+        // 10^e <= a < 10^(e + 1), starting from the digit counts.
+        let digits = |n: &BigInt| n.to_string().trim_start_matches('-').len() as i64;
+        let mut e = digits(a.numer()) - digits(a.denom());
+        while pow10(e) > a {
+            e -= 1;
+        }
+        while pow10(e + 1) <= a {
+            e += 1;
+        }
+        let shift = significant as i64 - 1 - e;
+        let half = Q::one() / Q::from_int(2);
+        let mut n = (&a * &pow10(shift) + half).floor();
+        if n.to_string().len() > significant {
+            n /= &ten;
+            e += 1;
+        }
+        let text = n.to_string();
+        let point = e + 1; // digits before the decimal point
+        let mut out = if point <= 0 {
+            format!("0.{}{}", "0".repeat((-point) as usize), text)
+        } else if point as usize >= text.len() {
+            format!("{}{}", text, "0".repeat(point as usize - text.len()))
+        } else {
+            format!("{}.{}", &text[..point as usize], &text[point as usize..])
+        };
+        if out.contains('.') {
+            out = out.trim_end_matches('0').trim_end_matches('.').to_string();
+        }
+        if self.is_negative() {
+            out.insert(0, '-');
+        }
+        out
+    }
+
     /// `self` raised to a non-negative integer power.
     pub fn pow(&self, exponent: u32) -> Q {
         Q(num_traits::Pow::pow(&self.0, exponent))
@@ -350,6 +403,20 @@ mod tests {
 
     fn q(n: i64, d: i64) -> Q {
         Q::new(n, d).unwrap()
+    }
+
+    #[test]
+    fn decimals_by_hand() {
+        assert_eq!(q(1, 3).to_decimal(4), "0.3333");
+        assert_eq!(q(-2, 3).to_decimal(4), "-0.6667");
+        assert_eq!(q(12345, 1).to_decimal(2), "12000");
+        assert_eq!(q(5, 2).to_decimal(6), "2.5");
+        assert_eq!(q(99996, 100000).to_decimal(4), "1");
+        assert_eq!(q(1, 80000).to_decimal(3), "0.0000125");
+        assert_eq!(q(7, 1).to_decimal(1), "7");
+        assert_eq!(Q::zero().to_decimal(5), "0");
+        assert_eq!(q(1, 2).to_decimal(0), "0.5");
+        assert_eq!(q(-95, 100).to_decimal(1), "-1");
     }
 
     #[test]

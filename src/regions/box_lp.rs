@@ -1,6 +1,9 @@
 //! The region LP of the paper's section 3.3: inscribe an axis-aligned 8-D box in the
 //! projected polytope Q_s, with the shortest side `u` as long as possible and the mean of
 //! the four rectangle centres as close as possible (L-infinity) to the centre of mass.
+//! Both are measured in object lengths (SPEC 5): a side `[a-, a+]` of a face with axis `u_i`
+//! is `L (a+ - a-)` long, `L` the rational approximation of `|u_i|` of
+//! [`Face::axis_lengths`], so `u` and `v` share one unit whatever the frames' scales.
 //!
 //! Variables (18): for each contact i = 0..4, `a_i-, a_i+, b_i-, b_i+` at `4i .. 4i+3`,
 //! then `u` (index 16) and `v` (index 17). Q_s lives in R^8 with the grasp coordinates
@@ -155,7 +158,7 @@ pub fn build_region_lp(
         .collect();
     core.sort_unstable();
     core.dedup();
-    all.extend(side_rows());
+    all.extend(side_rows(&axis_lengths(faces)));
     let mut non_negative = vec![Q::zero(); NUM_VARS];
     non_negative[U] = -Q::one();
     all.push(Inequality {
@@ -242,14 +245,21 @@ fn worst_vertex_row(facet: &Inequality) -> Inequality {
     }
 }
 
-/// `u <= upper_k - lower_k` for the eight grasp coordinates.
-fn side_rows() -> Vec<Inequality> {
+/// The lengths in object units of the eight grasp coordinates' axes: `|u_1|, |v_1|, ...,
+/// |u_4|, |v_4|` (rational, within [`crate::grasp::object::LENGTH_PRECISION`] below).
+pub fn axis_lengths(faces: [&Face; 4]) -> [Q; GRASP_DIM] {
+    let per_face = faces.map(Face::axis_lengths);
+    std::array::from_fn(|k| per_face[k / 2][k % 2].clone())
+}
+
+/// `u <= L_k (upper_k - lower_k)` for the eight grasp coordinates.
+fn side_rows(lengths: &[Q; GRASP_DIM]) -> Vec<Inequality> {
     (0..GRASP_DIM)
         .map(|k| {
             let mut coeffs = vec![Q::zero(); NUM_VARS];
             coeffs[U] = Q::one();
-            coeffs[upper_var(k)] = -Q::one();
-            coeffs[lower_var(k)] = Q::one();
+            coeffs[upper_var(k)] = -lengths[k].clone();
+            coeffs[lower_var(k)] = lengths[k].clone();
             Inequality {
                 coeffs,
                 rhs: Q::zero(),
@@ -322,10 +332,16 @@ impl GraspBox {
         std::array::from_fn(|k| (&self.lower[k] + &self.upper[k]) * &half)
     }
 
-    /// The shortest side.
-    pub fn shortest_side(&self) -> Q {
-        (0..GRASP_DIM)
-            .map(|k| &self.upper[k] - &self.lower[k])
+    /// The sides in object units, `L_k (upper_k - lower_k)`, for axis lengths `lengths`
+    /// (see [`axis_lengths`]).
+    pub fn sides(&self, lengths: &[Q; GRASP_DIM]) -> [Q; GRASP_DIM] {
+        std::array::from_fn(|k| &lengths[k] * &(&self.upper[k] - &self.lower[k]))
+    }
+
+    /// The shortest side in object units.
+    pub fn shortest_side(&self, lengths: &[Q; GRASP_DIM]) -> Q {
+        self.sides(lengths)
+            .into_iter()
             .min()
             .unwrap_or_else(Q::zero)
     }
@@ -574,7 +590,12 @@ pub(crate) mod tests {
             lower: std::array::from_fn(|_| q(0)),
             upper: std::array::from_fn(|k| q(k as i64 + 1)),
         };
-        assert_eq!(b.shortest_side(), q(1));
+        let unit: [Q; 8] = std::array::from_fn(|_| q(1));
+        assert_eq!(b.shortest_side(&unit), q(1));
+        // With axis lengths 8, 7, ..., 1 the sides are 8, 14, 18, 20, 20, 18, 14, 8.
+        let lengths: [Q; 8] = std::array::from_fn(|k| q(8 - k as i64));
+        assert_eq!(b.shortest_side(&lengths), q(8));
+        assert_eq!(b.sides(&lengths)[3], q(20));
         assert_eq!(b.vertex(0b1000_0001)[0], q(1));
         assert_eq!(b.vertex(0b1000_0001)[7], q(8));
         assert_eq!(b.vertex(0b1000_0001)[3], q(0));

@@ -359,21 +359,38 @@ mod tests {
         object_from_polygons(vertices, polygons).unwrap()
     }
 
-    /// The box of half-sides (h, h) about (a, b) = (1/2, -1/6) on every face.
-    fn centred(h: Q) -> BoxClaim {
-        let (a, b) = (q(1, 2), q(-1, 6));
-        let r = [&a - &h, &a + &h, &b - &h, &b + &h];
+    /// The (a, b) of a face's centroid (the mean of its corners), in its frame.
+    fn centroid_ab(face: &crate::grasp::Face) -> (Q, Q) {
+        let n = Q::from_int(face.corners.len() as i64);
+        let centroid = face
+            .corners
+            .iter()
+            .fold(Vec3::zero(), |acc, c| acc.add(c))
+            .scale(&(Q::one() / n));
+        let d = centroid.sub(&face.origin);
+        (
+            d.dot(&face.u) / face.u.norm_squared(),
+            d.dot(&face.v) / face.v.norm_squared(),
+        )
+    }
+
+    /// The box of half-sides (h, h) about each face's centroid.
+    fn centred(object: &Object, h: Q) -> BoxClaim {
+        let bounds = std::array::from_fn(|i| {
+            let (a, b) = centroid_ab(&object.faces[i]);
+            [&a - &h, &a + &h, &b - &h, &b + &h]
+        });
         BoxClaim {
             faces: [0, 1, 2, 3],
             signs: Some([1; 4]),
-            bounds: [r.clone(), r.clone(), r.clone(), r],
+            bounds,
         }
     }
 
     #[test]
     fn vertex_numbering_follows_the_proof_format() {
         let object = tetrahedron();
-        let claim = centred(q(1, 100));
+        let claim = centred(&object, q(1, 100));
         // Bits (b a) per contact, contact 3 first: 10 01 00 10, so contact 0 (a-, b+),
         // 1 (a-, b-), 2 (a+, b-), 3 (a-, b+).
         let v = box_vertex(&object, &claim, 0b1001_0010);
@@ -392,7 +409,7 @@ mod tests {
         // The four face centroids of the regular tetrahedron: the normals meet at the
         // centre, so the focus point is 0 and the grasp is in force closure for any mu.
         let object = tetrahedron();
-        let decision = decide_box(&object, &centred(Q::zero()), &q(1, 4), 4).unwrap();
+        let decision = decide_box(&object, &centred(&object, Q::zero()), &q(1, 4), 4).unwrap();
         assert!(decision.force_closure_at_every_vertex());
         assert_eq!(
             decision.concurrency,
@@ -402,26 +419,34 @@ mod tests {
 
     #[test]
     fn a_box_reaching_past_the_face_is_refuted_at_its_first_vertex() {
-        // b+ = -1/6 + 1/5 > 0 violates the edge b <= 0 (edge 0) at every vertex with b+.
         let object = tetrahedron();
-        let decision = decide_box(&object, &centred(q(1, 5)), &q(1, 4), 4).unwrap();
+        // Face 0's frame, by hand: the equilateral triangle's longest edges tie, so the
+        // frame starts at its corner of smallest vertex index (its first corner): u is the
+        // first edge and v its height, the corners are (0, 0), (1, 0), (1/2, 1) and the
+        // centroid is (1/2, 1/3). Its edges, in corner order: b >= 0, 2a + b <= 2, b <= 2a.
+        let face = &object.faces[0];
+        assert_eq!(face.origin, face.corners[0]);
+        assert_eq!(face.u, face.corners[1].sub(&face.corners[0]));
+        assert_eq!(centroid_ab(face), (q(1, 2), q(1, 3)));
+        // h = 1/3: a in [1/6, 5/6], b in [0, 2/3]. Contact 0 at vertex 0 (1/6, 0) and
+        // vertex 1 (5/6, 0) is inside; vertex 2 is (a-, b+) = (1/6, 2/3): 2/3 > 2 * 1/6
+        // breaks edge 2 (b <= 2a), the first violation in vertex order.
+        let decision = decide_box(&object, &centred(&object, q(1, 3)), &q(1, 4), 4).unwrap();
         let outside = decision.outside.clone().unwrap();
-        // a in [3/10, 7/10], b in [-11/30, 1/30]. Vertex 0, contact 0 is (3/10, -11/30):
-        // -a - b = 1/15 > 0 violates edge 2 (-a - b <= 0) before b+ breaks edge 0 (b <= 0).
-        assert_eq!((outside.vertex, outside.contact, outside.edge), (0, 0, 2));
+        assert_eq!((outside.vertex, outside.contact, outside.edge), (2, 0, 2));
         assert!(!decision.force_closure_at_every_vertex());
     }
 
     #[test]
     fn bad_inputs_are_errors() {
         let object = tetrahedron();
-        let mut claim = centred(q(1, 100));
+        let mut claim = centred(&object, q(1, 100));
         claim.faces[2] = 4;
         assert!(matches!(
             decide_box(&object, &claim, &q(1, 4), 4),
             Err(ClaimError::NoSuchFace { contact: 2, .. })
         ));
-        let mut claim = centred(q(1, 100));
+        let mut claim = centred(&object, q(1, 100));
         claim.bounds[1].swap(2, 3);
         assert!(matches!(
             decide_box(&object, &claim, &q(1, 4), 4),
@@ -430,7 +455,7 @@ mod tests {
                 coordinate: 'b'
             })
         ));
-        let mut claim = centred(q(1, 100));
+        let mut claim = centred(&object, q(1, 100));
         claim.signs = Some([1, 0, 1, 1]);
         assert!(matches!(
             decide_box(&object, &claim, &q(1, 4), 4),
@@ -443,7 +468,7 @@ mod tests {
         // ++++: the normals through the centroids meet at 0. ----: x0 - x_i in -C_i gives
         // N_i . x0 <= N_i . x_i = -1 for all four faces; summing, (sum N_i) . x0 = 0 <= -4.
         let object = tetrahedron();
-        let claim = centred(Q::zero());
+        let claim = centred(&object, Q::zero());
         let pyramids = claim_pyramids(&object, &claim, &q(1, 4), 4).unwrap();
         let v = box_vertex(&object, &claim, 0);
         assert!(has_focus_point(&v.points, &pyramids, &[1; 4]));

@@ -271,6 +271,8 @@ pub struct FloatFrame {
     pub origins: [[f64; 3]; 4],
     pub us: [[f64; 3]; 4],
     pub vs: [[f64; 3]; 4],
+    /// `|u_1|, |v_1|, ..., |u_4|, |v_4|`: the axis lengths that make box sides object lengths.
+    pub lengths: [f64; GRASP_DIM],
     pub centre_of_mass: [f64; 3],
 }
 
@@ -278,10 +280,16 @@ impl FloatFrame {
     /// Rounds the exact faces and centre of mass to `f64`.
     pub fn new(faces: [&Face; 4], centre_of_mass: &Vec3) -> FloatFrame {
         let f = |v: &Vec3| [v.0[0].to_f64(), v.0[1].to_f64(), v.0[2].to_f64()];
+        let length = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let us: [[f64; 3]; 4] = std::array::from_fn(|i| f(&faces[i].u));
+        let vs: [[f64; 3]; 4] = std::array::from_fn(|i| f(&faces[i].v));
         FloatFrame {
             origins: std::array::from_fn(|i| f(&faces[i].origin)),
-            us: std::array::from_fn(|i| f(&faces[i].u)),
-            vs: std::array::from_fn(|i| f(&faces[i].v)),
+            us,
+            vs,
+            lengths: std::array::from_fn(|k| {
+                length(if k % 2 == 0 { us[k / 2] } else { vs[k / 2] })
+            }),
             centre_of_mass: f(centre_of_mass),
         }
     }
@@ -370,8 +378,8 @@ pub fn float_region_rows(projection: &FloatPolytope, frame: &FloatFrame) -> Vec<
     for k in 0..GRASP_DIM {
         let mut coeffs = vec![0.0; NUM_VARS];
         coeffs[U] = 1.0;
-        coeffs[upper_var(k)] = -1.0;
-        coeffs[lower_var(k)] = 1.0;
+        coeffs[upper_var(k)] = -frame.lengths[k];
+        coeffs[lower_var(k)] = frame.lengths[k];
         rows.push(FloatRow { coeffs, rhs: 0.0 });
     }
     for axis in 0..3 {

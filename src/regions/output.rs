@@ -3,7 +3,7 @@
 //! and the readable table. The same records give the same bytes.
 
 use super::pipeline::pyramids;
-use super::ranking::{rank, why_empty, PlanResult, RankedRegion};
+use super::ranking::{rank, why_empty, PlanResult, RankedRegion, Selection};
 use super::record::{signs_text, QuadrupleRecord};
 use super::store::{self, Manifest, StoreError};
 use crate::grasp::Object;
@@ -29,10 +29,10 @@ pub fn finish(
     manifest: &Manifest,
     records: &BTreeMap<u64, QuadrupleRecord>,
     object: &ObjectFile<'_>,
-    top: Option<usize>,
+    selection: &Selection,
     out: Option<&Path>,
 ) -> Result<PlanResult, StoreError> {
-    let mut result = rank(manifest, records, object.object, top);
+    let mut result = rank(manifest, records, object.object, selection);
     let Some(dir) = out else {
         return Ok(result);
     };
@@ -189,11 +189,25 @@ pub fn table(result: &PlanResult) -> String {
         let _ = writeln!(out, "{why}");
         return out;
     }
+    if let Some(min_side) = &result.min_side {
+        let _ = writeln!(
+            out,
+            "--min-side {}: {} regions dropped (shortest side below {} object units)",
+            min_side,
+            result.dropped_below_min_side,
+            min_side.to_decimal(6)
+        );
+    }
     let _ = writeln!(out);
     let _ = writeln!(
         out,
-        "{:>4}  {:<15} {:<5} {:>11} {:>10} {:>10} {:>6} {:>6}  {:<8} proof",
-        "rank", "faces", "signs", "optimum", "u", "v", "facets", "rows", "mu'"
+        "sides in object units; value = wu u - wv v with u the shortest side and v the \
+         L-infinity distance of the contacts' centroid from the centre of mass"
+    );
+    let _ = writeln!(
+        out,
+        "{:>4}  {:<15} {:<5} {:>10} {:>10} {:>10} {:>10} {:>6} {:>6}  {:<8} proof",
+        "rank", "faces", "signs", "value", "shortest", "longest", "v", "facets", "rows", "mu'"
     );
     for r in &result.regions {
         let faces = format!(
@@ -207,30 +221,61 @@ pub fn table(result: &PlanResult) -> String {
         };
         let _ = writeln!(
             out,
-            "{:>4}  {:<15} {:<5} {:>11.6} {:>10.6} {:>10.6} {:>6} {:>6}  {:<8} {}",
+            "{:>4}  {:<15} {:<5} {:>10} {:>10} {:>10} {:>10} {:>6} {:>6}  {:<8} {}",
             r.rank,
             faces,
             signs_text(&r.signs),
-            r.region.optimum.to_f64(),
-            r.region.u.to_f64(),
-            r.region.v.to_f64(),
+            r.region.optimum.to_decimal(6),
+            r.region.u.to_decimal(6),
+            longest_side(r),
+            r.region.v.to_decimal(6),
             r.region.facets,
             r.region.vertex_rows,
             r.mu_used.to_string(),
             proof
         );
+        let rectangles: Vec<String> = r
+            .sides
+            .chunks(2)
+            .zip(&r.faces)
+            .map(|(ab, face)| {
+                format!(
+                    "F{face} {}",
+                    ab.iter().map(|s| short(s)).collect::<Vec<_>>().join(" x ")
+                )
+            })
+            .collect();
+        let _ = writeln!(out, "      rectangles: {}", rectangles.join(", "));
         let points: Vec<String> = r
             .contacts
             .iter()
             .enumerate()
             .map(|(i, p)| {
-                let c: Vec<String> = p.0.iter().map(|q| format!("{:.4}", q.to_f64())).collect();
+                let c: Vec<String> = p.0.iter().map(|q| q.to_decimal(5)).collect();
                 format!("x{} = ({})", i + 1, c.join(", "))
             })
             .collect();
-        let _ = writeln!(out, "      grasp (approx.): {}", points.join("  "));
+        let _ = writeln!(out, "      grasp: {}", points.join("  "));
     }
     out
+}
+
+/// The longest of a region's eight sides, as written in its `sides`.
+fn longest_side(region: &RankedRegion) -> String {
+    region
+        .sides
+        .iter()
+        .filter_map(|s| Q::parse(s).ok())
+        .max()
+        .map(|q| q.to_decimal(6))
+        .unwrap_or_else(|| "-".to_string())
+}
+
+/// A side written with 4 significant digits.
+fn short(side: &str) -> String {
+    Q::parse(side)
+        .map(|q| q.to_decimal(4))
+        .unwrap_or_else(|_| side.to_string())
 }
 
 #[cfg(test)]

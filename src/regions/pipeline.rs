@@ -2,7 +2,9 @@
 //! sign patterns, P_s, exact emptiness, projection to 8-D, the region LP, and the
 //! representative grasp's focus point and forces.
 
-use super::box_lp::{build_region_lp, GraspBox, RegionLpError, VertexRows, Weights, GRASP_DIM};
+use super::box_lp::{
+    axis_lengths, build_region_lp, GraspBox, RegionLpError, VertexRows, Weights, GRASP_DIM,
+};
 use super::focus_bound::bound_focus_point;
 use super::record::{
     sign_patterns, P3Record, PatternOutcome, PatternRecord, Point, QuadrupleRecord, RegionRecord,
@@ -396,7 +398,7 @@ fn plan_pattern(
         return Ok((record, stats));
     }
     let grasp_box = solution.grasp_box.simplified(&box_rounding());
-    let u = grasp_box.shortest_side();
+    let u = grasp_box.shortest_side(&axis_lengths(face_refs));
     let v = centre_offset(object, faces, &grasp_box);
     let optimum = &options.weights.wu * &u - &options.weights.wv * &v;
     let centre = grasp_box.centre();

@@ -2,13 +2,13 @@
 //! representative grasp (box centre) of each, and a summary that says why when there are
 //! no regions.
 
-use super::box_lp::{GraspBox, GRASP_DIM};
+use super::box_lp::{axis_lengths, GraspBox, GRASP_DIM};
 use super::record::{
     planned_mu, q_list, q_option, q_text, sign_patterns, P3Record, PatternOutcome, Point,
     QuadrupleRecord, RegionRecord, Signs,
 };
 use super::store::Manifest;
-use crate::grasp::Object;
+use crate::grasp::{Face, Object};
 use crate::num::Q;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -32,6 +32,15 @@ pub struct RankedRegion {
     pub grasp: Vec<Q>,
     /// The four contact points of the representative grasp, exact.
     pub contacts: Vec<Point>,
+    /// The eight box sides in object units, `a1 b1 a2 b2 a3 b3 a4 b4` (each contact's
+    /// rectangle is `a_i` by `b_i`), in decimal with [`SIDE_DIGITS`] significant digits:
+    /// the sides of the certified box, within one part in 10^9 below the true lengths.
+    #[serde(default)]
+    pub sides: Vec<String>,
+    /// The four contact rectangles in object coordinates, exact: for each contact its
+    /// corners at `(a-, b-)`, `(a+, b-)`, `(a+, b+)`, `(a-, b+)`.
+    #[serde(default)]
+    pub rectangles: Vec<Vec<Point>>,
     /// The proof file of this region, relative to the plan directory (when written).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub proof: Option<String>,
@@ -63,6 +72,19 @@ pub struct Summary {
     pub regions: u64,
 }
 
+/// Significant digits of the sides written in results.
+pub const SIDE_DIGITS: usize = 9;
+
+/// Which ranked regions a result keeps.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Selection {
+    /// Keep only the best `top`.
+    pub top: Option<usize>,
+    /// Drop the regions whose shortest side, in object units, is below this (a finger's
+    /// placement tolerance) before taking the best `top`.
+    pub min_side: Option<Q>,
+}
+
 /// The result of a plan: what was planned, the summary, the ranked regions.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct PlanResult {
@@ -70,6 +92,12 @@ pub struct PlanResult {
     /// Whether every quadruple of the run has a record.
     pub complete: bool,
     pub summary: Summary,
+    /// The `--min-side` of the selection, in object units.
+    #[serde(default, with = "q_option")]
+    pub min_side: Option<Q>,
+    /// Regions dropped because their shortest side is below `min_side`.
+    #[serde(default)]
+    pub dropped_below_min_side: u64,
     pub regions: Vec<RankedRegion>,
 }
 
@@ -112,12 +140,13 @@ fn pattern_position(signs: &Signs) -> usize {
 }
 
 /// All regions, best first: by exact optimum (larger first), then quadruple index, then
-/// sign-pattern order. `top` keeps only the first `top`.
+/// sign-pattern order; those below `selection.min_side` dropped, then the best
+/// `selection.top` kept.
 pub fn rank(
     manifest: &Manifest,
     records: &BTreeMap<u64, QuadrupleRecord>,
     object: &Object,
-    top: Option<usize>,
+    selection: &Selection,
 ) -> PlanResult {
     let mut found = Vec::new();
     for record in records.values() {
@@ -136,16 +165,29 @@ pub fn rank(
             .then(a.0.index.cmp(&b.0.index))
             .then(pattern_position(&a.1).cmp(&pattern_position(&b.1)))
     });
-    let limit = top.unwrap_or(found.len());
+    let before = found.len();
+    if let Some(min_side) = &selection.min_side {
+        found.retain(|(_, _, _, region)| &region.u >= min_side);
+    }
+    let dropped_below_min_side = (before - found.len()) as u64;
+    let limit = selection.top.unwrap_or(found.len());
     let regions = found
         .into_iter()
         .take(limit)
         .enumerate()
         .map(|(position, (record, signs, mu_used, region))| {
-            let grasp = region
-                .grasp_box()
+            let grasp_box = region.grasp_box();
+            let grasp = grasp_box
+                .as_ref()
                 .map(|b| b.centre().to_vec())
                 .unwrap_or_default();
+            let (sides, rectangles) = match &grasp_box {
+                Some(b) => (
+                    box_sides(object, &record.faces, b),
+                    rectangles(object, &record.faces, b),
+                ),
+                None => (Vec::new(), Vec::new()),
+            };
             RankedRegion {
                 rank: position + 1,
                 quadruple: record.index,
@@ -154,6 +196,8 @@ pub fn rank(
                 mu_used,
                 region: region.as_ref().clone(),
                 contacts: contact_points(object, &record.faces, &grasp),
+                sides,
+                rectangles,
                 grasp,
                 proof: None,
                 claim: None,
@@ -165,8 +209,46 @@ pub fn rank(
         manifest: manifest.clone(),
         complete: records.len() as u64 == manifest.quadruples,
         summary: summarise(records.values()),
+        min_side: selection.min_side.clone(),
+        dropped_below_min_side,
         regions,
     }
+}
+
+/// The four faces of a quadruple, if they exist.
+fn quadruple_faces<'a>(object: &'a Object, faces: &[usize; 4]) -> Option<[&'a Face; 4]> {
+    let found: Vec<&Face> = faces.iter().filter_map(|&f| object.faces.get(f)).collect();
+    found.try_into().ok()
+}
+
+/// The eight sides of a box in object units, as decimals (empty if a face is missing).
+fn box_sides(object: &Object, faces: &[usize; 4], grasp_box: &GraspBox) -> Vec<String> {
+    let Some(faces) = quadruple_faces(object, faces) else {
+        return Vec::new();
+    };
+    grasp_box
+        .sides(&axis_lengths(faces))
+        .iter()
+        .map(|side| side.to_decimal(SIDE_DIGITS))
+        .collect()
+}
+
+/// The four rectangles of a box in object coordinates (empty if a face is missing).
+pub fn rectangles(object: &Object, faces: &[usize; 4], grasp_box: &GraspBox) -> Vec<Vec<Point>> {
+    let Some(faces) = quadruple_faces(object, faces) else {
+        return Vec::new();
+    };
+    (0..4)
+        .map(|i| {
+            let (a, b) = (2 * i, 2 * i + 1);
+            let (a0, a1) = (&grasp_box.lower[a], &grasp_box.upper[a]);
+            let (b0, b1) = (&grasp_box.lower[b], &grasp_box.upper[b]);
+            [(a0, b0), (a1, b0), (a1, b1), (a0, b1)]
+                .iter()
+                .map(|(a, b)| Point::of(&faces[i].point(a, b)))
+                .collect()
+        })
+        .collect()
 }
 
 /// The contact points `x_i(a_i, b_i)` of a grasp on the given faces (empty if a face index
@@ -345,7 +427,7 @@ mod tests {
             centre_of_mass: crate::linalg::Vec3::zero(),
             is_convex: true,
         };
-        let result = rank(&manifest, &records, &object, None);
+        let result = rank(&manifest, &records, &object, &Selection::default());
         let order: Vec<(u64, Signs)> = result
             .regions
             .iter()
@@ -363,7 +445,11 @@ mod tests {
         assert_eq!(result.regions[0].rank, 1);
         assert_eq!(result.regions[0].grasp, vec![Q::new(1, 2).unwrap(); 8]);
         assert!(!result.complete);
-        assert_eq!(rank(&manifest, &records, &object, Some(2)).regions.len(), 2);
+        let top2 = Selection {
+            top: Some(2),
+            min_side: None,
+        };
+        assert_eq!(rank(&manifest, &records, &object, &top2).regions.len(), 2);
         assert_eq!(why_empty(&result.summary, &manifest.mu), None);
     }
 }

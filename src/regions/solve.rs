@@ -208,8 +208,16 @@ mod tests {
                 assert_eq!(s.optimum, half, "{rows:?} {hint:?}");
                 assert_eq!(s.u, Q::one());
                 assert_eq!(s.v, Q::zero());
-                assert_eq!(s.grasp_box.lower, std::array::from_fn(|_| Q::zero()));
-                assert_eq!(s.grasp_box.upper, std::array::from_fn(|_| Q::one()));
+                // Faces 0-2 have unit axes: their sides need the whole [0, 1]. Face 3's
+                // axes are 2 long: half of [0, 1] is enough, centred to keep v = 0.
+                let b = &s.grasp_box;
+                for k in 0..6 {
+                    assert_eq!((&b.lower[k], &b.upper[k]), (&Q::zero(), &Q::one()));
+                }
+                for k in 6..8 {
+                    assert_eq!(&b.lower[k] + &b.upper[k], Q::one());
+                    assert!(&b.upper[k] - &b.lower[k] >= half);
+                }
             }
         }
         // Only the shortest side counts: optimum 1 whatever the centre of mass.
@@ -221,5 +229,36 @@ mod tests {
         let lp = build_region_lp(&unit_cube_8d(), faces, &far, &weights, VertexRows::All).unwrap();
         assert_eq!(lp.vertex_rows, 16 * 2 + 256);
         assert_eq!(solve_region_lp(&lp, Hint::Float).unwrap().optimum, Q::one());
+    }
+
+    #[test]
+    fn the_shortest_side_is_measured_in_object_lengths() {
+        // Face 0 has axes of lengths 3 (u) and 1/7 (v); Q_s is the unit cube cut by
+        // a1 + b1 <= 1. A box [0, da] x [0, db] on face 0 needs da + db <= 1; its sides are
+        // 3 da and db / 7 long. Maximising the shorter: 3 da = db / 7, so db = 21 da,
+        // da = 1/22 and u = 3/22 (the other faces' unit sides allow that). In raw
+        // parameters the optimum would be da = db = 1/2: a rectangle 3/2 by 1/14.
+        let mut f = faces4();
+        f[0].u = Vec3::from_ints(3, 0, 0);
+        f[0].v = Vec3::new(Q::zero(), Q::new(1, 7).unwrap(), Q::zero());
+        let faces = [&f[0], &f[1], &f[2], &f[3]];
+        let mut q_s = unit_cube_8d();
+        let mut cut = vec![Q::zero(); 8];
+        cut[0] = Q::one();
+        cut[1] = Q::one();
+        q_s.inequalities.push(Inequality {
+            coeffs: cut,
+            rhs: Q::one(),
+        });
+        let weights = Weights {
+            wu: Q::one(),
+            wv: Q::zero(),
+        };
+        let lp = build_region_lp(&q_s, faces, &Vec3::zero(), &weights, VertexRows::All).unwrap();
+        let s = solve_region_lp(&lp, Hint::None).unwrap();
+        assert_eq!(s.optimum, Q::new(3, 22).unwrap());
+        let b = &s.grasp_box;
+        assert_eq!(&b.upper[0] - &b.lower[0], Q::new(1, 22).unwrap());
+        assert_eq!(&b.upper[1] - &b.lower[1], Q::new(21, 22).unwrap());
     }
 }

@@ -72,7 +72,7 @@ pub fn tetrahedron_region(half_a: &Q, half_b: &Q) -> Result<RegionsProof, BuildE
 
 /// The golden box's half-sides in (a, b).
 pub fn golden_half() -> (Q, Q) {
-    (q(1, 40), q(1, 70))
+    (q(1, 40), q(1, 35))
 }
 
 /// The golden region.
