@@ -1,14 +1,22 @@
 //! The region LP of the regular tetrahedron (m = 4, mu = 1/4), exact against the float
 //! minilp solve of the same rows, and against glpsol (exact and float) when installed.
+//! Then the check that the region LP maximises the shortest side in object lengths: on
+//! objects without symmetry, every region of a plan with `wu = 1, wv = 0` is solved again by
+//! glpsol from the same LP file, and the optima must agree; the certified box's shortest
+//! side is reported against that optimum. A disagreement makes the bench fail.
 //!
-//! Run with `cargo bench --bench region_lp`.
+//! Run with `cargo bench --bench region_lp` (`-- --lengths-only` for the second part).
 
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::num::Q;
 use certify_grasp::polytope::projection::{project, Method};
 use certify_grasp::regions::box_lp::{build_region_lp, RegionLp, VertexRows, Weights};
 use certify_grasp::regions::float_plan::{float_maximise, FloatLp};
-use certify_grasp::regions::pipeline::{is_feasible, pattern_polytope, pyramids};
+use certify_grasp::regions::pipeline::{
+    is_feasible, p3_at, pattern_polytope, plan_quadruple, project_pattern, pyramids, PlanOptions,
+};
+use certify_grasp::regions::quadruples::quadruples;
+use certify_grasp::regions::record::PatternOutcome;
 use certify_grasp::regions::record::{sign_patterns, signs_text};
 use certify_grasp::regions::solve::{float_rows, solve_region_lp, Hint};
 use num_bigint::BigInt;
@@ -200,6 +208,147 @@ fn ratio(a: Duration, b: Option<&GlpsolRun>) -> String {
 }
 
 fn main() {
+    let lengths_only = std::env::args().any(|a| a == "--lengths-only");
+    if !lengths_only {
+        tetrahedron_table();
+    }
+    let mut agree = true;
+    for (object, mu) in [
+        ("corpus/objects/irregular.off", Q::new(1, 5)),
+        ("corpus/objects/perturbed-icosahedron.off", Q::new(1, 4)),
+    ] {
+        agree &= world_length_check(object, &mu.unwrap_or_default());
+    }
+    if !agree {
+        eprintln!("FAILED: an optimum differs from glpsol's");
+        std::process::exit(1);
+    }
+}
+
+/// Plans `object` at `mu` with `wu = 1, wv = 0` and solves every region's LP again with
+/// glpsol (float simplex, the same rows scaled to coprime integers): the exact optimum is
+/// the largest shortest side in object lengths, and glpsol must find the same (within its
+/// printed digits). Returns whether every region agrees (true when glpsol is missing).
+fn world_length_check(object: &str, mu: &Q) -> bool {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(object);
+    let out_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/region-lp");
+    let (Ok(loaded), Ok(())) = (load_object(&path), std::fs::create_dir_all(&out_dir)) else {
+        eprintln!(
+            "{}: cannot read it or create {}",
+            path.display(),
+            out_dir.display()
+        );
+        return false;
+    };
+    let widest = Weights {
+        wu: Q::one(),
+        wv: Q::zero(),
+    };
+    let options = PlanOptions {
+        mu: mu.clone(),
+        cone: 4,
+        weights: widest.clone(),
+        method: Method::Tuple,
+        shrink_cone: false,
+        rows: VertexRows::All,
+        hint: Hint::Float,
+    };
+    println!();
+    println!(
+        "shortest side in object lengths, {object}, mu = {mu}, m = 4, wu = 1, wv = 0: exact LP optimum against glpsol on the same LP"
+    );
+    println!(
+        "{:<16} {:<5} {:>6} {:>7} {:>12} {:>12} {:>10} {:>9}",
+        "faces", "signs", "facets", "LP rows", "exact", "glpsol", "certified", "agree"
+    );
+    let (mut regions, mut agreeing, mut worst_share) = (0, 0, f64::INFINITY);
+    let mut glpk_missing = false;
+    for (index, faces) in quadruples(loaded.faces.len()).into_iter().enumerate() {
+        if !matches!(p3_at(&loaded, &faces, mu, 4), Ok((p3, _)) if p3.holds()) {
+            continue;
+        }
+        let Ok(planned) = plan_quadruple(&loaded, index as u64, faces, &options) else {
+            eprintln!("{faces:?}: planning failed");
+            return false;
+        };
+        let Ok(pyramids) = pyramids(&loaded, &faces, mu, 4) else {
+            return false;
+        };
+        for pattern in &planned.record.patterns {
+            let PatternOutcome::Region(region) = &pattern.outcome else {
+                continue;
+            };
+            regions += 1;
+            let lp = pattern_polytope(&loaded, &faces, &pattern.signs, &pyramids)
+                .ok()
+                .and_then(|p| project_pattern(&p, Method::Tuple).ok())
+                .and_then(|q| {
+                    build_region_lp(
+                        &q,
+                        faces.map(|f| &loaded.faces[f]),
+                        &loaded.centre_of_mass,
+                        &widest,
+                        VertexRows::All,
+                    )
+                    .ok()
+                });
+            let Some(lp) = lp else {
+                eprintln!(
+                    "{faces:?} {}: cannot rebuild the LP",
+                    signs_text(&pattern.signs)
+                );
+                return false;
+            };
+            let file = out_dir.join(format!(
+                "lengths-{}-{}.lp",
+                faces.map(|f| f.to_string()).join("-"),
+                signs_text(&pattern.signs)
+            ));
+            let lp_file = cplex_lp(&lp);
+            let theirs = std::fs::write(&file, &lp_file.text)
+                .ok()
+                .and_then(|_| glpsol(&file, ""))
+                .and_then(|run| run.objective);
+            glpk_missing |= theirs.is_none();
+            let ours = region.lp_optimum.to_f64();
+            let share = region.u.to_f64() / ours;
+            worst_share = worst_share.min(share);
+            let same = theirs.map(|t| {
+                let t = t / lp_file.objective_scale.to_f64();
+                (t - ours).abs() <= 1e-6 * ours.abs().max(1e-12)
+            });
+            agreeing += usize::from(same == Some(true));
+            println!(
+                "{:<16} {:<5} {:>6} {:>7} {:>12} {:>12} {:>10.6} {:>9}",
+                format!("{} {} {} {}", faces[0], faces[1], faces[2], faces[3]),
+                signs_text(&pattern.signs),
+                lp.facets,
+                lp.rows.len(),
+                region.lp_optimum.to_decimal(8),
+                theirs
+                    .map(|t| format!("{:.8}", t / lp_file.objective_scale.to_f64()))
+                    .unwrap_or_else(|| "-".to_string()),
+                share,
+                match same {
+                    Some(true) => "yes",
+                    Some(false) => "NO",
+                    None => "-",
+                }
+            );
+        }
+    }
+    println!(
+        "{regions} regions, {agreeing} agree with glpsol; certified shortest side / LP optimum >= {worst_share:.6} (the box simplification loses at most 1/1024)"
+    );
+    if glpk_missing {
+        println!("glpsol not installed (benches/peers/install.sh) or failed: not compared");
+        return true;
+    }
+    regions > 0 && agreeing == regions
+}
+
+/// The region LP of the regular tetrahedron against minilp and glpsol.
+fn tetrahedron_table() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/objects/tetrahedron.off");
     let out_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/region-lp");
     let object = match load_object(&path) {
@@ -243,6 +392,7 @@ fn main() {
     );
     let mut glpk_missing = false;
     let mut inexact_files = false;
+    let mut disagreements = 0;
     for signs in sign_patterns() {
         let Ok(polytope) = pattern_polytope(&object, &faces, &signs, &pyramids) else {
             continue;
@@ -308,6 +458,7 @@ fn main() {
                     if (ours - theirs).abs() <= 1e-5 * (1.0 + ours.abs()) {
                         "yes"
                     } else {
+                        disagreements += 1;
                         "NO"
                     }
                 }
@@ -348,5 +499,9 @@ fn main() {
     }
     if inexact_files {
         println!("NOTE: some coefficient above 2^53: glpsol reads numbers as doubles, so glpsol --exact solved the LP rounded to doubles, not ours");
+    }
+    if disagreements > 0 {
+        eprintln!("FAILED: {disagreements} optima differ from glpsol --exact's");
+        std::process::exit(1);
     }
 }

@@ -1,0 +1,251 @@
+//! A change of frame must not change the answer. The irregular object (no symmetry) is
+//! planned as given and moved: an exact rotation (the Cayley transform of (1, 2, 3)), a
+//! quarter turn about z, a translation, a scaling by 3/2, every polygon's vertex list started
+//! at its second vertex, and the vertices renumbered. Each run must give the same regions
+//! (faces, signs) in the same order, with the region LP's optimum equal exactly (times 3/2
+//! under the scaling: the face frames, pyramids and axis lengths are built to commute with
+//! rotations, translations and such scalings), and the certified box's shortest side within
+//! the box simplification's loss (at most 1/1024) of that optimum.
+//!
+//! The paper's centring term is an L-infinity distance in the object's coordinates, so a
+//! general rotation changes it: that run maximises the shortest side alone (`--wu 1 --wv 0`).
+//! A quarter turn about an axis permutes coordinates, which keeps it: that run, like the
+//! others, uses the default weights.
+
+mod cli_support;
+
+use certify_grasp::num::Q;
+use cli_support::*;
+use serde_json::Value;
+use std::path::Path;
+
+type Vertex = [Q; 3];
+
+/// The vertices and polygons of an OFF file without comments.
+fn read_off(path: &Path) -> (Vec<Vertex>, Vec<Vec<usize>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let lines: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .collect();
+    let counts: Vec<usize> = lines[1]
+        .split_whitespace()
+        .map(|t| t.parse().unwrap())
+        .collect();
+    let vertices = lines[2..2 + counts[0]]
+        .iter()
+        .map(|l| {
+            let c: Vec<Q> = l.split_whitespace().map(|t| Q::parse(t).unwrap()).collect();
+            [c[0].clone(), c[1].clone(), c[2].clone()]
+        })
+        .collect();
+    let polygons = lines[2 + counts[0]..2 + counts[0] + counts[1]]
+        .iter()
+        .map(|l| {
+            l.split_whitespace()
+                .skip(1)
+                .map(|t| t.parse().unwrap())
+                .collect()
+        })
+        .collect();
+    (vertices, polygons)
+}
+
+fn write_off(path: &Path, vertices: &[Vertex], polygons: &[Vec<usize>]) {
+    let mut text = format!("OFF\n{} {} 0\n", vertices.len(), polygons.len());
+    for v in vertices {
+        text += &format!("{} {} {}\n", v[0], v[1], v[2]);
+    }
+    for p in polygons {
+        let ids: Vec<String> = p.iter().map(|i| i.to_string()).collect();
+        text += &format!("{} {}\n", p.len(), ids.join(" "));
+    }
+    std::fs::write(path, text).unwrap();
+}
+
+fn q(n: i64, d: i64) -> Q {
+    Q::new(n, d).unwrap()
+}
+
+/// The Cayley transform `(I - K)^-1 (I + K)` of the skew matrix of `(a, b, c)`: an exact
+/// rational rotation, `((1 - s) I + 2 k k^T + 2 K) / (1 + s)` with `s = |k|^2`.
+fn cayley(a: i64, b: i64, c: i64) -> [[Q; 3]; 3] {
+    let k = [a, b, c];
+    let s = a * a + b * b + c * c;
+    let skew = [[0, -c, b], [c, 0, -a], [-b, a, 0]];
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let diagonal = if i == j { 1 - s } else { 0 };
+            q(diagonal + 2 * k[i] * k[j] + 2 * skew[i][j], 1 + s)
+        })
+    })
+}
+
+fn apply(m: &[[Q; 3]; 3], v: &Vertex) -> Vertex {
+    std::array::from_fn(|i| (0..3).map(|j| &m[i][j] * &v[j]).sum())
+}
+
+/// The plan's regions as (faces, signs, lp_optimum, u).
+fn plan(object: &Path, weights: &[&str]) -> Vec<(Value, Value, Q, Q)> {
+    let mut args = vec![
+        "plan",
+        object.to_str().unwrap(),
+        "--mu",
+        "1/4",
+        "--quiet",
+        "--json",
+    ];
+    args.extend_from_slice(weights);
+    let o = run(&args);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let result: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let exact = |v: &Value| Q::parse(v.as_str().unwrap()).unwrap();
+    result["regions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            (
+                r["faces"].clone(),
+                r["signs"].clone(),
+                exact(&r["lp_optimum"]),
+                exact(&r["u"]),
+            )
+        })
+        .collect()
+}
+
+/// The same regions in the same order, optima equal up to `k`, each certified shortest
+/// side within 1/1024 below its own run's optimum when only u counts.
+fn assert_same(name: &str, base: &[(Value, Value, Q, Q)], moved: &[(Value, Value, Q, Q)], k: &Q) {
+    assert!(!base.is_empty(), "the object has regions at mu = 1/4");
+    let key = |r: &[(Value, Value, Q, Q)]| -> Vec<(Value, Value)> {
+        r.iter().map(|x| (x.0.clone(), x.1.clone())).collect()
+    };
+    assert_eq!(
+        key(base),
+        key(moved),
+        "{name}: regions or their order differ"
+    );
+    for (b, m) in base.iter().zip(moved) {
+        assert_eq!(
+            &m.2,
+            &(k * &b.2),
+            "{name}: LP optimum of {:?} {:?}",
+            b.0,
+            b.1
+        );
+    }
+}
+
+fn assert_sides_near_optimum(name: &str, regions: &[(Value, Value, Q, Q)]) {
+    for (faces, signs, optimum, u) in regions {
+        let loss = q(1, 1024) * optimum;
+        assert!(
+            u <= optimum && u >= &(optimum - &loss),
+            "{name}: {faces:?} {signs:?}: u = {u} against the optimum {optimum}"
+        );
+    }
+}
+
+#[test]
+fn regions_do_not_change_with_the_frame() {
+    let dir = scratch("plan_invariance", "objects");
+    let (vertices, polygons) = read_off(&repo("corpus/objects/irregular.off"));
+    let original = dir.join("original.off");
+    write_off(&original, &vertices, &polygons);
+    let one = Q::one();
+    let base = plan(&original, &[]);
+
+    let quarter_turn = [
+        [Q::zero(), -Q::one(), Q::zero()],
+        [Q::one(), Q::zero(), Q::zero()],
+        [Q::zero(), Q::zero(), Q::one()],
+    ];
+    let shift = [q(7, 3), q(-5, 1), q(1, 11)];
+    let k = q(3, 2);
+    let n = vertices.len();
+    let renumbered = |i: usize| (i * 5 + 3) % n; // 5 is coprime to 12 vertices
+    assert_eq!(n, 12);
+    let mut permuted = vertices.clone();
+    for (i, v) in vertices.iter().enumerate() {
+        permuted[renumbered(i)] = v.clone();
+    }
+    let cases: Vec<(&str, Vec<Vertex>, Vec<Vec<usize>>, Q)> = vec![
+        (
+            "quarter turn",
+            vertices.iter().map(|v| apply(&quarter_turn, v)).collect(),
+            polygons.clone(),
+            one.clone(),
+        ),
+        (
+            "translation",
+            vertices
+                .iter()
+                .map(|v| std::array::from_fn(|i| &v[i] + &shift[i]))
+                .collect(),
+            polygons.clone(),
+            one.clone(),
+        ),
+        (
+            "scaling",
+            vertices
+                .iter()
+                .map(|v| std::array::from_fn(|i| &v[i] * &k))
+                .collect(),
+            polygons.clone(),
+            k.clone(),
+        ),
+        (
+            "restarted vertex lists",
+            vertices.clone(),
+            polygons
+                .iter()
+                .map(|p| p[1..].iter().chain(&p[..1]).copied().collect())
+                .collect(),
+            one.clone(),
+        ),
+        (
+            "renumbered vertices",
+            permuted,
+            polygons
+                .iter()
+                .map(|p| p.iter().map(|&i| renumbered(i)).collect())
+                .collect(),
+            one.clone(),
+        ),
+    ];
+    for (name, moved_vertices, moved_polygons, factor) in cases {
+        let path = dir.join(format!("{}.off", name.replace(' ', "-")));
+        write_off(&path, &moved_vertices, &moved_polygons);
+        assert_same(name, &base, &plan(&path, &[]), &factor);
+    }
+
+    // A general rotation, maximising the shortest side alone.
+    let rotation = cayley(1, 2, 3);
+    let rotated = dir.join("rotated.off");
+    let rotated_vertices: Vec<Vertex> = vertices.iter().map(|v| apply(&rotation, v)).collect();
+    write_off(&rotated, &rotated_vertices, &polygons);
+    let size_only = ["--wu", "1", "--wv", "0"];
+    let base = plan(&original, &size_only);
+    let moved = plan(&rotated, &size_only);
+    assert_same("rotation", &base, &moved, &one);
+    assert_sides_near_optimum("original", &base);
+    assert_sides_near_optimum("rotation", &moved);
+}
+
+#[test]
+fn the_cayley_transform_is_a_rotation() {
+    let r = cayley(1, 2, 3);
+    for i in 0..3 {
+        for j in 0..3 {
+            let dot: Q = (0..3).map(|k| &r[k][i] * &r[k][j]).sum();
+            assert_eq!(dot, if i == j { Q::one() } else { Q::zero() });
+        }
+    }
+    let det = &r[0][0] * &(&r[1][1] * &r[2][2] - &r[1][2] * &r[2][1])
+        - &r[0][1] * &(&r[1][0] * &r[2][2] - &r[1][2] * &r[2][0])
+        + &r[0][2] * &(&r[1][0] * &r[2][1] - &r[1][1] * &r[2][0]);
+    assert_eq!(det, Q::one());
+}
