@@ -21,6 +21,9 @@ use std::path::Path;
 
 type Vertex = [Q; 3];
 
+/// A moved copy of the object: its name, vertices, polygons, and the scale of its lengths.
+type Moved = (&'static str, Vec<Vertex>, Vec<Vec<usize>>, Q);
+
 /// The vertices and polygons of an OFF file without comments.
 fn read_off(path: &Path) -> (Vec<Vertex>, Vec<Vec<usize>>) {
     let text = std::fs::read_to_string(path).unwrap();
@@ -172,7 +175,7 @@ fn regions_do_not_change_with_the_frame() {
     for (i, v) in vertices.iter().enumerate() {
         permuted[renumbered(i)] = v.clone();
     }
-    let cases: Vec<(&str, Vec<Vertex>, Vec<Vec<usize>>, Q)> = vec![
+    let cases: Vec<Moved> = vec![
         (
             "quarter turn",
             vertices.iter().map(|v| apply(&quarter_turn, v)).collect(),
