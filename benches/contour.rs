@@ -3,6 +3,9 @@
 //! m = 3..8, R^11 -> R^8): the paper's Tables 1 and 2 side by side.
 //!
 //! `cargo bench --bench contour [-- MAX_M] [-- --no-fm] [-- --no-tuple] [-- --signs ++-+]`
+//!
+//! A method whose facets differ from contour tracking's, or that fails, makes the bench exit
+//! with status 1.
 
 use certify_grasp::grasp::concurrent::{concurrent_grasp_polytope, parse_signs};
 use certify_grasp::grasp::faces::load_object;
@@ -58,6 +61,7 @@ fn main() {
     println!("Tetrahedron grasp polytopes P_s, faces 0..3, mu = 1/4, R^11 -> R^8, exact.");
     println!("Per method: combinations checked, output size (candidates), final size, seconds;");
     println!("'!' marks a result that differs from contour tracking's.");
+    let mut failures = 0;
     println!(
         "{:>2} {:>5} {:>4} | {:^28} | {:^28} | {:^28} | {:>8} {:>7}",
         "m",
@@ -81,6 +85,13 @@ fn main() {
             } else {
                 None
             };
+            let differs = |r: &Option<Result<Projection, String>>| match (r, reference) {
+                (None, _) => false,
+                (Some(Ok(p)), Some(c)) => p.polytope != c.polytope,
+                _ => true,
+            };
+            failures += usize::from(contour.as_ref().is_some_and(|c| c.is_err()));
+            failures += usize::from(differs(&fm)) + usize::from(differs(&tuple));
             let (vertices, edges) = reference
                 .map(|c| (c.stats.vertices_found, c.stats.edges_found))
                 .unwrap_or_default();
@@ -96,5 +107,9 @@ fn main() {
                 edges
             );
         }
+    }
+    if failures > 0 {
+        eprintln!("FAILED: {failures} projections differ from contour tracking's or failed");
+        std::process::exit(1);
     }
 }

@@ -1,117 +1,142 @@
-//! Whole plans: the regular tetrahedron (m = 4, mu = 1/4, all 16 sign patterns; goal under
-//! 2 s) and the irregular 20-face corpus object (mu = 1/2; goal under 2 minutes on 2 cores),
-//! exact and float planners side by side.
+//! Whole plans as a user runs them: `certify-grasp plan OBJECT --out DIR` (every proof
+//! written and self-checked), exact and `--float` side by side, wall and CPU time, regions,
+//! proof bytes. Goals of the metric-regions issue: the tetrahedron (mu = 1/4) under 1 s wall,
+//! the perturbed icosahedron at mu = 1/8 (146 P3 quadruples) under 60 s wall on 2 cores.
 //!
-//! Run with `cargo bench --bench plan` (`-- --quick` skips the 20-face object).
+//! Run with `cargo bench --bench plan` (`-- --quick` runs the tetrahedron only). The bench
+//! exits with status 1 when a goal is missed or a plan fails.
 
-use certify_grasp::grasp::faces::load_object;
-use certify_grasp::num::Q;
-use certify_grasp::polytope::projection::Method;
-use certify_grasp::regions::box_lp::{VertexRows, Weights};
-use certify_grasp::regions::driver::{run_quadruples, RunOutput, RunSettings};
-use certify_grasp::regions::float_pipeline::plan_quadruple_float;
-use certify_grasp::regions::float_plan::DEFAULT_TOLERANCE;
-use certify_grasp::regions::pipeline::{plan_quadruple, PlanOptions};
-use certify_grasp::regions::quadruples::Shard;
-use certify_grasp::regions::ranking::summarise;
-use certify_grasp::regions::solve::Hint;
-use std::path::Path;
-use std::time::Duration;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
 
-fn settings(threads: usize) -> RunSettings<'static> {
-    RunSettings {
-        dir: None,
-        resume: false,
-        shard: Shard::all(),
-        threads: Some(threads),
-        progress: false,
+/// User + system CPU time of the finished children of this process.
+#[cfg(unix)]
+fn children_cpu() -> Duration {
+    // SAFETY: getrusage only writes the struct it is given.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    if unsafe { libc::getrusage(libc::RUSAGE_CHILDREN, &mut usage) } != 0 {
+        return Duration::ZERO;
     }
+    let time = |t: libc::timeval| {
+        Duration::from_secs(t.tv_sec as u64) + Duration::from_micros(t.tv_usec as u64)
+    };
+    time(usage.ru_utime) + time(usage.ru_stime)
 }
 
-fn report(name: &str, planner: &str, threads: usize, output: &RunOutput) {
-    let s = summarise(output.records.values());
-    let (mut projection, mut region) = (Duration::ZERO, Duration::ZERO);
-    for stats in output.stats.values() {
-        for p in stats {
-            projection += p.projection;
-            region += p.region_lp;
-        }
-    }
-    println!(
-        "{:<22} {:<6} {:>7} {:>6} {:>6} {:>6} {:>7} {:>10.3} {:>10.3} {:>10.3}",
-        name,
-        planner,
-        threads,
-        s.quadruples,
-        s.p3_holds + s.p3_shrunk,
-        s.patterns,
-        s.regions,
-        output.elapsed.as_secs_f64(),
-        projection.as_secs_f64(),
-        region.as_secs_f64()
-    );
+#[cfg(not(unix))]
+fn children_cpu() -> Duration {
+    Duration::ZERO
 }
 
-fn bench(file: &str, mu: Q, shrink_cone: bool, threads: usize) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("corpus/objects")
-        .join(file);
-    let object = match load_object(&path) {
-        Ok(o) => o,
-        Err(e) => {
-            eprintln!("{}: {e}", path.display());
-            return;
-        }
-    };
-    let options = PlanOptions {
-        mu,
-        cone: 4,
-        weights: Weights::default(),
-        method: Method::Tuple,
-        shrink_cone,
-        rows: VertexRows::All,
-        hint: Hint::Float,
-    };
-    let exact = run_quadruples(object.faces.len(), &settings(threads), |i, f| {
-        plan_quadruple(&object, i, f, &options)
-    });
-    match exact {
-        Ok(output) => report(file, "exact", threads, &output),
-        Err(e) => eprintln!("{file}: {e}"),
+/// One plan run: wall and CPU time, regions, and the bytes of the proofs written.
+struct Run {
+    wall: Duration,
+    cpu: Duration,
+    regions: usize,
+    proof_bytes: u64,
+}
+
+fn plan(object: &Path, mu: &str, float: bool, out: &Path) -> Option<Run> {
+    let _ = std::fs::remove_dir_all(out);
+    let mut command = Command::new(env!("CARGO_BIN_EXE_certify-grasp"));
+    command
+        .arg("plan")
+        .arg(object)
+        .args(["--mu", mu, "--cone", "4", "--quiet", "--out"])
+        .arg(out);
+    if float {
+        command.arg("--float");
     }
-    let float = run_quadruples(object.faces.len(), &settings(threads), |i, f| {
-        plan_quadruple_float(&object, i, f, &options, DEFAULT_TOLERANCE)
-    });
-    match float {
-        Ok(output) => report(file, "float", threads, &output),
-        Err(e) => eprintln!("{file}: {e}"),
+    let cpu_before = children_cpu();
+    let start = Instant::now();
+    let output = command.output().ok()?;
+    let wall = start.elapsed();
+    let cpu = children_cpu().saturating_sub(cpu_before);
+    if !output.status.success() {
+        eprintln!(
+            "{}: {}",
+            object.display(),
+            String::from_utf8_lossy(&output.stderr)
+        );
+        return None;
     }
+    let result: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("result.json")).ok()?).ok()?;
+    let regions = result["regions"].as_array().map(Vec::len).unwrap_or(0);
+    let proof_bytes = std::fs::read_dir(out.join("regions"))
+        .map(|dir| {
+            dir.filter_map(|e| e.ok()?.metadata().ok())
+                .map(|m| m.len())
+                .sum()
+        })
+        .unwrap_or(0);
+    Some(Run {
+        wall,
+        cpu,
+        regions,
+        proof_bytes,
+    })
 }
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
-    println!(
-        "{:<22} {:<6} {:>7} {:>6} {:>6} {:>6} {:>7} {:>10} {:>10} {:>10}",
-        "object",
-        "plan",
-        "threads",
-        "quads",
-        "P3",
-        "pats",
-        "regions",
-        "total (s)",
-        "proj (s)",
-        "LP (s)"
-    );
-    bench(
-        "tetrahedron.off",
-        Q::new(1, 4).unwrap_or_default(),
-        false,
-        1,
-    );
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let scratch = root.join("target/plan-bench");
+    let mut cases = vec![("tetrahedron.off", "1/4", Some(1.0))];
     if !quick {
-        bench("irregular.off", Q::new(1, 2).unwrap_or_default(), false, 2);
+        cases.extend([
+            ("octahedron.off", "1/4", None),
+            ("chamfered-cube.off", "1/4", None),
+            ("irregular.off", "1/4", None),
+            ("irregular.off", "1/5", None),
+            ("perturbed-icosahedron.off", "1/4", None),
+            ("perturbed-icosahedron.off", "1/8", Some(60.0)),
+        ]);
     }
-    println!("goals: tetrahedron under 2 s; irregular 20-face object under 2 minutes on 2 cores");
-    println!("proj and LP columns add up the per-pattern times of all threads");
+    println!(
+        "{:<26} {:>4} {:>7} {:>9} {:>9} {:>9} {:>9} {:>11} {:>8}  goal",
+        "object", "mu", "regions", "exact s", "cpu s", "float s", "ex/float", "proofs MB", "KB/reg"
+    );
+    let mut failed = false;
+    for (file, mu, goal) in cases {
+        let object = root.join("corpus/objects").join(file);
+        let exact = plan(&object, mu, false, &scratch.join("exact"));
+        let float = plan(&object, mu, true, &scratch.join("float"));
+        let Some(exact) = exact else {
+            failed = true;
+            continue;
+        };
+        let float_wall = float.as_ref().map(|f| f.wall.as_secs_f64());
+        let goal_text = match goal {
+            Some(limit) if exact.wall.as_secs_f64() < limit => format!("< {limit} s: met"),
+            Some(limit) => {
+                failed = true;
+                format!("< {limit} s: MISSED")
+            }
+            None => "-".to_string(),
+        };
+        println!(
+            "{:<26} {:>4} {:>7} {:>9.2} {:>9.2} {:>9} {:>9} {:>11.2} {:>8.0}  {}",
+            file,
+            mu,
+            exact.regions,
+            exact.wall.as_secs_f64(),
+            exact.cpu.as_secs_f64(),
+            float_wall
+                .map(|f| format!("{f:.2}"))
+                .unwrap_or_else(|| "-".into()),
+            float_wall
+                .map(|f| format!("{:.2}", exact.wall.as_secs_f64() / f))
+                .unwrap_or_else(|| "-".into()),
+            exact.proof_bytes as f64 / 1e6,
+            exact.proof_bytes as f64 / 1e3 / exact.regions.max(1) as f64,
+            goal_text
+        );
+    }
+    println!("exact = plan --out (every proof written and self-checked), wall clock; cpu = user + system of the exact run; float = plan --float --out");
+    if failed {
+        eprintln!("FAILED: a plan failed or missed its goal");
+        std::process::exit(1);
+    }
 }

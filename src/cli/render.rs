@@ -23,9 +23,10 @@ pub struct RenderArgs {
     /// The rank of the region to draw (1 = best).
     #[arg(long, default_value_t = 1)]
     pub region: usize,
-    /// View direction (from the eye towards the object), as `x,y,z`.
-    #[arg(long, default_value = "-1,-0.6,-0.45")]
-    pub view: String,
+    /// View direction (from the eye towards the object), as `x,y,z` (default: the
+    /// direction from which the four contact rectangles are seen least obliquely).
+    #[arg(long)]
+    pub view: Option<String>,
 }
 
 pub fn run(args: RenderArgs) -> CliResult {
@@ -53,7 +54,10 @@ pub fn run(args: RenderArgs) -> CliResult {
         })?;
     let object_path = resolve(&path, &result.manifest.object);
     let object = crate::regions::stages::load_object(&object_path)?;
-    let view = parse_view(&args.view)?;
+    let view = match &args.view {
+        Some(text) => parse_view(text)?,
+        None => best_view(&object, region),
+    };
     let svg = render_svg(&object, region, view);
     std::fs::write(&args.svg, svg)
         .map_err(|e| -> CliError { format!("{}: {e}", args.svg.display()).into() })?;
@@ -370,8 +374,8 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
     let _ = writeln!(
         svg,
         "<text x=\"16\" y=\"646\" font-size=\"13\">region {} (quadruple {}): faces {} {} {} {}, \
-         signs {}, mu' = {}</text>\n<text x=\"16\" y=\"664\" font-size=\"13\">u = {:.4}, \
-         v = {:.4}, optimum = {:.5}</text>",
+         signs {}, mu' = {}</text>\n<text x=\"16\" y=\"664\" font-size=\"13\">shortest side {} \
+         (object units), centring v = {}, value = {}</text>",
         region.rank,
         region.quadruple,
         region.faces[0],
@@ -380,9 +384,9 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
         region.faces[3],
         signs,
         region.mu_used,
-        region.region.u.to_f64(),
-        region.region.v.to_f64(),
-        region.region.optimum.to_f64()
+        region.region.u.to_decimal(5),
+        region.region.v.to_decimal(4),
+        region.region.optimum.to_decimal(5)
     );
     let note = if focus_visible {
         "dashed: lines of force meeting at the focus point x0; arrows: forces; \
@@ -396,6 +400,40 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
     );
     svg.push_str("</svg>\n");
     svg
+}
+
+/// Among 256 directions spread over the sphere (a Fibonacci lattice; display only), the
+/// view in which the least visible of the region's four rectangles is seen least
+/// obliquely: the largest smallest `|cos|` between the view and a contact face's normal.
+fn best_view(object: &Object, region: &RankedRegion) -> P3 {
+    let normals: Vec<P3> = region
+        .faces
+        .iter()
+        .filter_map(|&f| object.faces.get(f))
+        .map(|face| unit(approx(&face.normal)))
+        .collect();
+    let count = 256;
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    let score = |view: P3| {
+        normals
+            .iter()
+            .map(|n| dot(*n, view).abs())
+            .fold(f64::INFINITY, f64::min)
+    };
+    let mut best = unit([-1.0, -0.6, -0.45]);
+    let mut best_score = score(best);
+    for k in 0..count {
+        let z = 1.0 - 2.0 * (k as f64 + 0.5) / count as f64;
+        let r = (1.0 - z * z).sqrt();
+        let angle = golden * k as f64;
+        let view = [r * angle.cos(), r * angle.sin(), z];
+        let s = score(view);
+        if s > best_score {
+            best = view;
+            best_score = s;
+        }
+    }
+    best
 }
 
 fn polygon_points(points: impl Iterator<Item = (f64, f64)>) -> String {
