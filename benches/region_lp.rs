@@ -14,6 +14,7 @@ use certify_grasp::regions::box_lp::{build_region_lp, RegionLp, VertexRows, Weig
 use certify_grasp::regions::float_plan::{float_maximise, FloatLp};
 use certify_grasp::regions::pipeline::{
     is_feasible, p3_at, pattern_polytope, plan_quadruple, project_pattern, pyramids, PlanOptions,
+    TiltMode,
 };
 use certify_grasp::regions::quadruples::quadruples;
 use certify_grasp::regions::record::PatternOutcome;
@@ -252,6 +253,7 @@ fn world_length_check(object: &str, mu: &Q) -> bool {
         shrink_cone: false,
         rows: VertexRows::All,
         hint: Hint::Float,
+        tilt: TiltMode::Never,
     };
     println!();
     println!(

@@ -2,7 +2,20 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     restore_default_sigpipe();
+    quiet_float_solver_panics();
     certify_grasp::cli::run()
+}
+
+/// The float solver (microlp, a hint and the float planner only) can panic on badly scaled
+/// LPs; those panics are caught and the solve reported as failed, so their messages are not
+/// printed. Every other panic is reported as usual.
+fn quiet_float_solver_panics() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if !certify_grasp::regions::float_plan::in_float_solve() {
+            default(info);
+        }
+    }));
 }
 
 /// Lets a closed pipe end the process quietly (`certify-grasp check P | head -1`), as for

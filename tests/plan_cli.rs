@@ -71,8 +71,10 @@ fn object_in(dir: &Path, name: &str) {
 fn threads_shards_merge_and_resume_give_the_same_bytes() {
     let dir = scratch("shards");
     object_in(&dir, "cube.off");
+    // Centred pyramids only: the cube's 15 quadruples all fail P3 quickly (its tilted
+    // regions are planned and proved in `plan_boxes`).
     let plan = |extra: &[&str]| {
-        let mut a = vec!["plan", "object.off", "--quiet"];
+        let mut a = vec!["plan", "object.off", "--quiet", "--tilt", "never"];
         a.extend_from_slice(extra);
         run(&a, &dir)
     };
@@ -132,16 +134,19 @@ fn threads_shards_merge_and_resume_give_the_same_bytes() {
 }
 
 #[test]
-fn a_cube_has_no_region_and_says_why() {
+fn a_cube_with_centred_pyramids_has_no_region_and_says_why() {
     let dir = scratch("cube");
     object_in(&dir, "cube.off");
-    let out = run(&["plan", "object.off", "--quiet"], &dir);
+    let out = run(&["plan", "object.off", "--quiet", "--tilt", "never"], &dir);
     assert_eq!(out.status.code(), Some(0));
     let text = stdout(&out);
     assert!(text.contains("no region"), "{text}");
     assert!(text.contains("15 of 15 quadruples fail P3"), "{text}");
     assert!(text.contains("never positively span"), "{text}");
-    let json = run(&["plan", "object.off", "--quiet", "--json"], &dir);
+    let json = run(
+        &["plan", "object.off", "--quiet", "--json", "--tilt", "never"],
+        &dir,
+    );
     let value: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
     assert_eq!(value["summary"]["p3_fails"], 15);
     assert_eq!(value["regions"].as_array().unwrap().len(), 0);

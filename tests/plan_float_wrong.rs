@@ -16,7 +16,7 @@ use certify_grasp::polytope::projection::Method;
 use certify_grasp::regions::compare::vertices_without_focus;
 use certify_grasp::regions::float_pipeline::plan_quadruple_float;
 use certify_grasp::regions::float_plan::DEFAULT_TOLERANCE;
-use certify_grasp::regions::pipeline::{plan_quadruple, PlanOptions};
+use certify_grasp::regions::pipeline::{plan_quadruple, PlanOptions, TiltMode};
 use certify_grasp::regions::solve::Hint;
 use certify_grasp::regions::{
     GraspBox, PatternOutcome, QuadrupleRecord, RegionRecord, VertexRows, Weights,
@@ -40,6 +40,7 @@ fn options() -> PlanOptions {
         shrink_cone: false,
         rows: VertexRows::All,
         hint: Hint::Float,
+        tilt: TiltMode::Never,
     }
 }
 

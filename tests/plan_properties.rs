@@ -12,7 +12,7 @@ use certify_grasp::proof::writer::{region_proof, RegionInput};
 use certify_grasp::regions::box_lp::{build_region_lp, VertexRows, Weights};
 use certify_grasp::regions::pipeline::{
     fix_grasp, is_feasible, pattern_polytope, plan_quadruple_p3, pyramids as pyramids_at,
-    PlanOptions,
+    PlanOptions, TiltMode,
 };
 use certify_grasp::regions::quadruples;
 use certify_grasp::regions::record::{planned_mu, QuadrupleRecord};
@@ -135,6 +135,7 @@ fn options(mu: Q) -> PlanOptions {
         shrink_cone: true,
         rows: VertexRows::Worst,
         hint: Hint::Float,
+        tilt: TiltMode::Failing,
     }
 }
 

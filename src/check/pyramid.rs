@@ -42,10 +42,14 @@ pub fn check(edges: &[V], normal: &V, mu: &Q, m: usize, face: usize) -> Result<P
             )
         })?;
     }
+    // Facets are oriented towards the pyramid's own interior (the sum of its edges), not
+    // towards the normal: a tilted sub-pyramid need not contain the normal. The convex
+    // order check below makes the sum an interior direction.
+    let interior = edges.iter().fold(vec::zero(), |acc, e| vec::add(&acc, e));
     let mut facets = Vec::new();
     for j in 0..m {
         let n = vec::cross(&edges[j], &edges[(j + 1) % m]);
-        let side = vec::dot(&n, normal);
+        let side = vec::dot(&n, &interior);
         ensure(!side.is_zero(), &item, || {
             format!("facet {j} is degenerate")
         })?;

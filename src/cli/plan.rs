@@ -9,7 +9,7 @@ use crate::regions::driver::{run_quadruples, thread_pool, RunOutput, RunSettings
 use crate::regions::float_pipeline::plan_quadruple_float;
 use crate::regions::float_plan::DEFAULT_TOLERANCE;
 use crate::regions::output::{finish, print_result, ObjectFile};
-use crate::regions::pipeline::{plan_quadruple, PlanOptions};
+use crate::regions::pipeline::{plan_quadruple, PlanOptions, TiltMode};
 use crate::regions::quadruples::{quadruples, Shard};
 use crate::regions::ranking::Selection;
 use crate::regions::solve::Hint;
@@ -47,6 +47,30 @@ impl MethodArg {
             MethodArg::Tuple => "tuple",
             MethodArg::Fm => "fm",
             MethodArg::Contour => "contour",
+        }
+    }
+}
+
+/// Which quadruples get tilted sub-pyramids (`--tilt`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TiltArg {
+    /// Where centred pyramids can never satisfy P3 (no four normals positively span R^3).
+    Auto,
+    /// Centred pyramids only (the paper's method).
+    Never,
+    /// Where the centred pyramids fail P3.
+    Failing,
+    /// Wherever tilted sub-pyramids are found (to compare them with centred ones).
+    Always,
+}
+
+impl TiltArg {
+    fn mode(self) -> TiltMode {
+        match self {
+            TiltArg::Auto => TiltMode::Auto,
+            TiltArg::Never => TiltMode::Never,
+            TiltArg::Failing => TiltMode::Failing,
+            TiltArg::Always => TiltMode::Always,
         }
     }
 }
@@ -90,6 +114,12 @@ pub struct PlanArgs {
     /// Where P3 fails at mu but holds for a smaller mu', plan with the largest such mu'.
     #[arg(long)]
     pub shrink_cone: bool,
+    /// Tilted sub-pyramids (axes off the normals, strictly inside the cones): `auto` tilts
+    /// the quadruples that fail P3 when no four face normals positively span R^3 (boxes,
+    /// prisms, frusta); `failing` tilts every quadruple that fails P3 (slower); `never`;
+    /// `always` (also where centred pyramids pass, for comparison).
+    #[arg(long, value_enum, default_value_t = TiltArg::Auto)]
+    pub tilt: TiltArg,
     /// Plan only the quadruples whose index is i modulo n.
     #[arg(long)]
     pub shard: Option<String>,
@@ -168,6 +198,7 @@ pub fn run(args: PlanArgs) -> CliResult {
     let bytes = std::fs::read(&args.object)
         .map_err(|e| -> CliError { format!("{}: {e}", args.object.display()).into() })?;
     let object = crate::regions::stages::load_object(&args.object)?;
+    let tilt = args.tilt.mode().resolved(&object);
     let manifest = Manifest {
         format: MANIFEST_FORMAT.to_string(),
         version: MANIFEST_VERSION,
@@ -181,6 +212,7 @@ pub fn run(args: PlanArgs) -> CliResult {
         wu: wu.clone(),
         wv: wv.clone(),
         shrink_cone: args.shrink_cone,
+        tilt: tilt.name().to_string(),
         float: args.float,
     };
     let options = PlanOptions {
@@ -198,6 +230,7 @@ pub fn run(args: PlanArgs) -> CliResult {
         } else {
             Hint::Float
         },
+        tilt,
     };
     if let Some(dir) = &args.out {
         store::prepare(dir, &manifest)?;

@@ -194,31 +194,92 @@ fn build_pyramid_in_frame(
     if t1.is_zero() || t2.is_zero() {
         return Err(FrictionError::DegenerateFrame);
     }
+    let edges: Vec<Vec3> = tangential_offsets(&a2, t1, t2, mu, m)
+        .iter()
+        .map(|(x, y)| axis.add(&t1.scale(x)).add(&t2.scale(y)))
+        .collect();
+    pyramid_of_edges_in_cone(edges, axis, axis, mu)
+}
+
+/// The tangential components `(x_j, y_j)` of the edges `axis + x_j t1 + y_j t2` of the
+/// inscribed `m`-sided pyramid about an axis of squared length `axis2` (see
+/// [`CircleDirection`]): `x_j^2 |t1|^2 + y_j^2 |t2|^2 < mu^2 axis2`, within
+/// [`RADIUS_PRECISION`].
+fn tangential_offsets(axis2: &Q, t1: &Vec3, t2: &Vec3, mu: &Q, m: usize) -> Vec<(Q, Q)> {
     // Squared bounds of the two tangential components: mu^2 |axis|^2 / |t_k|^2.
     let mu2 = mu * mu;
-    let bound1 = &mu2 * &a2 / t1.norm_squared();
-    let bound2 = &mu2 * &a2 / t2.norm_squared();
-    let edges: Vec<Vec3> = (0..m)
+    let bound1 = &mu2 * axis2 / t1.norm_squared();
+    let bound2 = &mu2 * axis2 / t2.norm_squared();
+    (0..m)
         .map(|j| {
             let direction = circle_direction(j, m);
             let x = sqrt_strictly_below(&(&bound1 * &direction.cos2), RADIUS_PRECISION);
             let y = sqrt_strictly_below(&(&bound2 * &direction.sin2), RADIUS_PRECISION);
             let x = if direction.cos_negative { -x } else { x };
             let y = if direction.sin_negative { -y } else { y };
-            axis.add(&t1.scale(&x)).add(&t2.scale(&y))
+            (x, y)
         })
-        .collect();
+        .collect()
+}
+
+/// The pyramid of `edges` (in cyclic order) with facets oriented towards `interior`, each
+/// edge checked strictly inside the Coulomb cone of `mu` about `normal`.
+fn pyramid_of_edges_in_cone(
+    edges: Vec<Vec3>,
+    interior: &Vec3,
+    normal: &Vec3,
+    mu: &Q,
+) -> Result<Pyramid, FrictionError> {
     if let Some(bad) = edges
         .iter()
-        .position(|e| !strictly_inside_cone(e, axis, mu))
+        .position(|e| !strictly_inside_cone(e, normal, mu))
     {
         return Err(FrictionError::EdgeOutsideCone { edge: bad });
     }
-    let facet_normals = facets_in_order(&edges, axis)?;
+    let facet_normals = facets_in_order(&edges, interior)?;
     Ok(Pyramid {
         edges,
         facet_normals,
     })
+}
+
+/// A tilted sub-pyramid of the cone of `mu` at `face`: the inscribed pyramid's shape, scaled
+/// by `scale` (in `(0, 1]`) and moved so that its axis is `axis` (any direction strictly
+/// inside the cone; it is first scaled to the normal component of [`Face::frame_normal`]):
+/// edges `axis + scale (x_j u + y_j v)`. Its sides stay on the face axes (two edges with the
+/// same `y_j` span a facet orthogonal to `u`), so the region LP stays small. Every edge is
+/// checked strictly inside the true cone; facets are oriented towards the axis.
+pub fn tilted_pyramid(
+    face: &Face,
+    axis: &Vec3,
+    scale: &Q,
+    mu: &Q,
+    m: usize,
+) -> Result<Pyramid, FrictionError> {
+    if !mu.is_positive() {
+        return Err(FrictionError::NonPositiveMu(mu.clone()));
+    }
+    if m < 3 {
+        return Err(FrictionError::TooFewSides(m));
+    }
+    let centre = face.frame_normal();
+    let a2 = centre.norm_squared();
+    let along = axis.dot(&centre);
+    if a2.is_zero() || face.u.is_zero() || face.v.is_zero() {
+        return Err(FrictionError::DegenerateFrame);
+    }
+    if !along.is_positive() {
+        return Err(FrictionError::EdgeNotInHalfSpace { edge: 0 });
+    }
+    let axis = axis.scale(&(&a2 / &along));
+    let edges: Vec<Vec3> = tangential_offsets(&a2, &face.u, &face.v, mu, m)
+        .iter()
+        .map(|(x, y)| {
+            axis.add(&face.u.scale(&(x * scale)))
+                .add(&face.v.scale(&(y * scale)))
+        })
+        .collect();
+    pyramid_of_edges_in_cone(edges, &axis, &face.normal, mu)
 }
 
 /// A pyramid from user-given primitive force directions: each must point into the open

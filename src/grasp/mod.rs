@@ -9,6 +9,7 @@ pub mod friction;
 pub mod mesh;
 pub mod object;
 pub mod p3;
+pub mod tilt;
 pub mod verdict;
 pub mod wrench;
 

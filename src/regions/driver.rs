@@ -185,6 +185,7 @@ mod tests {
                 p3: P3Record::Fails {
                     largest_mu: None,
                     reason: format!("{}", faces.iter().sum::<usize>()),
+                    tilt: None,
                 },
                 patterns: Vec::new(),
             },

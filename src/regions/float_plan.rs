@@ -101,7 +101,19 @@ pub fn float_maximise(objective: &[f64], rows: &[FloatRow], lower: &[Option<f64>
         }
         model.add_constraint(lhs.leq(row.rhs));
     }
-    match model.solve() {
+    // microlp asserts on some badly scaled problems (`dual_edge_sq_norms[r].is_finite()`):
+    // a float solve that panics is a failed solve, never a crash of the planner.
+    let solved = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        FLOAT_SOLVE.with(|flag| flag.set(true));
+        let solved = model.solve();
+        FLOAT_SOLVE.with(|flag| flag.set(false));
+        solved
+    }));
+    FLOAT_SOLVE.with(|flag| flag.set(false));
+    let Ok(solved) = solved else {
+        return FloatLp::Failed("the float solver panicked".to_string());
+    };
+    match solved {
         Ok(solution) => {
             let point: Vec<f64> = x.iter().map(|&var| solution.value(var)).collect();
             let value = objective.iter().zip(&point).map(|(c, p)| c * p).sum();
@@ -111,6 +123,18 @@ pub fn float_maximise(objective: &[f64], rows: &[FloatRow], lower: &[Option<f64>
         Err(ResolutionError::Unbounded) => FloatLp::Unbounded,
         Err(other) => FloatLp::Failed(other.to_string()),
     }
+}
+
+thread_local! {
+    /// Set while this thread runs a float solve, so that a panic hook can stay silent about
+    /// a solver panic that [`float_maximise`] catches.
+    static FLOAT_SOLVE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Whether this thread is inside a float solve (for a panic hook: such panics are caught
+/// and reported as failed solves).
+pub fn in_float_solve() -> bool {
+    FLOAT_SOLVE.with(|flag| flag.get())
 }
 
 /// Whether the float polytope has a point, by a float LP.

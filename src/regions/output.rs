@@ -2,8 +2,9 @@
 //! the proof writer (per-vertex equilibrium certificates, checked), write `result.json`,
 //! and the readable table. The same records give the same bytes.
 
-use super::pipeline::pyramids;
+use super::pipeline::planned_pyramids;
 use super::ranking::{rank, why_empty, PlanResult, RankedRegion, Selection};
+use super::record::P3Record;
 use super::record::{signs_text, QuadrupleRecord};
 use super::store::{self, Manifest, StoreError};
 use crate::grasp::Object;
@@ -92,8 +93,21 @@ fn build_proof(
     object: &ObjectFile<'_>,
     object_path: &str,
 ) -> Result<crate::proof::RegionsProof, String> {
-    let pyramids = pyramids(object.object, &region.faces, &region.mu_used, manifest.cone)
-        .map_err(|e| e.to_string())?;
+    let p3 = match &region.tilt {
+        Some(tilt) => P3Record::Tilted(tilt.clone()),
+        None => P3Record::Shrunk {
+            mu_used: region.mu_used.clone(),
+        },
+    };
+    let pyramids = planned_pyramids(
+        object.object,
+        &region.faces,
+        &p3,
+        &manifest.mu,
+        manifest.cone,
+    )
+    .map_err(|e| e.to_string())?
+    .ok_or_else(|| "the region's pyramids cannot be rebuilt".to_string())?;
     let grasp_box = region
         .region
         .grasp_box()
@@ -174,9 +188,18 @@ pub fn table(result: &PlanResult) -> String {
     }
     let _ = writeln!(
         out,
-        "P3: {} hold, {} shrunk, {} fail; sign patterns: {} tested, {} empty polytopes, {} empty boxes, {} regions",
-        s.p3_holds, s.p3_shrunk, s.p3_fails, s.patterns, s.empty_polytopes, s.empty_boxes, s.regions
+        "P3: {} hold, {} tilted, {} shrunk, {} fail; sign patterns: {} tested, {} empty polytopes, {} empty boxes, {} regions",
+        s.p3_holds, s.p3_tilted, s.p3_shrunk, s.p3_fails, s.patterns, s.empty_polytopes, s.empty_boxes, s.regions
     );
+    if s.p3_tilted > 0 {
+        let _ = writeln!(
+            out,
+            "note: {} quadruples fail P3 with pyramids centred on the normals and were planned \
+             with tilted sub-pyramids (the `tilt` lines give their axes); those lie inside the \
+             cones of mu = {}",
+            s.p3_tilted, m.mu
+        );
+    }
     if s.p3_shrunk > 0 {
         let _ = writeln!(
             out,
@@ -246,6 +269,23 @@ pub fn table(result: &PlanResult) -> String {
             })
             .collect();
         let _ = writeln!(out, "      rectangles: {}", rectangles.join(", "));
+        if let Some(tilt) = &r.tilt {
+            let axes: Vec<String> = tilt
+                .axes
+                .iter()
+                .zip(&r.faces)
+                .map(|(axis, face)| {
+                    let c: Vec<String> = axis.0.iter().map(|q| q.to_decimal(4)).collect();
+                    format!("F{face} ({})", c.join(", "))
+                })
+                .collect();
+            let _ = writeln!(
+                out,
+                "      tilted pyramids, scale {}: axes {}",
+                tilt.scale.to_decimal(4),
+                axes.join(", ")
+            );
+        }
         let points: Vec<String> = r
             .contacts
             .iter()

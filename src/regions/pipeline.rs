@@ -8,12 +8,13 @@ use super::box_lp::{
 use super::focus_bound::bound_focus_point;
 use super::record::{
     sign_patterns, P3Record, PatternOutcome, PatternRecord, Point, QuadrupleRecord, RegionRecord,
-    Signs,
+    Signs, TiltFailure, TiltRecord,
 };
 use super::solve::{solve_region_lp, Hint, RegionSolution, RegionSolveError};
 use crate::grasp::concurrent::{concurrent_grasp_polytope, ConcurrentError};
-use crate::grasp::friction::{inscribed_pyramid, FrictionError, Pyramid};
+use crate::grasp::friction::{inscribed_pyramid, tilted_pyramid, FrictionError, Pyramid};
 use crate::grasp::p3::{p3_holds_with_normals, P3Result};
+use crate::grasp::tilt::{tilt, Tilt};
 use crate::grasp::Object;
 use crate::linalg::Vec3;
 use crate::lp::{maximize_inequalities, LpOutcome};
@@ -39,6 +40,51 @@ pub struct PlanOptions {
     pub rows: VertexRows,
     /// Let the float LP propose the region LP's starting basis.
     pub hint: Hint,
+    /// Which quadruples get tilted sub-pyramids.
+    pub tilt: TiltMode,
+}
+
+/// Which quadruples are planned with tilted sub-pyramids (`grasp::tilt`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum TiltMode {
+    /// Tilted sub-pyramids for the quadruples that fail P3 when no four face normals of the
+    /// object positively span R^3 (boxes, prisms, frusta: centred pyramids never work),
+    /// centred pyramids only otherwise. Resolved per object by [`TiltMode::resolved`], the
+    /// same for every shard.
+    #[default]
+    Auto,
+    /// Never: centred pyramids only (the paper's method).
+    Never,
+    /// The quadruples whose centred pyramids fail P3.
+    Failing,
+    /// Every quadruple for which tilted sub-pyramids are found (to compare with centred).
+    Always,
+}
+
+impl TiltMode {
+    /// The name the CLI and the manifest use.
+    pub fn name(self) -> &'static str {
+        match self {
+            TiltMode::Auto => "auto",
+            TiltMode::Never => "never",
+            TiltMode::Failing => "failing",
+            TiltMode::Always => "always",
+        }
+    }
+
+    /// `Auto` decided for `object`: `Failing` when no four of its face normals positively
+    /// span R^3, else `Never`. Tilting every failing quadruple of a general object (most of
+    /// them fail P3 and many admit tilted sub-pyramids) multiplies the planning time, while
+    /// such objects have centred P3 quadruples already; `--tilt failing` asks for it.
+    pub fn resolved(self, object: &Object) -> TiltMode {
+        match self {
+            TiltMode::Auto if crate::grasp::tilt::some_normals_positively_span(&object.faces) => {
+                TiltMode::Never
+            }
+            TiltMode::Auto => TiltMode::Failing,
+            other => other,
+        }
+    }
 }
 
 /// Why a quadruple could not be planned (an internal failure, not an empty answer).
@@ -55,6 +101,10 @@ pub enum PlanError {
     Concurrent {
         faces: [usize; 4],
         error: ConcurrentError,
+    },
+    Tilt {
+        faces: [usize; 4],
+        error: FrictionError,
     },
     Projection {
         faces: [usize; 4],
@@ -95,6 +145,11 @@ impl fmt::Display for PlanError {
             PlanError::Concurrent { faces, error } => write!(
                 f,
                 "faces {} {} {} {}: {error}",
+                faces[0], faces[1], faces[2], faces[3]
+            ),
+            PlanError::Tilt { faces, error } => write!(
+                f,
+                "faces {} {} {} {}: tilted sub-pyramids: {error}",
                 faces[0], faces[1], faces[2], faces[3]
             ),
             PlanError::Projection {
@@ -187,8 +242,78 @@ pub fn largest_p3_mu(
     })
 }
 
+/// The pyramids a quadruple was planned with, from its P3 record at the requested `mu`:
+/// centred at `mu` (or at the shrunk `mu_used`), or the recorded tilted sub-pyramids; `None`
+/// when P3 failed.
+pub fn planned_pyramids(
+    object: &Object,
+    faces: &[usize; 4],
+    p3: &P3Record,
+    mu: &Q,
+    m: usize,
+) -> Result<Option<Vec<Pyramid>>, PlanError> {
+    match p3 {
+        P3Record::Holds => pyramids(object, faces, mu, m).map(Some),
+        P3Record::Shrunk { mu_used } => pyramids(object, faces, mu_used, m).map(Some),
+        P3Record::Tilted(record) => {
+            if record.axes.len() != 4 {
+                return Ok(None);
+            }
+            let mut out = Vec::with_capacity(4);
+            for (&face, axis) in faces.iter().zip(&record.axes) {
+                let Some(f) = object.faces.get(face) else {
+                    return Ok(None);
+                };
+                let axis = match axis.0.as_slice() {
+                    [x, y, z] => Vec3::new(x.clone(), y.clone(), z.clone()),
+                    _ => return Ok(None),
+                };
+                out.push(
+                    tilted_pyramid(f, &axis, &record.scale, mu, m)
+                        .map_err(|error| PlanError::Friction { face, error })?,
+                );
+            }
+            Ok(Some(out))
+        }
+        P3Record::Fails { .. } => Ok(None),
+    }
+}
+
+/// Tilted sub-pyramids of the quadruple's cones of `mu` (`grasp::tilt`): the record and the
+/// pyramids, or why none were found.
+fn tilted(
+    object: &Object,
+    faces: &[usize; 4],
+    mu: &Q,
+    m: usize,
+) -> Result<Result<(P3Record, Vec<Pyramid>), TiltFailure>, PlanError> {
+    let face_refs: [&crate::grasp::Face; 4] = std::array::from_fn(|i| &object.faces[faces[i]]);
+    let found = tilt(face_refs, mu, m).map_err(|error| PlanError::Tilt {
+        faces: *faces,
+        error,
+    })?;
+    Ok(match found {
+        Tilt::Found {
+            axes,
+            scale,
+            pyramids,
+        } => Ok((
+            P3Record::Tilted(TiltRecord {
+                axes: axes.iter().map(Point::of).collect(),
+                scale,
+            }),
+            pyramids,
+        )),
+        Tilt::Impossible => Err(TiltFailure::Impossible),
+        Tilt::NotInInscribed => Err(TiltFailure::NotInInscribed),
+        Tilt::NotFound => Err(TiltFailure::NotFound),
+    })
+}
+
 /// The P3 stage of a quadruple: `Ok((record, pyramids))` to plan with, or `Err(output)`,
-/// the finished output of a quadruple that fails P3 (and is not shrunk).
+/// the finished output of a quadruple that fails P3 (and is not shrunk). Centred pyramids
+/// that pass P3 are kept (unless `--tilt always`); where they fail, tilted sub-pyramids are
+/// tried (unless `--tilt never`), then, with `--shrink-cone`, smaller centred ones.
 #[allow(clippy::type_complexity)]
 pub fn plan_quadruple_p3(
     object: &Object,
@@ -198,8 +323,23 @@ pub fn plan_quadruple_p3(
 ) -> Result<Result<(P3Record, Vec<Pyramid>), QuadrupleOutput>, PlanError> {
     let (p3, pyramids) = p3_at(object, &faces, &options.mu, options.cone)?;
     let failure = match p3 {
-        P3Result::Holds { .. } => return Ok(Ok((P3Record::Holds, pyramids))),
+        P3Result::Holds { .. } => {
+            if options.tilt == TiltMode::Always {
+                if let Ok(planned) = tilted(object, &faces, &options.mu, options.cone)? {
+                    return Ok(Ok(planned));
+                }
+            }
+            return Ok(Ok((P3Record::Holds, pyramids)));
+        }
         P3Result::Fails(failure) => failure,
+    };
+    let tilt_failure = if matches!(options.tilt, TiltMode::Never | TiltMode::Auto) {
+        None
+    } else {
+        match tilted(object, &faces, &options.mu, options.cone)? {
+            Ok(planned) => return Ok(Ok(planned)),
+            Err(why) => Some(why),
+        }
     };
     let largest = largest_p3_mu(object, &faces, &options.mu, options.cone)?;
     match (options.shrink_cone, largest) {
@@ -214,6 +354,7 @@ pub fn plan_quadruple_p3(
                 p3: P3Record::Fails {
                     largest_mu,
                     reason: failure.to_string(),
+                    tilt: tilt_failure,
                 },
                 patterns: Vec::new(),
             },

@@ -5,7 +5,7 @@
 use super::box_lp::{axis_lengths, GraspBox, GRASP_DIM};
 use super::record::{
     planned_mu, q_list, q_option, q_text, sign_patterns, P3Record, PatternOutcome, Point,
-    QuadrupleRecord, RegionRecord, Signs,
+    QuadrupleRecord, RegionRecord, Signs, TiltFailure, TiltRecord,
 };
 use super::store::Manifest;
 use crate::grasp::{Face, Object};
@@ -25,6 +25,10 @@ pub struct RankedRegion {
     /// the cone was shrunk).
     #[serde(with = "q_text")]
     pub mu_used: Q,
+    /// The tilted sub-pyramids the region was planned with (their axes, one per face, and
+    /// common scale), when the centred pyramids fail P3.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tilt: Option<TiltRecord>,
     #[serde(flatten)]
     pub region: RegionRecord,
     /// The box centre `(a1, b1, ..., a4, b4)`: the representative grasp.
@@ -59,8 +63,18 @@ pub struct Summary {
     pub p3_holds: u64,
     /// Quadruples planned with a smaller mu' because P3 failed at mu (`--shrink-cone`).
     pub p3_shrunk: u64,
+    /// Quadruples planned with tilted sub-pyramids because the centred ones fail P3.
+    #[serde(default)]
+    pub p3_tilted: u64,
     /// Quadruples not planned because P3 fails.
     pub p3_fails: u64,
+    /// Among them, those for which no pyramids inside the cones, tilted or not, can satisfy
+    /// P3 (an LP proves that no directions in the cones sum to zero).
+    #[serde(default)]
+    pub tilt_impossible: u64,
+    /// Among them, those for which tilted sub-pyramids exist in principle but none were found.
+    #[serde(default)]
+    pub tilt_not_found: u64,
     /// Among the quadruples that fail P3, the largest mu' at which one of them passes.
     #[serde(with = "q_option")]
     pub p3_best_mu: Option<Q>,
@@ -109,8 +123,18 @@ pub fn summarise<'a>(records: impl IntoIterator<Item = &'a QuadrupleRecord>) -> 
         match &record.p3 {
             P3Record::Holds => summary.p3_holds += 1,
             P3Record::Shrunk { .. } => summary.p3_shrunk += 1,
-            P3Record::Fails { largest_mu, .. } => {
+            P3Record::Tilted(_) => summary.p3_tilted += 1,
+            P3Record::Fails {
+                largest_mu, tilt, ..
+            } => {
                 summary.p3_fails += 1;
+                match tilt {
+                    Some(TiltFailure::Impossible) => summary.tilt_impossible += 1,
+                    Some(TiltFailure::NotInInscribed | TiltFailure::NotFound) => {
+                        summary.tilt_not_found += 1
+                    }
+                    None => {}
+                }
                 if let Some(mu) = largest_mu {
                     if summary.p3_best_mu.as_ref().is_none_or(|best| mu > best) {
                         summary.p3_best_mu = Some(mu.clone());
@@ -194,6 +218,10 @@ pub fn rank(
                 faces: record.faces,
                 signs,
                 mu_used,
+                tilt: match &record.p3 {
+                    P3Record::Tilted(t) => Some(t.clone()),
+                    _ => None,
+                },
                 region: region.as_ref().clone(),
                 contacts: contact_points(object, &record.faces, &grasp),
                 sides,
@@ -303,6 +331,19 @@ pub fn why_empty(summary: &Summary, mu: &Q) -> Option<String> {
             "{} of {} quadruples fail P3 at mu = {mu}{best}",
             summary.p3_fails, summary.quadruples
         ));
+        if summary.tilt_impossible > 0 {
+            parts.push(format!(
+                "for {} of them no pyramids inside the friction cones, tilted or not, can \
+                 satisfy P3 (no forces in the cones sum to zero)",
+                summary.tilt_impossible
+            ));
+        }
+        if summary.tilt_not_found > 0 {
+            parts.push(format!(
+                "for {} of them tilted sub-pyramids may exist but none were found",
+                summary.tilt_not_found
+            ));
+        }
     }
     if summary.empty_polytopes > 0 {
         parts.push(format!(
@@ -356,6 +397,7 @@ mod tests {
                 P3Record::Fails {
                     largest_mu: Some(Q::new(1, 3).unwrap()),
                     reason: String::new(),
+                    tilt: None,
                 },
                 vec![],
             ),
@@ -364,6 +406,7 @@ mod tests {
                 P3Record::Fails {
                     largest_mu: Some(Q::new(2, 5).unwrap()),
                     reason: String::new(),
+                    tilt: None,
                 },
                 vec![],
             ),
@@ -372,6 +415,7 @@ mod tests {
                 P3Record::Fails {
                     largest_mu: None,
                     reason: String::new(),
+                    tilt: None,
                 },
                 vec![],
             ),

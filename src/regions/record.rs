@@ -93,6 +93,9 @@ pub enum P3Record {
         #[serde(with = "q_text")]
         mu_used: Q,
     },
+    /// P3 fails for the centred pyramids at mu and holds for tilted sub-pyramids of the
+    /// cones of mu (`--tilt`).
+    Tilted(TiltRecord),
     /// P3 fails; `largest_mu` is the largest mu' at which it holds (none when the face
     /// normals do not positively span R^3, so no mu' > 0 works).
     Fails {
@@ -100,7 +103,33 @@ pub enum P3Record {
         largest_mu: Option<Q>,
         /// Why P3 fails at the requested mu.
         reason: String,
+        /// What the search for tilted sub-pyramids found (absent when it did not run).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        tilt: Option<TiltFailure>,
     },
+}
+
+/// Tilted sub-pyramids (`grasp::tilt`): their axes, one per face in quadruple order, and
+/// their common scale; the pyramids are `grasp::friction::tilted_pyramid` of these.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TiltRecord {
+    pub axes: Vec<Point>,
+    #[serde(with = "q_text")]
+    pub scale: Q,
+}
+
+/// Why no tilted sub-pyramids were found for a quadruple.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TiltFailure {
+    /// No directions inside pyramids circumscribed about the cones sum to 0: no pyramids
+    /// inside the Coulomb cones, tilted or not, satisfy P3 (proved by an LP).
+    Impossible,
+    /// No directions inside the inscribed pyramids sum to 0 (the true cones are slightly
+    /// larger: undecided).
+    NotInInscribed,
+    /// Such directions exist, but the sub-pyramids tried around them fail P3.
+    NotFound,
 }
 
 /// What one sign pattern of a quadruple gave.
@@ -197,7 +226,7 @@ pub struct QuadrupleRecord {
 /// The friction coefficient a quadruple was planned with, if it was planned.
 pub fn planned_mu(record: &QuadrupleRecord, mu: &Q) -> Option<Q> {
     match &record.p3 {
-        P3Record::Holds => Some(mu.clone()),
+        P3Record::Holds | P3Record::Tilted(_) => Some(mu.clone()),
         P3Record::Shrunk { mu_used } => Some(mu_used.clone()),
         P3Record::Fails { .. } => None,
     }

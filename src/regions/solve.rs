@@ -122,13 +122,19 @@ pub fn solve_region_lp(lp: &RegionLp, hint: Hint) -> Result<RegionSolution, Regi
 }
 
 /// The LP's objective and rows rounded to `f64`, for the float solver (a hint only).
+/// Each row is first divided, exactly, by its largest absolute coefficient: the same LP,
+/// with coefficients in [-1, 1] (rows of facet normals near 1e15 made microlp fail).
 pub fn float_rows(lp: &RegionLp) -> (Vec<f64>, Vec<FloatRow>) {
     let rows = lp
         .rows
         .iter()
-        .map(|r| FloatRow {
-            coeffs: r.coeffs.iter().map(Q::to_f64).collect(),
-            rhs: r.rhs.to_f64(),
+        .map(|r| {
+            let largest = r.coeffs.iter().map(Q::abs).max().unwrap_or_else(Q::zero);
+            let scale = largest.recip().unwrap_or_else(Q::one);
+            FloatRow {
+                coeffs: r.coeffs.iter().map(|c| (c * &scale).to_f64()).collect(),
+                rhs: (&r.rhs * &scale).to_f64(),
+            }
         })
         .collect();
     (lp.objective.iter().map(Q::to_f64).collect(), rows)

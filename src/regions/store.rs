@@ -49,8 +49,16 @@ pub struct Manifest {
     #[serde(with = "q_text")]
     pub wv: Q,
     pub shrink_cone: bool,
+    /// Which quadruples got tilted sub-pyramids: `never`, `failing` or `always` (`never`
+    /// for plans made before tilting existed).
+    #[serde(default = "tilt_never")]
+    pub tilt: String,
     /// Whether the float planner made the records.
     pub float: bool,
+}
+
+fn tilt_never() -> String {
+    "never".to_string()
 }
 
 /// Why a plan directory could not be read or written.
@@ -288,6 +296,7 @@ pub mod tests_support {
             wu: Q::new(1, 2).unwrap(),
             wv: Q::new(1, 2).unwrap(),
             shrink_cone: false,
+            tilt: "failing".to_string(),
             float: false,
         }
     }
@@ -307,6 +316,7 @@ mod tests {
             p3: P3Record::Fails {
                 largest_mu: None,
                 reason: "normals".to_string(),
+                tilt: None,
             },
             patterns: Vec::new(),
         }

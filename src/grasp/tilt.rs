@@ -1,0 +1,553 @@
+//! Tilted sub-pyramids for face quadruples whose centred pyramids fail P3 (beyond the paper:
+//! SPEC 2 allows any pyramid inside the Coulomb cone, and what is certified for a sub-pyramid
+//! holds for the cone).
+//!
+//! The faces of a box, a prism or a frustum never have four normals that positively span
+//! R^3, so pyramids centred on the normals never satisfy P3; yet a box is easily held: on
+//! its faces +x, -x, +y, -y the forces (-1, 0, t), (1, 0, t), (0, -1, -t), (0, 1, -t),
+//! 0 < t < mu, lie in the cones and positively span R^3. Which quadruples can work:
+//!
+//! **Claim.** Let C_1..C_4 be open convex cones in R^3. Some d_i in C_i positively span R^3
+//! iff some d_i in C_i satisfy d_1 + d_2 + d_3 + d_4 = 0 and span R^3.
+//!
+//! *Proof.* If d_i in C_i positively span R^3, some lambda_i > 0 have sum lambda_i d_i = 0
+//! (four vectors positively span R^3 iff they span it with a strictly positive dependency,
+//! see `p3`); the lambda_i d_i lie in the cones, sum to 0 and span what the d_i span.
+//! Conversely, d_i spanning R^3 with sum d_i = 0 have the strictly positive dependency
+//! (1, 1, 1, 1), so they positively span R^3. []
+//!
+//! The sum condition is linear: the directions are the solutions `f` of an LP (`n . f_i >= t`
+//! for every facet `n` of pyramid i, `sum f_i = 0`, a bound on each `f_i`), feasible with
+//! `t > 0` iff directions strictly inside the pyramids sum to 0. Spanning is then generic:
+//! within the 9-dimensional set of sum-zero solutions the configurations of rank below 3
+//! have dimension at most 8, so a solution of rank 2 (or 1) is moved out of its plane by a
+//! small sum-zero perturbation that keeps it inside (see [`spanning`]).
+//!
+//! The LP is solved for the inscribed pyramids (a sufficient condition: the sub-pyramids
+//! chosen are inside them) and, when it has no solution, for pyramids *circumscribed* about
+//! the cones: no solution there proves that no pyramid inside the Coulomb cones satisfies P3.
+//!
+//! **Choice.** The axes are the LP's most central solution (the smallest facet slack, rows
+//! scaled to largest coefficient 1, as large as possible), and the sub-pyramids the
+//! inscribed pyramid's shape moved to each axis and scaled by one common factor `s`, the
+//! largest (by exact bisection, to within 1/[`SCALE_PRECISION`]) for which every edge is
+//! strictly inside its true cone and P3 holds. A larger `s` gives larger friction margins,
+//! hence a larger P_s and larger regions; one common factor keeps the search
+//! one-dimensional. Both conditions are monotone in `s` (the sub-pyramids for a smaller `s`
+//! lie inside those for a larger one), so bisection is exact.
+
+use super::friction::{inscribed_pyramid, tilted_pyramid, FrictionError, Pyramid};
+use super::object::Face;
+use super::p3::{p3_sign, positively_span};
+use crate::linalg::Vec3;
+use crate::lp::{maximize_inequalities, LpOutcome};
+use crate::num::Q;
+
+/// The relative precision of the common scale of tilted sub-pyramids: within
+/// `1 / SCALE_PRECISION` of the largest that works.
+pub const SCALE_PRECISION: i64 = 4096;
+
+/// What the search for tilted sub-pyramids found for one quadruple.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Tilt {
+    /// Sub-pyramids with these axes (one per face, in quadruple order) and common scale
+    /// satisfy P3; `pyramids` are the sub-pyramids themselves.
+    Found {
+        axes: Box<[Vec3; 4]>,
+        scale: Q,
+        pyramids: Vec<Pyramid>,
+    },
+    /// No directions strictly inside pyramids circumscribed about the four Coulomb cones sum
+    /// to 0: no pyramids inside the cones, tilted or not, satisfy P3.
+    Impossible,
+    /// No directions strictly inside the inscribed pyramids sum to 0, though some inside the
+    /// circumscribed ones do: the true cones may admit sub-pyramids these cannot find.
+    NotInInscribed,
+    /// Directions exist, but no sub-pyramids around them were found to satisfy P3 (their
+    /// scale would be below `2^-64`, or the directions could not be made to span R^3).
+    NotFound,
+}
+
+/// Tilted sub-pyramids of the Coulomb cones of `mu` at four faces (see the module docs).
+pub fn tilt(faces: [&Face; 4], mu: &Q, m: usize) -> Result<Tilt, FrictionError> {
+    let inscribed: Vec<Pyramid> = faces
+        .iter()
+        .map(|f| inscribed_pyramid(f, mu, m))
+        .collect::<Result<_, _>>()?;
+    let Some(directions) = central_directions(&inscribed) else {
+        let circumscribed: Vec<Pyramid> = faces
+            .iter()
+            .map(|f| circumscribed_pyramid(f, mu))
+            .collect::<Result<_, _>>()?;
+        return Ok(match central_directions(&circumscribed) {
+            None => Tilt::Impossible,
+            Some(_) => Tilt::NotInInscribed,
+        });
+    };
+    let mut best: Option<([Vec3; 4], Q, Vec<Pyramid>)> = None;
+    for axes in candidate_axes(directions, &inscribed) {
+        let axes = simplified_axes(axes, &inscribed);
+        if let Some((scale, pyramids)) = largest_scale(faces, &axes, mu, m)? {
+            if best.as_ref().is_none_or(|b| scale > b.1) {
+                best = Some((axes, scale, pyramids));
+            }
+        }
+    }
+    Ok(match best {
+        Some((axes, scale, pyramids)) => Tilt::Found {
+            axes: Box::new(axes),
+            scale,
+            pyramids,
+        },
+        None => Tilt::NotFound,
+    })
+}
+
+/// The axes with simple coordinates: each scaled to largest coordinate 1, its coordinates
+/// moved to the simplest rationals within 1/1000 (the LP's vertex has denominators of many
+/// digits, which every pyramid, P_s and proof would carry), kept only if the rounded axes
+/// still lie strictly inside their pyramids and positively span R^3.
+fn simplified_axes(axes: [Vec3; 4], pyramids: &[Pyramid]) -> [Vec3; 4] {
+    let slack = Q::one() / Q::from_int(1000);
+    let simple: [Vec3; 4] = std::array::from_fn(|i| {
+        let axis = unit_max(&axes[i]);
+        let c = |k: usize| {
+            let x = &axis.0[k];
+            Q::simplest_between(&(x - &slack), &(x + &slack)).unwrap_or_else(|| x.clone())
+        };
+        Vec3::new(c(0), c(1), c(2))
+    });
+    let inside = simple
+        .iter()
+        .zip(pyramids)
+        .all(|(v, p)| p.facet_normals.iter().all(|n| n.dot(v).is_positive()));
+    if inside && positively_span([&simple[0], &simple[1], &simple[2], &simple[3]]).is_ok() {
+        simple
+    } else {
+        axes
+    }
+}
+
+/// Whether some four face normals of the object positively span R^3 (early exit on the
+/// first). When none do, as for boxes, prisms and frusta, pyramids centred on the normals
+/// never satisfy P3 at any mu, and only tilted sub-pyramids can give regions.
+pub fn some_normals_positively_span(faces: &[Face]) -> bool {
+    let n = faces.len();
+    for i in 0..n {
+        for j in i + 1..n {
+            for k in j + 1..n {
+                for l in k + 1..n {
+                    let normals = [
+                        &faces[i].normal,
+                        &faces[j].normal,
+                        &faces[k].normal,
+                        &faces[l].normal,
+                    ];
+                    if positively_span(normals).is_ok() {
+                        return true;
+                    }
+                }
+            }
+        }
+    }
+    false
+}
+
+/// The largest common scale in `(0, 1]` (to within `1 / SCALE_PRECISION`, and at least
+/// `2^-64`) at which the sub-pyramids about `axes` lie strictly inside their cones and
+/// satisfy P3, with those sub-pyramids; `None` if there is none.
+fn largest_scale(
+    faces: [&Face; 4],
+    axes: &[Vec3; 4],
+    mu: &Q,
+    m: usize,
+) -> Result<Option<(Q, Vec<Pyramid>)>, FrictionError> {
+    let works = |scale: &Q| -> Result<Option<Vec<Pyramid>>, FrictionError> {
+        let mut pyramids = Vec::with_capacity(4);
+        for (face, axis) in faces.iter().zip(axes) {
+            match tilted_pyramid(face, axis, scale, mu, m) {
+                Ok(p) => pyramids.push(p),
+                Err(FrictionError::EdgeOutsideCone { .. }) => return Ok(None),
+                Err(e) => return Err(e),
+            }
+        }
+        let edges: [&[Vec3]; 4] = std::array::from_fn(|i| pyramids[i].edges.as_slice());
+        Ok(p3_sign(edges).map(|_| pyramids))
+    };
+    if let Some(pyramids) = works(&Q::one())? {
+        return Ok(Some((Q::one(), pyramids)));
+    }
+    let two = Q::from_int(2);
+    let precision = Q::one() / Q::from_int(SCALE_PRECISION);
+    let (mut lo, mut hi, mut best) = (Q::zero(), Q::one(), None);
+    let mut halvings = 0;
+    while &hi - &lo > precision || best.is_none() {
+        let mid = (&lo + &hi) / &two;
+        match works(&mid)? {
+            Some(p) => {
+                lo = mid;
+                best = Some(p);
+            }
+            None => hi = mid,
+        }
+        if best.is_none() {
+            halvings += 1;
+            if halvings > 64 {
+                return Ok(None);
+            }
+        }
+    }
+    Ok(best.map(|pyramids| (lo, pyramids)))
+}
+
+/// Axes to try, from sum-zero directions strictly inside the pyramids: the directions
+/// themselves when they positively span R^3; when they span only a plane (as the normals of
+/// +-x, +-y do), each sign pattern `+ + - -`, `+ - + -`, `+ - - +` of moves `+-eps nu` out
+/// of the plane (sum zero) at a quarter, half and three quarters of the largest `eps` that
+/// keeps every direction inside its pyramid: a move large enough to leave room between the
+/// tilted pairs, small enough to leave room around each axis. Other degenerate cases fall
+/// back to [`spanning`].
+fn candidate_axes(directions: [Vec3; 4], pyramids: &[Pyramid]) -> Vec<[Vec3; 4]> {
+    if positively_span([
+        &directions[0],
+        &directions[1],
+        &directions[2],
+        &directions[3],
+    ])
+    .is_ok()
+    {
+        return vec![directions];
+    }
+    let mut out = Vec::new();
+    if rank(&directions) == 2 {
+        if let Some(nu) = orthogonal_to_span(&directions) {
+            let nu = unit_max(&nu);
+            for pattern in [[1, 1, -1, -1], [1, -1, 1, -1], [1, -1, -1, 1]] {
+                let Some(limit) = largest_move(&directions, &nu, &pattern, pyramids) else {
+                    continue;
+                };
+                for k in 1..=3 {
+                    let eps = &limit * Q::new(k, 4).unwrap_or_default();
+                    let moved: [Vec3; 4] = std::array::from_fn(|i| {
+                        directions[i].add(&nu.scale(&(&eps * Q::from_int(pattern[i]))))
+                    });
+                    if positively_span([&moved[0], &moved[1], &moved[2], &moved[3]]).is_ok() {
+                        out.push(moved);
+                    }
+                }
+            }
+        }
+    }
+    if out.is_empty() {
+        out.extend(spanning(directions, pyramids));
+    }
+    out
+}
+
+/// The supremum of `eps > 0` for which every `d_i + eps p_i nu` stays strictly inside
+/// pyramid i (`n . (d_i + eps p_i nu) > 0` for its facets), or `None` if it is unbounded
+/// or zero.
+fn largest_move(d: &[Vec3; 4], nu: &Vec3, pattern: &[i64; 4], pyramids: &[Pyramid]) -> Option<Q> {
+    let mut limit: Option<Q> = None;
+    for (i, pyramid) in pyramids.iter().enumerate() {
+        let step = nu.scale(&Q::from_int(pattern[i]));
+        for n in &pyramid.facet_normals {
+            let rate = n.dot(&step);
+            if rate.is_negative() {
+                let bound = n.dot(&d[i]) / -rate;
+                if limit.as_ref().is_none_or(|l| &bound < l) {
+                    limit = Some(bound);
+                }
+            }
+        }
+    }
+    limit.filter(Q::is_positive)
+}
+
+/// `v` scaled by the inverse of its largest absolute coordinate (`v` itself if zero).
+fn unit_max(v: &Vec3) -> Vec3 {
+    let largest = v.0.iter().map(Q::abs).max().unwrap_or_else(Q::zero);
+    match largest.recip() {
+        Some(r) => v.scale(&r),
+        None => v.clone(),
+    }
+}
+
+/// The most central directions `f_i` strictly inside the four pyramids with `sum f_i = 0`:
+/// maximise `t` subject to `n . f_i >= t` for every facet `n` of pyramid `i` (scaled to
+/// largest coefficient 1), `a_i . f_i <= 1` with `a_i` the sum of pyramid i's edges (so the
+/// `f_i` are bounded), `sum f_i = 0`. `Some(f)` when the optimum `t` is positive.
+pub fn central_directions(pyramids: &[Pyramid]) -> Option<[Vec3; 4]> {
+    if pyramids.len() != 4 {
+        return None;
+    }
+    const T: usize = 12;
+    let mut rows: Vec<(Vec<Q>, Q)> = Vec::new();
+    for (i, pyramid) in pyramids.iter().enumerate() {
+        for n in &pyramid.facet_normals {
+            // t - n . f_i <= 0
+            let n = unit_max(n);
+            let mut coeffs = vec![Q::zero(); 13];
+            for k in 0..3 {
+                coeffs[3 * i + k] = -n.0[k].clone();
+            }
+            coeffs[T] = Q::one();
+            rows.push((coeffs, Q::zero()));
+        }
+        let axis = unit_max(
+            &pyramid
+                .edges
+                .iter()
+                .fold(Vec3::zero(), |acc, e| acc.add(&unit_max(e))),
+        );
+        let mut coeffs = vec![Q::zero(); 13];
+        for k in 0..3 {
+            coeffs[3 * i + k] = axis.0[k].clone();
+        }
+        rows.push((coeffs, Q::one()));
+    }
+    for k in 0..3 {
+        for sign in [Q::one(), -Q::one()] {
+            let mut coeffs = vec![Q::zero(); 13];
+            for i in 0..4 {
+                coeffs[3 * i + k] = sign.clone();
+            }
+            rows.push((coeffs, Q::zero()));
+        }
+    }
+    let mut objective = vec![Q::zero(); 13];
+    objective[T] = Q::one();
+    let LpOutcome::Optimal(optimum) = maximize_inequalities(&objective, &rows) else {
+        return None;
+    };
+    if !optimum.value.is_positive() {
+        return None;
+    }
+    let x = &optimum.x;
+    Some(std::array::from_fn(|i| {
+        Vec3::new(x[3 * i].clone(), x[3 * i + 1].clone(), x[3 * i + 2].clone())
+    }))
+}
+
+/// Directions strictly inside the pyramids, summing to 0, that positively span R^3: the
+/// given ones, or, while they span less, moved by `+-eps nu` with `nu` orthogonal to their
+/// span and signs summing to zero (`+ + - -`, `+ - + -`, `+ - - +`), `eps` halved until
+/// every direction stays strictly inside its pyramid. `None` if that fails.
+pub fn spanning(mut d: [Vec3; 4], pyramids: &[Pyramid]) -> Option<[Vec3; 4]> {
+    let inside = |d: &[Vec3; 4]| {
+        d.iter()
+            .zip(pyramids)
+            .all(|(v, p)| p.facet_normals.iter().all(|n| n.dot(v).is_positive()))
+    };
+    for _ in 0..2 {
+        if positively_span([&d[0], &d[1], &d[2], &d[3]]).is_ok() {
+            return Some(d);
+        }
+        let nu = unit_max(&orthogonal_to_span(&d)?);
+        let patterns = [[1, 1, -1, -1], [1, -1, 1, -1], [1, -1, -1, 1]];
+        let mut moved = None;
+        'search: for pattern in patterns {
+            let mut eps = Q::one();
+            for _ in 0..64 {
+                let candidate: [Vec3; 4] =
+                    std::array::from_fn(|i| d[i].add(&nu.scale(&(&eps * Q::from_int(pattern[i])))));
+                if inside(&candidate) && rank(&candidate) > rank(&d) {
+                    moved = Some(candidate);
+                    break 'search;
+                }
+                eps = &eps / &Q::from_int(2);
+            }
+        }
+        d = moved?;
+    }
+    positively_span([&d[0], &d[1], &d[2], &d[3]])
+        .is_ok()
+        .then_some(d)
+}
+
+/// The rank of four vectors (0 to 3).
+fn rank(d: &[Vec3; 4]) -> usize {
+    let nonzero: Vec<&Vec3> = d.iter().filter(|v| !v.is_zero()).collect();
+    if nonzero.is_empty() {
+        return 0;
+    }
+    let crosses: Vec<Vec3> = nonzero
+        .iter()
+        .flat_map(|a| nonzero.iter().map(move |b| a.cross(b)))
+        .filter(|c| !c.is_zero())
+        .collect();
+    if crosses.is_empty() {
+        return 1;
+    }
+    if crosses
+        .iter()
+        .any(|c| nonzero.iter().any(|v| !c.dot(v).is_zero()))
+    {
+        3
+    } else {
+        2
+    }
+}
+
+/// A non-zero vector orthogonal to the span of four vectors of rank 1 or 2.
+fn orthogonal_to_span(d: &[Vec3; 4]) -> Option<Vec3> {
+    let nonzero: Vec<&Vec3> = d.iter().filter(|v| !v.is_zero()).collect();
+    for a in &nonzero {
+        for b in &nonzero {
+            let c = a.cross(b);
+            if !c.is_zero() {
+                return Some(c);
+            }
+        }
+    }
+    let a = nonzero.first()?;
+    [
+        Vec3::from_ints(1, 0, 0),
+        Vec3::from_ints(0, 1, 0),
+        Vec3::from_ints(0, 0, 1),
+    ]
+    .iter()
+    .map(|e| a.cross(e))
+    .find(|c| !c.is_zero())
+}
+
+/// A square pyramid circumscribed about the Coulomb cone of `mu` at `face`: edges
+/// `N' +- X u +- Y v` with `X |u|, Y |v| >= mu |N'|` (`N'` the frame normal), so its cross
+/// section contains the cone's disc. It is a superset of the cone, used only to prove that
+/// no pyramid inside the cone can work.
+fn circumscribed_pyramid(face: &Face, mu: &Q) -> Result<Pyramid, FrictionError> {
+    let axis = face.frame_normal();
+    let a2 = axis.norm_squared();
+    if a2.is_zero() || face.u.is_zero() || face.v.is_zero() {
+        return Err(FrictionError::DegenerateFrame);
+    }
+    let above = |x: &Q| {
+        // sqrt_below is within 1/1000 below: 1001/1000 of it is above.
+        crate::num::sqrt_below(x, 1000) * Q::from_int(1001) / Q::from_int(1000)
+    };
+    let mu2 = mu * mu;
+    let x = above(&(&mu2 * &a2 / face.u.norm_squared()));
+    let y = above(&(&mu2 * &a2 / face.v.norm_squared()));
+    let corner = |sx: i64, sy: i64| {
+        axis.add(&face.u.scale(&(&x * Q::from_int(sx))))
+            .add(&face.v.scale(&(&y * Q::from_int(sy))))
+    };
+    let edges = vec![corner(1, 1), corner(-1, 1), corner(-1, -1), corner(1, -1)];
+    super::friction::pyramid_from_edges(&face.normal, edges)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grasp::faces::object_from_polygons;
+    use crate::grasp::Object;
+
+    /// The box [0, a] x [0, b] x [0, c] with outward quads.
+    fn cuboid(a: i64, b: i64, c: i64) -> Object {
+        let mut v = Vec::new();
+        for x in [0, a] {
+            for y in [0, b] {
+                for z in [0, c] {
+                    v.push(Vec3::from_ints(x, y, z));
+                }
+            }
+        }
+        // index = 4x + 2y + z (x, y, z in {0, 1}).
+        let quads = vec![
+            vec![0, 1, 3, 2],
+            vec![4, 6, 7, 5],
+            vec![0, 4, 5, 1],
+            vec![2, 3, 7, 6],
+            vec![0, 2, 6, 4],
+            vec![1, 5, 7, 3],
+        ];
+        object_from_polygons(v, quads).unwrap()
+    }
+
+    fn q(n: i64, d: i64) -> Q {
+        Q::new(n, d).unwrap()
+    }
+
+    #[test]
+    fn four_side_faces_of_a_cube_get_tilted_pyramids_that_satisfy_p3() {
+        let cube = cuboid(1, 1, 1);
+        // Faces x = 0, x = 1, y = 0, y = 1: coplanar normals, centred P3 fails.
+        let faces = [0, 1, 2, 3].map(|i| &cube.faces[i]);
+        match tilt(faces, &q(1, 2), 4).unwrap() {
+            Tilt::Found {
+                axes,
+                scale,
+                pyramids,
+            } => {
+                // By hand: with the pairs tilted by +-tau along z and offsets h = 0.3535 s
+                // (the inscribed square's half-width), P3 needs tau > h and the cone
+                // h^2 + (h + tau)^2 < 1/4; the best tau gives s = 0.586. The half-way move
+                // (tau = 0.265) allows s = 0.552: at least 1/2 must be found.
+                assert!(scale >= q(1, 2) && scale <= Q::one(), "scale {scale}");
+                assert!(positively_span([&axes[0], &axes[1], &axes[2], &axes[3]]).is_ok());
+                let edges: [&[Vec3]; 4] = std::array::from_fn(|i| pyramids[i].edges.as_slice());
+                assert!(p3_sign(edges).is_some());
+                for (p, f) in pyramids.iter().zip(faces) {
+                    for e in &p.edges {
+                        assert!(super::super::friction::strictly_inside_cone(
+                            e,
+                            &f.normal,
+                            &q(1, 2)
+                        ));
+                    }
+                }
+            }
+            other => panic!("expected tilted pyramids, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn faces_on_one_side_of_an_octahedron_cannot_balance() {
+        // The octahedron's four faces on the side x > 0 have inward normals (-1, +-1, +-1),
+        // 54.7 degrees from -x. With mu = 1/4 every force in their cones (even in the
+        // circumscribed square pyramids, tangential part at most 1/4 * sqrt 2 * 1.001 of the
+        // normal one: 19.5 degrees) has a negative x component, so no four sum to 0.
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/objects/octahedron.off");
+        let octahedron = crate::grasp::faces::load_object(&path).unwrap();
+        let side: Vec<&Face> = octahedron
+            .faces
+            .iter()
+            .filter(|f| f.normal.x().is_negative())
+            .collect();
+        assert_eq!(side.len(), 4);
+        let faces = [side[0], side[1], side[2], side[3]];
+        assert_eq!(tilt(faces, &q(1, 4), 4).unwrap(), Tilt::Impossible);
+        // Two opposite faces squeezed hard hold any small forces: faces x = 0, x = 1,
+        // y = 0, z = 1 of a cube work even at mu = 1/100.
+        let cube = cuboid(1, 1, 1);
+        let faces = [0, 1, 2, 5].map(|i| &cube.faces[i]);
+        assert!(matches!(
+            tilt(faces, &q(1, 100), 4).unwrap(),
+            Tilt::Found { .. }
+        ));
+    }
+
+    #[test]
+    fn the_lp_decides_like_brute_force_on_axis_cones() {
+        // Four cones about +-x, +-y of half-width w (square pyramids, exactly): directions
+        // strictly inside summing to 0 that span R^3 exist for every w > 0 (tilt the x pair
+        // up and the y pair down). Four cones all about +x: never (all x components > 0).
+        let cube = cuboid(1, 1, 1);
+        let side = [0, 1, 2, 3].map(|i| &cube.faces[i]);
+        let pyramids: Vec<Pyramid> = side
+            .iter()
+            .map(|f| inscribed_pyramid(f, &q(1, 10), 4).unwrap())
+            .collect();
+        let d = central_directions(&pyramids).expect("sum-zero directions exist");
+        let sum = d.iter().fold(Vec3::zero(), |acc, v| acc.add(v));
+        assert!(sum.is_zero());
+        let same: Vec<Pyramid> = (0..4).map(|_| pyramids[0].clone()).collect();
+        assert_eq!(central_directions(&same), None);
+        // The central solution of the symmetric case is the normals (rank 2); spanning
+        // moves it out of the plane, inside the pyramids.
+        let spanned = spanning(d, &pyramids).expect("a spanning perturbation");
+        assert!(positively_span([&spanned[0], &spanned[1], &spanned[2], &spanned[3]]).is_ok());
+        assert!(spanned.iter().fold(Vec3::zero(), |a, v| a.add(v)).is_zero());
+    }
+}
