@@ -6,10 +6,12 @@
 
 pub mod check;
 pub mod cli;
+pub mod formats;
 pub mod grasp;
 pub mod linalg;
 pub mod lp;
 pub mod num;
+pub mod oracle;
 pub mod polytope;
 pub mod proof;
 pub mod regions;

@@ -17,14 +17,66 @@ use std::fmt;
 /// The number of vertices of an 8-D box.
 pub const VERTICES: usize = 256;
 
-/// A claimed box: four faces, an optional sign pattern, and per contact `[a-, a+, b-, b+]`
-/// in its face's (a, b) coordinates.
+/// A claimed region: four faces, an optional sign pattern, and per contact four points
+/// (a, b) of its face whose convex hull is the contact's region (an axis-aligned box, or
+/// any rectangle or quadrilateral of the face). The grasps claimed are the product of the
+/// four hulls, the convex hull of its 256 vertices: box vertex k takes corner
+/// `(k >> 2i) & 3` of contact i.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct BoxClaim {
     pub faces: [usize; 4],
     /// `+1` / `-1` per contact, or `None` for "some pattern".
     pub signs: Option<[i8; 4]>,
-    pub bounds: [[Q; 4]; 4],
+    pub corners: [[(Q, Q); 4]; 4],
+}
+
+impl BoxClaim {
+    /// The box with per contact `[a-, a+, b-, b+]`: corners (a-, b-), (a+, b-), (a-, b+),
+    /// (a+, b+), so vertex k takes a_i+ when bit 2i is set and b_i+ when bit 2i+1 is (the
+    /// proof format's numbering).
+    pub fn from_bounds(
+        faces: [usize; 4],
+        signs: Option<[i8; 4]>,
+        bounds: &[[Q; 4]; 4],
+    ) -> Result<BoxClaim, ClaimError> {
+        for (contact, b) in bounds.iter().enumerate() {
+            for (coordinate, lo, hi) in [('a', &b[0], &b[1]), ('b', &b[2], &b[3])] {
+                if lo > hi {
+                    return Err(ClaimError::UnorderedInterval {
+                        contact,
+                        coordinate,
+                    });
+                }
+            }
+        }
+        let corners = bounds.clone().map(|[a0, a1, b0, b1]| {
+            [
+                (a0.clone(), b0.clone()),
+                (a1.clone(), b0.clone()),
+                (a0, b1.clone()),
+                (a1, b1),
+            ]
+        });
+        Ok(BoxClaim {
+            faces,
+            signs,
+            corners,
+        })
+    }
+
+    /// `[a-, a+, b-, b+]` per contact when every contact's corners are those of an
+    /// axis-aligned box in [`BoxClaim::from_bounds`] order (what a region proof holds).
+    pub fn bounds(&self) -> Option<[[Q; 4]; 4]> {
+        let mut bounds: [[Q; 4]; 4] = Default::default();
+        for (i, [c0, c1, c2, c3]) in self.corners.iter().enumerate() {
+            let aligned = c2.0 == c0.0 && c3.0 == c1.0 && c1.1 == c0.1 && c3.1 == c2.1;
+            if !aligned || c0.0 > c1.0 || c0.1 > c2.1 {
+                return None;
+            }
+            bounds[i] = [c0.0.clone(), c1.0.clone(), c0.1.clone(), c2.1.clone()];
+        }
+        Some(bounds)
+    }
 }
 
 /// Why a claim cannot be decided at all (bad input, not a refutation).
@@ -169,7 +221,7 @@ pub fn claim_pyramids(
         .collect()
 }
 
-/// Checks the face indices, interval order and signs of a claim.
+/// Checks the face indices and signs of a claim.
 fn check_claim(object: &Object, claim: &BoxClaim) -> Result<(), ClaimError> {
     for (contact, &face) in claim.faces.iter().enumerate() {
         if face >= object.faces.len() {
@@ -178,15 +230,6 @@ fn check_claim(object: &Object, claim: &BoxClaim) -> Result<(), ClaimError> {
                 face,
                 faces: object.faces.len(),
             });
-        }
-        let b = &claim.bounds[contact];
-        for (coordinate, lo, hi) in [('a', &b[0], &b[1]), ('b', &b[2], &b[3])] {
-            if lo > hi {
-                return Err(ClaimError::UnorderedInterval {
-                    contact,
-                    coordinate,
-                });
-            }
         }
     }
     if let Some(signs) = claim.signs {
@@ -197,16 +240,11 @@ fn check_claim(object: &Object, claim: &BoxClaim) -> Result<(), ClaimError> {
     Ok(())
 }
 
-/// Box vertex `k` (0..256): contact i takes a_i+ when bit 2i of k is set, b_i+ when bit
-/// 2i+1 is set (the proof format's numbering). Face indices must be valid.
+/// Box vertex `k` (0..256): contact i takes corner `(k >> 2i) & 3` (for a box: a_i+ when
+/// bit 2i of k is set, b_i+ when bit 2i+1 is set, the proof format's numbering). Face
+/// indices must be valid.
 pub fn box_vertex(object: &Object, claim: &BoxClaim, k: usize) -> BoxVertex {
-    let ab = |i: usize| {
-        let b = &claim.bounds[i];
-        (
-            b[(k >> (2 * i)) & 1].clone(),
-            b[2 + ((k >> (2 * i + 1)) & 1)].clone(),
-        )
-    };
+    let ab = |i: usize| claim.corners[i][(k >> (2 * i)) & 3].clone();
     let ab = [ab(0), ab(1), ab(2), ab(3)];
     let point = |i: usize| object.faces[claim.faces[i]].point(&ab[i].0, &ab[i].1);
     BoxVertex {
@@ -363,11 +401,8 @@ mod tests {
     fn centred(h: Q) -> BoxClaim {
         let (a, b) = (q(1, 2), q(-1, 6));
         let r = [&a - &h, &a + &h, &b - &h, &b + &h];
-        BoxClaim {
-            faces: [0, 1, 2, 3],
-            signs: Some([1; 4]),
-            bounds: [r.clone(), r.clone(), r.clone(), r],
-        }
+        BoxClaim::from_bounds([0, 1, 2, 3], Some([1; 4]), &[r.clone(), r.clone(), r.clone(), r])
+            .unwrap()
     }
 
     #[test]
@@ -377,10 +412,11 @@ mod tests {
         // Bits (b a) per contact, contact 3 first: 10 01 00 10, so contact 0 (a-, b+),
         // 1 (a-, b-), 2 (a+, b-), 3 (a-, b+).
         let v = box_vertex(&object, &claim, 0b1001_0010);
-        let lo = |i: usize| claim.bounds[i][0].clone();
-        let hi = |i: usize| claim.bounds[i][1].clone();
-        let blo = |i: usize| claim.bounds[i][2].clone();
-        let bhi = |i: usize| claim.bounds[i][3].clone();
+        let bounds = claim.bounds().unwrap();
+        let lo = |i: usize| bounds[i][0].clone();
+        let hi = |i: usize| bounds[i][1].clone();
+        let blo = |i: usize| bounds[i][2].clone();
+        let bhi = |i: usize| bounds[i][3].clone();
         assert_eq!(v.ab[0], (lo(0), bhi(0)));
         assert_eq!(v.ab[1], (lo(1), blo(1)));
         assert_eq!(v.ab[2], (hi(2), blo(2)));
@@ -421,10 +457,10 @@ mod tests {
             decide_box(&object, &claim, &q(1, 4), 4),
             Err(ClaimError::NoSuchFace { contact: 2, .. })
         ));
-        let mut claim = centred(q(1, 100));
-        claim.bounds[1].swap(2, 3);
+        let mut bounds = centred(q(1, 100)).bounds().unwrap();
+        bounds[1].swap(2, 3);
         assert!(matches!(
-            decide_box(&object, &claim, &q(1, 4), 4),
+            BoxClaim::from_bounds([0, 1, 2, 3], None, &bounds),
             Err(ClaimError::UnorderedInterval {
                 contact: 1,
                 coordinate: 'b'
