@@ -246,7 +246,7 @@ fn malformed_claims_exit_2_naming_the_file_and_field() {
         (
             "bad-claim",
             good.replacen("\"force-closure\"", "\"stable\"", 1),
-            "claim: expected",
+            "claim: unknown variant `stable`",
         ),
         (
             "bad-sign",
@@ -256,12 +256,12 @@ fn malformed_claims_exit_2_naming_the_file_and_field() {
         (
             "unknown-field",
             good.replacen("\"claim\"", "\"colour\": \"red\", \"claim\"", 1),
-            "unknown field \"colour\"",
+            "unknown field `colour`",
         ),
         (
             "no-mu",
             good.replacen("\"mu\": \"1/4\",", "", 1),
-            "mu: missing",
+            "missing field `mu`",
         ),
         (
             "zero-mu",
@@ -275,7 +275,7 @@ fn malformed_claims_exit_2_naming_the_file_and_field() {
                 "",
                 1,
             ),
-            "box: expected a list of four rectangles",
+            "box: invalid length 3",
         ),
         (
             "no-object",

@@ -139,14 +139,16 @@ fn fc_bad_input_is_an_error_with_a_clear_message() {
         ("cone-text", format!("{{\"mu\": \"1\", \"cone\": \"four\", \"contacts\": [{{{p}, \"normal\": [1, 0, 0]}}]}}"), "expected an integer"),
         ("malformed", "{\"mu\": \"1/2\", \"contacts\": [".to_string(), "malformed JSON"),
         ("not-object", "[1, 2]".to_string(), "JSON object"),
-        ("no-contacts", "{\"mu\": \"1\"}".to_string(), "missing field \"contacts\""),
+        ("no-contacts", "{\"mu\": \"1\"}".to_string(), "missing field `contacts`"),
         ("empty-contacts", "{\"mu\": \"1\", \"contacts\": []}".to_string(), "empty"),
         ("no-mu", format!("{{\"contacts\": [{{{p}, \"normal\": [1, 0, 0]}}]}}"), "needs \"mu\""),
-        ("zero-normal", format!("{{\"mu\": \"1\", \"contacts\": [{{{p}, \"normal\": [0, 0, 0]}}]}}"), "contact 0: normal"),
-        ("short-point", "{\"mu\": \"1\", \"contacts\": [{\"point\": [\"0\"], \"normal\": [1, 0, 0]}]}".to_string(), "expected 3 numbers"),
+        ("zero-normal", format!("{{\"mu\": \"1\", \"contacts\": [{{{p}, \"normal\": [0, 0, 0]}}]}}"), "contacts[0].normal: the zero vector"),
+        ("short-point", "{\"mu\": \"1\", \"contacts\": [{\"point\": [\"0\"], \"normal\": [1, 0, 0]}]}".to_string(), "contacts[0].point: invalid length 1"),
         ("both", format!("{{\"mu\": \"1\", \"contacts\": [{{{p}, \"normal\": [1, 0, 0], \"edges\": [[1, 0, 0]]}}]}}"), "exactly one"),
         ("zero-edge", format!("{{\"contacts\": [{{{p}, \"edges\": [[0, 0, 0]]}}]}}"), "zero vector"),
-        ("unknown-field", format!("{{\"mu\": \"1\", \"contacts\": [{{{p}, \"normal\": [1, 0, 0], \"force\": 1}}]}}"), "unknown field \"force\""),
+        ("unknown-field", format!("{{\"mu\": \"1\", \"contacts\": [{{{p}, \"normal\": [1, 0, 0], \"force\": 1}}]}}"), "contacts[0].force: unknown field `force`"),
+        // Accepted before the contact file was a typed record (issue 12, item 15).
+        ("top-level-unknown", format!("{{\"mu\": \"1\", \"colour\": 1, \"contacts\": [{{{p}, \"normal\": [1, 0, 0]}}]}}"), "unknown field `colour`"),
         ("face-no-object", "{\"mu\": \"1\", \"contacts\": [{\"face\": 0, \"a\": \"0\", \"b\": \"0\"}]}".to_string(), "needs \"object\""),
         ("face-out-of-range", format!("{{\"mu\": \"1\", \"object\": {obj:?}, \"contacts\": [{{\"face\": 9, \"a\": \"0\", \"b\": \"0\"}}]}}"), "face 9 does not exist"),
         ("face-outside", format!("{{\"mu\": \"1\", \"object\": {obj:?}, \"contacts\": [{{\"face\": 0, \"a\": \"100\", \"b\": \"100\"}}]}}"), "outside face 0"),
@@ -225,16 +227,16 @@ fn oracle_bad_input_is_an_error() {
         (
             "unknown-claim",
             CLAIMS.replace("CLAIM", "stable"),
-            "grasp 1 (antipodal): claim \"stable\"",
+            "grasps[1].claim: claim \"stable\"",
         ),
         (
             "bad-mu",
             CLAIMS
                 .replace("CLAIM", "none")
                 .replace("\"1/10\"", "\"-1\""),
-            "grasp 2 (one face): mu is -1",
+            "grasps[2].mu: mu is -1",
         ),
-        ("no-grasps", "{\"mu\": \"1\"}".to_string(), "\"grasps\""),
+        ("no-grasps", "{\"mu\": \"1\"}".to_string(), "missing field `grasps`"),
         ("malformed", "{".to_string(), "malformed JSON"),
     ];
     for (name, text, message) in cases {

@@ -16,7 +16,7 @@ use std::path::Path;
 
 /// A claims file as written.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields, expecting = "a JSON object with \"grasps\"")]
+#[serde(deny_unknown_fields, remote = "Self")]
 pub struct ClaimsFileRecord {
     #[serde(default)]
     pub tool: Option<String>,
@@ -29,9 +29,11 @@ pub struct ClaimsFileRecord {
     pub grasps: Vec<GraspClaimRecord>,
 }
 
+json_object!(ClaimsFileRecord, "a JSON object with \"grasps\"");
+
 /// One claimed grasp as written.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields, expecting = "a grasp object")]
+#[serde(deny_unknown_fields, remote = "Self")]
 pub struct GraspClaimRecord {
     #[serde(default)]
     pub name: Option<String>,
@@ -47,6 +49,8 @@ pub struct GraspClaimRecord {
     pub object: Option<String>,
     pub contacts: Vec<ContactRecord>,
 }
+
+json_object!(GraspClaimRecord, "a grasp (a JSON object)");
 
 /// The float quality a tool reported: shown, never used in a decision.
 #[derive(Clone, Copy, Debug, PartialEq)]

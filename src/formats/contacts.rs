@@ -15,7 +15,7 @@ use std::path::Path;
 
 /// A contact file as written.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields, expecting = "a JSON object with \"contacts\"")]
+#[serde(deny_unknown_fields, remote = "Self")]
 pub struct ContactFileRecord {
     #[serde(default)]
     pub mu: Option<Exact>,
@@ -26,9 +26,11 @@ pub struct ContactFileRecord {
     pub contacts: Vec<ContactRecord>,
 }
 
+json_object!(ContactFileRecord, "a JSON object with \"contacts\"");
+
 /// One contact as written: `point` + `normal`, `face` + `a` + `b`, or `point` + `edges`.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields, expecting = "a contact object")]
+#[serde(deny_unknown_fields, remote = "Self")]
 pub struct ContactRecord {
     #[serde(default)]
     pub point: Option<[Exact; 3]>,
@@ -43,6 +45,8 @@ pub struct ContactRecord {
     #[serde(default)]
     pub b: Option<Exact>,
 }
+
+json_object!(ContactRecord, "a contact (a JSON object)");
 
 /// A contact, exact: what a contact record (or a caller of the library) specifies.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -330,6 +334,16 @@ mod tests {
         ))
         .unwrap_err();
         assert!(e.message.starts_with("unknown field `colour`"), "{e}");
+    }
+
+    #[test]
+    fn a_list_is_not_a_record() {
+        // serde's derive would read the list as the fields in order (point, normal).
+        let e = parse("{\"mu\": \"1\", \"contacts\": [[[0, 0, 0], [1, 0, 0]]]}").unwrap_err();
+        assert_eq!(e.place, "contacts[0]");
+        assert!(e.message.starts_with("invalid type: sequence"), "{e}");
+        let e = parse("[\"1\", 4, null, []]").unwrap_err();
+        assert!(e.message.contains("expected a JSON object"), "{e}");
     }
 
     #[test]

@@ -9,6 +9,32 @@
 //! Errors name the file and the place in it as a JSON path (`grasps[3].contacts[1].point[2]`),
 //! with the line and column when the input was text.
 
+/// `impl Deserialize` for a record whose derived deserializer is `#[serde(remote = "Self")]`,
+/// accepting a JSON object only (serde's derive also takes a list of the fields in order,
+/// which would read `[[0, 0, 0], [1, 0, 0]]` as a contact).
+macro_rules! json_object {
+    ($record:ident, $what:literal) => {
+        impl<'de> serde::Deserialize<'de> for $record {
+            fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<$record, D::Error> {
+                struct Fields;
+                impl<'de> serde::de::Visitor<'de> for Fields {
+                    type Value = $record;
+                    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                        f.write_str($what)
+                    }
+                    fn visit_map<A: serde::de::MapAccess<'de>>(
+                        self,
+                        map: A,
+                    ) -> Result<$record, A::Error> {
+                        $record::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+                    }
+                }
+                d.deserialize_map(Fields)
+            }
+        }
+    };
+}
+
 pub mod claims;
 pub mod contacts;
 pub mod exact;

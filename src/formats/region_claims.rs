@@ -24,10 +24,7 @@ use std::path::{Path, PathBuf};
 
 /// A region claims file as written.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "a JSON object with \"object\", \"mu\", \"m\" and \"regions\""
-)]
+#[serde(deny_unknown_fields, remote = "Self")]
 pub struct RegionClaimsFileRecord {
     #[serde(default)]
     pub tool: Option<String>,
@@ -37,9 +34,11 @@ pub struct RegionClaimsFileRecord {
     pub regions: Vec<RegionClaimRecord>,
 }
 
+json_object!(RegionClaimsFileRecord, "a JSON object with \"object\", \"mu\", \"m\" and \"regions\"");
+
 /// One claimed region as written.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields, expecting = "a region object")]
+#[serde(deny_unknown_fields, remote = "Self")]
 pub struct RegionClaimRecord {
     #[serde(default)]
     pub name: Option<String>,
@@ -57,18 +56,22 @@ pub struct RegionClaimRecord {
     pub rectangles: Option<[ObjectRectangle; 4]>,
 }
 
+json_object!(RegionClaimRecord, "a region (a JSON object)");
+
 /// `{"a": [a-, a+], "b": [b-, b+]}`.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, remote = "Self")]
 pub struct AbBox {
     pub a: [Exact; 2],
     pub b: [Exact; 2],
 }
 
+json_object!(AbBox, "a box {\"a\": [lo, hi], \"b\": [lo, hi]}");
+
 /// A rectangle in object coordinates: its face (exactly one of `polygon`, `face_point`,
 /// `face`) and its corners (`corner` and `edges`, or `corners`).
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, remote = "Self")]
 pub struct ObjectRectangle {
     /// The index of a polygon of the input mesh (in file order, from 0).
     #[serde(default)]
@@ -88,6 +91,8 @@ pub struct ObjectRectangle {
     #[serde(default)]
     pub corners: Option<[[Exact; 3]; 4]>,
 }
+
+json_object!(ObjectRectangle, "a rectangle (a JSON object)");
 
 /// What a region claims.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
