@@ -236,7 +236,11 @@ fn oracle_bad_input_is_an_error() {
                 .replace("\"1/10\"", "\"-1\""),
             "grasps[2].mu: mu is -1",
         ),
-        ("no-grasps", "{\"mu\": \"1\"}".to_string(), "missing field `grasps`"),
+        (
+            "no-grasps",
+            "{\"mu\": \"1\"}".to_string(),
+            "missing field `grasps`",
+        ),
         ("malformed", "{".to_string(), "malformed JSON"),
     ];
     for (name, text, message) in cases {

@@ -141,4 +141,3 @@ fn describe_cones(v: ConeVerdict) -> &'static str {
         }
     }
 }
-

@@ -52,11 +52,7 @@ pub fn run(args: OracleArgs) -> CliResult {
 
 fn print_text(judged: &[Judged], disagreements: usize) {
     for j in judged {
-        let mark = if j.agrees() {
-            "agree"
-        } else {
-            "DISAGREE"
-        };
+        let mark = if j.agrees() { "agree" } else { "DISAGREE" };
         let quality = j
             .quality
             .map_or_else(String::new, |q| format!(" (quality {q:e})"));

@@ -8,8 +8,8 @@ use super::{CliResult, Outcome};
 use crate::formats::region_claims::{read_region_claims_file, RegionClaimsFile};
 use crate::grasp::coulomb::ConeVerdict;
 use crate::oracle::regions::{
-    count, equilibrium_line, force_closure_line, judge_all, report_json, vertices_checked,
-    Judged, Status,
+    count, equilibrium_line, force_closure_line, judge_all, report_json, vertices_checked, Judged,
+    Status,
 };
 use crate::proof::writer::write_proof;
 use crate::proof::Proof;

@@ -231,8 +231,8 @@ fn build_contact(
             Ok((Contact::new(point.clone(), edges), Some(cone)))
         }
         ContactSpec::Face { face, a, b } => {
-            let object = object
-                .ok_or_else(|| FormatError::new("a face contact needs \"object\""))?;
+            let object =
+                object.ok_or_else(|| FormatError::new("a face contact needs \"object\""))?;
             face_contact(object, *face, a, b, friction)
         }
         ContactSpec::Edges { point, edges } => {
@@ -300,8 +300,8 @@ fn normal_pyramid(normal: &Vec3, mu: &Q, m: usize) -> Result<Vec<Vec3>, FormatEr
     let mut e = Vec3::zero();
     e.0[axis] = Q::one();
     let t1 = normal.cross(&e);
-    let pyramid = inscribed_pyramid_about(normal, &t1, mu, m)
-        .map_err(|e| FormatError::new(e.to_string()))?;
+    let pyramid =
+        inscribed_pyramid_about(normal, &t1, mu, m).map_err(|e| FormatError::new(e.to_string()))?;
     Ok(pyramid.edges)
 }
 

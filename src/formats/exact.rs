@@ -136,7 +136,11 @@ mod tests {
         assert!(count("2").unwrap_err().contains("between 3 and 64"));
         assert!(count("65").unwrap_err().contains("between 3 and 64"));
         assert!(count("-4").unwrap_err().contains("between 3 and 64"));
-        assert!(count("\"four\"").unwrap_err().contains("an integer from 3 to 64"));
-        assert!(count("4.0").unwrap_err().contains("an integer from 3 to 64"));
+        assert!(count("\"four\"")
+            .unwrap_err()
+            .contains("an integer from 3 to 64"));
+        assert!(count("4.0")
+            .unwrap_err()
+            .contains("an integer from 3 to 64"));
     }
 }

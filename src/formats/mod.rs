@@ -178,7 +178,9 @@ mod tests {
         assert_eq!(e.place, "contacts[2].normal");
         let e = FormatError::at("[1]", "bad").within("point");
         assert_eq!(e.place, "point[1]");
-        let e = FormatError::new("bad").within("mu").in_file(Path::new("f.json"));
+        let e = FormatError::new("bad")
+            .within("mu")
+            .in_file(Path::new("f.json"));
         assert_eq!(e.to_string(), "f.json: mu: bad");
     }
 

@@ -34,7 +34,10 @@ pub struct RegionClaimsFileRecord {
     pub regions: Vec<RegionClaimRecord>,
 }
 
-json_object!(RegionClaimsFileRecord, "a JSON object with \"object\", \"mu\", \"m\" and \"regions\"");
+json_object!(
+    RegionClaimsFileRecord,
+    "a JSON object with \"object\", \"mu\", \"m\" and \"regions\""
+);
 
 /// One claimed region as written.
 #[derive(Clone, Debug, Deserialize)]
@@ -235,9 +238,7 @@ pub fn region_claims_of_record(
         .regions
         .iter()
         .enumerate()
-        .map(|(i, r)| {
-            named_claim(&object, r, i).map_err(|e| e.within(&format!("regions[{i}]")))
-        })
+        .map(|(i, r)| named_claim(&object, r, i).map_err(|e| e.within(&format!("regions[{i}]"))))
         .collect::<Result<Vec<_>, _>>()?;
     Ok(RegionClaimsFile {
         object,
@@ -309,7 +310,9 @@ fn object_claim(
     for (i, rect) in rectangles.iter().enumerate() {
         let place = format!("rectangles[{i}]");
         let points = rect.corner_points().map_err(|e| e.within(&place))?;
-        let f = rect.face_of(object, &points).map_err(|e| e.within(&place))?;
+        let f = rect
+            .face_of(object, &points)
+            .map_err(|e| e.within(&place))?;
         let face = &object.faces[f];
         if points.iter().any(|p| !face.plane_contains(p)) {
             projected.push(i);
@@ -352,7 +355,12 @@ impl ObjectRectangle {
             match (self.polygon, &self.face_point, self.face) {
                 (Some(p), None, None) => {
                     let faces = (0..object.faces.len())
-                        .filter(|&f| object.faces[f].source_polygons.iter().any(|&s| s as u64 == p))
+                        .filter(|&f| {
+                            object.faces[f]
+                                .source_polygons
+                                .iter()
+                                .any(|&s| s as u64 == p)
+                        })
                         .collect();
                     (faces, format!("polygon {p}"))
                 }
@@ -384,7 +392,9 @@ impl ObjectRectangle {
                 }
             };
         match candidates.as_slice() {
-            [] => Err(FormatError::new(format!("no face of the object has {what}"))),
+            [] => Err(FormatError::new(format!(
+                "no face of the object has {what}"
+            ))),
             [f] => Ok(*f),
             several => several
                 .iter()
@@ -423,8 +433,13 @@ mod tests {
     fn sign_patterns_in_every_form() {
         assert_eq!(signs("null").unwrap(), Signs(None));
         assert_eq!(signs("\"+-++\"").unwrap(), Signs(Some([1, -1, 1, 1])));
-        assert_eq!(signs("[1, -1, 1, -1]").unwrap(), Signs(Some([1, -1, 1, -1])));
-        assert!(signs("[1, 0, 1, 1]").unwrap_err().starts_with("[1]: expected 1 or -1"));
+        assert_eq!(
+            signs("[1, -1, 1, -1]").unwrap(),
+            Signs(Some([1, -1, 1, -1]))
+        );
+        assert!(signs("[1, 0, 1, 1]")
+            .unwrap_err()
+            .starts_with("[1]: expected 1 or -1"));
         assert!(signs("\"++\"").is_err());
         assert!(signs("[1, 1, 1]").is_err());
         assert!(signs("[1, 1, 1, 1, 1]").is_err());

@@ -54,7 +54,11 @@ pub fn judge(claims: &[GraspClaim]) -> Result<Vec<Judged>, FormatError> {
                 claimed: c.claimed,
                 quality: c.quality,
                 exact: certificate.verdict(),
-                cones: c.grasp.cones.as_ref().map(|k| cone_verdict(&certificate, k)),
+                cones: c
+                    .grasp
+                    .cones
+                    .as_ref()
+                    .map(|k| cone_verdict(&certificate, k)),
             })
         })
         .collect()

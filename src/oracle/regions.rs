@@ -44,7 +44,11 @@ pub struct Counterexample {
 
 /// What the exact certificate at a counterexample vertex shows for the true Coulomb cones of
 /// mu (the verdicts are for the inscribed pyramids, which lie strictly inside them).
-fn cone_conclusion(file: &RegionClaimsFile, claim: &BoxClaim, vertex: usize) -> Option<ConeVerdict> {
+fn cone_conclusion(
+    file: &RegionClaimsFile,
+    claim: &BoxClaim,
+    vertex: usize,
+) -> Option<ConeVerdict> {
     let pyramids = claim_pyramids(&file.object, claim, &file.mu, file.m).ok()?;
     let v = box_vertex(&file.object, claim, vertex);
     let certificate = verdict::decide_grasp(&vertex_grasp(&v, &pyramids)).ok()?;

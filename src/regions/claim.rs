@@ -401,8 +401,12 @@ mod tests {
     fn centred(h: Q) -> BoxClaim {
         let (a, b) = (q(1, 2), q(-1, 6));
         let r = [&a - &h, &a + &h, &b - &h, &b + &h];
-        BoxClaim::from_bounds([0, 1, 2, 3], Some([1; 4]), &[r.clone(), r.clone(), r.clone(), r])
-            .unwrap()
+        BoxClaim::from_bounds(
+            [0, 1, 2, 3],
+            Some([1; 4]),
+            &[r.clone(), r.clone(), r.clone(), r],
+        )
+        .unwrap()
     }
 
     #[test]
