@@ -9,6 +9,7 @@ use crate::regions::driver::{run_quadruples, thread_pool, RunOutput, RunSettings
 use crate::regions::float_pipeline::plan_quadruple_float;
 use crate::regions::float_plan::DEFAULT_TOLERANCE;
 use crate::regions::output::{finish, print_result, ObjectFile};
+use crate::regions::ranking::PlanResult;
 use crate::regions::pipeline::{plan_quadruple, PlanOptions};
 use crate::regions::quadruples::{quadruples, Shard};
 use crate::regions::solve::Hint;
@@ -122,6 +123,14 @@ fn parse_q(name: &str, text: &str) -> Result<Q, CliError> {
 }
 
 pub fn run(args: PlanArgs) -> CliResult {
+    let result = plan(&args)?;
+    print_result(&result, args.json);
+    Ok(Outcome::Success)
+}
+
+/// Plans as `certify-grasp plan` does (records and proofs written with `--out`) and returns
+/// the result instead of printing it: the entry point of library callers (Python `plan`).
+pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
     let mu = parse_q("mu", &args.mu)?;
     if !mu.is_positive() {
         return Err(format!("--mu must be positive, not {mu}").into());
@@ -218,8 +227,7 @@ pub fn run(args: PlanArgs) -> CliResult {
             args.out.as_deref(),
         )
     })?;
-    print_result(&result, args.json);
-    Ok(Outcome::Success)
+    Ok(result)
 }
 
 /// The paper's Table 3 for this run: per planned sign pattern, rows of P_s, facets of Q_s,
