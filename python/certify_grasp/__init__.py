@@ -1,0 +1,148 @@
+"""certify_grasp: exact, certified grasp verdicts for float grasp planners.
+
+The exact oracle of certify-grasp (Ponce et al., IJRR 1997) as Python functions, over the
+same Rust library as the ``certify-grasp`` command line:
+
+- ``verdict``: the exact force-closure verdict of one grasp, with its certificate;
+- ``decide``: the oracle over a claims file (grasps, or regions), as ``certify-grasp oracle``;
+- ``plan``: planned, proved regions of an object, as ``certify-grasp plan``;
+- ``check``: the independent proof checker, as ``certify-grasp check``.
+
+Numbers are exact. A Python ``float`` (or numpy float64) is read as the dyadic rational it
+is (every finite double is one), never rounded again; ``int``, ``fractions.Fraction`` and
+strings such as ``"1/3"``, ``"0.1"`` (one tenth, exactly) or ``"1e-3"`` are accepted too.
+NaN and infinities are refused. Exact results are ``fractions.Fraction``.
+
+Errors are ``CertifyGraspError`` (a ``ValueError``) with the command line's message.
+"""
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any, Dict, List, Optional
+
+from . import _native
+from ._native import CertifyGraspError
+
+__all__ = [
+    "CertifyGraspError",
+    "GraspVerdict",
+    "ProofCheck",
+    "check",
+    "decide",
+    "plan",
+    "verdict",
+]
+
+
+@dataclass(frozen=True)
+class GraspVerdict:
+    """The exact verdict of a grasp and its certificate.
+
+    ``verdict`` is ``"force-closure"``, ``"marginal"`` or ``"none"`` for the primitive
+    directions used (the inscribed pyramids of ``mu`` for normals); ``cones`` says what the
+    certificate proves for the true Coulomb cones (``"force-closure"``,
+    ``"not-force-closure"``, ``"none"`` or ``"undecided"``; ``None`` for explicit
+    directions). ``certificate`` is a dict as ``certify-grasp fc --certificate`` writes it,
+    numbers as ``Fraction``: ``basis`` and positive ``multipliers`` (force closure),
+    ``equilibrium`` and ``separating`` (marginal), or ``separating`` (none).
+    """
+
+    verdict: str
+    cones: Optional[str]
+    contacts: int
+    wrenches: int
+    rank: int
+    certificate: Dict[str, Any]
+
+
+@dataclass(frozen=True)
+class ProofCheck:
+    """The checker's answer: ``verified`` with the ``claims`` it verified, or not, with the
+    ``reason`` (the first failure)."""
+
+    verified: bool
+    claims: List[str]
+    reason: Optional[str]
+
+
+def verdict(points, normals=None, directions=None, mu=None, m=4) -> GraspVerdict:
+    """The exact force-closure verdict of a grasp of hard-finger contacts.
+
+    ``points``: n contact points, shape (n, 3) (a numpy array or nested sequences).
+    Give exactly one of:
+
+    - ``normals``: n inward normals (any non-zero length); each contact's forces are the
+      rational ``m``-sided pyramid inscribed in the Coulomb cone of ``mu`` (strictly inside
+      it), as for a ``normal`` contact of a contact file;
+    - ``directions``: per contact, its primitive force directions (a (k, 3) array each, or an
+      (n, k, 3) array), used as given (for instance a float tool's own pyramid edges).
+
+    Every finite float64 is read exactly as the dyadic rational it is; ints, Fractions and
+    strings such as ``"1/3"`` are accepted. ``mu`` > 0 is needed with ``normals``; ``m`` is
+    3 to 64.
+    """
+    return GraspVerdict(**_native.verdict(points, normals, directions, mu, m))
+
+
+def decide(claims, base=None) -> Dict[str, Any]:
+    """The exact oracle over claims, as ``certify-grasp oracle --json`` (and ``--regions``).
+
+    ``claims`` is the path of a claims file, or a dict shaped like one (docs/FORMATS.md):
+    with ``"grasps"``, claims about single grasps; with ``"regions"``, claims about regions
+    (boxes in our face coordinates, or rectangles in object coordinates on faces named by
+    the mesh's polygon index or a point). In a dict, floats are read exactly, and relative
+    object paths start from ``base`` (default: the current directory; for a file, the
+    file's directory).
+
+    Returns the report as a dict, exact numbers as ``Fraction``. For grasps: ``grasps``
+    (per grasp ``name``, ``claimed``, ``exact``, ``cones``, ``agree``,
+    ``refuted_for_cones``), ``confusion`` (``confusion[claimed][exact]``),
+    ``disagreements``, ``refuted_for_cones``. For regions: ``regions`` with ``status``
+    (``VERIFIED``, ``REFUTED``, ``UNDECIDED``) and the counterexample vertex.
+    """
+    return _native.decide(claims, None if base is None else str(base))
+
+
+def _argument(value) -> str:
+    if isinstance(value, float):
+        # The exact value of the double, as the command line reads p/q.
+        value = Fraction(value)
+    return str(value)
+
+
+def plan(object_path, mu, m, top=None, out=None, **options) -> Dict[str, Any]:
+    """Plans and proves grasps of a polyhedron, as ``certify-grasp plan``.
+
+    ``object_path``: an OFF, OBJ or STL file; ``mu``: the friction coefficient (exact:
+    ``"1/4"``, ``Fraction(1, 4)`` or a float, read exactly); ``m``: the pyramid's sides;
+    ``top``: keep the best ``top`` regions; ``out``: a directory for the records and one
+    proof file per region (``certify-grasp check`` or ``check`` verifies them). Every other
+    option of ``certify-grasp plan --help`` is a keyword: ``method="fm"``,
+    ``shrink_cone=True``, ``threads=1`` (``--shrink-cone``, ``--threads 1``).
+
+    Returns the plan's result (``result.json``) as a dict, exact numbers as ``Fraction``:
+    ``manifest``, ``complete``, ``summary`` and ``regions``, best first.
+    """
+    args = [str(object_path), "--mu", _argument(mu), "--cone", str(m), "--quiet"]
+    if top is not None:
+        args += ["--top", str(top)]
+    if out is not None:
+        args += ["--out", str(out)]
+    for key, value in options.items():
+        flag = "--" + key.replace("_", "-")
+        if value is True:
+            args.append(flag)
+        elif value is not None and value is not False:
+            args += [flag, _argument(value)]
+    return _native.plan(args)
+
+
+def check(proof_path, object=None) -> ProofCheck:
+    """Verifies a proof file independently of the planner, as ``certify-grasp check``.
+
+    ``object`` reads that object file instead of the one the proof names (its hash is still
+    checked). A proof that is wrong, truncated or not a proof is not verified (``reason``
+    says why); a file that cannot be read at all raises ``CertifyGraspError``.
+    """
+    result = _native.check(str(proof_path), None if object is None else str(object))
+    return ProofCheck(**result)
