@@ -1,0 +1,92 @@
+"""plan() and check(): the tetrahedron's five regions (the paper's figure 11) with proofs the
+checker verifies, the same result as `certify-grasp plan --json`, a tampered proof
+rejected, and errors as CertifyGraspError."""
+
+import json
+import subprocess
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+
+import certify_grasp as cg
+from test_cli_agreement import as_cli_json
+
+REPO = Path(__file__).resolve().parents[2]
+TETRAHEDRON = REPO / "corpus" / "objects" / "tetrahedron.off"
+
+
+@pytest.fixture(scope="module")
+def planned(tmp_path_factory):
+    out = tmp_path_factory.mktemp("plan")
+    return out, cg.plan(TETRAHEDRON, mu=Fraction(1, 4), m=4, out=out, threads=1)
+
+
+def test_the_tetrahedron_has_the_papers_five_regions(planned):
+    _, result = planned
+    assert result["complete"] is True
+    assert result["summary"]["regions"] == 5
+    signs = sorted(tuple(r["signs"]) for r in result["regions"])
+    # Figure 11: all internal cones, and each one-external-cone pattern.
+    assert signs == sorted([(1, 1, 1, 1), (-1, 1, 1, 1), (1, -1, 1, 1), (1, 1, -1, 1), (1, 1, 1, -1)])
+    best = result["regions"][0]
+    assert best["rank"] == 1 and isinstance(best["u"], Fraction) and best["u"] > 0
+    assert all(isinstance(x, Fraction) for x in best["grasp"])
+    assert isinstance(result["manifest"]["mu"], Fraction) and result["manifest"]["mu"] == Fraction(1, 4)
+    assert isinstance(result["manifest"]["object_sha256"], str)
+
+
+def test_every_planned_proof_is_verified(planned):
+    out, result = planned
+    for region in result["regions"]:
+        checked = cg.check(out / region["proof"])
+        assert checked.verified, checked.reason
+        assert checked.claims
+
+
+def test_plan_returns_what_the_command_line_prints(planned, cli):
+    _, result = planned
+    text = subprocess.run(
+        [cli, "plan", str(TETRAHEDRON), "--mu", "1/4", "--cone", "4", "--json", "--quiet", "--threads", "1"],
+        capture_output=True, text=True, timeout=600, check=True,
+    ).stdout
+    expected = json.loads(text)
+    got = as_cli_json(result)
+    # Without --out the command line writes no proofs; the rest is the same.
+    for region in got["regions"]:
+        region.pop("proof", None)
+        region.pop("claim", None)
+    assert got == expected
+
+
+def test_a_tampered_proof_is_rejected_with_the_reason(planned, tmp_path):
+    out, result = planned
+    proof = json.loads((out / result["regions"][0]["proof"]).read_text())
+    # A larger mu keeps the claim true (the pyramids stay inside the wider cones); a
+    # smaller one does not: mu = 1/100 is below the pyramids' half-angle.
+    proof["mu"] = "1/100"
+    tampered = tmp_path / "tampered.json"
+    tampered.write_text(json.dumps(proof))
+    checked = cg.check(tampered, object=TETRAHEDRON)
+    assert not checked.verified
+    assert "cone" in checked.reason, checked.reason
+
+
+def test_errors_are_certify_grasp_errors_with_the_command_lines_messages(tmp_path):
+    with pytest.raises(cg.CertifyGraspError, match="--mu must be positive"):
+        cg.plan(TETRAHEDRON, mu=0, m=4)
+    with pytest.raises(cg.CertifyGraspError, match="unexpected argument"):
+        cg.plan(TETRAHEDRON, mu="1/4", m=4, no_such_option=1)
+    with pytest.raises(cg.CertifyGraspError, match="missing.off"):
+        cg.plan(tmp_path / "missing.off", mu="1/4", m=4)
+    with pytest.raises(cg.CertifyGraspError, match="cannot read"):
+        cg.check(tmp_path / "missing.proof.json")
+    not_json = tmp_path / "not.json"
+    not_json.write_text("{")
+    assert not cg.check(not_json).verified
+    with pytest.raises(cg.CertifyGraspError, match="expected a dict or the path"):
+        cg.decide(42)
+    with pytest.raises(cg.CertifyGraspError, match="missing field `grasps`"):
+        cg.decide({"mu": "1"})
+    with pytest.raises(cg.CertifyGraspError, match=r"grasps\[0\].contacts\[0\].point\[1\]: NaN"):
+        cg.decide({"mu": 0.5, "grasps": [{"claim": "none", "contacts": [{"point": [0, float("nan"), 0], "normal": [1, 0, 0]}]}]})
