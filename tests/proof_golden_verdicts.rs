@@ -16,7 +16,7 @@
 //!   0) has h . w > 0 for every wrench: no equilibrium.
 
 use certify_grasp::check::{check_file, sha256_hex};
-use certify_grasp::cli::fc::grasp_from_value;
+use certify_grasp::formats::contacts::read_contact_file;
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::grasp::verdict::decide_grasp;
 use certify_grasp::proof::types::{
@@ -37,7 +37,7 @@ fn build(name: &str) -> Proof {
     let value: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
     let base = file.parent().unwrap();
-    let parsed = grasp_from_value(&value, base).unwrap();
+    let parsed = read_contact_file(&file).unwrap();
     let certificate = decide_grasp(&parsed.grasp).unwrap();
     let object = value["object"].as_str().map(|relative| {
         let path = base.join(relative);
