@@ -9,9 +9,9 @@ use crate::regions::driver::{run_quadruples, thread_pool, RunOutput, RunSettings
 use crate::regions::float_pipeline::plan_quadruple_float;
 use crate::regions::float_plan::DEFAULT_TOLERANCE;
 use crate::regions::output::{finish, print_result, ObjectFile};
-use crate::regions::ranking::PlanResult;
 use crate::regions::pipeline::{plan_quadruple, PlanOptions};
 use crate::regions::quadruples::{quadruples, Shard};
+use crate::regions::ranking::PlanResult;
 use crate::regions::solve::Hint;
 use crate::regions::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
 use clap::{Args, ValueEnum};

@@ -1,4 +1,7 @@
-//! Deciding exactly, box vertex by box vertex, a region that a (float) planner claims: the
+//! Deciding exactly, box vertex by box vertex, a region that a (float) planner claims (a box
+//! in the faces' (a, b) coordinates, or per contact any quadrilateral of its face, such as a
+//! rectangle turned against our frame: the region is the convex hull of the four corners,
+//! and the product of the hulls is the hull of its 256 corner combinations): the
 //! exact force-closure verdict at each of the 256 vertices, and whether the box is a region of
 //! concurrent equilibrium grasps (a focus point in the signed pyramids at every vertex for one
 //! sign pattern, and P3: by convexity of P_s, SPEC section 4, the whole box is then in
@@ -476,6 +479,44 @@ mod tests {
             decide_box(&object, &claim, &q(1, 4), 4),
             Err(ClaimError::BadSign { contact: 1 })
         ));
+    }
+
+    #[test]
+    fn a_diamond_inside_a_certified_box_is_certified_and_is_no_box() {
+        let object = tetrahedron();
+        let h = q(1, 100);
+        let boxed = centred(h.clone());
+        let certified = decide_box(&object, &boxed, &q(1, 4), 4).unwrap();
+        assert_eq!(
+            certified.concurrency,
+            Concurrency::Certified { signs: [1; 4] }
+        );
+        // Corners at the box's side midpoints: a square turned by 45 degrees in (a, b).
+        let (a, b) = (q(1, 2), q(-1, 6));
+        let diamond = [
+            (&a - &h, b.clone()),
+            (a.clone(), &b - &h),
+            (a.clone(), &b + &h),
+            (&a + &h, b.clone()),
+        ];
+        let claim = BoxClaim {
+            faces: [0, 1, 2, 3],
+            signs: Some([1; 4]),
+            corners: [diamond.clone(), diamond.clone(), diamond.clone(), diamond],
+        };
+        assert_eq!(claim.bounds(), None);
+        assert_eq!(
+            boxed.bounds().map(|b| b[0].clone()),
+            Some([&a - &h, &a + &h, &b - &h, &b + &h])
+        );
+        // Vertex 0b01 of contact 0 is corner 1, (a, b - h).
+        assert_eq!(box_vertex(&object, &claim, 1).ab[0], (a.clone(), &b - &h));
+        let decision = decide_box(&object, &claim, &q(1, 4), 4).unwrap();
+        assert_eq!(
+            decision.concurrency,
+            Concurrency::Certified { signs: [1; 4] }
+        );
+        assert!(decision.force_closure_at_every_vertex());
     }
 
     #[test]
