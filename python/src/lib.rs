@@ -108,10 +108,7 @@ fn numpy_scalar<'py>(obj: &Bound<'py, PyAny>) -> Result<Option<Bound<'py, PyAny>
         return Ok(None);
     };
     if obj.hasattr("shape").unwrap_or(false) && obj.hasattr("tolist").unwrap_or(false) {
-        let ndim: usize = obj
-            .getattr("ndim")
-            .and_then(|n| n.extract())
-            .unwrap_or(1);
+        let ndim: usize = obj.getattr("ndim").and_then(|n| n.extract()).unwrap_or(1);
         if ndim > 0 {
             return Ok(None);
         }
@@ -316,7 +313,9 @@ fn to_json(obj: &Bound<'_, PyAny>, place: &str) -> Result<Value, String> {
         return Ok(Value::String(n.to_string()));
     }
     if let Ok(s) = obj.cast::<PyString>() {
-        return Ok(Value::String(s.extract().map_err(|e: PyErr| at(e.to_string()))?));
+        return Ok(Value::String(
+            s.extract().map_err(|e: PyErr| at(e.to_string()))?,
+        ));
     }
     if let Ok(d) = obj.cast::<PyDict>() {
         let mut map = Map::new();
@@ -336,7 +335,11 @@ fn to_json(obj: &Bound<'_, PyAny>, place: &str) -> Result<Value, String> {
     let is_sequence = obj.cast::<PyList>().is_ok()
         || obj.cast::<PyTuple>().is_ok()
         || (obj.hasattr("dtype").unwrap_or(false)
-            && obj.getattr("ndim").and_then(|n| n.extract::<usize>()).unwrap_or(0) > 0);
+            && obj
+                .getattr("ndim")
+                .and_then(|n| n.extract::<usize>())
+                .unwrap_or(0)
+                > 0);
     if is_sequence {
         let list = items(obj).map_err(at)?;
         return list
@@ -349,9 +352,7 @@ fn to_json(obj: &Bound<'_, PyAny>, place: &str) -> Result<Value, String> {
     if let Ok(path) = obj.call_method0("__fspath__") {
         return to_json(&path, place);
     }
-    exact(obj)
-        .map(|q| Value::String(q.to_string()))
-        .map_err(at)
+    exact(obj).map(|q| Value::String(q.to_string())).map_err(at)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -386,8 +387,7 @@ fn verdict<'py>(
                 .collect()
         }
         (None, Some(directions)) => {
-            let per_contact = items(directions)
-                .map_err(|e| error(format!("directions: {e}")))?;
+            let per_contact = items(directions).map_err(|e| error(format!("directions: {e}")))?;
             if per_contact.len() != points.len() {
                 return Err(error(format!(
                     "{} points but {} direction lists",
