@@ -27,6 +27,7 @@ pub enum Status {
 }
 
 impl Status {
+    /// The word the report prints: `VERIFIED`, `REFUTED`, `UNDECIDED`.
     pub fn name(self) -> &'static str {
         match self {
             Status::Verified => "VERIFIED",
