@@ -11,7 +11,7 @@ use crate::regions::float_plan::DEFAULT_TOLERANCE;
 use crate::regions::output::{finish, print_result, ObjectFile};
 use crate::regions::pipeline::{plan_quadruple, PlanOptions, TiltMode};
 use crate::regions::quadruples::{quadruples, Shard};
-use crate::regions::ranking::Selection;
+use crate::regions::ranking::{PlanResult, Selection};
 use crate::regions::solve::Hint;
 use crate::regions::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
 use clap::{Args, ValueEnum};
@@ -168,6 +168,14 @@ pub fn selection(top: Option<usize>, min_side: Option<&str>) -> Result<Selection
 }
 
 pub fn run(args: PlanArgs) -> CliResult {
+    let result = plan(&args)?;
+    print_result(&result, args.json);
+    Ok(Outcome::Success)
+}
+
+/// Plans as `certify-grasp plan` does (records and proofs written with `--out`) and returns
+/// the result instead of printing it: the entry point of library callers (Python `plan`).
+pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
     let mu = parse_q("mu", &args.mu)?;
     if !mu.is_positive() {
         return Err(format!("--mu must be positive, not {mu}").into());
@@ -268,8 +276,7 @@ pub fn run(args: PlanArgs) -> CliResult {
             args.out.as_deref(),
         )
     })?;
-    print_result(&result, args.json);
-    Ok(Outcome::Success)
+    Ok(result)
 }
 
 /// The paper's Table 3 for this run: per planned sign pattern, rows of P_s, facets of Q_s,
