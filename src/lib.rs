@@ -7,6 +7,7 @@
 pub mod check;
 pub mod cli;
 pub mod grasp;
+pub mod io;
 pub mod linalg;
 pub mod lp;
 pub mod num;

@@ -1,12 +1,16 @@
-//! Mesh input: OFF, OBJ and STL (ASCII and binary) read exactly into a [`RawMesh`], and the
-//! typed [`MeshError`] that names the file, line (or triangle) and face of every problem.
+//! Mesh input: OFF, OBJ, PLY (ASCII and binary) and STL (ASCII and binary) read exactly into
+//! a [`RawMesh`], and the typed [`MeshError`] that names the file, line (or triangle, or
+//! byte) and face of every problem.
 //!
-//! Readers only parse; the topological and geometric checks (welding, closedness, winding,
-//! planarity, degeneracy) live in [`topology`] and run on every mesh, whatever its format.
+//! Readers only parse, strictly: content they do not know, or after the data a file
+//! declares, is an error, so that one file cannot mean two solids. The topological and
+//! geometric checks (welding, closedness, winding, connectedness, planarity, degeneracy)
+//! live in [`topology`] and run on every mesh, whatever its format.
 
 pub mod obj;
 pub mod off;
 pub mod planar;
+pub mod ply;
 pub mod stl;
 pub mod topology;
 
@@ -21,6 +25,8 @@ pub enum Origin {
     Line(usize),
     /// A triangle of a binary STL file (0-based).
     Triangle(usize),
+    /// The byte offset of a record in a binary PLY file.
+    Byte(u64),
     /// Given in memory, not read from a file.
     Memory,
 }
@@ -30,6 +36,7 @@ impl fmt::Display for Origin {
         match self {
             Origin::Line(line) => write!(f, "line {line}"),
             Origin::Triangle(t) => write!(f, "triangle {t}"),
+            Origin::Byte(offset) => write!(f, "byte {offset}"),
             Origin::Memory => write!(f, "input"),
         }
     }
@@ -63,11 +70,20 @@ pub struct RawMesh {
 /// What is wrong with a mesh.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum MeshErrorKind {
+    /// The file could not be read (the message says why: missing, not a regular file,
+    /// larger than the cap).
     Io(String),
     UnknownFormat(String),
+    /// The file has no bytes at all.
+    EmptyFile,
     /// A line that does not parse.
     Malformed {
         line: usize,
+        message: String,
+    },
+    /// Bytes of a binary file that do not parse.
+    MalformedBinary {
+        offset: u64,
         message: String,
     },
     /// A face refers to a vertex that does not exist.
@@ -79,6 +95,11 @@ pub enum MeshErrorKind {
     /// A binary STL whose size does not hold the triangles its header announces.
     TruncatedStl {
         triangle: usize,
+        triangles: u64,
+        bytes: u64,
+    },
+    /// A binary STL longer than the triangles its header announces.
+    ExtraBytesStl {
         triangles: u64,
         bytes: u64,
     },
@@ -126,6 +147,10 @@ pub enum MeshErrorKind {
     },
     /// The signed volume is zero: no solid.
     ZeroVolume,
+    /// The polygons form several edge-connected surfaces; an object is one.
+    Components {
+        count: usize,
+    },
 }
 
 /// A mesh error, with the file it came from (if any).
@@ -155,12 +180,16 @@ impl fmt::Display for MeshErrorKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use MeshErrorKind::*;
         match self {
-            Io(message) => write!(f, "cannot read: {message}"),
+            Io(message) => write!(f, "{message}"),
             UnknownFormat(ext) => write!(
                 f,
-                "unknown mesh format '{ext}' (expected .off, .obj or .stl)"
+                "unknown mesh format '{ext}' (expected .off, .obj, .ply or .stl)"
             ),
+            EmptyFile => write!(f, "the file is empty"),
             Malformed { line, message } => write!(f, "line {line}: malformed: {message}"),
+            MalformedBinary { offset, message } => {
+                write!(f, "byte {offset}: malformed: {message}")
+            }
             IndexOutOfRange {
                 face,
                 index,
@@ -179,6 +208,15 @@ impl fmt::Display for MeshErrorKind {
                  ({} bytes), file has {bytes} bytes; triangle {triangle} is incomplete",
                 84 + 50 * u128::from(*triangles)
             ),
+            ExtraBytesStl { triangles, bytes } => {
+                let expected = 84 + 50 * u128::from(*triangles);
+                write!(
+                    f,
+                    "binary STL with {} bytes after its last triangle: the header announces \
+                     {triangles} triangles ({expected} bytes), the file has {bytes} bytes",
+                    u128::from(*bytes) - expected
+                )
+            }
             NonFiniteCoordinate { triangle } => {
                 write!(f, "triangle {triangle}: coordinate is NaN or infinite")
             }
@@ -219,6 +257,11 @@ impl fmt::Display for MeshErrorKind {
                 faces.0, faces.1, edge.0, edge.1
             ),
             ZeroVolume => write!(f, "the mesh encloses zero volume"),
+            Components { count } => write!(
+                f,
+                "the mesh has {count} connected components (surfaces not joined by any edge); \
+                 an object must be one connected closed surface"
+            ),
         }
     }
 }
@@ -239,6 +282,7 @@ impl std::error::Error for MeshError {}
 pub enum Format {
     Off,
     Obj,
+    Ply,
     Stl,
 }
 
@@ -252,25 +296,35 @@ impl Format {
         match ext.as_str() {
             "off" => Ok(Format::Off),
             "obj" => Ok(Format::Obj),
+            "ply" => Ok(Format::Ply),
             "stl" => Ok(Format::Stl),
             _ => Err(MeshError::new(MeshErrorKind::UnknownFormat(ext)).in_file(path)),
         }
     }
 }
 
+/// The bytes of a mesh file: a regular file of at most [`crate::io::MESH_CAP`] bytes.
+pub fn read_mesh_bytes(path: &Path) -> Result<Vec<u8>, MeshError> {
+    crate::io::read_bytes(path, crate::io::MESH_CAP)
+        .map_err(|e| MeshError::new(MeshErrorKind::Io(e.kind.to_string())).in_file(path))
+}
+
 /// Reads a mesh file (format by extension) without checking it.
 pub fn read_mesh(path: &Path) -> Result<RawMesh, MeshError> {
     let format = Format::of_path(path)?;
-    let bytes = std::fs::read(path)
-        .map_err(|e| MeshError::new(MeshErrorKind::Io(e.to_string())).in_file(path))?;
+    let bytes = read_mesh_bytes(path)?;
     parse_mesh(format, &bytes).map_err(|e| e.in_file(path))
 }
 
 /// Parses mesh bytes of a known format without checking the mesh.
 pub fn parse_mesh(format: Format, bytes: &[u8]) -> Result<RawMesh, MeshError> {
+    if bytes.is_empty() {
+        return Err(MeshError::new(MeshErrorKind::EmptyFile));
+    }
     match format {
         Format::Off => off::parse(&text_of(bytes)?),
         Format::Obj => obj::parse(&text_of(bytes)?),
+        Format::Ply => ply::parse(bytes),
         Format::Stl => stl::parse(bytes),
     }
 }

@@ -1,5 +1,6 @@
-//! OFF reader: `OFF`, counts `nv nf ne`, `nv` vertex lines, `nf` face lines `k i1 .. ik`.
-//! `#` starts a comment; trailing tokens (colours) are ignored.
+//! OFF reader: `OFF`, counts `nv nf [ne]`, `nv` vertex lines `x y z`, `nf` face lines
+//! `k i1 .. ik [colour]` (a colour is 3 or 4 numbers), and nothing after the last face.
+//! `#` starts a comment; blank lines are skipped. Anything else is an error.
 
 use super::{coordinate, malformed, MeshError, MeshErrorKind, Origin, PolygonRef, RawMesh};
 use crate::linalg::Vec3;
@@ -28,7 +29,7 @@ pub fn parse(text: &str) -> Result<RawMesh, MeshError> {
     } else {
         (header_line, rest)
     };
-    if counts.len() < 2 {
+    if counts.len() != 2 && counts.len() != 3 {
         return Err(malformed(counts_line, "expected 'vertices faces [edges]'"));
     }
     let count = |t: &str| {
@@ -37,14 +38,23 @@ pub fn parse(text: &str) -> Result<RawMesh, MeshError> {
     };
     let nv = count(counts[0])?;
     let nf = count(counts[1])?;
+    if let Some(edges) = counts.get(2) {
+        count(edges)?;
+    }
     let mut mesh = RawMesh::default();
     for k in 0..nv {
         let (line, l) = lines
             .next()
             .ok_or_else(|| malformed(last_line, format!("file ends after {k} of {nv} vertices")))?;
         let tokens: Vec<&str> = l.split_whitespace().collect();
-        if tokens.len() < 3 {
-            return Err(malformed(line, "a vertex needs three coordinates"));
+        if tokens.len() != 3 {
+            return Err(malformed(
+                line,
+                format!(
+                    "a vertex is three coordinates 'x y z', found {} tokens",
+                    tokens.len()
+                ),
+            ));
         }
         mesh.vertices.push(Vec3::new(
             coordinate(tokens[0], line)?,
@@ -70,6 +80,19 @@ pub fn parse(text: &str) -> Result<RawMesh, MeshError> {
                 ),
             ));
         }
+        let colour = &tokens[n + 1..];
+        if !colour.is_empty() && colour.len() != 3 && colour.len() != 4 {
+            return Err(malformed(
+                line,
+                format!(
+                    "face {k} has {} tokens after its {n} vertex indices (a colour is 3 or 4 numbers)",
+                    colour.len()
+                ),
+            ));
+        }
+        for t in colour {
+            coordinate(t, line)?;
+        }
         let mut polygon = Vec::with_capacity(n);
         for t in &tokens[1..=n] {
             let index: i64 = t
@@ -92,6 +115,12 @@ pub fn parse(text: &str) -> Result<RawMesh, MeshError> {
         }
         mesh.polygons.push(polygon);
         mesh.origins.push(Origin::Line(line));
+    }
+    if let Some((line, _)) = lines.next() {
+        return Err(malformed(
+            line,
+            format!("content after the {nf} declared faces"),
+        ));
     }
     Ok(mesh)
 }
@@ -121,5 +150,41 @@ mod tests {
         assert!(range.to_string().contains("line 6"), "{range}");
         let short = parse("OFF\n3 2 0\n0 0 0\n1 0 0\n0 0 1\n3 0 1 2\n").unwrap_err();
         assert!(short.to_string().contains("1 of 2 faces"), "{short}");
+    }
+
+    #[test]
+    fn nothing_but_the_declared_data() {
+        let base = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 0 1\n3 0 1 2";
+        assert!(parse(&format!("{base}\n\n# end\n")).is_ok());
+        assert!(parse(&format!("{base} 255 0 0\n")).is_ok());
+        assert!(parse(&format!("{base} 1 0 0 1/2\n")).is_ok());
+        let cases = [
+            (
+                format!("{base}\n3 0 1 2\n"),
+                "line 7",
+                "after the 1 declared faces",
+            ),
+            (format!("{base} 7\n"), "line 6", "1 tokens after"),
+            (format!("{base} red green blue\n"), "line 6", "'red'"),
+            (
+                base.replace("1 0 0\n", "1 0 0 1\n"),
+                "line 4",
+                "found 4 tokens",
+            ),
+            (
+                base.replace("3 1 0", "3 1 0 5"),
+                "line 2",
+                "'vertices faces [edges]'",
+            ),
+            (
+                base.replace("3 1 0", "3 1 x"),
+                "line 2",
+                "'x' is not a count",
+            ),
+        ];
+        for (text, line, message) in cases {
+            let e = parse(&text).unwrap_err().to_string();
+            assert!(e.contains(line) && e.contains(message), "{text:?}: {e}");
+        }
     }
 }

@@ -1,7 +1,8 @@
 //! STL reader, ASCII and binary. A file is binary when its size is exactly `84 + 50 n` for
-//! the triangle count `n` in its header; otherwise it is ASCII if it starts with `solid`.
-//! Binary `f32` coordinates convert exactly; ASCII decimals are parsed exactly. Each
-//! triangle gets its own three vertices here; equal coordinates are welded later.
+//! the triangle count `n` in its header; otherwise it is ASCII if it starts with `solid`
+//! (any case) and holds no NUL byte, and else a binary file of the wrong size. Binary `f32` coordinates convert
+//! exactly; ASCII decimals are parsed exactly. Each triangle gets its own three vertices
+//! here; equal coordinates are welded later.
 
 use super::{coordinate, malformed, MeshError, MeshErrorKind, Origin, RawMesh};
 use crate::linalg::Vec3;
@@ -9,6 +10,9 @@ use crate::num::Q;
 
 /// Parses STL bytes (binary or ASCII).
 pub fn parse(bytes: &[u8]) -> Result<RawMesh, MeshError> {
+    if bytes.is_empty() {
+        return Err(MeshError::new(MeshErrorKind::EmptyFile));
+    }
     let announced = bytes
         .get(80..84)
         .map(|c| u64::from(u32::from_le_bytes([c[0], c[1], c[2], c[3]])));
@@ -21,18 +25,29 @@ pub fn parse(bytes: &[u8]) -> Result<RawMesh, MeshError> {
     let starts_solid = bytes
         .iter()
         .position(|b| !b.is_ascii_whitespace())
-        .is_some_and(|at| bytes[at..].starts_with(b"solid"));
-    match (starts_solid, announced) {
+        .and_then(|at| bytes.get(at..at + 5))
+        .is_some_and(|word| word.eq_ignore_ascii_case(b"solid"));
+    // A binary STL's header may start with `solid` too; text has no NUL byte.
+    let ascii = starts_solid && !bytes.contains(&0);
+    match (ascii, announced) {
         (true, _) => parse_ascii(&super::text_of(bytes)?),
+        (false, Some(triangles)) if size > 84 + 50 * triangles => {
+            Err(MeshError::new(MeshErrorKind::ExtraBytesStl {
+                triangles,
+                bytes: size,
+            }))
+        }
         (false, Some(triangles)) => Err(MeshError::new(MeshErrorKind::TruncatedStl {
             triangle: usize::try_from(size.saturating_sub(84) / 50).unwrap_or(usize::MAX),
             triangles,
             bytes: size,
         })),
-        (false, None) => Err(MeshError::new(MeshErrorKind::TruncatedStl {
-            triangle: 0,
-            triangles: 0,
-            bytes: size,
+        (false, None) => Err(MeshError::new(MeshErrorKind::MalformedBinary {
+            offset: 0,
+            message: format!(
+                "{size} bytes: neither an ASCII STL (it does not start with 'solid') nor a \
+                 binary STL (shorter than the 84-byte header)"
+            ),
         })),
     }
 }
@@ -67,66 +82,111 @@ fn parse_binary(bytes: &[u8], n: u64) -> Result<RawMesh, MeshError> {
     Ok(mesh)
 }
 
-/// ASCII STL: `solid`, then `facet normal .. / outer loop / vertex x y z (x3) / endloop /
-/// endfacet` blocks, then `endsolid`. Facet normals are ignored (the winding decides).
+/// Where an ASCII STL reader is: the keyword it expects next decides what a line may be.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Expect {
+    /// `solid [name]`.
+    Solid,
+    /// `facet normal nx ny nz` or `endsolid [name]`.
+    Facet,
+    /// `outer loop`.
+    OuterLoop,
+    /// `vertex x y z` (the count read so far), or `endloop` after three.
+    Vertex(usize),
+    /// `endfacet`.
+    EndFacet,
+    /// Nothing: the solid has ended.
+    End,
+}
+
+/// ASCII STL: `solid [name]`, then `facet normal nx ny nz / outer loop / vertex x y z (x3) /
+/// endloop / endfacet` blocks, then `endsolid [name]`, and nothing else. Keywords are read
+/// in any case (`SOLID`, `Vertex`); facet normals are checked to be numbers and ignored
+/// (the winding decides).
 fn parse_ascii(text: &str) -> Result<RawMesh, MeshError> {
     let mut mesh = RawMesh::default();
-    let mut facet: Option<(usize, Vec<usize>)> = None;
-    let mut ended = false;
-    let mut last_line = 0;
+    let mut expect = Expect::Solid;
+    let mut facet_line = 0;
+    let mut corners: Vec<usize> = Vec::with_capacity(3);
+    let mut last_line = 1;
     for (i, raw) in text.lines().enumerate() {
         let line = i + 1;
-        last_line = line;
         let tokens: Vec<&str> = raw.split_whitespace().collect();
-        let Some(&keyword) = tokens.first() else {
+        let Some((first, args)) = tokens.split_first() else {
             continue;
         };
-        if ended {
-            return Err(malformed(line, "text after 'endsolid'"));
-        }
-        match (keyword, facet.as_mut()) {
-            ("solid", None) if mesh.polygons.is_empty() && line_is_first(text, i) => {}
-            ("facet", None) => facet = Some((line, Vec::new())),
-            ("outer", Some(_)) | ("endloop", Some(_)) => {}
-            ("vertex", Some((_, corners))) => {
-                if tokens.len() != 4 {
+        last_line = line;
+        let keyword = first.to_ascii_lowercase();
+        let unexpected = || {
+            malformed(
+                line,
+                format!("'{first}' where {} was expected", expected_text(expect)),
+            )
+        };
+        expect = match (expect, keyword.as_str()) {
+            (Expect::Solid, "solid") => Expect::Facet,
+            (Expect::Facet, "facet") => {
+                if args.len() != 4 || !args[0].eq_ignore_ascii_case("normal") {
+                    return Err(malformed(line, "expected 'facet normal nx ny nz'"));
+                }
+                for t in &args[1..] {
+                    coordinate(t, line)?;
+                }
+                facet_line = line;
+                Expect::OuterLoop
+            }
+            (Expect::Facet, "endsolid") => Expect::End,
+            (Expect::OuterLoop, "outer") => {
+                if args.len() != 1 || !args[0].eq_ignore_ascii_case("loop") {
+                    return Err(malformed(line, "expected 'outer loop'"));
+                }
+                Expect::Vertex(0)
+            }
+            (Expect::Vertex(k), "vertex") if k < 3 => {
+                if args.len() != 3 {
                     return Err(malformed(line, "expected 'vertex x y z'"));
                 }
                 corners.push(mesh.vertices.len());
                 mesh.vertices.push(Vec3::new(
-                    coordinate(tokens[1], line)?,
-                    coordinate(tokens[2], line)?,
-                    coordinate(tokens[3], line)?,
+                    coordinate(args[0], line)?,
+                    coordinate(args[1], line)?,
+                    coordinate(args[2], line)?,
                 ));
+                Expect::Vertex(k + 1)
             }
-            ("endfacet", Some(_)) => {
-                if let Some((start, corners)) = facet.take() {
-                    if corners.len() != 3 {
-                        return Err(malformed(
-                            line,
-                            format!("facet has {} vertices, expected 3", corners.len()),
-                        ));
-                    }
-                    mesh.polygons.push(corners);
-                    mesh.origins.push(Origin::Line(start));
-                }
+            (Expect::Vertex(3), "endloop") if args.is_empty() => Expect::EndFacet,
+            (Expect::EndFacet, "endfacet") if args.is_empty() => {
+                mesh.polygons.push(std::mem::take(&mut corners));
+                mesh.origins.push(Origin::Line(facet_line));
+                Expect::Facet
             }
-            ("endsolid", None) => ended = true,
-            _ => return Err(malformed(line, format!("unexpected '{keyword}'"))),
-        }
+            (Expect::End, _) => return Err(malformed(line, "text after 'endsolid'")),
+            _ => return Err(unexpected()),
+        };
     }
-    if facet.is_some() || !ended {
+    if expect != Expect::End {
         return Err(malformed(
-            last_line.max(1),
-            "unexpected end of file (missing 'endfacet' or 'endsolid')",
+            last_line,
+            format!(
+                "unexpected end of file ({} expected)",
+                expected_text(expect)
+            ),
         ));
     }
     Ok(mesh)
 }
 
-/// Whether line `i` is the first non-blank line of `text`.
-fn line_is_first(text: &str, i: usize) -> bool {
-    text.lines().take(i).all(|l| l.trim().is_empty())
+/// What an ASCII STL reader in state `expect` needs next, for messages.
+fn expected_text(expect: Expect) -> &'static str {
+    match expect {
+        Expect::Solid => "'solid'",
+        Expect::Facet => "'facet normal' or 'endsolid'",
+        Expect::OuterLoop => "'outer loop'",
+        Expect::Vertex(3) => "'endloop' (a facet has three vertices)",
+        Expect::Vertex(_) => "'vertex x y z'",
+        Expect::EndFacet => "'endfacet'",
+        Expect::End => "nothing",
+    }
 }
 
 /// The bytes of a binary STL holding `triangles` (each three corners), with zero normals:
@@ -178,5 +238,63 @@ mod tests {
         let cut: String = text.lines().take(5).map(|l| format!("{l}\n")).collect();
         let e = parse(cut.as_bytes()).unwrap_err().to_string();
         assert!(e.contains("end of file"), "{e}");
+        let upper = text.to_ascii_uppercase();
+        assert_eq!(parse(upper.as_bytes()).unwrap().vertices, mesh.vertices);
+    }
+
+    #[test]
+    fn ascii_needs_every_keyword_in_order() {
+        let text = "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0.1 0 0\nvertex 1 0 0\n\
+                    vertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+        let cases = [
+            (text.replace("outer loop\n", ""), "line 3", "'outer loop'"),
+            (text.replace("endloop\n", ""), "line 7", "'endloop'"),
+            (
+                text.replace("vertex 0 1 0\n", ""),
+                "line 6",
+                "'vertex x y z'",
+            ),
+            (
+                text.replace("endloop\n", "vertex 1 1 1\nendloop\n"),
+                "line 7",
+                "three vertices",
+            ),
+            (
+                text.replace("facet normal 0 0 1", "facet 0 0 1"),
+                "line 2",
+                "'facet normal nx ny nz'",
+            ),
+            (
+                text.replace("normal 0 0 1", "normal 0 0 x"),
+                "line 2",
+                "'x' is not a number",
+            ),
+            (
+                text.replace("endsolid t\n", "endsolid t\nsolid u\n"),
+                "line 10",
+                "after 'endsolid'",
+            ),
+            (
+                text.replace("endfacet\n", "color 1\nendfacet\n"),
+                "line 8",
+                "'color'",
+            ),
+        ];
+        for (text, line, message) in cases {
+            let e = parse(text.as_bytes()).unwrap_err().to_string();
+            assert!(e.contains(line) && e.contains(message), "{text:?}: {e}");
+        }
+    }
+
+    #[test]
+    fn sizes_that_fit_no_format_are_named() {
+        let e = parse(b"").unwrap_err().to_string();
+        assert_eq!(e, "the file is empty");
+        let mut bytes = binary_stl_bytes(&[[[0.0; 3]; 3]]);
+        bytes.extend_from_slice(&[0; 7]);
+        let e = parse(&bytes).unwrap_err().to_string();
+        assert!(e.contains("7 bytes after its last triangle"), "{e}");
+        let e = parse(b"xyz").unwrap_err().to_string();
+        assert!(e.contains("neither an ASCII STL"), "{e}");
     }
 }

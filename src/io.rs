@@ -1,0 +1,222 @@
+//! Reading the files a user names: regular files only, at most a documented number of
+//! bytes, read incrementally. A path may name `/dev/zero` (an endless stream), a FIFO (whose
+//! opening blocks until a writer comes) or a directory: each is refused with an error
+//! naming the path, before anything is read.
+//!
+//! The path's metadata is checked first (`stat` does not block on a FIFO); the file is then
+//! opened non-blocking (a FIFO swapped in after the check cannot hang the open) and its
+//! handle checked again; at most `cap + 1` bytes are read, so a file that grows past the cap
+//! while it is read is refused too. The caps are listed in docs/FORMATS.md.
+
+use std::fmt;
+use std::fs::{File, Metadata};
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+/// Mesh files (OFF, OBJ, PLY, STL): 64 MiB.
+pub const MESH_CAP: u64 = 64 << 20;
+/// Proof files: 64 MiB.
+pub const PROOF_CAP: u64 = 64 << 20;
+/// JSON inputs (contact, claims and certificate files, plan records, manifests and
+/// results): 64 MiB.
+pub const JSON_CAP: u64 = 64 << 20;
+/// cdd `.ine` files: 64 MiB.
+pub const INE_CAP: u64 = 64 << 20;
+
+/// Why a file was not read.
+#[derive(Debug)]
+pub enum ReadErrorKind {
+    /// The operating system's error (no such file, permission denied, ...).
+    Io(std::io::Error),
+    /// Not a regular file: a directory, a FIFO, a device or a socket.
+    NotRegular(&'static str),
+    /// Larger than the cap (`size` is what was seen: the file's length, or `cap + 1` bytes
+    /// read when the length said less).
+    TooLarge { size: u64, cap: u64 },
+    /// The bytes are not UTF-8 text (`line` is the 1-based line of the first bad byte).
+    NotUtf8 { line: usize },
+}
+
+/// A file that could not be read, with its path.
+#[derive(Debug)]
+pub struct ReadError {
+    pub path: PathBuf,
+    pub kind: ReadErrorKind,
+}
+
+impl fmt::Display for ReadErrorKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ReadErrorKind::Io(error) => write!(f, "cannot read: {error}"),
+            ReadErrorKind::NotRegular(what) => {
+                write!(f, "cannot read: {what}, not a regular file")
+            }
+            ReadErrorKind::TooLarge { size, cap } => write!(
+                f,
+                "cannot read: the file has {}{size} bytes, more than the limit of {cap} bytes \
+                 ({} MiB)",
+                if size > cap { "at least " } else { "" },
+                cap >> 20
+            ),
+            ReadErrorKind::NotUtf8 { line } => write!(f, "line {line}: not UTF-8 text"),
+        }
+    }
+}
+
+impl fmt::Display for ReadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.path.display(), self.kind)
+    }
+}
+
+impl std::error::Error for ReadError {}
+
+/// What kind of file `metadata` describes, if it is not a regular file.
+fn not_regular(metadata: &Metadata) -> Option<&'static str> {
+    let kind = metadata.file_type();
+    if kind.is_file() {
+        return None;
+    }
+    if kind.is_dir() {
+        return Some("a directory");
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if kind.is_fifo() {
+            return Some("a FIFO (named pipe)");
+        }
+        if kind.is_char_device() || kind.is_block_device() {
+            return Some("a device");
+        }
+        if kind.is_socket() {
+            return Some("a socket");
+        }
+    }
+    Some("a special file")
+}
+
+/// Opens `path` for reading without blocking (a FIFO opened for reading waits for a writer;
+/// a regular file ignores the flag).
+fn open_nonblocking(path: &Path) -> std::io::Result<File> {
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc::O_NONBLOCK);
+    }
+    options.open(path)
+}
+
+/// The bytes of the regular file `path`, at most `cap` of them.
+pub fn read_bytes(path: &Path, cap: u64) -> Result<Vec<u8>, ReadError> {
+    let fail = |kind| ReadError {
+        path: path.to_path_buf(),
+        kind,
+    };
+    let check = |metadata: &Metadata| match not_regular(metadata) {
+        Some(what) => Err(fail(ReadErrorKind::NotRegular(what))),
+        None if metadata.len() > cap => Err(fail(ReadErrorKind::TooLarge {
+            size: metadata.len(),
+            cap,
+        })),
+        None => Ok(()),
+    };
+    check(&std::fs::metadata(path).map_err(|e| fail(ReadErrorKind::Io(e)))?)?;
+    let file = open_nonblocking(path).map_err(|e| fail(ReadErrorKind::Io(e)))?;
+    let metadata = file.metadata().map_err(|e| fail(ReadErrorKind::Io(e)))?;
+    check(&metadata)?;
+    let mut bytes = Vec::with_capacity(usize::try_from(metadata.len()).unwrap_or(0));
+    file.take(cap.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(|e| fail(ReadErrorKind::Io(e)))?;
+    if bytes.len() as u64 > cap {
+        return Err(fail(ReadErrorKind::TooLarge {
+            size: bytes.len() as u64,
+            cap,
+        }));
+    }
+    Ok(bytes)
+}
+
+/// The text of the regular file `path` (UTF-8, at most `cap` bytes).
+pub fn read_text(path: &Path, cap: u64) -> Result<String, ReadError> {
+    let bytes = read_bytes(path, cap)?;
+    String::from_utf8(bytes).map_err(|e| {
+        let valid = e.utf8_error().valid_up_to();
+        let line = 1 + e.as_bytes()[..valid]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        ReadError {
+            path: path.to_path_buf(),
+            kind: ReadErrorKind::NotUtf8 { line },
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("certify-grasp-io-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        dir.join(name)
+    }
+
+    #[test]
+    fn regular_files_are_read_whole_up_to_the_cap() {
+        let path = scratch("ten.txt");
+        std::fs::write(&path, b"0123456789").unwrap();
+        assert_eq!(read_bytes(&path, 10).unwrap(), b"0123456789");
+        let e = read_bytes(&path, 9).unwrap_err();
+        assert!(matches!(
+            e.kind,
+            ReadErrorKind::TooLarge { size: 10, cap: 9 }
+        ));
+        assert!(e.to_string().contains("ten.txt"), "{e}");
+        assert!(e.to_string().contains("limit of 9 bytes"), "{e}");
+    }
+
+    #[test]
+    fn special_files_are_refused_without_reading() {
+        let dir = scratch("");
+        let e = read_bytes(&dir, 100).unwrap_err();
+        assert!(matches!(e.kind, ReadErrorKind::NotRegular("a directory")));
+        #[cfg(unix)]
+        {
+            let e = read_bytes(Path::new("/dev/zero"), 100).unwrap_err();
+            assert!(
+                matches!(e.kind, ReadErrorKind::NotRegular("a device")),
+                "{e}"
+            );
+            assert!(e.to_string().starts_with("/dev/zero: "), "{e}");
+        }
+        #[cfg(unix)]
+        {
+            // Opening a FIFO for reading would wait for a writer: it is refused first.
+            let fifo = scratch("fifo");
+            let _ = std::fs::remove_file(&fifo);
+            let name = std::ffi::CString::new(fifo.to_string_lossy().as_bytes()).unwrap();
+            // SAFETY: `name` is a valid NUL-terminated path.
+            assert_eq!(unsafe { libc::mkfifo(name.as_ptr(), 0o600) }, 0);
+            let e = read_bytes(&fifo, 100).unwrap_err();
+            assert!(
+                matches!(e.kind, ReadErrorKind::NotRegular("a FIFO (named pipe)")),
+                "{e}"
+            );
+        }
+        let e = read_bytes(&scratch("missing"), 100).unwrap_err();
+        assert!(matches!(e.kind, ReadErrorKind::Io(_)));
+    }
+
+    #[test]
+    fn text_errors_name_the_line() {
+        let path = scratch("latin1.txt");
+        std::fs::write(&path, b"ok\nok\n\xe9t\xe9\n").unwrap();
+        let e = read_text(&path, 100).unwrap_err();
+        assert!(matches!(e.kind, ReadErrorKind::NotUtf8 { line: 3 }), "{e}");
+    }
+}
