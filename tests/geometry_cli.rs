@@ -43,12 +43,53 @@ fn broken_meshes_are_rejected_with_position() {
         ("bad-index.obj", &["out of range", "face 2 (line 8)"]),
         ("degenerate.off", &["degenerate", "face 6 (line 19)"]),
         ("non-manifold.off", &["non-manifold", "4 faces"]),
+        ("inverted-component.off", &["2 connected components"]),
+        ("two-solids.off", &["2 connected components"]),
+        (
+            "trailing-faces.off",
+            &["line 11", "content after the 4 declared faces"],
+        ),
+        (
+            "unknown-statement.obj",
+            &["line 9", "unknown OBJ statement 'l'"],
+        ),
+        (
+            "bad-reference.obj",
+            &["line 6", "'2/x/' is not a vertex reference"],
+        ),
+        (
+            "no-outer-loop.stl",
+            &["line 3", "'vertex' where 'outer loop' was expected"],
+        ),
+        (
+            "extra-bytes.stl",
+            &["10 bytes after its last triangle", "announces 4 triangles"],
+        ),
+        ("empty.stl", &["the file is empty"]),
+        (
+            "trailing.ply",
+            &["line 18", "content after the last element"],
+        ),
+        ("bad-type.ply", &["line 4", "unknown PLY type 'real'"]),
+        (
+            "index-out-of-range.ply",
+            &["face 2 (line 16)", "vertex index 4 out of range"],
+        ),
+        (
+            "truncated.ply",
+            &["byte 265", "face 3: the file ends inside a value"],
+        ),
+        ("nan.ply", &["byte 181", "vertex 1: x is NaN or infinite"]),
+        (
+            "huge-count.ply",
+            &["1000000000000 instances", "only 100 bytes are left"],
+        ),
     ];
     let listed = std::fs::read_dir(root().join("corpus/broken"))
         .unwrap()
         .filter(|e| {
             let name = e.as_ref().unwrap().file_name();
-            name.to_string_lossy() != "README.md"
+            name.to_string_lossy() != "README.md" && !name.to_string_lossy().ends_with(".py")
         })
         .count();
     assert_eq!(listed, cases.len(), "every broken file has a case");

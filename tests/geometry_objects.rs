@@ -138,6 +138,9 @@ fn face_counts() {
         ("frame.off", 16),
         // The L caps as four triangles each merge into two convex pieces each.
         ("l-prism.stl", 10),
+        ("irregular.ply", 20),
+        ("tetrahedron-binary.ply", 4),
+        ("cube-big-endian.ply", 6),
     ];
     for (name, count) in expected {
         assert_eq!(load(name).faces.len(), count, "{name}");
@@ -323,4 +326,17 @@ fn tetrahedron_polytope_has_28_rows_and_contains_a_hand_grasp() {
         let lhs: Q = row.coeffs.iter().zip(&x).map(|(c, y)| c * y).sum();
         lhs > row.rhs
     }));
+}
+
+#[test]
+fn ply_objects_are_the_objects_they_were_written_from() {
+    // corpus/objects/make_ply.py writes each PLY file from the OFF file of the same solid,
+    // with the same vertices and faces in the same order, so the objects are equal.
+    for (ply, off) in [
+        ("irregular.ply", "irregular.off"),
+        ("tetrahedron-binary.ply", "tetrahedron.off"),
+        ("cube-big-endian.ply", "cube.off"),
+    ] {
+        assert_eq!(load(ply), load(off), "{ply}");
+    }
 }

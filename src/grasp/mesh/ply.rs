@@ -157,6 +157,7 @@ pub fn parse(bytes: &[u8]) -> Result<RawMesh, MeshError> {
                 bytes,
                 at: header.body,
                 big_endian: header.encoding == Encoding::Big,
+                context: String::new(),
             };
             read_elements(&header.elements, &layout, &mut source)
         }
@@ -375,19 +376,18 @@ impl Layout {
     }
 }
 
-/// A value as read: integer types exactly as integers, float types as exact rationals
-/// (`None` for a binary NaN or infinity).
+/// A value as read: integer types exactly as integers, float types as exact rationals.
 enum Value {
     Int(i64),
-    Real(Option<Q>),
+    Real(Q),
 }
 
 /// Where element data comes from: the lines of an ASCII body, or the bytes of a binary one.
 trait Source {
     /// Starts instance `index` of `element`; returns where it is.
     fn begin(&mut self, element: &Element, index: u64) -> Result<Origin, MeshError>;
-    /// Reads one value of type `ty`.
-    fn value(&mut self, ty: Scalar) -> Result<Value, MeshError>;
+    /// Reads one value of type `ty` of the property `name` (a float must be finite).
+    fn value(&mut self, ty: Scalar, name: &str) -> Result<Value, MeshError>;
     /// Reads past one value of type `ty` that is not used.
     fn skip(&mut self, ty: Scalar) -> Result<(), MeshError>;
     /// Ends the instance begun last.
@@ -423,21 +423,14 @@ fn read_elements(
                 };
                 match (property.kind, axis) {
                     (Kind::Scalar(ty), Some(axis)) => {
-                        let exact = match source.value(ty)? {
-                            Value::Int(i) => Some(Q::from_int(i)),
+                        xyz[axis] = Some(match source.value(ty, &property.name)? {
+                            Value::Int(i) => Q::from_int(i),
                             Value::Real(q) => q,
-                        };
-                        let exact = exact.ok_or_else(|| {
-                            source.error(format!(
-                                "{what} {index}: {} is NaN or infinite",
-                                property.name
-                            ))
-                        })?;
-                        xyz[axis] = Some(exact);
+                        });
                     }
                     (Kind::Scalar(ty), None) => source.skip(ty)?,
                     (Kind::List { count, item }, _) => {
-                        let n = match source.value(count)? {
+                        let n = match source.value(count, &property.name)? {
                             Value::Int(n) => u64::try_from(n).map_err(|_| {
                                 source.error(format!(
                                     "{what} {index}: {}: negative list length {n}",
@@ -453,7 +446,7 @@ fn read_elements(
                             };
                             let mut corners = Vec::new();
                             for _ in 0..n {
-                                let Value::Int(i) = source.value(item)? else {
+                                let Value::Int(i) = source.value(item, &property.name)? else {
                                     return Err(source.error(format!(
                                         "{what} {index}: vertex indices must be integers"
                                     )));
@@ -549,7 +542,7 @@ impl Source for Ascii<'_> {
         }
     }
 
-    fn value(&mut self, ty: Scalar) -> Result<Value, MeshError> {
+    fn value(&mut self, ty: Scalar, name: &str) -> Result<Value, MeshError> {
         let token = self.token()?;
         if ty.is_integer() {
             let (lo, hi) = ty.range();
@@ -559,15 +552,15 @@ impl Source for Ascii<'_> {
                 .filter(|v| (lo..=hi).contains(v))
                 .ok_or_else(|| {
                     self.error(format!(
-                        "{}: '{token}' is not an integer from {lo} to {hi}",
+                        "{}: {name}: '{token}' is not an integer from {lo} to {hi}",
                         self.context
                     ))
                 })?;
             Ok(Value::Int(value))
         } else {
-            let value =
-                Q::parse(token).map_err(|e| self.error(format!("{}: {e}", self.context)))?;
-            Ok(Value::Real(Some(value)))
+            let value = Q::parse(token)
+                .map_err(|e| self.error(format!("{}: {name}: {e}", self.context)))?;
+            Ok(Value::Real(value))
         }
     }
 
@@ -618,6 +611,8 @@ struct Binary<'a> {
     bytes: &'a [u8],
     at: usize,
     big_endian: bool,
+    /// The element and index being read, for messages.
+    context: String,
 }
 
 impl Binary<'_> {
@@ -625,7 +620,7 @@ impl Binary<'_> {
         let chunk = self
             .bytes
             .get(self.at..self.at + N)
-            .ok_or_else(|| self.error("the file ends inside a value".to_string()))?;
+            .ok_or_else(|| self.error(format!("{}: the file ends inside a value", self.context)))?;
         let mut out = [0u8; N];
         out.copy_from_slice(chunk);
         if !self.big_endian {
@@ -637,30 +632,38 @@ impl Binary<'_> {
 }
 
 impl Source for Binary<'_> {
-    fn begin(&mut self, _element: &Element, _index: u64) -> Result<Origin, MeshError> {
+    fn begin(&mut self, element: &Element, index: u64) -> Result<Origin, MeshError> {
+        self.context = format!("{} {index}", element.name);
         Ok(Origin::Byte(self.at as u64))
     }
 
-    fn value(&mut self, ty: Scalar) -> Result<Value, MeshError> {
+    fn value(&mut self, ty: Scalar, name: &str) -> Result<Value, MeshError> {
+        let start = self.at;
+        let int = |i: i64| Some(Value::Int(i));
+        let real = |x: f64| Q::from_f64_exact(x).map(Value::Real);
         // `take` returns big-endian bytes.
-        Ok(match ty {
-            Scalar::I8 => Value::Int(i8::from_be_bytes(self.take()?).into()),
-            Scalar::U8 => Value::Int(u8::from_be_bytes(self.take()?).into()),
-            Scalar::I16 => Value::Int(i16::from_be_bytes(self.take()?).into()),
-            Scalar::U16 => Value::Int(u16::from_be_bytes(self.take()?).into()),
-            Scalar::I32 => Value::Int(i32::from_be_bytes(self.take()?).into()),
-            Scalar::U32 => Value::Int(u32::from_be_bytes(self.take()?).into()),
-            Scalar::F32 => Value::Real(Q::from_f64_exact(f64::from(f32::from_be_bytes(
-                self.take()?,
-            )))),
-            Scalar::F64 => Value::Real(Q::from_f64_exact(f64::from_be_bytes(self.take()?))),
+        let value = match ty {
+            Scalar::I8 => int(i8::from_be_bytes(self.take()?).into()),
+            Scalar::U8 => int(u8::from_be_bytes(self.take()?).into()),
+            Scalar::I16 => int(i16::from_be_bytes(self.take()?).into()),
+            Scalar::U16 => int(u16::from_be_bytes(self.take()?).into()),
+            Scalar::I32 => int(i32::from_be_bytes(self.take()?).into()),
+            Scalar::U32 => int(u32::from_be_bytes(self.take()?).into()),
+            Scalar::F32 => real(f64::from(f32::from_be_bytes(self.take()?))),
+            Scalar::F64 => real(f64::from_be_bytes(self.take()?)),
+        };
+        value.ok_or_else(|| {
+            MeshError::new(MeshErrorKind::MalformedBinary {
+                offset: start as u64,
+                message: format!("{}: {name} is NaN or infinite", self.context),
+            })
         })
     }
 
     fn skip(&mut self, ty: Scalar) -> Result<(), MeshError> {
         let end = self.at + ty.size() as usize;
         if end > self.bytes.len() {
-            return Err(self.error("the file ends inside a value".to_string()));
+            return Err(self.error(format!("{}: the file ends inside a value", self.context)));
         }
         self.at = end;
         Ok(())

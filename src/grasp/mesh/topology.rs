@@ -1,6 +1,12 @@
 //! Checks every mesh goes through before it becomes an object: exact welding of equal
 //! vertices, valid indices, non-degenerate simple planar polygons, a closed edge-manifold
-//! surface with consistent winding, and outward orientation by the signed volume.
+//! surface with consistent winding, one connected surface, and outward orientation by the
+//! signed volume.
+//!
+//! One surface, because the winding sign is taken from the total signed volume: with two
+//! components, an inside-out one would have its outward normals taken as inward (a small
+//! inverted solid beside a large one still gives a positive total). A mesh of several
+//! components is rejected.
 
 use super::planar::{is_simple, Projection};
 use super::{MeshError, MeshErrorKind, Origin, PolygonRef, RawMesh};
@@ -47,6 +53,10 @@ pub fn check(mesh: RawMesh) -> Result<CheckedMesh, MeshError> {
         normals.push(check_polygon(&mesh, k)?);
     }
     check_edges(&mesh)?;
+    let count = components(&mesh.polygons);
+    if count > 1 {
+        return Err(MeshError::new(MeshErrorKind::Components { count }));
+    }
     let volume6 = signed_volume6(&mesh.vertices, &mesh.polygons);
     let (polygons, normals, volume6) = if volume6.is_zero() {
         return Err(MeshError::new(MeshErrorKind::ZeroVolume));
@@ -231,6 +241,31 @@ fn check_edges(mesh: &RawMesh) -> Result<(), MeshError> {
     }
 }
 
+/// The number of edge-connected components of the polygons (polygons sharing an edge are
+/// connected).
+fn components(polygons: &[Vec<usize>]) -> usize {
+    let mut parent: Vec<usize> = (0..polygons.len()).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    let mut first_user: BTreeMap<(usize, usize), usize> = BTreeMap::new();
+    for (k, polygon) in polygons.iter().enumerate() {
+        for w in 0..polygon.len() {
+            let (a, b) = (polygon[w], polygon[(w + 1) % polygon.len()]);
+            let other = *first_user.entry((a.min(b), a.max(b))).or_insert(k);
+            let (r, s) = (root(&mut parent, k), root(&mut parent, other));
+            parent[r.max(s)] = r.min(s);
+        }
+    }
+    (0..polygons.len())
+        .filter(|&k| root(&mut parent, k) == k)
+        .count()
+}
+
 /// Six times the signed volume enclosed by the polygons (fan triangulation; exact for
 /// any simple planar polygon).
 pub fn signed_volume6(vertices: &[Vec3], polygons: &[Vec<usize>]) -> Q {
@@ -277,6 +312,46 @@ mod tests {
         let flipped = check(tetra(inward)).unwrap();
         assert_eq!(flipped.volume6, Q::one());
         assert_eq!(flipped.normals, checked.normals);
+    }
+
+    /// The regular tetrahedron (2,2,2), (2,-2,-2), (-2,2,-2), (-2,-2,2) outward, and the one
+    /// of half its size shifted by (10, 0, 0), outward or inside out.
+    fn two_tetrahedra(second_inside_out: bool) -> RawMesh {
+        let corners = [[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]];
+        let faces = [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]];
+        let mut mesh = RawMesh::default();
+        for (scale, shift, flip) in [(2, 0, false), (1, 10, second_inside_out)] {
+            let base = mesh.vertices.len();
+            for [x, y, z] in corners {
+                mesh.vertices
+                    .push(Vec3::from_ints(scale * x + shift, scale * y, scale * z));
+            }
+            for f in faces {
+                let mut p: Vec<usize> = f.iter().map(|&i| base + i).collect();
+                if flip {
+                    p.reverse();
+                }
+                mesh.polygons.push(p);
+                mesh.origins.push(Origin::Memory);
+            }
+        }
+        mesh
+    }
+
+    #[test]
+    fn several_components_are_rejected() {
+        // One outward tetrahedron alone is fine (6 V = 128 for edge length 4 sqrt 2).
+        let mut one = two_tetrahedra(false);
+        one.polygons.truncate(4);
+        one.origins.truncate(4);
+        assert_eq!(check(one).unwrap().volume6, Q::from_int(128));
+        // With the small one inside out the total volume is still positive (128 - 16), so
+        // a global winding sign would take its outward normals for inward ones.
+        for inside_out in [true, false] {
+            let e = check(two_tetrahedra(inside_out)).unwrap_err();
+            assert_eq!(*e.kind, MeshErrorKind::Components { count: 2 }, "{e}");
+            assert!(e.to_string().contains("2 connected components"), "{e}");
+        }
     }
 
     #[test]
