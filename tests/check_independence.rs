@@ -1,6 +1,7 @@
-//! The checker is the trusted kernel: `src/check/` may name only `crate::num` and the proof
-//! types and reader, and those may name only `crate::num`. A path to anything else (the
-//! planner, the LP, the geometry code, the proof writer) fails this test.
+//! The checker is the trusted kernel: `src/check/` may name only `crate::num`, the proof
+//! types and reader, and `crate::io` (bounded reading of regular files), and those may name
+//! only `crate::num`. A path to anything else (the planner, the LP, the geometry code, the
+//! proof writer) fails this test.
 
 use std::path::{Path, PathBuf};
 
@@ -60,7 +61,7 @@ fn checker_uses_only_numbers_and_proof_types() {
     assert!(files.len() >= 2, "no checker sources found");
     assert_only(
         &files,
-        &["num::", "num;", "proof::types::", "proof::reader::"],
+        &["num::", "num;", "proof::types::", "proof::reader::", "io::"],
     );
 }
 
@@ -70,6 +71,7 @@ fn proof_types_and_reader_use_only_numbers() {
     let files = [
         root.join("src/proof/types.rs"),
         root.join("src/proof/reader.rs"),
+        root.join("src/io.rs"),
     ];
     assert_only(&files, &["num::"]);
 }

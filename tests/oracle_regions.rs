@@ -280,7 +280,7 @@ fn malformed_claims_exit_2_naming_the_file_and_field() {
         (
             "no-object",
             good.replace(object.to_str().unwrap(), "missing.off"),
-            "object: cannot read",
+            "missing.off: cannot read",
         ),
     ];
     for (name, text, expected) in cases {

@@ -21,11 +21,9 @@ use std::path::{Path, PathBuf};
 /// Why a file was not verified: it could not be read (exit 2), or it was read and rejected.
 #[derive(Debug)]
 pub enum CheckError {
-    /// A file that does not exist or cannot be read.
-    Unreadable {
-        path: PathBuf,
-        error: std::io::Error,
-    },
+    /// A file that does not exist, cannot be read, is not a regular file or is larger than
+    /// its cap ([`crate::io`]).
+    Unreadable(crate::io::ReadError),
     /// The proof is wrong, or is not a proof of this format.
     Rejected(Failure),
 }
@@ -33,9 +31,7 @@ pub enum CheckError {
 impl fmt::Display for CheckError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CheckError::Unreadable { path, error } => {
-                write!(f, "cannot read {}: {error}", path.display())
-            }
+            CheckError::Unreadable(error) => write!(f, "{error}"),
             CheckError::Rejected(failure) => write!(f, "{failure}"),
         }
     }
@@ -54,13 +50,9 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 /// Reads and checks a proof file; the object is the one it names (relative to the proof's
 /// directory) unless `object` overrides the path. Returns the verified claims.
 pub fn check_file(proof_path: &Path, object: Option<&Path>) -> Result<Vec<String>, CheckError> {
-    let read = |path: &Path| {
-        std::fs::read(path).map_err(|error| CheckError::Unreadable {
-            path: path.to_path_buf(),
-            error,
-        })
-    };
-    let bytes = read(proof_path)?;
+    let read =
+        |path: &Path, cap: u64| crate::io::read_bytes(path, cap).map_err(CheckError::Unreadable);
+    let bytes = read(proof_path, crate::io::PROOF_CAP)?;
     let proof = read_proof(&bytes)
         .map_err(|e| CheckError::Rejected(Failure::at(Item::File, e.to_string())))?;
     let object_ref = match &proof {
@@ -74,7 +66,10 @@ pub fn check_file(proof_path: &Path, object: Option<&Path>) -> Result<Vec<String
                 Some(path) => path.to_path_buf(),
                 None => resolve(proof_path, &r.path),
             };
-            Some((path.to_string_lossy().into_owned(), read(&path)?))
+            Some((
+                path.to_string_lossy().into_owned(),
+                read(&path, crate::io::MESH_CAP)?,
+            ))
         }
     };
     let object_bytes = object_bytes

@@ -12,7 +12,7 @@ use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct FacesArgs {
-    /// The object (.off, .obj or .stl).
+    /// The object (.off, .obj, .ply or .stl).
     pub input: PathBuf,
     /// Print JSON instead of text (rationals as "p/q" strings).
     #[arg(long)]

@@ -150,7 +150,7 @@ fn describe_cones(v: ConeVerdict) -> &'static str {
 }
 
 pub(crate) fn read_text(path: &Path) -> Result<String, String> {
-    std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))
+    crate::io::read_text(path, crate::io::JSON_CAP).map_err(|e| e.to_string())
 }
 
 pub(crate) fn parse_json(path: &Path, text: &str) -> Result<Value, String> {

@@ -26,13 +26,13 @@ pub struct MergeArgs {
 pub fn run(args: MergeArgs) -> CliResult {
     let (manifest, records) = merge_records(&args.dirs)?;
     let object_path = PathBuf::from(&manifest.object);
-    let bytes = std::fs::read(&object_path).map_err(|e| -> CliError {
-        format!(
-            "{}: {e} (the object named by the manifest; run merge from the directory plan ran in)",
-            object_path.display()
-        )
-        .into()
-    })?;
+    let (object, bytes) =
+        crate::regions::stages::load_object_and_bytes(&object_path).map_err(|e| -> CliError {
+            format!(
+                "{e} (the object named by the manifest; run merge from the directory plan ran in)"
+            )
+            .into()
+        })?;
     let sha = crate::regions::stages::sha256_hex(&bytes);
     if sha != manifest.object_sha256 {
         return Err(format!(
@@ -42,7 +42,6 @@ pub fn run(args: MergeArgs) -> CliResult {
         )
         .into());
     }
-    let object = crate::regions::stages::load_object(&object_path)?;
     let file = ObjectFile {
         object: &object,
         path: &object_path,

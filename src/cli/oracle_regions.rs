@@ -7,7 +7,7 @@
 use super::fc::{number, parse_json, read_text};
 use super::{CliResult, Outcome};
 use crate::grasp::coulomb::{cone_verdict, ConeContact, ConeVerdict};
-use crate::grasp::faces::load_object;
+use crate::grasp::faces::load_object_and_bytes;
 use crate::grasp::friction::Pyramid;
 use crate::grasp::verdict::{self, Verdict};
 use crate::grasp::Object;
@@ -207,9 +207,8 @@ fn read_claims(path: &Path) -> Result<ClaimsFile, Box<dyn std::error::Error>> {
         .ok_or_else(|| err(None, "object: expected the mesh file's path".into()))?
         .to_string();
     let full = path.parent().unwrap_or(Path::new("")).join(&object_path);
-    let object_bytes = std::fs::read(&full)
-        .map_err(|e| err(None, format!("object: cannot read {}: {e}", full.display())))?;
-    let object = load_object(&full).map_err(|e| err(None, format!("object: {e}")))?;
+    let (object, object_bytes) =
+        load_object_and_bytes(&full).map_err(|e| err(None, format!("object: {e}")))?;
     let mu = top
         .get("mu")
         .ok_or_else(|| "mu: missing".to_string())

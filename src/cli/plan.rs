@@ -61,7 +61,7 @@ pub enum RowsArg {
 
 #[derive(Args, Debug)]
 pub struct PlanArgs {
-    /// The object (.off, .obj, .stl).
+    /// The object (.off, .obj, .ply, .stl).
     pub object: PathBuf,
     /// Coulomb friction coefficient (exact: 1/2, 0.5).
     #[arg(long, default_value = "1/2", allow_hyphen_values = true)]
@@ -148,9 +148,7 @@ pub fn run(args: PlanArgs) -> CliResult {
     if args.resume && args.out.is_none() {
         return Err("--resume needs --out DIR".into());
     }
-    let bytes = std::fs::read(&args.object)
-        .map_err(|e| -> CliError { format!("{}: {e}", args.object.display()).into() })?;
-    let object = crate::regions::stages::load_object(&args.object)?;
+    let (object, bytes) = crate::regions::stages::load_object_and_bytes(&args.object)?;
     let manifest = Manifest {
         format: MANIFEST_FORMAT.to_string(),
         version: MANIFEST_VERSION,

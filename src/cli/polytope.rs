@@ -12,7 +12,7 @@ use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct PolytopeArgs {
-    /// The object (.off, .obj or .stl).
+    /// The object (.off, .obj, .ply or .stl).
     pub input: PathBuf,
     /// Four distinct face indices, comma-separated (as listed by `faces`).
     #[arg(long)]

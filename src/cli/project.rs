@@ -52,8 +52,7 @@ pub struct ProjectArgs {
 
 /// Reads and parses an `.ine` file; errors name the file and line.
 pub fn read_polytope(path: &Path) -> Result<HPolytope, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let text = crate::io::read_text(path, crate::io::INE_CAP).map_err(|e| e.to_string())?;
     let p = read_ine(&text).map_err(|e| format!("{}: {e}", path.display()))?;
     if p.dim == 0 {
         return Err(format!(

@@ -34,9 +34,8 @@ pub fn run(args: RenderArgs) -> CliResult {
     } else {
         args.result.clone()
     };
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| -> CliError { format!("{}: {e}", path.display()).into() })?;
-    let result: PlanResult = serde_json::from_str(&text)
+    let bytes = crate::io::read_bytes(&path, crate::io::JSON_CAP)?;
+    let result: PlanResult = serde_json::from_slice(&bytes)
         .map_err(|e| -> CliError { format!("{}: {e}", path.display()).into() })?;
     let region = result
         .regions

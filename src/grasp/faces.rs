@@ -5,7 +5,9 @@
 
 use super::mesh::planar::{in_closed_triangle, orient, Projection};
 use super::mesh::topology::{self, CheckedMesh};
-use super::mesh::{read_mesh, MeshError, MeshErrorKind, Origin, RawMesh};
+use super::mesh::{
+    parse_mesh, read_mesh, read_mesh_bytes, Format, MeshError, MeshErrorKind, Origin, RawMesh,
+};
 use super::object::{EdgeConstraint, Face, Object};
 use crate::linalg::Vec3;
 use crate::num::{Sign, Q};
@@ -14,10 +16,20 @@ use num_traits::{One, Signed, Zero};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
-/// Reads a mesh file (`.off`, `.obj`, `.stl`, case-insensitive) into an object.
+/// Reads a mesh file (`.off`, `.obj`, `.ply`, `.stl`, case-insensitive) into an object.
 pub fn load_object(path: &Path) -> Result<Object, MeshError> {
     let raw = read_mesh(path)?;
     build_object(raw).map_err(|e| e.in_file(path))
+}
+
+/// Reads a mesh file once into its object and the file's bytes (whose hash names the
+/// object in plans and proofs).
+pub fn load_object_and_bytes(path: &Path) -> Result<(Object, Vec<u8>), MeshError> {
+    let format = Format::of_path(path)?;
+    let bytes = read_mesh_bytes(path)?;
+    let raw = parse_mesh(format, &bytes).map_err(|e| e.in_file(path))?;
+    let object = build_object(raw).map_err(|e| e.in_file(path))?;
+    Ok((object, bytes))
 }
 
 /// Builds an object from vertices and polygons (vertex index cycles, consistently wound,

@@ -4,9 +4,14 @@ use crate::grasp::Object;
 use sha2::{Digest, Sha256};
 use std::path::Path;
 
-/// Loads an object file (OFF, OBJ, STL).
+/// Loads an object file (OFF, OBJ, PLY, STL).
 pub fn load_object(path: &Path) -> Result<Object, Box<dyn std::error::Error>> {
     Ok(crate::grasp::faces::load_object(path)?)
+}
+
+/// Loads an object file, read once, with its bytes.
+pub fn load_object_and_bytes(path: &Path) -> Result<(Object, Vec<u8>), Box<dyn std::error::Error>> {
+    Ok(crate::grasp::faces::load_object_and_bytes(path)?)
 }
 
 /// SHA-256 of `bytes`, lower-case hex.

@@ -60,6 +60,8 @@ pub enum StoreError {
         path: PathBuf,
         error: std::io::Error,
     },
+    /// A file that is missing, not a regular file, or larger than its cap.
+    Read(crate::io::ReadError),
     Json {
         path: PathBuf,
         error: serde_json::Error,
@@ -80,6 +82,7 @@ impl fmt::Display for StoreError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             StoreError::Io { path, error } => write!(f, "{}: {error}", path.display()),
+            StoreError::Read(error) => write!(f, "{error}"),
             StoreError::Json { path, error } => write!(f, "{}: {error}", path.display()),
             StoreError::ManifestMismatch { path, field } => write!(
                 f,
@@ -163,8 +166,8 @@ pub fn read_manifest(dir: &Path) -> Result<Manifest, StoreError> {
 }
 
 fn read_json<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, StoreError> {
-    let text = fs::read_to_string(path).map_err(io_error(path))?;
-    serde_json::from_str(&text).map_err(|error| StoreError::Json {
+    let bytes = crate::io::read_bytes(path, crate::io::JSON_CAP).map_err(StoreError::Read)?;
+    serde_json::from_slice(&bytes).map_err(|error| StoreError::Json {
         path: path.to_path_buf(),
         error,
     })
