@@ -205,7 +205,12 @@ fn polytope_argument_errors_exit_2() {
         (&["--faces", "0,1,2,3", "--mu", "0"], "must be positive"),
         (&["--faces", "0,1,2,3", "--mu", "-1/2"], "must be positive"),
         (&["--faces", "0,1,2,3", "--mu", "abc"], "--mu"),
-        (&["--faces", "0,1,2,3", "--cone", "2"], "at least 3"),
+        (&["--faces", "0,1,2,3", "--cone", "2"], "3 to 64 sides"),
+        (
+            &["--faces", "0,1,2,3", "--cone", "65"],
+            "--cone 65: a pyramid has 3 to 64",
+        ),
+        (&["--faces", "0,1,2,3", "--cone", "100000"], "3 to 64 sides"),
     ];
     for (extra, needle) in cases {
         let args: Vec<&str> = base.iter().chain(extra.iter()).copied().collect();

@@ -174,7 +174,19 @@ fn bad_arguments_are_errors() {
         ),
         (
             vec!["plan", "object.off", "--cone", "2"],
-            "--cone must be at least 3",
+            "--cone 2: a pyramid has 3 to 64 sides",
+        ),
+        (
+            vec!["plan", "object.off", "--cone", "100000"],
+            "--cone 100000: a pyramid has 3 to 64 sides",
+        ),
+        (
+            vec!["plan", "object.off", "--threads", "100000"],
+            "--threads 100000: give 1 to 256 worker threads",
+        ),
+        (
+            vec!["plan", "object.off", "--threads", "0"],
+            "--threads 0: give 1 to 256",
         ),
         (vec!["plan", "object.off", "--wu", "-1"], "non-negative"),
     ] {

@@ -66,7 +66,7 @@ pub struct PlanArgs {
     /// Coulomb friction coefficient (exact: 1/2, 0.5).
     #[arg(long, default_value = "1/2", allow_hyphen_values = true)]
     pub mu: String,
-    /// Sides of each friction pyramid.
+    /// Sides of each friction pyramid (3 to 64).
     #[arg(long, default_value_t = 4)]
     pub cone: usize,
     /// Keep only the best K regions.
@@ -91,7 +91,7 @@ pub struct PlanArgs {
     /// Skip quadruples whose record is already in --out.
     #[arg(long)]
     pub resume: bool,
-    /// Worker threads (default: all cores).
+    /// Worker threads, 1 to 256 (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
     /// Use the float planner (f64 projection and minilp region LP) instead of the exact one.
@@ -117,6 +117,22 @@ pub struct PlanArgs {
     pub timings: bool,
 }
 
+/// The most worker threads `--threads` may start.
+pub const MAX_THREADS: usize = 256;
+
+/// Checks a `--threads` argument: 1 to [`MAX_THREADS`].
+fn check_threads(threads: usize) -> Result<(), CliError> {
+    if (1..=MAX_THREADS).contains(&threads) {
+        return Ok(());
+    }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    Err(format!(
+        "--threads {threads}: give 1 to {MAX_THREADS} worker threads (this machine has {cores} \
+         cores; without --threads all are used)"
+    )
+    .into())
+}
+
 fn parse_q(name: &str, text: &str) -> Result<Q, CliError> {
     Q::parse(text).map_err(|e| -> CliError { format!("--{name}: {e}").into() })
 }
@@ -126,12 +142,9 @@ pub fn run(args: PlanArgs) -> CliResult {
     if !mu.is_positive() {
         return Err(format!("--mu must be positive, not {mu}").into());
     }
-    if args.cone < 3 {
-        return Err(format!(
-            "--cone must be at least 3 (pyramid sides), not {}",
-            args.cone
-        )
-        .into());
+    crate::grasp::check_sides(args.cone)?;
+    if let Some(threads) = args.threads {
+        check_threads(threads)?;
     }
     let wu = parse_q("wu", &args.wu)?;
     let wv = parse_q("wv", &args.wv)?;

@@ -23,7 +23,7 @@ pub struct PolytopeArgs {
     /// Friction coefficient (exact: integer, p/q or decimal).
     #[arg(long, default_value = "1/2", allow_hyphen_values = true)]
     pub mu: String,
-    /// Sides of each friction pyramid.
+    /// Sides of each friction pyramid (3 to 64).
     #[arg(long, default_value_t = 4)]
     pub cone: usize,
     /// Output file (default: standard output).
@@ -38,9 +38,7 @@ pub fn run(args: PolytopeArgs) -> CliResult {
     if !mu.is_positive() {
         return Err(FrictionError::NonPositiveMu(mu).into());
     }
-    if args.cone < 3 {
-        return Err(FrictionError::TooFewSides(args.cone).into());
-    }
+    crate::grasp::check_sides(args.cone)?;
     let object = load_object(&args.input)?;
     check_faces(&object, &faces)?;
     let mut pyramids = Vec::with_capacity(4);

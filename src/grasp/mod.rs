@@ -13,3 +13,20 @@ pub mod verdict;
 pub mod wrench;
 
 pub use object::{EdgeConstraint, Face, Object};
+
+/// The pyramid side counts m accepted from users (command line, contact, claims and plan
+/// files): at least a triangle, at most 64, since P3 alone checks m^4 edge choices.
+pub const PYRAMID_SIDES: std::ops::RangeInclusive<usize> = 3..=64;
+
+/// Checks a `--cone` argument against [`PYRAMID_SIDES`].
+pub fn check_sides(m: usize) -> Result<(), String> {
+    if PYRAMID_SIDES.contains(&m) {
+        Ok(())
+    } else {
+        Err(format!(
+            "--cone {m}: a pyramid has {} to {} sides (P3 checks m^4 edge choices)",
+            PYRAMID_SIDES.start(),
+            PYRAMID_SIDES.end()
+        ))
+    }
+}
