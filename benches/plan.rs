@@ -22,6 +22,7 @@ fn settings(threads: usize) -> RunSettings<'static> {
     RunSettings {
         dir: None,
         resume: false,
+        manifest: None,
         shard: Shard::all(),
         threads: Some(threads),
         progress: false,

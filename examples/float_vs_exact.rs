@@ -54,8 +54,8 @@ fn run(
     if manifest.mu != float_manifest.mu || manifest.cone != float_manifest.cone {
         return Err("the two runs differ in mu or cone".into());
     }
-    let exact = read_records(exact_dir)?;
-    let float = read_records(float_dir)?;
+    let exact = read_records(exact_dir, &manifest)?;
+    let float = read_records(float_dir, &float_manifest)?;
     let mut counts = Counts::default();
     for (index, e) in &exact {
         let Some(f) = float.get(index) else {

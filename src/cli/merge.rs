@@ -42,6 +42,15 @@ pub fn run(args: MergeArgs) -> CliResult {
         )
         .into());
     }
+    if manifest.faces != object.faces.len() {
+        return Err(format!(
+            "{}: the manifest says {} faces, the object has {}",
+            object_path.display(),
+            manifest.faces,
+            object.faces.len()
+        )
+        .into());
+    }
     let file = ObjectFile {
         object: &object,
         path: &object_path,

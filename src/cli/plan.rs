@@ -199,6 +199,7 @@ pub fn run(args: PlanArgs) -> CliResult {
     let settings = RunSettings {
         dir: args.out.as_deref(),
         resume: args.resume,
+        manifest: Some(&manifest),
         shard,
         threads: args.threads,
         progress: !args.quiet,

@@ -6,7 +6,7 @@
 use super::pipeline::{PatternStats, PlanError, QuadrupleOutput};
 use super::quadruples::{quadruples, Shard};
 use super::record::{PatternOutcome, QuadrupleRecord};
-use super::store::{self, StoreError};
+use super::store::{self, Manifest, StoreError};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
@@ -23,6 +23,8 @@ pub struct RunSettings<'a> {
     pub dir: Option<&'a Path>,
     /// Skip quadruples whose record is already in `dir`.
     pub resume: bool,
+    /// What the run plans: records found with `resume` are checked against it.
+    pub manifest: Option<&'a Manifest>,
     pub shard: Shard,
     /// Worker threads (none: all cores).
     pub threads: Option<usize>,
@@ -112,8 +114,8 @@ where
     let results: Vec<Result<Done, RunError>> = pool.install(|| {
         todo.par_iter()
             .map(|&(index, faces)| {
-                let existing = match (settings.resume, settings.dir) {
-                    (true, Some(dir)) => store::read_record(dir, index),
+                let existing = match (settings.resume, settings.dir, settings.manifest) {
+                    (true, Some(dir), Some(manifest)) => store::read_record(dir, index, manifest)?,
                     _ => None,
                 };
                 let done = match existing {
@@ -196,6 +198,7 @@ mod tests {
         RunSettings {
             dir: None,
             resume: false,
+            manifest: None,
             shard,
             threads: Some(threads),
             progress: false,

@@ -38,7 +38,8 @@ pub fn finish(
     };
     store::prepare(dir, manifest)?;
     for record in records.values() {
-        if store::read_record(dir, record.index).as_ref() != Some(record) {
+        let present = store::read_record(dir, record.index, manifest);
+        if present.ok().flatten().as_ref() != Some(record) {
             store::write_record(dir, record)?;
         }
     }

@@ -19,6 +19,41 @@ pub fn quadruples(faces: usize) -> Vec<[usize; 4]> {
     list
 }
 
+/// The number of 4-subsets of `faces` faces, C(faces, 4), if it fits in a `u128` (it does
+/// for fewer than 2^32 faces).
+pub fn quadruple_count(faces: usize) -> Option<u128> {
+    choose(faces as u128, 4)
+}
+
+/// C(n, k) for k <= 4 (0 when n < k), if it fits.
+fn choose(n: u128, k: u32) -> Option<u128> {
+    if n < u128::from(k) {
+        return Some(0);
+    }
+    // n (n-1) .. (n-k+1) / k!, dividing as soon as it is exact.
+    let mut c: u128 = 1;
+    for i in 0..u128::from(k) {
+        c = c.checked_mul(n - i)? / (i + 1);
+    }
+    Some(c)
+}
+
+/// The position of `faces` (strictly increasing, all below `count`) in [`quadruples`]
+/// order, or `None` when `faces` is not such a quadruple.
+pub fn quadruple_index(faces: &[usize; 4], count: usize) -> Option<u128> {
+    let [a, b, c, d] = faces.map(|f| f as u128);
+    let n = count as u128;
+    if !(a < b && b < c && c < d && d < n) {
+        return None;
+    }
+    // The quadruples before {a, b, c, d}: those with a smaller first element, then those
+    // with first a and a smaller second, and so on (each a difference of binomials).
+    let before_a = choose(n, 4)? - choose(n - a, 4)?;
+    let before_b = choose(n - a - 1, 3)? - choose(n - b, 3)?;
+    let before_c = choose(n - b - 1, 2)? - choose(n - c, 2)?;
+    Some(before_a + before_b + before_c + (d - c - 1))
+}
+
 /// Shard `index` of `count`: the quadruples whose index is `index` modulo `count`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Shard {
@@ -83,6 +118,31 @@ mod tests {
         let list = quadruples(7);
         assert!(list.windows(2).all(|w| w[0] < w[1]));
         assert_eq!(list[1], [0, 1, 2, 4]);
+    }
+
+    #[test]
+    fn index_is_the_position_in_the_list() {
+        for n in [4, 5, 7, 9] {
+            let list = quadruples(n);
+            assert_eq!(quadruple_count(n), Some(list.len() as u128));
+            for (position, q) in list.iter().enumerate() {
+                assert_eq!(
+                    quadruple_index(q, n),
+                    Some(position as u128),
+                    "{q:?} of {n}"
+                );
+            }
+        }
+        assert_eq!(quadruple_index(&[0, 1, 2, 9], 9), None);
+        assert_eq!(quadruple_index(&[0, 1, 1, 3], 9), None);
+        assert_eq!(quadruple_index(&[1, 0, 2, 3], 9), None);
+        // C(10^6, 4) by Python's math.comb.
+        let million = 41_666_416_667_124_999_750_000;
+        assert_eq!(quadruple_count(1_000_000), Some(million));
+        let last = [999_996, 999_997, 999_998, 999_999];
+        assert_eq!(quadruple_index(&last, 1_000_000), Some(million - 1));
+        assert_eq!(quadruple_count(usize::MAX), None);
+        assert_eq!(quadruple_index(&[0, 1, 2, 3], usize::MAX), None);
     }
 
     #[test]

@@ -9,7 +9,10 @@
 //! DIR/regions/region-0001.json one proof file per ranked region
 //! ```
 
-use super::record::{q_text, QuadrupleRecord};
+use super::quadruples::{quadruple_count, quadruple_index};
+use super::record::{
+    q_text, sign_patterns, P3Record, PatternOutcome, QuadrupleRecord, RegionRecord,
+};
 use crate::num::Q;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -76,6 +79,8 @@ pub enum StoreError {
     },
     /// The record file's name and its content disagree.
     Misplaced { path: PathBuf, index: u64 },
+    /// A manifest or record that this program cannot have written (what is wrong).
+    Invalid { path: PathBuf, message: String },
 }
 
 impl fmt::Display for StoreError {
@@ -104,6 +109,7 @@ impl fmt::Display for StoreError {
                 "{}: holds the record of quadruple {index}",
                 path.display()
             ),
+            StoreError::Invalid { path, message } => write!(f, "{}: {message}", path.display()),
         }
     }
 }
@@ -160,9 +166,141 @@ pub fn prepare(dir: &Path, manifest: &Manifest) -> Result<(), StoreError> {
     write_atomic(&path, &to_json_bytes(manifest))
 }
 
-/// Reads `DIR/manifest.json`.
+/// Reads `DIR/manifest.json` and checks it ([`check_manifest`]).
 pub fn read_manifest(dir: &Path) -> Result<Manifest, StoreError> {
-    read_json(&dir.join("manifest.json"))
+    let path = dir.join("manifest.json");
+    let manifest: Manifest = read_json(&path)?;
+    check_manifest(&manifest).map_err(|message| StoreError::Invalid { path, message })?;
+    Ok(manifest)
+}
+
+/// What `plan` can have written in a manifest: this format and version, a positive mu, m in
+/// 3..64, a known method, weights as `plan` accepts them, and the quadruple count of the
+/// face count. (Whether `faces` is the object's face count is checked where the object is
+/// read.)
+pub fn check_manifest(m: &Manifest) -> Result<(), String> {
+    if m.format != MANIFEST_FORMAT {
+        return Err(format!("format is '{}', not '{MANIFEST_FORMAT}'", m.format));
+    }
+    if m.version != MANIFEST_VERSION {
+        return Err(format!(
+            "version {} of the plan directory layout; this program reads version \
+             {MANIFEST_VERSION}",
+            m.version
+        ));
+    }
+    if !m.mu.is_positive() {
+        return Err(format!("mu = {} is not positive", m.mu));
+    }
+    if !crate::grasp::PYRAMID_SIDES.contains(&m.cone) {
+        return Err(format!("cone = {} is not from 3 to 64", m.cone));
+    }
+    if !["tuple", "fm", "contour"].contains(&m.method.as_str()) {
+        return Err(format!("unknown method '{}'", m.method));
+    }
+    if m.wu.is_negative() || m.wv.is_negative() || (m.wu.is_zero() && m.wv.is_zero()) {
+        return Err(format!(
+            "weights wu = {}, wv = {} are not non-negative and not both zero",
+            m.wu, m.wv
+        ));
+    }
+    if quadruple_count(m.faces) != Some(u128::from(m.quadruples)) {
+        return Err(format!(
+            "{} quadruples, but {} faces have {}",
+            m.quadruples,
+            m.faces,
+            quadruple_count(m.faces).map_or("more than 2^128".to_string(), |c| c.to_string())
+        ));
+    }
+    Ok(())
+}
+
+/// What a record of the run of `manifest` must be: its quadruple (four distinct faces,
+/// increasing, below the face count, at its index), a P3 status that fits the manifest
+/// (`shrunk` only with `shrink_cone`, mu' in (0, mu)), the 16 sign patterns in order when the
+/// quadruple was planned and none when it failed P3, and regions with 8 box ends on each
+/// side (lower <= upper), a focus point and zero or four forces of three coordinates.
+pub fn check_record(record: &QuadrupleRecord, manifest: &Manifest) -> Result<(), String> {
+    let index = quadruple_index(&record.faces, manifest.faces).ok_or_else(|| {
+        format!(
+            "faces {:?} are not four increasing face indices below the face count {}",
+            record.faces, manifest.faces
+        )
+    })?;
+    if index != u128::from(record.index) {
+        return Err(format!(
+            "faces {:?} are quadruple {index}, not {}",
+            record.faces, record.index
+        ));
+    }
+    let planned = match &record.p3 {
+        P3Record::Holds => true,
+        P3Record::Shrunk { mu_used } => {
+            if !manifest.shrink_cone {
+                return Err("a shrunk cone in a run without shrink_cone".into());
+            }
+            if !mu_used.is_positive() || mu_used >= &manifest.mu {
+                return Err(format!(
+                    "mu_used = {mu_used} is not between 0 and mu = {}",
+                    manifest.mu
+                ));
+            }
+            true
+        }
+        P3Record::Fails { largest_mu, .. } => {
+            if let Some(mu) = largest_mu.as_ref().filter(|mu| !mu.is_positive()) {
+                return Err(format!("largest_mu = {mu} is not positive"));
+            }
+            false
+        }
+    };
+    if !planned {
+        if !record.patterns.is_empty() {
+            return Err("P3 fails but the record has sign patterns".into());
+        }
+        return Ok(());
+    }
+    let expected = sign_patterns();
+    if record.patterns.len() != expected.len() {
+        return Err(format!(
+            "{} sign patterns, not the 16 of a planned quadruple",
+            record.patterns.len()
+        ));
+    }
+    for (pattern, signs) in record.patterns.iter().zip(&expected) {
+        if &pattern.signs != signs {
+            return Err(format!(
+                "sign pattern {:?} where {signs:?} was expected",
+                pattern.signs
+            ));
+        }
+        if let PatternOutcome::Region(region) = &pattern.outcome {
+            check_region(region)
+                .map_err(|m| format!("signs {}: {m}", super::record::signs_text(signs)))?;
+        }
+    }
+    Ok(())
+}
+
+/// A region's box, focus point and forces have their sizes.
+fn check_region(region: &RegionRecord) -> Result<(), String> {
+    if region.lower.len() != 8 || region.upper.len() != 8 {
+        return Err(format!(
+            "a box has 8 lower and 8 upper ends, not {} and {}",
+            region.lower.len(),
+            region.upper.len()
+        ));
+    }
+    if let Some(k) = (0..8).find(|&k| region.lower[k] > region.upper[k]) {
+        return Err(format!("box end {k}: lower end above the upper end"));
+    }
+    if region.focus.0.len() != 3 || region.forces.iter().any(|f| f.0.len() != 3) {
+        return Err("a focus point or force without three coordinates".into());
+    }
+    if !region.forces.is_empty() && region.forces.len() != 4 {
+        return Err(format!("{} forces, not 4 (or none)", region.forces.len()));
+    }
+    Ok(())
 }
 
 fn read_json<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, StoreError> {
@@ -198,14 +336,35 @@ pub fn write_record(dir: &Path, record: &QuadrupleRecord) -> Result<(), StoreErr
     write_atomic(&record_path(dir, record.index), &to_json_bytes(record))
 }
 
-/// The record of quadruple `index` if a complete, readable one is present.
-pub fn read_record(dir: &Path, index: u64) -> Option<QuadrupleRecord> {
-    let record: QuadrupleRecord = read_json(&record_path(dir, index)).ok()?;
-    (record.index == index).then_some(record)
+/// The record of quadruple `index`, checked against `manifest` ([`check_record`]): `None`
+/// when there is no record file, an error when there is one that cannot be read or is not
+/// a valid record of this quadruple.
+pub fn read_record(
+    dir: &Path,
+    index: u64,
+    manifest: &Manifest,
+) -> Result<Option<QuadrupleRecord>, StoreError> {
+    let path = record_path(dir, index);
+    if !path.exists() {
+        return Ok(None);
+    }
+    let record: QuadrupleRecord = read_json(&path)?;
+    if record.index != index {
+        return Err(StoreError::Misplaced {
+            path,
+            index: record.index,
+        });
+    }
+    check_record(&record, manifest).map_err(|message| StoreError::Invalid { path, message })?;
+    Ok(Some(record))
 }
 
-/// Every record of the directory, by quadruple index (temporary files are ignored).
-pub fn read_records(dir: &Path) -> Result<BTreeMap<u64, QuadrupleRecord>, StoreError> {
+/// Every record of the directory, by quadruple index (temporary files are ignored), each
+/// checked against `manifest` ([`check_record`]).
+pub fn read_records(
+    dir: &Path,
+    manifest: &Manifest,
+) -> Result<BTreeMap<u64, QuadrupleRecord>, StoreError> {
     let quadruples = dir.join("quadruples");
     let mut names: Vec<PathBuf> = Vec::new();
     for entry in fs::read_dir(&quadruples).map_err(io_error(&quadruples))? {
@@ -225,6 +384,7 @@ pub fn read_records(dir: &Path) -> Result<BTreeMap<u64, QuadrupleRecord>, StoreE
                 index: record.index,
             });
         }
+        check_record(&record, manifest).map_err(|message| StoreError::Invalid { path, message })?;
         records.insert(record.index, record);
     }
     Ok(records)
@@ -239,6 +399,7 @@ pub fn merge_records(
     let mut merged: BTreeMap<u64, (QuadrupleRecord, PathBuf)> = BTreeMap::new();
     for dir in dirs {
         let present = read_manifest(dir)?;
+        let records = read_records(dir, &present)?;
         if let Some(first) = &manifest {
             if let Some(field) = first_difference(first, &present) {
                 return Err(StoreError::ManifestMismatch {
@@ -249,7 +410,7 @@ pub fn merge_records(
         } else {
             manifest = Some(present);
         }
-        for (index, record) in read_records(dir)? {
+        for (index, record) in records {
             if let Some((other, other_dir)) = merged.get(&index) {
                 if other != &record {
                     return Err(StoreError::Conflict {
@@ -306,7 +467,7 @@ mod tests {
     fn record(index: u64) -> QuadrupleRecord {
         QuadrupleRecord {
             index,
-            faces: [0, 1, 2, 3],
+            faces: crate::regions::quadruples::quadruples(6)[index as usize],
             p3: P3Record::Fails {
                 largest_mu: None,
                 reason: "normals".to_string(),
@@ -334,13 +495,16 @@ mod tests {
         write_record(&b, &record(2)).unwrap();
         // A stray temporary file is ignored.
         fs::write(a.join("quadruples").join(".q-000003.json.tmp-1"), "{").unwrap();
-        assert_eq!(read_record(&a, 2), Some(record(2)));
-        assert_eq!(read_record(&a, 3), None);
+        assert_eq!(read_record(&a, 2, &manifest()).unwrap(), Some(record(2)));
+        assert_eq!(read_record(&a, 3, &manifest()).unwrap(), None);
         let (m, records) = merge_records(&[a.clone(), b.clone()]).unwrap();
         assert_eq!(m, manifest());
         assert_eq!(records.keys().copied().collect::<Vec<_>>(), vec![0, 1, 2]);
         let mut other = record(2);
-        other.faces = [0, 1, 2, 4];
+        other.p3 = P3Record::Fails {
+            largest_mu: None,
+            reason: "another".to_string(),
+        };
         write_record(&b, &other).unwrap();
         assert!(matches!(
             merge_records(&[a.clone(), b.clone()]),
@@ -348,6 +512,87 @@ mod tests {
         ));
         let _ = fs::remove_dir_all(&a);
         let _ = fs::remove_dir_all(&b);
+    }
+
+    #[test]
+    fn manifests_and_records_plan_cannot_write_are_refused() {
+        assert_eq!(check_manifest(&manifest()), Ok(()));
+        let edits: [(fn(&mut Manifest), &str); 6] = [
+            (|m| m.version = 2, "version 2"),
+            (|m| m.faces = 1_000_000, "15 quadruples, but 1000000 faces"),
+            (
+                |m| m.quadruples = 1_000_000_000_000,
+                "1000000000000 quadruples",
+            ),
+            (|m| m.cone = 65, "cone = 65"),
+            (|m| m.mu = Q::zero(), "not positive"),
+            (|m| m.method = "lrs".into(), "unknown method"),
+        ];
+        for (edit, message) in edits {
+            let mut m = manifest();
+            edit(&mut m);
+            let e = check_manifest(&m).unwrap_err();
+            assert!(e.contains(message), "{e}");
+        }
+        let region = || RegionRecord {
+            facets: 1,
+            vertex_rows: 1,
+            lower: vec![Q::zero(); 8],
+            upper: vec![Q::one(); 8],
+            u: Q::one(),
+            v: Q::zero(),
+            optimum: Q::zero(),
+            lp_optimum: Q::zero(),
+            focus: crate::regions::record::Point(vec![Q::zero(); 3]),
+            forces: Vec::new(),
+        };
+        let planned = || QuadrupleRecord {
+            index: 14,
+            faces: [2, 3, 4, 5],
+            p3: P3Record::Holds,
+            patterns: sign_patterns()
+                .into_iter()
+                .map(|signs| crate::regions::record::PatternRecord {
+                    signs,
+                    outcome: PatternOutcome::Region(Box::new(region())),
+                })
+                .collect(),
+        };
+        assert_eq!(check_record(&planned(), &manifest()), Ok(()));
+        let edits: [(fn(&mut QuadrupleRecord), &str); 8] = [
+            (|r| r.faces = [2, 3, 4, 6], "below the face count 6"),
+            (|r| r.faces = [2, 3, 3, 5], "four increasing"),
+            (|r| r.index = 13, "are quadruple 14, not 13"),
+            (|r| r.patterns.clear(), "0 sign patterns"),
+            (|r| r.patterns.swap(0, 1), "where [1, 1, 1, 1] was expected"),
+            (
+                |r| r.p3 = P3Record::Shrunk { mu_used: Q::one() },
+                "without shrink_cone",
+            ),
+            (
+                |r| {
+                    r.p3 = P3Record::Fails {
+                        largest_mu: None,
+                        reason: String::new(),
+                    }
+                },
+                "P3 fails but",
+            ),
+            (
+                |r| {
+                    if let PatternOutcome::Region(b) = &mut r.patterns[3].outcome {
+                        b.lower.pop();
+                    }
+                },
+                "signs --++: a box has 8 lower and 8 upper ends, not 7 and 8",
+            ),
+        ];
+        for (edit, message) in edits {
+            let mut r = planned();
+            edit(&mut r);
+            let e = check_record(&r, &manifest()).unwrap_err();
+            assert!(e.contains(message), "{e}");
+        }
     }
 
     #[test]
