@@ -34,6 +34,9 @@ impl FromStr for Q {
         if trimmed.is_empty() {
             return Err(fail("empty"));
         }
+        if trimmed.split('/').any(exponent_beyond_limit) {
+            return Err(fail(EXPONENT_REASON));
+        }
         if let Some((numer, denom)) = trimmed.split_once('/') {
             let numer = parse_decimal(numer).ok_or_else(|| fail("bad numerator"))?;
             let denom = parse_decimal(denom).ok_or_else(|| fail("bad denominator"))?;
@@ -82,15 +85,32 @@ fn parse_decimal(text: &str) -> Option<Q> {
     }
 }
 
-/// A decimal exponent, bounded so that a hostile file cannot ask for 10^(10^18).
+/// The largest decimal exponent in absolute value, so that a hostile file cannot ask for
+/// 10^(10^18).
+const EXPONENT_LIMIT: i64 = 10_000;
+
+/// The reason given for an exponent beyond [`EXPONENT_LIMIT`].
+const EXPONENT_REASON: &str = "its exponent is beyond the limit of 10000 in absolute value";
+
+/// A decimal exponent, bounded by [`EXPONENT_LIMIT`].
 fn parse_exponent(text: &str) -> Option<i64> {
-    const LIMIT: i64 = 10_000;
     let e: i64 = text.parse().ok()?;
-    if e.abs() > LIMIT {
+    if e.abs() > EXPONENT_LIMIT {
         None
     } else {
         Some(e)
     }
+}
+
+/// Whether `text` (one side of a `p/q`) has a well-formed exponent beyond the limit.
+fn exponent_beyond_limit(text: &str) -> bool {
+    let Some((_, exponent)) = text.split_once(['e', 'E']) else {
+        return false;
+    };
+    let digits = exponent.strip_prefix(['+', '-']).unwrap_or(exponent);
+    !digits.is_empty()
+        && digits.bytes().all(|b| b.is_ascii_digit())
+        && !matches!(exponent.parse::<i64>(), Ok(e) if e.abs() <= EXPONENT_LIMIT)
 }
 
 impl Q {
@@ -124,6 +144,25 @@ mod tests {
         assert_eq!(Q::parse("5.").unwrap(), q(5, 1));
         assert_eq!(Q::parse("+2.5e+1").unwrap(), q(25, 1));
         assert_eq!(Q::parse("1.5/0.5").unwrap(), q(3, 1));
+    }
+
+    #[test]
+    fn an_exponent_beyond_the_limit_says_so() {
+        assert_eq!(
+            Q::parse("1e10000").unwrap().numer().to_string().len(),
+            10_001
+        );
+        for bad in [
+            "1e10001",
+            "-2.5E-10001",
+            "1/1e99999999999999999999",
+            "3e+20000/7",
+        ] {
+            let e = Q::parse(bad).unwrap_err().to_string();
+            assert!(e.contains("beyond the limit of 10000"), "{bad}: {e}");
+        }
+        let e = Q::parse("1e1x").unwrap_err().to_string();
+        assert!(!e.contains("limit"), "{e}");
     }
 
     #[test]

@@ -214,10 +214,12 @@ pub fn read_matrix(text: &str) -> Result<CddMatrix, CddError> {
     // Preamble, up to `begin`.
     loop {
         let Some((line, content)) = lines.next() else {
-            return Err(err(
-                last_line,
-                CddErrorKind::Truncated("no `begin` line".into()),
-            ));
+            let (line, what) = if text.trim().is_empty() {
+                (1, "the file is empty (no `begin` line)")
+            } else {
+                (last_line, "no `begin` line")
+            };
+            return Err(err(line, CddErrorKind::Truncated(what.into())));
         };
         last_line = line;
         if is_comment_or_blank(content) {
@@ -246,8 +248,9 @@ pub fn read_matrix(text: &str) -> Result<CddMatrix, CddError> {
             break parse_size(content, line)?;
         }
     };
-    // Rows, then `end`.
-    let mut rows: Vec<Vec<Q>> = Vec::with_capacity(m);
+    // Rows, then `end`. The rows are stored as they come: `m` is only a claim (a size line
+    // may declare 10^10 rows), checked against the rows actually given.
+    let mut rows: Vec<Vec<Q>> = Vec::new();
     loop {
         let Some((line, content)) = lines.next() else {
             return Err(err(
@@ -531,6 +534,13 @@ mod tests {
                 "row 5 does not exist",
             ),
             ("H-representation\n", 1, "no `begin`"),
+            ("", 1, "the file is empty"),
+            ("\n\n", 1, "the file is empty"),
+            (
+                "begin\n10000000000 3 rational\n1 0 0\nend\n",
+                4,
+                "declares m = 10000000000 rows but 1 rows",
+            ),
         ];
         for (text, line, message) in cases {
             let e = read_ine(text).unwrap_err();
