@@ -8,6 +8,7 @@
 use super::{CliError, CliResult, Outcome};
 use crate::grasp::Object;
 use crate::linalg::Vec3;
+use crate::num::Q;
 use crate::regions::ranking::{PlanResult, RankedRegion};
 use clap::Args;
 use std::fmt::Write as _;
@@ -53,6 +54,8 @@ pub fn run(args: RenderArgs) -> CliResult {
     let object_path = resolve(&path, &result.manifest.object);
     let object = crate::regions::stages::load_object(&object_path)?;
     let view = parse_view(&args.view)?;
+    drawable(&object, region)
+        .map_err(|e| -> CliError { format!("{}: {e}", path.display()).into() })?;
     let svg = render_svg(&object, region, view);
     std::fs::write(&args.svg, svg)
         .map_err(|e| -> CliError { format!("{}: {e}", args.svg.display()).into() })?;
@@ -73,15 +76,57 @@ fn resolve(result: &Path, object: &str) -> PathBuf {
     base.join(object)
 }
 
+/// The view direction: three exact numbers, not all zero, scaled so that the largest is
+/// +-1 before rounding (so `1e300,0,0` or `1e-300,1e-300,0` draw as well as `1,0,0`).
 fn parse_view(text: &str) -> Result<[f64; 3], CliError> {
-    let parts: Vec<f64> = text
+    let parts: Vec<Q> = text
         .split(',')
-        .map(|p| p.trim().parse::<f64>())
+        .map(|p| Q::parse(p.trim()))
         .collect::<Result<_, _>>()
-        .map_err(|_| -> CliError { format!("--view '{text}' is not x,y,z").into() })?;
-    match parts.as_slice() {
-        [x, y, z] if (x * x + y * y + z * z) > 0.0 => Ok([*x, *y, *z]),
-        _ => Err(format!("--view '{text}' is not a non-zero x,y,z").into()),
+        .map_err(|e| -> CliError { format!("--view '{text}': {e}").into() })?;
+    let [x, y, z] = parts.as_slice() else {
+        return Err(format!("--view '{text}' is not x,y,z").into());
+    };
+    let largest = [x, y, z]
+        .iter()
+        .map(|c| c.abs())
+        .max()
+        .unwrap_or_else(Q::zero);
+    let Some(scale) = largest.recip() else {
+        return Err(
+            format!("--view '{text}' is zero: a view direction is a non-zero x,y,z").into(),
+        );
+    };
+    Ok([x, y, z].map(|c| (c * &scale).to_f64()))
+}
+
+/// The largest coordinate a picture may hold: its squares must stay finite in `f64`.
+const DRAWABLE: f64 = 1e150;
+
+/// Every point the picture uses rounds to an `f64` of at most [`DRAWABLE`] in absolute value
+/// (a result.json may hold any exact number, and an infinity would draw as `NaN`).
+fn drawable(object: &Object, region: &RankedRegion) -> Result<(), String> {
+    let exact = object
+        .vertices
+        .iter()
+        .chain(std::iter::once(&object.centre_of_mass))
+        .flat_map(|v| v.0.iter());
+    let recorded = region
+        .contacts
+        .iter()
+        .chain(std::iter::once(&region.region.focus))
+        .chain(&region.region.forces)
+        .flat_map(|p| p.0.iter());
+    match exact.chain(recorded).find(|c| {
+        let x = c.to_f64();
+        x.is_nan() || x.abs() > DRAWABLE
+    }) {
+        Some(c) => Err(format!(
+            "region {}: cannot draw the coordinate {}: beyond the drawable range of 1e150",
+            region.rank,
+            c.to_f64()
+        )),
+        None => Ok(()),
     }
 }
 
@@ -422,10 +467,22 @@ mod tests {
 
     #[test]
     fn views_parse_and_reject() {
-        assert_eq!(parse_view("1,2,3").unwrap(), [1.0, 2.0, 3.0]);
-        assert!(parse_view("0,0,0").is_err());
-        assert!(parse_view("1,2").is_err());
-        assert!(parse_view("a,b,c").is_err());
+        assert_eq!(parse_view("1,2,4").unwrap(), [0.25, 0.5, 1.0]);
+        assert_eq!(parse_view("-2,1/2,0").unwrap(), [-1.0, 0.25, 0.0]);
+        assert_eq!(parse_view("1e300,1e-300,0").unwrap(), [1.0, 0.0, 0.0]);
+        for (bad, says) in [
+            ("0,0,0", "is zero"),
+            ("0,0.0,0/5", "is zero"),
+            ("1,2", "is not x,y,z"),
+            ("1,2,3,4", "is not x,y,z"),
+            ("a,b,c", "not a number"),
+            ("inf,1,1", "not a number"),
+            ("NaN,1,1", "not a number"),
+            ("1e100000,0,0", "beyond the limit"),
+        ] {
+            let e = parse_view(bad).unwrap_err().to_string();
+            assert!(e.contains(says), "{bad}: {e}");
+        }
     }
 
     #[test]

@@ -517,7 +517,8 @@ mod tests {
     #[test]
     fn manifests_and_records_plan_cannot_write_are_refused() {
         assert_eq!(check_manifest(&manifest()), Ok(()));
-        let edits: [(fn(&mut Manifest), &str); 6] = [
+        type Edit<T> = (fn(&mut T), &'static str);
+        let edits: [Edit<Manifest>; 6] = [
             (|m| m.version = 2, "version 2"),
             (|m| m.faces = 1_000_000, "15 quadruples, but 1000000 faces"),
             (
@@ -559,7 +560,7 @@ mod tests {
                 .collect(),
         };
         assert_eq!(check_record(&planned(), &manifest()), Ok(()));
-        let edits: [(fn(&mut QuadrupleRecord), &str); 8] = [
+        let edits: [Edit<QuadrupleRecord>; 8] = [
             (|r| r.faces = [2, 3, 4, 6], "below the face count 6"),
             (|r| r.faces = [2, 3, 3, 5], "four increasing"),
             (|r| r.index = 13, "are quadruple 14, not 13"),
