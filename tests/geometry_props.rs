@@ -255,3 +255,48 @@ proptest! {
         prop_assert_eq!(key(&merged), key(&object));
     }
 }
+
+/// Convex by definition: every vertex on the inner side of (or on) every face's plane.
+fn convex_by_brute_force(object: &Object) -> bool {
+    object.faces.iter().all(|face| {
+        object
+            .vertices
+            .iter()
+            .all(|w| !face.normal.dot(&w.sub(&face.corners[0])).is_negative())
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The linear convexity test agrees with the quadratic definition on random hulls with
+    /// one vertex moved (in or out, often making the solid non-convex), and on the
+    /// triangulated L-prism, frame and cube with a vertex moved.
+    #[test]
+    fn convexity_agrees_with_the_definition(
+        points in random_points(),
+        which in 0usize..16,
+        moved in (-3i64..=3, -3i64..=3, -3i64..=3),
+        corpus in 0usize..4,
+    ) {
+        let (vertices, polygons) = if corpus == 0 {
+            let (polygons, volume6) = brute_hull(&points);
+            prop_assume!(volume6.is_positive());
+            (points.clone(), polygons)
+        } else {
+            read_off(["l-prism.off", "frame.off", "cube.off"][corpus - 1])
+        };
+        // Fan triangles, so that moving a vertex keeps every polygon planar.
+        let triangles: Vec<Vec<usize>> = polygons
+            .iter()
+            .flat_map(|p| (1..p.len() - 1).map(move |w| vec![p[0], p[w], p[w + 1]]))
+            .collect();
+        let mut vertices = vertices;
+        let k = which % vertices.len();
+        vertices[k] = vertices[k].add(&Vec3::from_ints(moved.0, moved.1, moved.2).scale(&q(1, 2)));
+        let Ok(object) = object_from_polygons(vertices, triangles) else {
+            return Ok(());
+        };
+        prop_assert_eq!(object.is_convex, convex_by_brute_force(&object));
+    }
+}

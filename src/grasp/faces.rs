@@ -3,7 +3,7 @@
 //! each face is parametrised `x = p + a u + b v` with its edge constraints, and the
 //! solid's centre of mass and convexity are computed, all exactly.
 
-use super::mesh::planar::{in_closed_triangle, orient, Projection};
+use super::mesh::planar::{self, in_closed_triangle, orient, Projection};
 use super::mesh::topology::{self, CheckedMesh};
 use super::mesh::{
     parse_mesh, read_mesh, read_mesh_bytes, Format, MeshError, MeshErrorKind, Origin, RawMesh,
@@ -58,16 +58,97 @@ pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
     keyed.sort_by(|f, g| (&f.0, &f.1).cmp(&(&g.0, &g.1)));
     let faces: Vec<Face> = keyed.into_iter().map(|(_, _, face)| face).collect();
     let centre_of_mass = centre_of_mass(&mesh);
-    let is_convex = faces.iter().all(|face| {
-        mesh.vertices
-            .iter()
-            .all(|w| !face.normal.dot(&w.sub(&face.origin)).is_negative())
-    });
+    let is_convex = is_convex_solid(&mesh, &faces, &centre_of_mass);
     Ok(Object {
         vertices: mesh.vertices,
         faces,
         centre_of_mass,
         is_convex,
+    })
+}
+
+/// Whether the solid bounded by the checked mesh is convex, in time linear in the size of
+/// the mesh (testing every vertex against every face plane is quadratic). Three exact tests:
+/// 1. the centre of mass `g` lies strictly on the inner side of every face's plane;
+/// 2. the ray from `g` through the centroid of face 0's corners (a point inside face 0)
+///    meets no other closed face;
+/// 3. every edge between two faces is convex: a corner of one face off the edge lies on the
+///    inner side of the other's plane, or on it with the two faces coplanar and wound alike.
+///
+/// A convex solid passes all three (its centre of mass is interior). Conversely, by 1 the
+/// radial projection from `g` maps each face onto the sphere preserving orientation, so it
+/// is a branched covering of the sphere whose degree is the number of surface points on a
+/// ray; by 2 that degree is 1, so the surface is an embedded sphere, star-shaped about `g`.
+/// By 3 the solid is locally convex along every edge and, its vertex links being simple
+/// closed polygons turning one way, at every vertex; a closed connected locally convex set
+/// is convex (Tietze-Nakajima).
+fn is_convex_solid(mesh: &CheckedMesh, faces: &[Face], g: &Vec3) -> bool {
+    let height = |face: &Face, x: &Vec3| face.normal.dot(&x.sub(&face.corners[0]));
+    if !faces.iter().all(|face| height(face, g).is_positive()) {
+        return false;
+    }
+    let Some(first) = faces.first() else {
+        return false;
+    };
+    let count = Q::from_int(first.corners.len() as i64);
+    let inside = first
+        .corners
+        .iter()
+        .fold(Vec3::zero(), |acc, c| acc.add(c))
+        .scale(&(Q::one() / count));
+    let direction = inside.sub(g);
+    for face in &faces[1..] {
+        let slope = face.normal.dot(&direction);
+        if !slope.is_negative() {
+            continue;
+        }
+        // The ray g + t direction meets the face's plane at t = height / -slope > 0.
+        let x = g.add(&direction.scale(&(height(face, g) / -slope)));
+        let n = face.corners.len();
+        let in_face = (0..n).all(|k| {
+            let (c, d) = (&face.corners[k], &face.corners[(k + 1) % n]);
+            !d.sub(c).cross(&x.sub(c)).dot(&face.normal).is_positive()
+        });
+        if in_face {
+            return false;
+        }
+    }
+    let mut face_of = vec![0; mesh.polygons.len()];
+    for (f, face) in faces.iter().enumerate() {
+        for &p in &face.source_polygons {
+            face_of[p] = f;
+        }
+    }
+    let mut users: BTreeMap<(usize, usize), Vec<usize>> = BTreeMap::new();
+    for (p, polygon) in mesh.polygons.iter().enumerate() {
+        for w in 0..polygon.len() {
+            let (a, b) = (polygon[w], polygon[(w + 1) % polygon.len()]);
+            users
+                .entry((a.min(b), a.max(b)))
+                .or_default()
+                .push(face_of[p]);
+        }
+    }
+    users.iter().all(|(&(a, b), on)| {
+        let along = mesh.vertices[b].sub(&mesh.vertices[a]);
+        // Both ways round: each face's corners against the other's plane.
+        on.iter().all(|&f| {
+            on.iter().filter(|&&o| o != f).all(|&o| {
+                let (face, other) = (&faces[f], &faces[o]);
+                let off = other
+                    .corners
+                    .iter()
+                    .find(|c| !c.sub(&mesh.vertices[a]).cross(&along).is_zero());
+                match off.map(|c| height(face, c).sign()) {
+                    Some(Sign::Positive) => true,
+                    Some(Sign::Zero) => {
+                        face.normal.cross(&other.normal).is_zero()
+                            && face.normal.dot(&other.normal).is_positive()
+                    }
+                    _ => false,
+                }
+            })
+        })
     })
 }
 
@@ -151,6 +232,14 @@ fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<KeyedFace>
     }
     let mut pieces = Vec::new();
     for &k in group {
+        // A convex polygon is a piece as it is; only the others are cut into triangles.
+        if is_convex_cycle(&mesh.vertices, &mesh.polygons[k], &proj) {
+            pieces.push(Piece {
+                cycle: mesh.polygons[k].clone(),
+                sources: BTreeSet::from([k]),
+            });
+            continue;
+        }
         let triangles = triangulate(&mesh.vertices, &mesh.polygons[k], &proj).ok_or_else(|| {
             MeshError::new(MeshErrorKind::NonSimple {
                 face: super::mesh::PolygonRef {
@@ -212,23 +301,11 @@ fn single_loop(boundary: &[(usize, usize)]) -> Option<Vec<usize>> {
     (cycle.len() == boundary.len() && cycle.len() >= 3).then_some(cycle)
 }
 
-/// Whether a counter-clockwise cycle bounds a convex region of positive area: every
-/// vertex on the inner side (or on the line) of every edge.
+/// Whether a counter-clockwise cycle bounds a convex region of positive area (corners
+/// turning left or going straight on, once round: [`planar::is_convex`], linear).
 fn is_convex_cycle(vertices: &[Vec3], cycle: &[usize], proj: &Projection) -> bool {
     let points: Vec<[Q; 2]> = cycle.iter().map(|&i| proj.apply(&vertices[i])).collect();
-    let n = points.len();
-    let mut some_turn = false;
-    for i in 0..n {
-        let (a, b) = (&points[i], &points[(i + 1) % n]);
-        for w in &points {
-            match orient(a, b, w) {
-                Sign::Negative => return false,
-                Sign::Positive => some_turn = true,
-                Sign::Zero => {}
-            }
-        }
-    }
-    some_turn
+    planar::is_convex(&points)
 }
 
 /// Whether every corner of a counter-clockwise cycle turns left or goes straight on (never
