@@ -71,7 +71,12 @@ pub fn check(record: &FaceRecord, mesh: &Mesh, sigma: &Q) -> Result<Face, Failur
 }
 
 /// At least three coplanar corners forming a strictly convex polygon, counter-clockwise
-/// seen from outside (against the inward normal).
+/// seen from outside (against the inward normal). Linear in the corners: every corner turns
+/// strictly left, and the edge directions go round exactly once. An edge direction is
+/// "upper" when it lies in the half-turn from edge 0's direction (included) to its opposite
+/// (excluded), counter-clockwise seen from outside; each turn is less than a half-turn, so
+/// the directions pass edge 0's direction once per revolution, at a corner where a lower
+/// direction is followed by an upper one.
 fn check_corners(face: &Face, item: &Item) -> Result<(), Failure> {
     let c = &face.corners;
     let n = c.len();
@@ -84,20 +89,30 @@ fn check_corners(face: &Face, item: &Item) -> Result<(), Failure> {
             || format!("corner {k} is off the face's plane"),
         )?;
     }
-    for k in 0..n {
-        for (l, x) in c.iter().enumerate() {
-            if l != k && l != (k + 1) % n {
-                ensure(
-                    turn(&c[k], &c[(k + 1) % n], x, &face.normal) < 0,
-                    item,
-                    || {
-                        format!("corners are not strictly convex and counter-clockwise from outside (edge {k}, corner {l})")
-                    },
-                )?;
-            }
+    let not_convex = |k: usize| {
+        move || {
+            format!(
+                "corners are not strictly convex and counter-clockwise from outside (corner {k})"
+            )
         }
+    };
+    for k in 0..n {
+        let turn = turn(&c[k], &c[(k + 1) % n], &c[(k + 2) % n], &face.normal);
+        ensure(turn < 0, item, not_convex((k + 1) % n))?;
     }
-    Ok(())
+    let edge = |k: usize| vec::sub(&c[(k + 1) % n], &c[k]);
+    let first = edge(0);
+    let upper = |e: &V| {
+        // Seen from outside: against the inward normal.
+        let side = -vec::dot(&vec::cross(&first, e), &face.normal);
+        side.is_positive() || (side.is_zero() && vec::dot(&first, e).is_positive())
+    };
+    let revolutions = (0..n)
+        .filter(|&k| !upper(&edge(k)) && upper(&edge((k + 1) % n)))
+        .count();
+    ensure(revolutions == 1, item, || {
+        format!("corners are not strictly convex: they go round {revolutions} times")
+    })
 }
 
 /// The origin lies in the plane; u and v lie in it and are independent.
@@ -193,4 +208,71 @@ pub fn check_maximal(record: &FaceRecord, face: &Face, mesh: &Mesh) -> Result<()
         )?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn face(points: &[[i64; 2]]) -> Face {
+        let v = |x: i64, y: i64| [Q::from_int(x), Q::from_int(y), Q::zero()];
+        Face {
+            corners: points.iter().map(|p| v(p[0], p[1])).collect(),
+            // Counter-clockwise about +z seen from outside: the inward normal is -z.
+            normal: [Q::zero(), Q::zero(), Q::from_int(-1)],
+            origin: v(0, 0),
+            u: v(1, 0),
+            v: v(0, 1),
+        }
+    }
+
+    /// The quadratic test `check_corners` had: every corner other than an edge's ends
+    /// strictly on the inner side of the edge.
+    fn strictly_convex_by_all_pairs(f: &Face) -> bool {
+        let (c, n) = (&f.corners, f.corners.len());
+        (0..n).all(|k| {
+            c.iter().enumerate().all(|(l, x)| {
+                l == k || l == (k + 1) % n || turn(&c[k], &c[(k + 1) % n], x, &f.normal) < 0
+            })
+        })
+    }
+
+    #[test]
+    fn corners_are_checked_in_linear_time_as_by_all_pairs() {
+        let item = Item::Face { index: 0 };
+        assert!(check_corners(&face(&[[0, 0], [2, 0], [2, 2], [0, 2]]), &item).is_ok());
+        assert!(check_corners(&face(&[[0, 0], [0, 2], [2, 2], [2, 0]]), &item).is_err());
+        assert!(check_corners(&face(&[[0, 0], [1, 0], [2, 0], [2, 2]]), &item).is_err());
+        let star = face(&[[0, 10], [-6, -8], [10, 3], [-10, 3], [6, -8]]);
+        let e = check_corners(&star, &item).unwrap_err().to_string();
+        assert!(e.contains("go round 2 times"), "{e}");
+        // Every order of five of these points (all 4-, 5-cycles): the tests agree.
+        let pool = [[0, 0], [3, 0], [4, 2], [2, 4], [0, 3], [2, 1]];
+        let mut checked = 0;
+        for a in 0..6 {
+            for b in 0..6 {
+                for c in 0..6 {
+                    for d in 0..6 {
+                        for e in 0..7 {
+                            let mut idx = vec![a, b, c, d];
+                            if e < 6 {
+                                idx.push(e);
+                            }
+                            let mut sorted = idx.clone();
+                            sorted.sort_unstable();
+                            sorted.dedup();
+                            if sorted.len() != idx.len() {
+                                continue;
+                            }
+                            let f = face(&idx.iter().map(|&i| pool[i]).collect::<Vec<_>>());
+                            let linear = check_corners(&f, &item).is_ok();
+                            assert_eq!(linear, strictly_convex_by_all_pairs(&f), "{idx:?}");
+                            checked += usize::from(linear);
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 20, "{checked}");
+    }
 }
