@@ -78,7 +78,7 @@ fn resolve(result: &Path, object: &str) -> PathBuf {
 
 /// The view direction: three exact numbers, not all zero, scaled so that the largest is
 /// +-1 before rounding (so `1e300,0,0` or `1e-300,1e-300,0` draw as well as `1,0,0`).
-fn parse_view(text: &str) -> Result<[f64; 3], CliError> {
+pub fn parse_view(text: &str) -> Result<[f64; 3], CliError> {
     let parts: Vec<Q> = text
         .split(',')
         .map(|p| Q::parse(p.trim()))
@@ -105,7 +105,7 @@ const DRAWABLE: f64 = 1e150;
 
 /// Every point the picture uses rounds to an `f64` of at most [`DRAWABLE`] in absolute value
 /// (a result.json may hold any exact number, and an infinity would draw as `NaN`).
-fn drawable(object: &Object, region: &RankedRegion) -> Result<(), String> {
+pub fn drawable(object: &Object, region: &RankedRegion) -> Result<(), String> {
     let exact = object
         .vertices
         .iter()

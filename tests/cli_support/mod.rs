@@ -39,3 +39,56 @@ pub fn scratch(prefix: &str, name: &str) -> PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
+
+/// What a run within a time limit gave: exit code, standard output and error.
+pub struct Bounded {
+    pub code: i32,
+    pub stdout: String,
+    pub stderr: String,
+}
+
+/// Runs the binary with `args` in `dir`, killing it after `seconds` (then the test fails:
+/// a run that hangs or reads an endless stream is the bug being tested). Output goes
+/// through files, so that a full pipe cannot stall the child.
+pub fn run_within(args: &[&str], dir: &Path, seconds: u64) -> Bounded {
+    let out = dir.join(".stdout");
+    let err = dir.join(".stderr");
+    let mut child = bin()
+        .args(args)
+        .current_dir(dir)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::fs::File::create(&out).unwrap())
+        .stderr(std::fs::File::create(&err).unwrap())
+        .spawn()
+        .expect("run the binary");
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(seconds);
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if std::time::Instant::now() > deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("{args:?} did not finish within {seconds} s");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    Bounded {
+        code: status.code().unwrap_or(-1),
+        stdout: std::fs::read_to_string(&out).unwrap_or_default(),
+        stderr: std::fs::read_to_string(&err).unwrap_or_default(),
+    }
+}
+
+/// Makes a FIFO (named pipe) at `path` (Unix only).
+#[cfg(unix)]
+pub fn mkfifo(path: &Path) {
+    let _ = std::fs::remove_file(path);
+    let name = std::ffi::CString::new(path.to_string_lossy().as_bytes()).unwrap();
+    // SAFETY: `name` is a valid NUL-terminated path.
+    assert_eq!(
+        unsafe { libc::mkfifo(name.as_ptr(), 0o600) },
+        0,
+        "mkfifo {path:?}"
+    );
+}
