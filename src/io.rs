@@ -13,8 +13,9 @@ use std::fs::{File, Metadata};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-/// Mesh files (OFF, OBJ, PLY, STL): 64 MiB.
-pub const MESH_CAP: u64 = 64 << 20;
+/// Mesh files (OFF, OBJ, PLY, STL): 32 MiB (a binary STL of 670,000 triangles; `faces`
+/// needs about 16 bytes of memory per byte of such a file).
+pub const MESH_CAP: u64 = 32 << 20;
 /// Proof files: 64 MiB.
 pub const PROOF_CAP: u64 = 64 << 20;
 /// JSON inputs (contact, claims and certificate files, plan records, manifests and
@@ -30,9 +31,10 @@ pub enum ReadErrorKind {
     Io(std::io::Error),
     /// Not a regular file: a directory, a FIFO, a device or a socket.
     NotRegular(&'static str),
-    /// Larger than the cap (`size` is what was seen: the file's length, or `cap + 1` bytes
-    /// read when the length said less).
-    TooLarge { size: u64, cap: u64 },
+    /// Larger than the cap: `size` is the file's length, or `None` when the length was
+    /// within the cap but more bytes could be read (a file growing, or a special file that
+    /// reports no length).
+    TooLarge { size: Option<u64>, cap: u64 },
     /// The bytes are not UTF-8 text (`line` is the 1-based line of the first bad byte).
     NotUtf8 { line: usize },
 }
@@ -51,13 +53,15 @@ impl fmt::Display for ReadErrorKind {
             ReadErrorKind::NotRegular(what) => {
                 write!(f, "cannot read: {what}, not a regular file")
             }
-            ReadErrorKind::TooLarge { size, cap } => write!(
-                f,
-                "cannot read: the file has {}{size} bytes, more than the limit of {cap} bytes \
-                 ({} MiB)",
-                if size > cap { "at least " } else { "" },
-                cap >> 20
-            ),
+            ReadErrorKind::TooLarge { size, cap } => {
+                let size = size.map_or_else(|| "more".to_string(), |s| s.to_string());
+                write!(
+                    f,
+                    "cannot read: the file has {size} bytes, more than the limit of {cap} bytes \
+                     ({} MiB)",
+                    cap >> 20
+                )
+            }
             ReadErrorKind::NotUtf8 { line } => write!(f, "line {line}: not UTF-8 text"),
         }
     }
@@ -118,7 +122,7 @@ pub fn read_bytes(path: &Path, cap: u64) -> Result<Vec<u8>, ReadError> {
     let check = |metadata: &Metadata| match not_regular(metadata) {
         Some(what) => Err(fail(ReadErrorKind::NotRegular(what))),
         None if metadata.len() > cap => Err(fail(ReadErrorKind::TooLarge {
-            size: metadata.len(),
+            size: Some(metadata.len()),
             cap,
         })),
         None => Ok(()),
@@ -132,10 +136,7 @@ pub fn read_bytes(path: &Path, cap: u64) -> Result<Vec<u8>, ReadError> {
         .read_to_end(&mut bytes)
         .map_err(|e| fail(ReadErrorKind::Io(e)))?;
     if bytes.len() as u64 > cap {
-        return Err(fail(ReadErrorKind::TooLarge {
-            size: bytes.len() as u64,
-            cap,
-        }));
+        return Err(fail(ReadErrorKind::TooLarge { size: None, cap }));
     }
     Ok(bytes)
 }
@@ -174,10 +175,23 @@ mod tests {
         let e = read_bytes(&path, 9).unwrap_err();
         assert!(matches!(
             e.kind,
-            ReadErrorKind::TooLarge { size: 10, cap: 9 }
+            ReadErrorKind::TooLarge {
+                size: Some(10),
+                cap: 9
+            }
         ));
         assert!(e.to_string().contains("ten.txt"), "{e}");
         assert!(e.to_string().contains("limit of 9 bytes"), "{e}");
+        // A regular file whose length says 0 but which has more: read up to the cap only.
+        #[cfg(target_os = "linux")]
+        {
+            let e = read_bytes(Path::new("/proc/self/maps"), 9).unwrap_err();
+            assert!(
+                matches!(e.kind, ReadErrorKind::TooLarge { size: None, cap: 9 }),
+                "{e}"
+            );
+            assert!(e.to_string().contains("the file has more bytes"), "{e}");
+        }
     }
 
     #[test]

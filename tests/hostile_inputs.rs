@@ -109,31 +109,30 @@ fn special_files_are_refused_without_reading_them() {
 #[test]
 fn files_beyond_their_cap_are_refused_before_reading() {
     let dir = scratch("hostile", "large");
-    // Sparse files: their length is past the caps, their blocks are never written.
+    // Sparse files one byte past the caps (docs/FORMATS.md), their blocks never written.
+    let mesh = "33554433 bytes, more than the limit of 33554432 bytes (32 MiB)";
+    let other = "67108865 bytes, more than the limit of 67108864 bytes (64 MiB)";
     for (name, size) in [
-        ("big.off", 64 << 20),
+        ("big.off", 32 << 20),
         ("big.json", 64 << 20),
         ("big.ine", 64 << 20),
     ] {
         let file = std::fs::File::create(dir.join(name)).unwrap();
         file.set_len(size + 1).unwrap();
     }
-    let cases: &[(&[&str], &str)] = &[
-        (&["faces", "big.off"], "big.off"),
-        (&["check", "big.json"], "big.json"),
-        (&["fc", "big.json"], "big.json"),
-        (&["project", "big.ine", "--eliminate", "1"], "big.ine"),
+    let cases: &[(&[&str], &str, &str)] = &[
+        (&["faces", "big.off"], "big.off", mesh),
+        (&["check", "big.json"], "big.json", other),
+        (&["fc", "big.json"], "big.json", other),
+        (
+            &["project", "big.ine", "--eliminate", "1"],
+            "big.ine",
+            other,
+        ),
     ];
-    for (args, name) in cases {
+    for (args, name, says) in cases {
         let out = run_within(args, &dir, LIMIT);
-        expect_error(
-            &out,
-            args,
-            &[
-                name,
-                "67108865 bytes, more than the limit of 67108864 bytes (64 MiB)",
-            ],
-        );
+        expect_error(&out, args, &[name, says]);
     }
 }
 

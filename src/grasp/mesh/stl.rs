@@ -1,12 +1,31 @@
 //! STL reader, ASCII and binary. A file is binary when its size is exactly `84 + 50 n` for
 //! the triangle count `n` in its header; otherwise it is ASCII if it starts with `solid`
 //! (any case) and holds no NUL byte, and else a binary file of the wrong size. Binary `f32` coordinates convert
-//! exactly; ASCII decimals are parsed exactly. Each triangle gets its own three vertices
-//! here; equal coordinates are welded later.
+//! exactly; ASCII decimals are parsed exactly. STL repeats every vertex in each triangle
+//! that uses it (six times on average); equal coordinates are welded as they are read, so
+//! that a large file does not hold six copies of its vertices.
 
 use super::{coordinate, malformed, MeshError, MeshErrorKind, Origin, RawMesh};
 use crate::linalg::Vec3;
 use crate::num::Q;
+use std::collections::BTreeMap;
+
+/// The vertices read so far, each once, with their indices.
+#[derive(Default)]
+struct Welded {
+    index: BTreeMap<Vec3, usize>,
+}
+
+impl Welded {
+    /// The index of `p` in `mesh.vertices`, adding it if it is new.
+    fn add(&mut self, mesh: &mut RawMesh, p: Vec3) -> usize {
+        let next = mesh.vertices.len();
+        *self.index.entry(p).or_insert_with_key(|p| {
+            mesh.vertices.push(p.clone());
+            next
+        })
+    }
+}
 
 /// Parses STL bytes (binary or ASCII).
 pub fn parse(bytes: &[u8]) -> Result<RawMesh, MeshError> {
@@ -56,6 +75,7 @@ pub fn parse(bytes: &[u8]) -> Result<RawMesh, MeshError> {
 /// (normal, three vertices, attribute).
 fn parse_binary(bytes: &[u8], n: u64) -> Result<RawMesh, MeshError> {
     let mut mesh = RawMesh::default();
+    let mut welded = Welded::default();
     for (t, record) in bytes[84..].chunks_exact(50).enumerate() {
         let mut polygon = Vec::with_capacity(3);
         for corner in 0..3 {
@@ -72,8 +92,7 @@ fn parse_binary(bytes: &[u8], n: u64) -> Result<RawMesh, MeshError> {
             let [x, y, z]: [Q; 3] = xyz
                 .try_into()
                 .map_err(|_| MeshError::new(MeshErrorKind::NonFiniteCoordinate { triangle: t }))?;
-            polygon.push(mesh.vertices.len());
-            mesh.vertices.push(Vec3::new(x, y, z));
+            polygon.push(welded.add(&mut mesh, Vec3::new(x, y, z)));
         }
         mesh.polygons.push(polygon);
         mesh.origins.push(Origin::Triangle(t));
@@ -105,6 +124,7 @@ enum Expect {
 /// (the winding decides).
 fn parse_ascii(text: &str) -> Result<RawMesh, MeshError> {
     let mut mesh = RawMesh::default();
+    let mut welded = Welded::default();
     let mut expect = Expect::Solid;
     let mut facet_line = 0;
     let mut corners: Vec<usize> = Vec::with_capacity(3);
@@ -146,12 +166,12 @@ fn parse_ascii(text: &str) -> Result<RawMesh, MeshError> {
                 if args.len() != 3 {
                     return Err(malformed(line, "expected 'vertex x y z'"));
                 }
-                corners.push(mesh.vertices.len());
-                mesh.vertices.push(Vec3::new(
+                let p = Vec3::new(
                     coordinate(args[0], line)?,
                     coordinate(args[1], line)?,
                     coordinate(args[2], line)?,
-                ));
+                );
+                corners.push(welded.add(&mut mesh, p));
                 Expect::Vertex(k + 1)
             }
             (Expect::Vertex(3), "endloop") if args.is_empty() => Expect::EndFacet,
