@@ -82,7 +82,7 @@ fn broken_meshes_are_rejected_with_position() {
         ("nan.ply", &["byte 181", "vertex 1: x is NaN or infinite"]),
         (
             "huge-count.ply",
-            &["1000000000000 instances", "only 100 bytes are left"],
+            &["900000 instances", "only 100 bytes are left"],
         ),
     ];
     let listed = std::fs::read_dir(root().join("corpus/broken"))

@@ -67,7 +67,7 @@ def main():
     open("truncated.ply", "wb").write(ply_binary(tv, TETRA_F)[:-3])
     nan = [tv[0], (float("nan"), 0.0, 0.0)] + tv[2:]
     open("nan.ply", "wb").write(ply_binary(nan, TETRA_F))
-    open("huge-count.ply", "wb").write(ply_binary(tv, TETRA_F, nv_declared=10**12))
+    open("huge-count.ply", "wb").write(ply_binary(tv, TETRA_F, nv_declared=900000))
 
 
 if __name__ == "__main__":

@@ -46,14 +46,25 @@ pub fn object_from_polygons(
     })
 }
 
+/// The most faces an object may have.
+pub const MAX_FACES: usize = 200_000;
+
 /// Checks a raw mesh and builds its object.
 pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
     let mesh = topology::check(raw)?;
     // Faces sorted by their source polygons, then by their vertex indices (both
     // independent of the coordinates, so the order survives rigid motions).
     let mut keyed: Vec<KeyedFace> = Vec::new();
-    for group in coplanar_groups(&mesh) {
+    let too_many = || MeshError::new(MeshErrorKind::TooManyFaces { limit: MAX_FACES });
+    let groups = coplanar_groups(&mesh);
+    if groups.len() > MAX_FACES {
+        return Err(too_many());
+    }
+    for group in groups {
         keyed.extend(faces_of_region(&mesh, &group)?);
+        if keyed.len() > MAX_FACES {
+            return Err(too_many());
+        }
     }
     keyed.sort_by(|f, g| (&f.0, &f.1).cmp(&(&g.0, &g.1)));
     let faces: Vec<Face> = keyed.into_iter().map(|(_, _, face)| face).collect();

@@ -18,6 +18,17 @@ use crate::linalg::Vec3;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+/// The most vertices a mesh file may hold (each costs a few hundred bytes as exact numbers;
+/// counted after welding for STL).
+pub const MAX_VERTICES: u64 = 1_000_000;
+/// The most polygons (faces, triangles) a mesh file may hold.
+pub const MAX_POLYGONS: u64 = 1_000_000;
+
+/// The message for `count` items (`what`: "vertices", "polygons") over `limit`, if it is.
+fn too_many(count: u64, limit: u64, what: &str) -> Option<String> {
+    (count > limit).then(|| format!("{count} {what}, more than the limit of {limit}"))
+}
+
 /// Where in its file a polygon (or a vertex) was defined.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Origin {
@@ -151,6 +162,10 @@ pub enum MeshErrorKind {
     Components {
         count: usize,
     },
+    /// More convex faces than an object may have.
+    TooManyFaces {
+        limit: usize,
+    },
 }
 
 /// A mesh error, with the file it came from (if any).
@@ -257,6 +272,11 @@ impl fmt::Display for MeshErrorKind {
                 faces.0, faces.1, edge.0, edge.1
             ),
             ZeroVolume => write!(f, "the mesh encloses zero volume"),
+            TooManyFaces { limit } => write!(
+                f,
+                "the object has more than {limit} faces (the limit: each face takes a few \
+                 kilobytes as exact numbers, and planning is quartic in the faces)"
+            ),
             Components { count } => write!(
                 f,
                 "the mesh has {count} connected components (surfaces not joined by any edge); \

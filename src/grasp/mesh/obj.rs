@@ -4,7 +4,10 @@
 //! `vt u [v [w]]`, `g`, `o`, `s`, `usemtl`, `mtllib`. `#` starts a comment; blank lines are
 //! skipped. Any other statement (`l`, `p`, curves, ...) is an error.
 
-use super::{coordinate, malformed, MeshError, MeshErrorKind, Origin, PolygonRef, RawMesh};
+use super::{
+    coordinate, malformed, too_many, MeshError, MeshErrorKind, Origin, PolygonRef, RawMesh,
+    MAX_POLYGONS, MAX_VERTICES,
+};
 use crate::linalg::Vec3;
 
 /// Parses OBJ text.
@@ -61,6 +64,11 @@ pub fn parse(text: &str) -> Result<RawMesh, MeshError> {
                     ),
                 ))
             }
+        }
+        let over = too_many(mesh.vertices.len() as u64, MAX_VERTICES, "vertices")
+            .or_else(|| too_many(mesh.polygons.len() as u64, MAX_POLYGONS, "faces"));
+        if let Some(message) = over {
+            return Err(malformed(line, format!("the file has {message}")));
         }
     }
     Ok(mesh)

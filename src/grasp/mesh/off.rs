@@ -2,7 +2,10 @@
 //! `k i1 .. ik [colour]` (a colour is 3 or 4 numbers), and nothing after the last face.
 //! `#` starts a comment; blank lines are skipped. Anything else is an error.
 
-use super::{coordinate, malformed, MeshError, MeshErrorKind, Origin, PolygonRef, RawMesh};
+use super::{
+    coordinate, malformed, too_many, MeshError, MeshErrorKind, Origin, PolygonRef, RawMesh,
+    MAX_POLYGONS, MAX_VERTICES,
+};
 use crate::linalg::Vec3;
 
 /// Parses OFF text.
@@ -40,6 +43,14 @@ pub fn parse(text: &str) -> Result<RawMesh, MeshError> {
     let nf = count(counts[1])?;
     if let Some(edges) = counts.get(2) {
         count(edges)?;
+    }
+    let over = too_many(nv as u64, MAX_VERTICES, "vertices")
+        .or_else(|| too_many(nf as u64, MAX_POLYGONS, "faces"));
+    if let Some(message) = over {
+        return Err(malformed(
+            counts_line,
+            format!("the file declares {message}"),
+        ));
     }
     let mut mesh = RawMesh::default();
     for k in 0..nv {

@@ -23,7 +23,10 @@
 //! non-finite coordinate, bytes or lines after the last element) is an error naming the line
 //! (ASCII) or byte (binary) and the element.
 
-use super::{malformed, MeshError, MeshErrorKind, Origin, PolygonRef, RawMesh};
+use super::{
+    malformed, too_many, MeshError, MeshErrorKind, Origin, PolygonRef, RawMesh, MAX_POLYGONS,
+    MAX_VERTICES,
+};
 use crate::linalg::Vec3;
 use crate::num::Q;
 
@@ -345,6 +348,17 @@ impl Layout {
             xyz[k] = at;
         }
         let face = find("face")?;
+        for (at, limit, what) in [
+            (vertex, MAX_VERTICES, "vertices"),
+            (face, MAX_POLYGONS, "faces"),
+        ] {
+            if let Some(message) = too_many(elements[at].count, limit, what) {
+                return Err(malformed(
+                    elements[at].line,
+                    format!("the header declares {message}"),
+                ));
+            }
+        }
         let element = &elements[face];
         let lists: Vec<usize> = (0..element.properties.len())
             .filter(|&k| {
@@ -910,10 +924,11 @@ mod tests {
         assert!(e.contains("ends inside a value"), "{e}");
         let huge = String::from_utf8_lossy(&good).replace("vertex 4", "vertex 4000000000000");
         let e = parse(huge.as_bytes()).unwrap_err().to_string();
-        assert!(
-            e.contains("4000000000000 instances of at least 16 bytes"),
-            "{e}"
-        );
+        let limit = "4000000000000 vertices, more than the limit of 1000000";
+        assert!(e.contains("line 3") && e.contains(limit), "{e}");
+        let large = String::from_utf8_lossy(&good).replace("vertex 4", "vertex 900000");
+        let e = parse(large.as_bytes()).unwrap_err().to_string();
+        assert!(e.contains("900000 instances of at least 16 bytes"), "{e}");
         // A NaN in a used coordinate is an error, in a skipped one it is not.
         let mut nan = good.clone();
         let x0 = header_length(&good) as usize;

@@ -5,7 +5,10 @@
 //! that uses it (six times on average); equal coordinates are welded as they are read, so
 //! that a large file does not hold six copies of its vertices.
 
-use super::{coordinate, malformed, MeshError, MeshErrorKind, Origin, RawMesh};
+use super::{
+    coordinate, malformed, too_many, MeshError, MeshErrorKind, Origin, RawMesh, MAX_POLYGONS,
+    MAX_VERTICES,
+};
 use crate::linalg::Vec3;
 use crate::num::Q;
 use std::collections::BTreeMap;
@@ -17,13 +20,22 @@ struct Welded {
 }
 
 impl Welded {
-    /// The index of `p` in `mesh.vertices`, adding it if it is new.
-    fn add(&mut self, mesh: &mut RawMesh, p: Vec3) -> usize {
+    /// The index of `p` in `mesh.vertices`, adding it if it is new; the message of an error
+    /// when that makes more than [`MAX_VERTICES`].
+    fn add(&mut self, mesh: &mut RawMesh, p: Vec3) -> Result<usize, String> {
         let next = mesh.vertices.len();
-        *self.index.entry(p).or_insert_with_key(|p| {
+        let index = *self.index.entry(p).or_insert_with_key(|p| {
             mesh.vertices.push(p.clone());
             next
-        })
+        });
+        match too_many(
+            mesh.vertices.len() as u64,
+            MAX_VERTICES,
+            "distinct vertices",
+        ) {
+            Some(message) => Err(format!("the file has {message}")),
+            None => Ok(index),
+        }
     }
 }
 
@@ -74,6 +86,12 @@ pub fn parse(bytes: &[u8]) -> Result<RawMesh, MeshError> {
 /// Binary STL: 80-byte header, u32 count, then 50 bytes per triangle
 /// (normal, three vertices, attribute).
 fn parse_binary(bytes: &[u8], n: u64) -> Result<RawMesh, MeshError> {
+    if let Some(message) = too_many(n, MAX_POLYGONS, "triangles") {
+        return Err(MeshError::new(MeshErrorKind::MalformedBinary {
+            offset: 80,
+            message: format!("the header announces {message}"),
+        }));
+    }
     let mut mesh = RawMesh::default();
     let mut welded = Welded::default();
     for (t, record) in bytes[84..].chunks_exact(50).enumerate() {
@@ -92,7 +110,17 @@ fn parse_binary(bytes: &[u8], n: u64) -> Result<RawMesh, MeshError> {
             let [x, y, z]: [Q; 3] = xyz
                 .try_into()
                 .map_err(|_| MeshError::new(MeshErrorKind::NonFiniteCoordinate { triangle: t }))?;
-            polygon.push(welded.add(&mut mesh, Vec3::new(x, y, z)));
+            let at = 84 + 50 * t as u64;
+            polygon.push(
+                welded
+                    .add(&mut mesh, Vec3::new(x, y, z))
+                    .map_err(|message| {
+                        MeshError::new(MeshErrorKind::MalformedBinary {
+                            offset: at,
+                            message,
+                        })
+                    })?,
+            );
         }
         mesh.polygons.push(polygon);
         mesh.origins.push(Origin::Triangle(t));
@@ -171,11 +199,16 @@ fn parse_ascii(text: &str) -> Result<RawMesh, MeshError> {
                     coordinate(args[1], line)?,
                     coordinate(args[2], line)?,
                 );
-                corners.push(welded.add(&mut mesh, p));
+                corners.push(welded.add(&mut mesh, p).map_err(|m| malformed(line, m))?);
                 Expect::Vertex(k + 1)
             }
             (Expect::Vertex(3), "endloop") if args.is_empty() => Expect::EndFacet,
             (Expect::EndFacet, "endfacet") if args.is_empty() => {
+                if let Some(message) =
+                    too_many(mesh.polygons.len() as u64 + 1, MAX_POLYGONS, "facets")
+                {
+                    return Err(malformed(line, format!("the file has {message}")));
+                }
                 mesh.polygons.push(std::mem::take(&mut corners));
                 mesh.origins.push(Origin::Line(facet_line));
                 Expect::Facet
