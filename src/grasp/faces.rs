@@ -243,10 +243,14 @@ fn faces_of_region(mesh: &CheckedMesh, group: &[usize]) -> Result<Vec<KeyedFace>
     }
     let mut pieces = Vec::new();
     for &k in group {
-        // A convex polygon is a piece as it is; only the others are cut into triangles.
+        // A convex polygon is a piece as it is (its cycle starting at its smallest vertex,
+        // as a merged one does); only the others are cut into triangles.
         if is_convex_cycle(&mesh.vertices, &mesh.polygons[k], &proj) {
+            let mut cycle = mesh.polygons[k].clone();
+            let first = (0..cycle.len()).min_by_key(|&i| cycle[i]).unwrap_or(0);
+            cycle.rotate_left(first);
             pieces.push(Piece {
-                cycle: mesh.polygons[k].clone(),
+                cycle,
                 sources: BTreeSet::from([k]),
             });
             continue;
@@ -319,22 +323,17 @@ fn is_convex_cycle(vertices: &[Vec3], cycle: &[usize], proj: &Projection) -> boo
     planar::is_convex(&points)
 }
 
-/// Whether every corner of a counter-clockwise cycle turns left or goes straight on (never
-/// right, never back).
-fn has_no_reflex_corner(vertices: &[Vec3], cycle: &[usize], proj: &Projection) -> bool {
-    let points: Vec<[Q; 2]> = cycle.iter().map(|&i| proj.apply(&vertices[i])).collect();
-    let n = points.len();
-    (0..n).all(|i| {
-        let (a, b, c) = (&points[(i + n - 1) % n], &points[i], &points[(i + 1) % n]);
-        match orient(a, b, c) {
-            Sign::Positive => true,
-            Sign::Negative => false,
-            Sign::Zero => {
-                let forward = (&b[0] - &a[0]) * (&c[0] - &b[0]) + (&b[1] - &a[1]) * (&c[1] - &b[1]);
-                forward.is_positive()
-            }
+/// Whether the path `a -> b -> c` turns left at `b` or goes straight on (never right, never
+/// back).
+fn turns_left_or_straight(a: &[Q; 2], b: &[Q; 2], c: &[Q; 2]) -> bool {
+    match orient(a, b, c) {
+        Sign::Positive => true,
+        Sign::Negative => false,
+        Sign::Zero => {
+            let forward = (&b[0] - &a[0]) * (&c[0] - &b[0]) + (&b[1] - &a[1]) * (&c[1] - &b[1]);
+            forward.is_positive()
         }
-    })
+    }
 }
 
 /// Ear-clipping triangulation of a simple counter-clockwise polygon; `None` if no ear is
@@ -377,6 +376,10 @@ fn merge_greedily(vertices: &[Vec3], pieces: Vec<Piece>, proj: &Projection) -> V
             owners.entry((a.min(b), a.max(b))).or_default().push(id);
         }
     }
+    // Each piece's version grows when it absorbs another; a pair that failed to merge
+    // fails again until one of the two changes, so it is not tried again before.
+    let mut version = vec![0u64; pieces.len()];
+    let mut failed: BTreeSet<(usize, u64, usize, u64)> = BTreeSet::new();
     let mut changed = true;
     while changed {
         changed = false;
@@ -395,7 +398,15 @@ fn merge_greedily(vertices: &[Vec3], pieces: Vec<Piece>, proj: &Projection) -> V
                     let (Some(p), Some(q)) = (&pieces[i], &pieces[j]) else {
                         continue;
                     };
-                    if let Some(cycle) = convex_union(vertices, p, q, proj) {
+                    let attempt = (i, version[i], j, version[j]);
+                    if failed.contains(&attempt) {
+                        continue;
+                    }
+                    let Some(cycle) = convex_union(vertices, p, q, proj) else {
+                        failed.insert(attempt);
+                        continue;
+                    };
+                    {
                         let absorbed = pieces[j].take();
                         if let (Some(absorbed), Some(p)) = (absorbed, pieces[i].as_mut()) {
                             for (a, b) in cycle_edges(&absorbed.cycle) {
@@ -410,6 +421,7 @@ fn merge_greedily(vertices: &[Vec3], pieces: Vec<Piece>, proj: &Projection) -> V
                             p.cycle = cycle;
                             p.sources.extend(absorbed.sources);
                         }
+                        version[i] += 1;
                         changed = true;
                         continue 'grow;
                     }
@@ -429,11 +441,27 @@ fn convex_union(vertices: &[Vec3], p: &Piece, q: &Piece, proj: &Projection) -> O
     if !ep.iter().any(|&(a, b)| eq_set.contains(&(b, a))) {
         return None;
     }
+    let ep_set: BTreeSet<(usize, usize)> = ep.iter().copied().collect();
     let all: Vec<(usize, usize)> = ep.into_iter().chain(eq).collect();
     let cycle = single_loop(&boundary_of(&all))?;
     // The pieces are interior-disjoint and their boundaries form one loop, so the union is
-    // a simple polygon: it is convex iff no corner is reflex.
-    has_no_reflex_corner(vertices, &cycle, proj).then_some(cycle)
+    // a simple polygon: it is convex iff no corner is reflex. A corner between two edges of
+    // the same piece is a corner of that convex piece; only the corners where the boundary
+    // passes from one piece to the other need the test.
+    let n = cycle.len();
+    let junctions: Vec<usize> = (0..n)
+        .filter(|&k| {
+            let (a, b, c) = (cycle[(k + n - 1) % n], cycle[k], cycle[(k + 1) % n]);
+            let within =
+                |set: &BTreeSet<(usize, usize)>| set.contains(&(a, b)) && set.contains(&(b, c));
+            !within(&ep_set) && !within(&eq_set)
+        })
+        .collect();
+    let point = |i: usize| proj.apply(&vertices[cycle[i % n]]);
+    junctions
+        .iter()
+        .all(|&k| turns_left_or_straight(&point(k + n - 1), &point(k), &point(k + 1)))
+        .then_some(cycle)
 }
 
 /// The face of a piece with its sort key.
