@@ -8,6 +8,7 @@ pub mod check;
 pub mod cli;
 pub mod formats;
 pub mod grasp;
+pub mod io;
 pub mod linalg;
 pub mod lp;
 pub mod num;

@@ -11,8 +11,7 @@ use certify_grasp::polytope::projection::{project, Method};
 use certify_grasp::proof::writer::{region_proof, RegionInput};
 use certify_grasp::regions::box_lp::{build_region_lp, VertexRows, Weights};
 use certify_grasp::regions::pipeline::{
-    fix_grasp, is_feasible, pattern_polytope, plan_quadruple_p3, pyramids as pyramids_at,
-    PlanOptions, TiltMode,
+    fix_grasp, is_feasible, pattern_polytope, plan_quadruple_p3, PlanOptions, TiltMode,
 };
 use certify_grasp::regions::quadruples;
 use certify_grasp::regions::record::{planned_mu, QuadrupleRecord};
@@ -167,7 +166,7 @@ fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, Test
         let Ok((p3, pyramids)) = planned else {
             continue;
         };
-        let mu_used = planned_mu(
+        planned_mu(
             &QuadrupleRecord {
                 index: 0,
                 faces,
@@ -221,8 +220,7 @@ fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, Test
                 grasp_box.upper[2 * i + 1].clone(),
             ]
         });
-        let pyramids_mu =
-            pyramids_at(&object, &faces, &mu_used, 4).map_err(|e| fail(e.to_string()))?;
+        // The pyramids P_s was built with: centred at mu_used, or tilted sub-pyramids.
         let object_path = path.to_string_lossy().into_owned();
         let input = RegionInput {
             object: &object,
@@ -231,7 +229,7 @@ fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, Test
             mu: &mu,
             faces,
             signs,
-            pyramids: std::array::from_fn(|i| &pyramids_mu[i]),
+            pyramids: std::array::from_fn(|i| &pyramids[i]),
             bounds,
         };
         region_proof(&input).map_err(|e| fail(format!("faces {faces:?}: {e}")))?;

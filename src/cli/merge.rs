@@ -30,13 +30,13 @@ pub fn run(args: MergeArgs) -> CliResult {
     let selection = super::plan::selection(args.top, args.min_side.as_deref())?;
     let (manifest, records) = merge_records(&args.dirs)?;
     let object_path = PathBuf::from(&manifest.object);
-    let bytes = std::fs::read(&object_path).map_err(|e| -> CliError {
-        format!(
-            "{}: {e} (the object named by the manifest; run merge from the directory plan ran in)",
-            object_path.display()
-        )
-        .into()
-    })?;
+    let (object, bytes) =
+        crate::regions::stages::load_object_and_bytes(&object_path).map_err(|e| -> CliError {
+            format!(
+                "{e} (the object named by the manifest; run merge from the directory plan ran in)"
+            )
+            .into()
+        })?;
     let sha = crate::regions::stages::sha256_hex(&bytes);
     if sha != manifest.object_sha256 {
         return Err(format!(
@@ -46,7 +46,15 @@ pub fn run(args: MergeArgs) -> CliResult {
         )
         .into());
     }
-    let object = crate::regions::stages::load_object(&object_path)?;
+    if manifest.faces != object.faces.len() {
+        return Err(format!(
+            "{}: the manifest says {} faces, the object has {}",
+            object_path.display(),
+            manifest.faces,
+            object.faces.len()
+        )
+        .into());
+    }
     let file = ObjectFile {
         object: &object,
         path: &object_path,

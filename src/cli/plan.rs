@@ -86,12 +86,12 @@ pub enum RowsArg {
 
 #[derive(Args, Debug)]
 pub struct PlanArgs {
-    /// The object (.off, .obj, .stl).
+    /// The object (.off, .obj, .ply, .stl).
     pub object: PathBuf,
     /// Coulomb friction coefficient (exact: 1/2, 0.5).
     #[arg(long, default_value = "1/2", allow_hyphen_values = true)]
     pub mu: String,
-    /// Sides of each friction pyramid.
+    /// Sides of each friction pyramid (3 to 64).
     #[arg(long, default_value_t = 4)]
     pub cone: usize,
     /// Keep only the best K regions.
@@ -126,7 +126,7 @@ pub struct PlanArgs {
     /// Skip quadruples whose record is already in --out.
     #[arg(long)]
     pub resume: bool,
-    /// Worker threads (default: all cores).
+    /// Worker threads, 1 to 256 (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
     /// Use the float planner (f64 projection and minilp region LP) instead of the exact one.
@@ -150,6 +150,22 @@ pub struct PlanArgs {
     /// Print the sizes and times of the paper's Table 3 (to stderr).
     #[arg(long)]
     pub timings: bool,
+}
+
+/// The most worker threads `--threads` may start.
+pub const MAX_THREADS: usize = 256;
+
+/// Checks a `--threads` argument: 1 to [`MAX_THREADS`].
+fn check_threads(threads: usize) -> Result<(), CliError> {
+    if (1..=MAX_THREADS).contains(&threads) {
+        return Ok(());
+    }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    Err(format!(
+        "--threads {threads}: give 1 to {MAX_THREADS} worker threads (this machine has {cores} \
+         cores; without --threads all are used)"
+    )
+    .into())
 }
 
 fn parse_q(name: &str, text: &str) -> Result<Q, CliError> {
@@ -180,12 +196,9 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
     if !mu.is_positive() {
         return Err(format!("--mu must be positive, not {mu}").into());
     }
-    if args.cone < 3 {
-        return Err(format!(
-            "--cone must be at least 3 (pyramid sides), not {}",
-            args.cone
-        )
-        .into());
+    crate::grasp::check_sides(args.cone)?;
+    if let Some(threads) = args.threads {
+        check_threads(threads)?;
     }
     let wu = parse_q("wu", &args.wu)?;
     let wv = parse_q("wv", &args.wv)?;
@@ -203,9 +216,7 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
     if args.resume && args.out.is_none() {
         return Err("--resume needs --out DIR".into());
     }
-    let bytes = std::fs::read(&args.object)
-        .map_err(|e| -> CliError { format!("{}: {e}", args.object.display()).into() })?;
-    let object = crate::regions::stages::load_object(&args.object)?;
+    let (object, bytes) = crate::regions::stages::load_object_and_bytes(&args.object)?;
     let tilt = args.tilt.mode().resolved(&object);
     let manifest = Manifest {
         format: MANIFEST_FORMAT.to_string(),
@@ -246,6 +257,7 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
     let settings = RunSettings {
         dir: args.out.as_deref(),
         resume: args.resume,
+        manifest: Some(&manifest),
         shard,
         threads: args.threads,
         progress: !args.quiet,

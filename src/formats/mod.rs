@@ -45,12 +45,7 @@ pub use exact::{Count, Exact};
 use serde::de::DeserializeOwned;
 use serde_json::error::Category;
 use std::fmt;
-use std::io::Read;
 use std::path::{Path, PathBuf};
-
-/// The largest input file these formats read (64 MiB): a claims file of a million grasps
-/// fits; `/dev/zero` does not fill memory.
-pub const MAX_FILE_BYTES: u64 = 64 << 20;
 
 /// What is wrong with an input file: the file, the place in it, and the message.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -108,26 +103,11 @@ impl fmt::Display for FormatError {
 
 impl std::error::Error for FormatError {}
 
-/// Reads an input file as text: a regular file of at most [`MAX_FILE_BYTES`], UTF-8.
+/// Reads an input file as text through [`crate::io`]: a regular file (a FIFO or a device
+/// is refused before it is opened) of at most [`crate::io::JSON_CAP`] bytes, UTF-8.
 pub fn read_text(path: &Path) -> Result<String, FormatError> {
-    let fail = |message: String| FormatError::new(message).in_file(path);
-    let file = std::fs::File::open(path).map_err(|e| fail(format!("cannot read: {e}")))?;
-    let metadata = file
-        .metadata()
-        .map_err(|e| fail(format!("cannot read: {e}")))?;
-    if !metadata.is_file() {
-        return Err(fail("cannot read: not a regular file".to_string()));
-    }
-    let mut bytes = Vec::new();
-    file.take(MAX_FILE_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| fail(format!("cannot read: {e}")))?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(fail(format!(
-            "cannot read: larger than the limit of {MAX_FILE_BYTES} bytes"
-        )));
-    }
-    String::from_utf8(bytes).map_err(|e| fail(format!("cannot read: not UTF-8 text: {e}")))
+    crate::io::read_text(path, crate::io::JSON_CAP)
+        .map_err(|e| FormatError::new(e.to_string()).in_file(path))
 }
 
 /// A typed record from JSON text; the error has the JSON path, line and column.

@@ -222,13 +222,7 @@ pub fn region_claims_of_record(
     base: &Path,
 ) -> Result<RegionClaimsFile, FormatError> {
     let object_file = base.join(&record.object);
-    let object_bytes = std::fs::read(&object_file).map_err(|e| {
-        FormatError::at(
-            "object",
-            format!("cannot read {}: {e}", object_file.display()),
-        )
-    })?;
-    let object = crate::grasp::faces::load_object(&object_file)
+    let (object, object_bytes) = crate::grasp::faces::load_object_and_bytes(&object_file)
         .map_err(|e| FormatError::at("object", e.to_string()))?;
     let mu = record.mu.0;
     if !mu.is_positive() {

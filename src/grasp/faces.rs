@@ -3,9 +3,11 @@
 //! each face is parametrised `x = p + a u + b v` with its edge constraints, and the
 //! solid's centre of mass and convexity are computed, all exactly.
 
-use super::mesh::planar::{in_closed_triangle, orient, Projection};
+use super::mesh::planar::{self, in_closed_triangle, orient, Projection};
 use super::mesh::topology::{self, CheckedMesh};
-use super::mesh::{read_mesh, MeshError, MeshErrorKind, Origin, RawMesh};
+use super::mesh::{
+    parse_mesh, read_mesh, read_mesh_bytes, Format, MeshError, MeshErrorKind, Origin, RawMesh,
+};
 use super::object::{EdgeConstraint, Face, Object};
 use crate::linalg::Vec3;
 use crate::num::{Sign, Q};
@@ -14,10 +16,20 @@ use num_traits::{One, Signed, Zero};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
-/// Reads a mesh file (`.off`, `.obj`, `.stl`, case-insensitive) into an object.
+/// Reads a mesh file (`.off`, `.obj`, `.ply`, `.stl`, case-insensitive) into an object.
 pub fn load_object(path: &Path) -> Result<Object, MeshError> {
     let raw = read_mesh(path)?;
     build_object(raw).map_err(|e| e.in_file(path))
+}
+
+/// Reads a mesh file once into its object and the file's bytes (whose hash names the
+/// object in plans and proofs).
+pub fn load_object_and_bytes(path: &Path) -> Result<(Object, Vec<u8>), MeshError> {
+    let format = Format::of_path(path)?;
+    let bytes = read_mesh_bytes(path)?;
+    let raw = parse_mesh(format, &bytes).map_err(|e| e.in_file(path))?;
+    let object = build_object(raw).map_err(|e| e.in_file(path))?;
+    Ok((object, bytes))
 }
 
 /// Builds an object from vertices and polygons (vertex index cycles, consistently wound,
@@ -34,6 +46,9 @@ pub fn object_from_polygons(
     })
 }
 
+/// The most faces an object may have.
+pub const MAX_FACES: usize = 200_000;
+
 /// Checks a raw mesh and builds its object.
 pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
     let mesh = topology::check(raw)?;
@@ -41,21 +56,110 @@ pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
     // Faces sorted by their source polygons, then by their vertex indices (both
     // independent of the coordinates, so the order survives rigid motions).
     let mut keyed: Vec<KeyedFace> = Vec::new();
-    for group in coplanar_groups(&mesh) {
+    let too_many = || MeshError::new(MeshErrorKind::TooManyFaces { limit: MAX_FACES });
+    let groups = coplanar_groups(&mesh);
+    if groups.len() > MAX_FACES {
+        return Err(too_many());
+    }
+    for group in groups {
         keyed.extend(faces_of_region(&mesh, &group, &centre_of_mass)?);
+        if keyed.len() > MAX_FACES {
+            return Err(too_many());
+        }
     }
     keyed.sort_by(|f, g| (&f.0, &f.1).cmp(&(&g.0, &g.1)));
     let faces: Vec<Face> = keyed.into_iter().map(|(_, _, face)| face).collect();
-    let is_convex = faces.iter().all(|face| {
-        mesh.vertices
-            .iter()
-            .all(|w| !face.normal.dot(&w.sub(&face.origin)).is_negative())
-    });
+    let is_convex = is_convex_solid(&mesh, &faces, &centre_of_mass);
     Ok(Object {
         vertices: mesh.vertices,
         faces,
         centre_of_mass,
         is_convex,
+    })
+}
+
+/// Whether the solid bounded by the checked mesh is convex, in time linear in the size of
+/// the mesh (testing every vertex against every face plane is quadratic). Three exact tests:
+/// 1. the centre of mass `g` lies strictly on the inner side of every face's plane;
+/// 2. the ray from `g` through the centroid of face 0's corners (a point inside face 0)
+///    meets no other closed face;
+/// 3. every edge between two faces is convex: a corner of one face off the edge lies on the
+///    inner side of the other's plane, or on it with the two faces coplanar and wound alike.
+///
+/// A convex solid passes all three (its centre of mass is interior). Conversely, by 1 the
+/// radial projection from `g` maps each face onto the sphere preserving orientation, so it
+/// is a branched covering of the sphere whose degree is the number of surface points on a
+/// ray; by 2 that degree is 1, so the surface is an embedded sphere, star-shaped about `g`.
+/// By 3 the solid is locally convex along every edge and, its vertex links being simple
+/// closed polygons turning one way, at every vertex; a closed connected locally convex set
+/// is convex (Tietze-Nakajima).
+fn is_convex_solid(mesh: &CheckedMesh, faces: &[Face], g: &Vec3) -> bool {
+    let height = |face: &Face, x: &Vec3| face.normal.dot(&x.sub(&face.corners[0]));
+    if !faces.iter().all(|face| height(face, g).is_positive()) {
+        return false;
+    }
+    let Some(first) = faces.first() else {
+        return false;
+    };
+    let count = Q::from_int(first.corners.len() as i64);
+    let inside = first
+        .corners
+        .iter()
+        .fold(Vec3::zero(), |acc, c| acc.add(c))
+        .scale(&(Q::one() / count));
+    let direction = inside.sub(g);
+    for face in &faces[1..] {
+        let slope = face.normal.dot(&direction);
+        if !slope.is_negative() {
+            continue;
+        }
+        // The ray g + t direction meets the face's plane at t = height / -slope > 0.
+        let x = g.add(&direction.scale(&(height(face, g) / -slope)));
+        let n = face.corners.len();
+        let in_face = (0..n).all(|k| {
+            let (c, d) = (&face.corners[k], &face.corners[(k + 1) % n]);
+            !d.sub(c).cross(&x.sub(c)).dot(&face.normal).is_positive()
+        });
+        if in_face {
+            return false;
+        }
+    }
+    let mut face_of = vec![0; mesh.polygons.len()];
+    for (f, face) in faces.iter().enumerate() {
+        for &p in &face.source_polygons {
+            face_of[p] = f;
+        }
+    }
+    let mut users: BTreeMap<(usize, usize), Vec<usize>> = BTreeMap::new();
+    for (p, polygon) in mesh.polygons.iter().enumerate() {
+        for w in 0..polygon.len() {
+            let (a, b) = (polygon[w], polygon[(w + 1) % polygon.len()]);
+            users
+                .entry((a.min(b), a.max(b)))
+                .or_default()
+                .push(face_of[p]);
+        }
+    }
+    users.iter().all(|(&(a, b), on)| {
+        let along = mesh.vertices[b].sub(&mesh.vertices[a]);
+        // Both ways round: each face's corners against the other's plane.
+        on.iter().all(|&f| {
+            on.iter().filter(|&&o| o != f).all(|&o| {
+                let (face, other) = (&faces[f], &faces[o]);
+                let off = other
+                    .corners
+                    .iter()
+                    .find(|c| !c.sub(&mesh.vertices[a]).cross(&along).is_zero());
+                match off.map(|c| height(face, c).sign()) {
+                    Some(Sign::Positive) => true,
+                    Some(Sign::Zero) => {
+                        face.normal.cross(&other.normal).is_zero()
+                            && face.normal.dot(&other.normal).is_positive()
+                    }
+                    _ => false,
+                }
+            })
+        })
     })
 }
 
@@ -149,6 +253,18 @@ fn faces_of_region(
     }
     let mut pieces = Vec::new();
     for &k in group {
+        // A convex polygon is a piece as it is (its cycle starting at its smallest vertex,
+        // as a merged one does); only the others are cut into triangles.
+        if is_convex_cycle(&mesh.vertices, &mesh.polygons[k], &proj) {
+            let mut cycle = mesh.polygons[k].clone();
+            let first = (0..cycle.len()).min_by_key(|&i| cycle[i]).unwrap_or(0);
+            cycle.rotate_left(first);
+            pieces.push(Piece {
+                cycle,
+                sources: BTreeSet::from([k]),
+            });
+            continue;
+        }
         let triangles = triangulate(&mesh.vertices, &mesh.polygons[k], &proj).ok_or_else(|| {
             MeshError::new(MeshErrorKind::NonSimple {
                 face: super::mesh::PolygonRef {
@@ -210,41 +326,24 @@ fn single_loop(boundary: &[(usize, usize)]) -> Option<Vec<usize>> {
     (cycle.len() == boundary.len() && cycle.len() >= 3).then_some(cycle)
 }
 
-/// Whether a counter-clockwise cycle bounds a convex region of positive area: every
-/// vertex on the inner side (or on the line) of every edge.
+/// Whether a counter-clockwise cycle bounds a convex region of positive area (corners
+/// turning left or going straight on, once round: [`planar::is_convex`], linear).
 fn is_convex_cycle(vertices: &[Vec3], cycle: &[usize], proj: &Projection) -> bool {
     let points: Vec<[Q; 2]> = cycle.iter().map(|&i| proj.apply(&vertices[i])).collect();
-    let n = points.len();
-    let mut some_turn = false;
-    for i in 0..n {
-        let (a, b) = (&points[i], &points[(i + 1) % n]);
-        for w in &points {
-            match orient(a, b, w) {
-                Sign::Negative => return false,
-                Sign::Positive => some_turn = true,
-                Sign::Zero => {}
-            }
-        }
-    }
-    some_turn
+    planar::is_convex(&points)
 }
 
-/// Whether every corner of a counter-clockwise cycle turns left or goes straight on (never
-/// right, never back).
-fn has_no_reflex_corner(vertices: &[Vec3], cycle: &[usize], proj: &Projection) -> bool {
-    let points: Vec<[Q; 2]> = cycle.iter().map(|&i| proj.apply(&vertices[i])).collect();
-    let n = points.len();
-    (0..n).all(|i| {
-        let (a, b, c) = (&points[(i + n - 1) % n], &points[i], &points[(i + 1) % n]);
-        match orient(a, b, c) {
-            Sign::Positive => true,
-            Sign::Negative => false,
-            Sign::Zero => {
-                let forward = (&b[0] - &a[0]) * (&c[0] - &b[0]) + (&b[1] - &a[1]) * (&c[1] - &b[1]);
-                forward.is_positive()
-            }
+/// Whether the path `a -> b -> c` turns left at `b` or goes straight on (never right, never
+/// back).
+fn turns_left_or_straight(a: &[Q; 2], b: &[Q; 2], c: &[Q; 2]) -> bool {
+    match orient(a, b, c) {
+        Sign::Positive => true,
+        Sign::Negative => false,
+        Sign::Zero => {
+            let forward = (&b[0] - &a[0]) * (&c[0] - &b[0]) + (&b[1] - &a[1]) * (&c[1] - &b[1]);
+            forward.is_positive()
         }
-    })
+    }
 }
 
 /// Ear-clipping triangulation of a simple counter-clockwise polygon; `None` if no ear is
@@ -287,6 +386,10 @@ fn merge_greedily(vertices: &[Vec3], pieces: Vec<Piece>, proj: &Projection) -> V
             owners.entry((a.min(b), a.max(b))).or_default().push(id);
         }
     }
+    // Each piece's version grows when it absorbs another; a pair that failed to merge
+    // fails again until one of the two changes, so it is not tried again before.
+    let mut version = vec![0u64; pieces.len()];
+    let mut failed: BTreeSet<(usize, u64, usize, u64)> = BTreeSet::new();
     let mut changed = true;
     while changed {
         changed = false;
@@ -305,7 +408,15 @@ fn merge_greedily(vertices: &[Vec3], pieces: Vec<Piece>, proj: &Projection) -> V
                     let (Some(p), Some(q)) = (&pieces[i], &pieces[j]) else {
                         continue;
                     };
-                    if let Some(cycle) = convex_union(vertices, p, q, proj) {
+                    let attempt = (i, version[i], j, version[j]);
+                    if failed.contains(&attempt) {
+                        continue;
+                    }
+                    let Some(cycle) = convex_union(vertices, p, q, proj) else {
+                        failed.insert(attempt);
+                        continue;
+                    };
+                    {
                         let absorbed = pieces[j].take();
                         if let (Some(absorbed), Some(p)) = (absorbed, pieces[i].as_mut()) {
                             for (a, b) in cycle_edges(&absorbed.cycle) {
@@ -320,6 +431,7 @@ fn merge_greedily(vertices: &[Vec3], pieces: Vec<Piece>, proj: &Projection) -> V
                             p.cycle = cycle;
                             p.sources.extend(absorbed.sources);
                         }
+                        version[i] += 1;
                         changed = true;
                         continue 'grow;
                     }
@@ -339,11 +451,27 @@ fn convex_union(vertices: &[Vec3], p: &Piece, q: &Piece, proj: &Projection) -> O
     if !ep.iter().any(|&(a, b)| eq_set.contains(&(b, a))) {
         return None;
     }
+    let ep_set: BTreeSet<(usize, usize)> = ep.iter().copied().collect();
     let all: Vec<(usize, usize)> = ep.into_iter().chain(eq).collect();
     let cycle = single_loop(&boundary_of(&all))?;
     // The pieces are interior-disjoint and their boundaries form one loop, so the union is
-    // a simple polygon: it is convex iff no corner is reflex.
-    has_no_reflex_corner(vertices, &cycle, proj).then_some(cycle)
+    // a simple polygon: it is convex iff no corner is reflex. A corner between two edges of
+    // the same piece is a corner of that convex piece; only the corners where the boundary
+    // passes from one piece to the other need the test.
+    let n = cycle.len();
+    let junctions: Vec<usize> = (0..n)
+        .filter(|&k| {
+            let (a, b, c) = (cycle[(k + n - 1) % n], cycle[k], cycle[(k + 1) % n]);
+            let within =
+                |set: &BTreeSet<(usize, usize)>| set.contains(&(a, b)) && set.contains(&(b, c));
+            !within(&ep_set) && !within(&eq_set)
+        })
+        .collect();
+    let point = |i: usize| proj.apply(&vertices[cycle[i % n]]);
+    junctions
+        .iter()
+        .all(|&k| turns_left_or_straight(&point(k + n - 1), &point(k), &point(k + 1)))
+        .then_some(cycle)
 }
 
 /// The face of a piece with its sort key.

@@ -514,7 +514,10 @@ mod tests {
         // Corners at the box's side midpoints: a square turned by 45 degrees in (a, b). Every
         // face of the regular tetrahedron has its centroid at the same (a, b) of its frame.
         let (a, b) = centroid_ab(&object.faces[0]);
-        assert!(object.faces.iter().all(|f| centroid_ab(f) == (a.clone(), b.clone())));
+        assert!(object
+            .faces
+            .iter()
+            .all(|f| centroid_ab(f) == (a.clone(), b.clone())));
         let diamond = [
             (&a - &h, b.clone()),
             (a.clone(), &b - &h),
