@@ -7,6 +7,7 @@ use certify_grasp::check::{check_file, check_object_and_faces, check_regions};
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::grasp::friction::{inscribed_pyramid, Pyramid};
 use certify_grasp::num::Q;
+use certify_grasp::proof::types::MeshFormat;
 use certify_grasp::proof::writer::{region_proof, RegionInput};
 use certify_grasp::proof::{read_proof, Proof};
 use std::path::Path;
@@ -39,10 +40,10 @@ fn main() {
         read_proof(&bytes).expect("parse");
     });
     let faces = median(runs, || {
-        check_object_and_faces(&proof, "t.off", &object).expect("faces");
+        check_object_and_faces(&proof, &object).expect("faces");
     });
     let check = median(runs, || {
-        check_regions(&proof, "t.off", &object).expect("check");
+        check_regions(&proof, &object).expect("check");
     });
     let file = median(runs, || {
         check_file(&proof_path, None).expect("file");
@@ -67,8 +68,10 @@ fn main() {
     let input = RegionInput {
         object: &solid,
         object_path: "../corpus/objects/tetrahedron.off",
+        object_format: MeshFormat::Off,
         object_bytes: &object,
         mu: &mu,
+        number: 1,
         faces: [0, 1, 2, 3],
         signs: [1, 1, 1, 1],
         pyramids: [&pyramids[0], &pyramids[1], &pyramids[2], &pyramids[3]],

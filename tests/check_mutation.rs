@@ -169,7 +169,7 @@ proptest! {
         *slot = Value::String(new.to_string());
         let bytes = serde_json::to_vec(&value).unwrap();
         let proof = read_proof(&bytes).unwrap();
-        let verdict = check_proof(&proof, Some(("tetrahedron.off", &fx.object)));
+        let verdict = check_proof(&proof, Some(&fx.object));
         if verdict.is_ok() {
             let Proof::Regions(p) = proof else { unreachable!() };
             prop_assert!(confirmed(&p, &fx.golden), "accepted a false claim after changing {pointer} to {new}");
@@ -184,11 +184,7 @@ fn the_confirmation_accepts_the_golden_and_a_larger_mu() {
     let mut larger = fx.golden.clone();
     larger.mu.0 = q(1, 2);
     assert!(confirmed(&larger, &fx.golden));
-    assert!(check_proof(
-        &Proof::Regions(Box::new(larger)),
-        Some(("t.off", &fx.object))
-    )
-    .is_ok());
+    assert!(check_proof(&Proof::Regions(Box::new(larger)), Some(&fx.object)).is_ok());
     let mut smaller = fx.golden.clone();
     smaller.mu.0 = q(1, 8);
     assert!(!confirmed(&smaller, &fx.golden));
@@ -197,7 +193,7 @@ fn the_confirmation_accepts_the_golden_and_a_larger_mu() {
 #[test]
 fn a_single_vertex_certificate_checks_on_its_own() {
     let fx = fixture();
-    let verified = check_object_and_faces(&fx.golden, "tetrahedron.off", &fx.object).unwrap();
+    let verified = check_object_and_faces(&fx.golden, &fx.object).unwrap();
     for k in [0, 1, 100, 255] {
         check_one_vertex(&fx.golden, &verified, 0, k).unwrap();
     }
@@ -206,7 +202,7 @@ fn a_single_vertex_certificate_checks_on_its_own() {
     f[0].0 = &f[0].0 * Q::from_int(3);
     let err = check_one_vertex(&broken, &verified, 0, 100).unwrap_err();
     assert!(
-        err.to_string().starts_with("region 0, vertex 100: force 2"),
+        err.to_string().starts_with("region 1, vertex 100: force 2"),
         "{err}"
     );
     check_one_vertex(&broken, &verified, 0, 99).unwrap();

@@ -8,6 +8,7 @@ use certify_grasp::check::check_file;
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::grasp::friction::{inscribed_pyramid, Pyramid};
 use certify_grasp::num::Q;
+use certify_grasp::proof::types::MeshFormat;
 use certify_grasp::proof::types::CLAIM_FORCE_CLOSURE;
 use certify_grasp::proof::writer::{region_proof, write_proof, RegionInput};
 use certify_grasp::proof::{read_proof, Proof};
@@ -51,8 +52,10 @@ fn a_box_touching_face_edges_keeps_the_force_closure_claim() {
     let input = RegionInput {
         object: &object,
         object_path: "../../../corpus/objects/tetrahedron.off",
+        object_format: MeshFormat::Off,
         object_bytes: &bytes,
         mu: &mu,
+        number: 1,
         faces: region.faces,
         signs: region.signs,
         pyramids: std::array::from_fn(|i| &pyramids[i]),
@@ -65,6 +68,6 @@ fn a_box_touching_face_edges_keeps_the_force_closure_claim() {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("touching.proof.json");
     write_proof(&path, &Proof::Regions(Box::new(built))).unwrap();
-    let claims = check_file(&path, Some(&repo(OBJECT))).unwrap();
-    assert_eq!(claims, vec![format!("region 0: {CLAIM_FORCE_CLOSURE}")]);
+    let claims = check_file(&path, Some(&repo(OBJECT))).unwrap().claims;
+    assert_eq!(claims, vec![format!("region 1: {CLAIM_FORCE_CLOSURE}")]);
 }

@@ -8,6 +8,7 @@ use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
 use certify_grasp::polytope::projection::lifted_facets::projection_is_full_dimensional;
 use certify_grasp::polytope::projection::{project, Method};
+use certify_grasp::proof::types::MeshFormat;
 use certify_grasp::proof::writer::{region_proof, RegionInput};
 use certify_grasp::regions::box_lp::{build_region_lp, VertexRows, Weights};
 use certify_grasp::regions::pipeline::{
@@ -226,8 +227,10 @@ fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, Test
         let input = RegionInput {
             object: &object,
             object_path: &object_path,
+            object_format: MeshFormat::Off,
             object_bytes: bytes,
             mu: &mu,
+            number: 1,
             faces,
             signs,
             pyramids: std::array::from_fn(|i| &pyramids_mu[i]),

@@ -96,7 +96,8 @@ fn assert_every_proof_verifies(out: &Path, regions: &[Value]) {
     for region in regions {
         let proof = out.join(region["proof"].as_str().expect("a proof per region"));
         let claims = check_file(&proof, None)
-            .unwrap_or_else(|failure| panic!("{}: {failure}", proof.display()));
+            .unwrap_or_else(|failure| panic!("{}: {failure}", proof.display()))
+            .claims;
         assert_eq!(claims.len(), 1);
         assert!(claims[0].contains("equilibrium"), "{claims:?}");
     }

@@ -21,8 +21,8 @@ fn tetrahedron_golden_proof_is_reproduced_byte_for_byte_and_verifies() {
         committed == to_bytes(&proof),
         "{GOLDEN} differs from the builder's output"
     );
-    let claims = check_file(&path, None).unwrap();
-    assert_eq!(claims, vec![format!("region 0: {CLAIM_FORCE_CLOSURE}")]);
+    let claims = check_file(&path, None).unwrap().claims;
+    assert_eq!(claims, vec![format!("region 1: {CLAIM_FORCE_CLOSURE}")]);
 }
 
 #[test]

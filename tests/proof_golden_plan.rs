@@ -91,8 +91,8 @@ impl Golden {
                 "{} differs from the plan's output",
                 self.file(rank)
             );
-            let claims = check_file(&path, None).unwrap();
-            assert_eq!(claims, vec![format!("region 0: {}", self.claim)]);
+            let claims = check_file(&path, None).unwrap().claims;
+            assert_eq!(claims, vec![format!("region {rank}: {}", self.claim)]);
         }
     }
 }

@@ -22,7 +22,7 @@ use certify_grasp::grasp::verdict::decide_grasp;
 use certify_grasp::proof::types::{
     point, ObjectRef, CLAIM_GRASP_FORCE_CLOSURE, CLAIM_GRASP_MARGINAL, CLAIM_GRASP_NONE,
 };
-use certify_grasp::proof::writer::{grasp_verdict_proof, to_bytes, write_proof};
+use certify_grasp::proof::writer::{grasp_verdict_proof, object_format, to_bytes, write_proof};
 use certify_grasp::proof::Proof;
 use std::path::{Path, PathBuf};
 
@@ -45,6 +45,7 @@ fn build(name: &str) -> Proof {
         let recorded = relative.strip_prefix("../").unwrap();
         ObjectRef {
             path: format!("../corpus/{recorded}"),
+            format: object_format(&path).unwrap(),
             sha256: sha256_hex(&std::fs::read(&path).unwrap()),
             centre_of_mass: point(object.centre_of_mass.0.clone()),
         }
@@ -72,7 +73,10 @@ fn assert_golden(name: &str, verdict: &str, claim: &str) {
         "{} differs from the writer's output",
         path.display()
     );
-    assert_eq!(check_file(&path, None).unwrap(), vec![claim.to_string()]);
+    assert_eq!(
+        check_file(&path, None).unwrap().claims,
+        vec![claim.to_string()]
+    );
 }
 
 #[test]

@@ -5,17 +5,17 @@ use std::fmt;
 /// The item of a proof a failure is about.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Item {
-    /// The file as a whole (format, version, parse errors).
-    File,
+    /// The proof as a whole (mu, m, the list of regions).
+    Proof,
     /// The object file: its hash, the mesh, convexity, centre of mass.
     Object,
     /// A face record (by its position in the proof's face list and its face index).
     Face { index: usize },
     /// A face's friction pyramid.
     Pyramid { face: usize },
-    /// A region as a whole.
+    /// A region as a whole, by its number (from 1, as in `region-0001.json`).
     Region { region: usize },
-    /// One vertex of a region's box.
+    /// One vertex of a region's box (region by number, vertex k from 0 as in the format).
     Vertex { region: usize, vertex: usize },
     /// A single-grasp verdict.
     Verdict,
@@ -24,7 +24,7 @@ pub enum Item {
 impl fmt::Display for Item {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Item::File => write!(f, "file"),
+            Item::Proof => write!(f, "proof"),
             Item::Object => write!(f, "object"),
             Item::Face { index } => write!(f, "face {index}"),
             Item::Pyramid { face } => write!(f, "face {face}, pyramid"),

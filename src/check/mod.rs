@@ -1,24 +1,30 @@
-//! The independent checker, the trusted kernel. It imports only `crate::num` and
-//! `crate::proof` (a test enforces this) and never calls the planner or an LP: it reads the
-//! object file with its own reader and verifies every item of SPEC section 6 exactly.
+//! The independent checker, the trusted kernel. It imports only `crate::num`, the proof
+//! types and reader (a test enforces this) and never calls the planner or an LP: it reads
+//! the object file with its own reader, in the format the proof declares, and verifies
+//! every item of SPEC section 6 exactly.
 
 pub mod face;
 pub mod failure;
 pub mod mesh;
 pub mod pyramid;
 pub mod region;
+pub mod report;
 pub mod vector;
 pub mod verdict;
 
 pub use failure::{Failure, Item};
+pub use report::Report;
 
-use crate::proof::reader::read_proof;
-use crate::proof::types::{ObjectRef, Proof, RegionsProof, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE};
+use crate::proof::reader::{read_proof, ReadError};
+use crate::proof::types::{
+    ObjectRef, Proof, RegionRecord, RegionsProof, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, M_RANGE,
+};
 use sha2::{Digest, Sha256};
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-/// Why a file was not verified: it could not be read (exit 2), or it was read and rejected.
+/// Why a file was not verified: it could not be read or is not a proof this checker reads
+/// (exit 2), or it is a proof and its claim was rejected (exit 1).
 #[derive(Debug)]
 pub enum CheckError {
     /// A file that does not exist or cannot be read.
@@ -26,7 +32,10 @@ pub enum CheckError {
         path: PathBuf,
         error: std::io::Error,
     },
-    /// The proof is wrong, or is not a proof of this format.
+    /// The proof file is not UTF-8, not JSON, of another format or version, or does not fit
+    /// the format (a missing or unknown field, a malformed number, a string over the limit).
+    NotAProof { path: PathBuf, error: ReadError },
+    /// The proof is well-formed and its claim is rejected.
     Rejected(Failure),
 }
 
@@ -35,6 +44,13 @@ impl fmt::Display for CheckError {
         match self {
             CheckError::Unreadable { path, error } => {
                 write!(f, "cannot read {}: {error}", path.display())
+            }
+            CheckError::NotAProof { path, error } => {
+                write!(
+                    f,
+                    "{}: not a proof this checker reads: {error}",
+                    path.display()
+                )
             }
             CheckError::Rejected(failure) => write!(f, "{failure}"),
         }
@@ -52,8 +68,8 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 }
 
 /// Reads and checks a proof file; the object is the one it names (relative to the proof's
-/// directory) unless `object` overrides the path. Returns the verified claims.
-pub fn check_file(proof_path: &Path, object: Option<&Path>) -> Result<Vec<String>, CheckError> {
+/// directory) unless `object` overrides the path. Returns the verified claim in full.
+pub fn check_file(proof_path: &Path, object: Option<&Path>) -> Result<Report, CheckError> {
     let read = |path: &Path| {
         std::fs::read(path).map_err(|error| CheckError::Unreadable {
             path: path.to_path_buf(),
@@ -61,8 +77,10 @@ pub fn check_file(proof_path: &Path, object: Option<&Path>) -> Result<Vec<String
         })
     };
     let bytes = read(proof_path)?;
-    let proof = read_proof(&bytes)
-        .map_err(|e| CheckError::Rejected(Failure::at(Item::File, e.to_string())))?;
+    let proof = read_proof(&bytes).map_err(|error| CheckError::NotAProof {
+        path: proof_path.to_path_buf(),
+        error,
+    })?;
     let object_ref = match &proof {
         Proof::Regions(p) => Some(&p.object),
         Proof::GraspVerdict(p) => p.object.as_ref(),
@@ -74,13 +92,10 @@ pub fn check_file(proof_path: &Path, object: Option<&Path>) -> Result<Vec<String
                 Some(path) => path.to_path_buf(),
                 None => resolve(proof_path, &r.path),
             };
-            Some((path.to_string_lossy().into_owned(), read(&path)?))
+            Some(read(&path)?)
         }
     };
-    let object_bytes = object_bytes
-        .as_ref()
-        .map(|(n, b)| (n.as_str(), b.as_slice()));
-    check_proof(&proof, object_bytes).map_err(CheckError::Rejected)
+    check_proof(&proof, object_bytes.as_deref()).map_err(CheckError::Rejected)
 }
 
 /// The object path of a proof, resolved against the proof file's directory.
@@ -93,16 +108,17 @@ pub fn resolve(proof_path: &Path, object_path: &str) -> PathBuf {
     }
 }
 
-/// Checks a parsed proof against the object's (file name, bytes); returns the claims.
-pub fn check_proof(proof: &Proof, object: Option<(&str, &[u8])>) -> Result<Vec<String>, Failure> {
+/// Checks a parsed proof against the object file's bytes; returns the claim in full.
+pub fn check_proof(proof: &Proof, object: Option<&[u8]>) -> Result<Report, Failure> {
     match (proof, object) {
-        (Proof::Regions(p), Some((name, bytes))) => check_regions(p, name, bytes),
+        (Proof::Regions(p), Some(bytes)) => check_regions(p, bytes),
         (Proof::Regions(_), None) => Err(Failure::at(Item::Object, "no object file given")),
         (Proof::GraspVerdict(p), object) => {
-            if let (Some(r), Some((_, bytes))) = (&p.object, object) {
+            if let (Some(r), Some(bytes)) = (&p.object, object) {
                 check_hash(r, bytes)?;
             }
-            verdict::check(p).map(|claim| vec![claim])
+            let claim = verdict::check(p)?;
+            Ok(report::grasp(p, claim))
         }
     }
 }
@@ -125,21 +141,50 @@ pub struct Verified {
     pub faces: Vec<(usize, face::Face, pyramid::Pyramid)>,
 }
 
-/// Items 1 and 2: the object file's hash, the mesh, the centre of mass, mu, every face and
-/// every pyramid.
-pub fn check_object_and_faces(
-    proof: &RegionsProof,
-    name: &str,
-    bytes: &[u8],
-) -> Result<Verified, Failure> {
+/// What a proof must claim before anything is computed: mu > 0, m in [`M_RANGE`], at
+/// least one region, region numbers from 1 and distinct.
+fn check_claim_shape(proof: &RegionsProof) -> Result<(), Failure> {
+    let item = Item::Proof;
+    let mu = &proof.mu.0;
+    failure::ensure(mu.is_positive(), &item, || {
+        format!("mu = {mu} is not positive")
+    })?;
+    failure::ensure(M_RANGE.contains(&proof.m), &item, || {
+        format!(
+            "m = {} is outside {} to {} (P3 costs m^4 checks)",
+            proof.m,
+            M_RANGE.start(),
+            M_RANGE.end()
+        )
+    })?;
+    failure::ensure(!proof.regions.is_empty(), &item, || {
+        "claims no region (a proof must claim at least one)".into()
+    })?;
+    for (k, region) in proof.regions.iter().enumerate() {
+        let number = region.number;
+        failure::ensure(number >= 1, &item, || {
+            format!("region {k} of the list has number 0; regions are numbered from 1")
+        })?;
+        failure::ensure(
+            proof.regions[..k].iter().all(|r| r.number != number),
+            &item,
+            || format!("region number {number} is used twice"),
+        )?;
+    }
+    Ok(())
+}
+
+/// Items 1 and 2: the object file's hash, the mesh (read in the declared format), its
+/// connectedness and orientation, the centre of mass, mu, m, every face and every pyramid.
+pub fn check_object_and_faces(proof: &RegionsProof, bytes: &[u8]) -> Result<Verified, Failure> {
+    check_claim_shape(proof)?;
     let object = Item::Object;
     check_hash(&proof.object, bytes)?;
-    let mesh = mesh::parse(name, bytes).map_err(|e| Failure::at(object.clone(), e))?;
-    mesh.closed_and_oriented()
-        .map_err(|e| Failure::at(object.clone(), e))?;
-    let sigma = mesh
-        .orientation()
-        .map_err(|e| Failure::at(object.clone(), e))?;
+    let in_object = |e: String| Failure::at(object.clone(), e);
+    let mesh = mesh::parse(proof.object.format, bytes).map_err(in_object)?;
+    mesh.closed_and_oriented().map_err(in_object)?;
+    mesh.connected().map_err(in_object)?;
+    let sigma = mesh.orientation().map_err(in_object)?;
     let centre = mesh.centre_of_mass();
     let claimed = vector::of(&proof.object.centre_of_mass);
     failure::ensure(centre.as_ref() == Some(&claimed), &object, || {
@@ -148,10 +193,6 @@ pub fn check_object_and_faces(
             centre.as_ref().map_or("undefined".into(), vector::show),
             vector::show(&claimed)
         )
-    })?;
-    let mu = &proof.mu.0;
-    failure::ensure(mu.is_positive(), &Item::File, || {
-        format!("mu = {mu} is not positive")
     })?;
     let mut faces: Vec<(usize, face::Face, pyramid::Pyramid)> = Vec::new();
     for record in &proof.faces {
@@ -164,7 +205,7 @@ pub fn check_object_and_faces(
         )?;
         let f = face::check(record, &mesh, &sigma)?;
         let edges: Vec<vector::V> = record.pyramid.iter().map(vector::of).collect();
-        let p = pyramid::check(&edges, &f.normal, mu, proof.m, record.index)?;
+        let p = pyramid::check(&edges, &f.normal, &proof.mu.0, proof.m, record.index)?;
         faces.push((record.index, f, p));
     }
     Ok(Verified { mesh, sigma, faces })
@@ -173,7 +214,7 @@ pub fn check_object_and_faces(
 /// The positions in the face list of a region's four faces (distinct, all listed).
 fn region_faces(
     verified: &Verified,
-    region: &crate::proof::types::RegionRecord,
+    region: &RegionRecord,
     item: &Item,
 ) -> Result<[usize; 4], Failure> {
     let mut picked = Vec::new();
@@ -200,47 +241,53 @@ fn contacts<'a>(verified: &'a Verified, picked: &[usize; 4]) -> [region::Contact
     })
 }
 
-/// Checks one vertex's certificate on its own (with the faces and pyramids it uses).
+/// Checks one vertex's certificate on its own (with the faces and pyramids it uses); `r`
+/// is the region's position in the file's list.
 pub fn check_one_vertex(
     proof: &RegionsProof,
     verified: &Verified,
     r: usize,
     k: usize,
 ) -> Result<(), Failure> {
-    let item = Item::Vertex {
-        region: r,
-        vertex: k,
-    };
     let region = proof
         .regions
         .get(r)
-        .ok_or_else(|| Failure::at(Item::Region { region: r }, "no such region"))?;
+        .ok_or_else(|| Failure::at(Item::Proof, format!("no region at position {r}")))?;
+    let item = Item::Vertex {
+        region: region.number,
+        vertex: k,
+    };
     let cert = region
         .vertices
         .get(k)
         .ok_or_else(|| Failure::at(item.clone(), "no such vertex"))?;
-    let picked = region_faces(verified, region, &Item::Region { region: r })?;
+    let picked = region_faces(
+        verified,
+        region,
+        &Item::Region {
+            region: region.number,
+        },
+    )?;
     let contacts = contacts(verified, &picked);
     let x = region::vertex_contacts(&contacts, &region.rects, k % 256);
     region::check_vertex(&contacts, &region.signs, &x, cert, &item)
 }
 
-/// Checks a file of region proofs against the object file's bytes (`name` gives the
-/// format by its extension). Returns one claim sentence per region, prefixed by its number.
-pub fn check_regions(
-    proof: &RegionsProof,
-    name: &str,
-    bytes: &[u8],
-) -> Result<Vec<String>, Failure> {
-    let verified = check_object_and_faces(proof, name, bytes)?;
+/// Checks a file of region proofs against the object file's bytes (read in the format the
+/// proof declares). Returns the claim in full: object, mu, m, and per region its sentence,
+/// faces, signs and box in face and object coordinates.
+pub fn check_regions(proof: &RegionsProof, bytes: &[u8]) -> Result<Report, Failure> {
+    let verified = check_object_and_faces(proof, bytes)?;
     let mut convex = None;
-    let mut claims = Vec::new();
-    for (r, region) in proof.regions.iter().enumerate() {
-        let item = Item::Region { region: r };
+    let mut regions = Vec::new();
+    for region in &proof.regions {
+        let item = Item::Region {
+            region: region.number,
+        };
         region::check_shape(region, &item)?;
         let picked = region_faces(&verified, region, &item)?;
         let contacts = contacts(&verified, &picked);
-        pyramid::check_p3(contacts.each_ref().map(|c| c.pyramid), r)?;
+        pyramid::check_p3(contacts.each_ref().map(|c| c.pyramid), region.number)?;
         for (k, cert) in region.vertices.iter().enumerate() {
             let x = region::vertex_contacts(&contacts, &region.rects, k);
             region::check_vertex(
@@ -249,7 +296,7 @@ pub fn check_regions(
                 &x,
                 cert,
                 &Item::Vertex {
-                    region: r,
+                    region: region.number,
                     vertex: k,
                 },
             )?;
@@ -270,7 +317,7 @@ pub fn check_regions(
                 format!("unknown claim '{}'", region.claim)
             })?;
         }
-        claims.push(format!("region {r}: {}", region.claim));
+        regions.push(report::region(region, &contacts));
     }
-    Ok(claims)
+    Ok(report::regions(proof, regions))
 }

@@ -60,6 +60,26 @@ fn combination(w: &[Wrench], lambda: &[Q]) -> Wrench {
     sum
 }
 
+/// The grasp has at least one contact, each with at least one direction, and no
+/// direction is zero (a zero wrench would let any multiplier on it "balance" the grasp).
+fn check_contacts(proof: &GraspVerdictProof) -> Result<(), Failure> {
+    let item = Item::Verdict;
+    ensure(!proof.contacts.is_empty(), &item, || {
+        "the grasp has no contact: it claims nothing".into()
+    })?;
+    for (i, c) in proof.contacts.iter().enumerate() {
+        ensure(!c.directions.is_empty(), &item, || {
+            format!("contact {i} has no force direction")
+        })?;
+        for (j, d) in c.directions.iter().enumerate() {
+            ensure(!vec::is_zero(&vec::of(d)), &item, || {
+                format!("contact {i}, direction {j} is the zero vector")
+            })?;
+        }
+    }
+    Ok(())
+}
+
 /// Verifies the verdict, its claim sentence and its certificate; returns the claim.
 pub fn check(proof: &GraspVerdictProof) -> Result<String, Failure> {
     let item = Item::Verdict;
@@ -71,6 +91,7 @@ pub fn check(proof: &GraspVerdictProof) -> Result<String, Failure> {
             proof.claim, proof.verdict
         )
     })?;
+    check_contacts(proof)?;
     let w = wrenches(proof);
     let cert = &proof.certificate;
     let lambda: Vec<Q> = cert.multipliers.iter().map(|r| r.0.clone()).collect();

@@ -1,7 +1,8 @@
 //! `certify-grasp check PROOF [--object OBJECT]`: verify a proof file independently of the
-//! planner. Prints `VERIFIED` and the claims (exit 0), or `REJECTED` and the first failure
-//! (exit 1). A proof that is truncated, not JSON or of an unknown version is REJECTED; only
-//! a file that cannot be read at all (missing, unreadable) is an error (exit 2).
+//! planner. Prints `VERIFIED` and the whole claim (exit 0), or `REJECTED` and the first
+//! failure, prefixed by the proof file (exit 1). A file that cannot be read, or is not a
+//! proof this checker reads (not UTF-8, not complete JSON, another format or version, a
+//! body that does not fit the format), is an error naming the file (exit 2).
 
 use super::{CliResult, Outcome};
 use crate::check::{check_file, CheckError};
@@ -28,16 +29,16 @@ pub fn run(args: CheckArgs) -> CliResult {
         eprintln!("checked in {:.3} s", start.elapsed().as_secs_f64());
     }
     match result {
-        Ok(claims) => {
+        Ok(report) => {
             println!("VERIFIED");
-            for claim in claims {
-                println!("{claim}");
+            for line in report.lines {
+                println!("{line}");
             }
             Ok(Outcome::Success)
         }
         Err(CheckError::Rejected(failure)) => {
             println!("REJECTED");
-            println!("{failure}");
+            println!("{}: {failure}", args.input.display());
             Ok(Outcome::Refuted)
         }
         Err(unreadable) => Err(unreadable.into()),

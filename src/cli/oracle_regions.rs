@@ -13,7 +13,7 @@ use crate::grasp::verdict::{self, Verdict};
 use crate::grasp::Object;
 use crate::num::Q;
 use crate::proof::types::CLAIM_FORCE_CLOSURE;
-use crate::proof::writer::{region_proof, write_proof, RegionInput};
+use crate::proof::writer::{object_format, region_proof, write_proof, RegionInput};
 use crate::proof::{Proof, RegionsProof};
 use crate::regions::claim::{
     box_vertex, claim_pyramids, decide_box, vertex_grasp, BoxClaim, BoxDecision, Concurrency,
@@ -229,8 +229,10 @@ fn read_claims(path: &Path) -> Result<ClaimsFile, Box<dyn std::error::Error>> {
         .ok_or_else(|| err(None, "regions: expected a list".into()))?;
     let mut regions = Vec::with_capacity(list.len());
     for (i, r) in list.iter().enumerate() {
-        let (name, kind, claim) = region_claim(r).map_err(|m| err(Some(i.to_string()), m))?;
-        let label = name.map_or_else(|| i.to_string(), |n| format!("{i} ({n})"));
+        // Regions are numbered from 1, as their proofs `region-0001.proof.json`, ...
+        let number = i + 1;
+        let (name, kind, claim) = region_claim(r).map_err(|m| err(Some(number.to_string()), m))?;
+        let label = name.map_or_else(|| number.to_string(), |n| format!("{number} ({n})"));
         regions.push(NamedClaim { label, kind, claim });
     }
     Ok(ClaimsFile {
@@ -411,6 +413,7 @@ fn equilibrium_status(
 /// the strongest claim accepted).
 fn concurrent_region_proof(
     file: &ClaimsFile,
+    number: usize,
     claim: &BoxClaim,
     decision: &BoxDecision,
     pyramids: &[Pyramid],
@@ -421,8 +424,10 @@ fn concurrent_region_proof(
     let input = RegionInput {
         object: &file.object,
         object_path: &file.object_path,
+        object_format: object_format(&file.object_file).map_err(|e| e.to_string())?,
         object_bytes: &file.object_bytes,
         mu: &file.mu,
+        number,
         faces: claim.faces,
         signs,
         pyramids: [&pyramids[0], &pyramids[1], &pyramids[2], &pyramids[3]],
@@ -444,7 +449,13 @@ fn whole_box_force_closure(proof: &Result<RegionsProof, String>) -> Result<(), S
     }
 }
 
-fn judge(path: &Path, file: &ClaimsFile, named: &NamedClaim) -> Result<Judged, RegionClaimsError> {
+/// Judges the claim numbered `number` (from 1).
+fn judge(
+    path: &Path,
+    file: &ClaimsFile,
+    number: usize,
+    named: &NamedClaim,
+) -> Result<Judged, RegionClaimsError> {
     let in_region = |message: String| RegionClaimsError {
         file: path.to_path_buf(),
         region: Some(named.label.clone()),
@@ -468,7 +479,7 @@ fn judge(path: &Path, file: &ClaimsFile, named: &NamedClaim) -> Result<Judged, R
         (Some(c), None) => cone_conclusion(file, claim, c.vertex),
         _ => None,
     };
-    let proof = concurrent_region_proof(file, claim, &decision, &pyramids);
+    let proof = concurrent_region_proof(file, number, claim, &decision, &pyramids);
     let whole = whole_box_force_closure(&proof);
     Ok(Judged {
         label: named.label.clone(),
@@ -494,8 +505,8 @@ pub fn run(path: &Path, as_json: bool, proofs: Option<&Path>) -> CliResult {
         file.object_path = relative_to(&file.object_file, dir);
     }
     let mut judged = Vec::with_capacity(file.regions.len());
-    for named in &file.regions {
-        judged.push(judge(path, &file, named)?);
+    for (i, named) in file.regions.iter().enumerate() {
+        judged.push(judge(path, &file, i + 1, named)?);
     }
     if let Some(dir) = proofs {
         let written = write_proofs(dir, &judged)?;

@@ -1,8 +1,11 @@
-//! Reading a proof file: the envelope first (format, version, kind), then the body, so that
-//! a wrong version is reported as such and not as a field the reader does not know.
+//! Reading a proof file: UTF-8 and JSON first, then the string lengths (every number is a
+//! string, and a huge one is refused before it is parsed), then the envelope (format,
+//! version, kind), then the body, so that a wrong version is reported as such and not as a
+//! field the reader does not know.
 
 use super::types::{
-    GraspVerdictProof, Proof, RegionsProof, FORMAT, KIND_GRASP_VERDICT, KIND_REGIONS, VERSION,
+    GraspVerdictProof, Proof, RegionsProof, FORMAT, KIND_GRASP_VERDICT, KIND_REGIONS,
+    MAX_STRING_CHARS, VERSION,
 };
 use serde_json::Value;
 use std::fmt;
@@ -10,8 +13,12 @@ use std::fmt;
 /// Why bytes are not a proof this build can read.
 #[derive(Debug)]
 pub enum ReadError {
+    /// The bytes are not UTF-8 text; `offset` is the first byte that is not.
+    NotUtf8 { offset: usize },
     /// Not a complete JSON document (for example a truncated file).
     NotJson(serde_json::Error),
+    /// A string longer than [`MAX_STRING_CHARS`], at the JSON path `field`.
+    TooLong { field: String, chars: usize },
     /// The `format` field is missing or is not [`FORMAT`].
     Format(String),
     /// The `version` field is missing or is not [`VERSION`].
@@ -25,10 +32,22 @@ pub enum ReadError {
 impl fmt::Display for ReadError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            ReadError::NotUtf8 { offset } => {
+                write!(f, "not UTF-8 text (byte {offset} is not valid UTF-8)")
+            }
             ReadError::NotJson(e) => write!(f, "not a complete JSON document: {e}"),
+            ReadError::TooLong { field, chars } => write!(
+                f,
+                "{field}: a string of {chars} characters; the limit is {MAX_STRING_CHARS}"
+            ),
             ReadError::Format(found) => {
                 write!(f, "format is {found}, expected \"{FORMAT}\"")
             }
+            ReadError::Version(found) if found == "1" => write!(
+                f,
+                "version 1 is no longer read (it does not record the object's mesh format): \
+                 this checker reads version {VERSION}; rebuild the proof"
+            ),
             ReadError::Version(found) => write!(
                 f,
                 "unknown version {found}: this checker reads version {VERSION}"
@@ -44,9 +63,51 @@ impl fmt::Display for ReadError {
 
 impl std::error::Error for ReadError {}
 
+/// The first string in `value` longer than [`MAX_STRING_CHARS`] (keys included), as a
+/// JSON path such as `regions[0].vertices[5].focus[1]`, with its length.
+fn too_long(value: &Value, path: &mut String) -> Option<(String, usize)> {
+    let here = |path: &str| {
+        if path.is_empty() {
+            "(top)".to_string()
+        } else {
+            path.to_string()
+        }
+    };
+    match value {
+        Value::String(s) if s.len() > MAX_STRING_CHARS => Some((here(path), s.len())),
+        Value::Array(items) => items.iter().enumerate().find_map(|(i, item)| {
+            let len = path.len();
+            path.push_str(&format!("[{i}]"));
+            let found = too_long(item, path);
+            path.truncate(len);
+            found
+        }),
+        Value::Object(map) => map.iter().find_map(|(key, item)| {
+            if key.len() > MAX_STRING_CHARS {
+                return Some((format!("{}(a key)", here(path)), key.len()));
+            }
+            let len = path.len();
+            if !path.is_empty() {
+                path.push('.');
+            }
+            path.push_str(key);
+            let found = too_long(item, path);
+            path.truncate(len);
+            found
+        }),
+        _ => None,
+    }
+}
+
 /// Parses a proof file's bytes.
 pub fn read_proof(bytes: &[u8]) -> Result<Proof, ReadError> {
-    let value: Value = serde_json::from_slice(bytes).map_err(ReadError::NotJson)?;
+    let text = std::str::from_utf8(bytes).map_err(|e| ReadError::NotUtf8 {
+        offset: e.valid_up_to(),
+    })?;
+    let value: Value = serde_json::from_str(text).map_err(ReadError::NotJson)?;
+    if let Some((field, chars)) = too_long(&value, &mut String::new()) {
+        return Err(ReadError::TooLong { field, chars });
+    }
     let field = |name: &str| {
         value
             .get(name)
@@ -58,11 +119,12 @@ pub fn read_proof(bytes: &[u8]) -> Result<Proof, ReadError> {
     if value.get("version").and_then(Value::as_u64) != Some(VERSION) {
         return Err(ReadError::Version(field("version")));
     }
+    // The body is read from the text, not the value, so that errors give line and column.
     match value.get("kind").and_then(Value::as_str) {
-        Some(KIND_REGIONS) => serde_json::from_value::<RegionsProof>(value)
+        Some(KIND_REGIONS) => serde_json::from_str::<RegionsProof>(text)
             .map(|p| Proof::Regions(Box::new(p)))
             .map_err(ReadError::Body),
-        Some(KIND_GRASP_VERDICT) => serde_json::from_value::<GraspVerdictProof>(value)
+        Some(KIND_GRASP_VERDICT) => serde_json::from_str::<GraspVerdictProof>(text)
             .map(|p| Proof::GraspVerdict(Box::new(p)))
             .map_err(ReadError::Body),
         _ => Err(ReadError::Kind(field("kind"))),
@@ -77,14 +139,46 @@ mod tests {
     fn envelope_errors_are_told_apart() {
         let truncated = br#"{"format": "certify-grasp-proof", "vers"#;
         assert!(matches!(read_proof(truncated), Err(ReadError::NotJson(_))));
-        let other = br#"{"format": "something-else", "version": 1}"#;
+        let other = br#"{"format": "something-else", "version": 2}"#;
         assert!(matches!(read_proof(other), Err(ReadError::Format(_))));
-        let future = br#"{"format": "certify-grasp-proof", "version": 2, "kind": "regions"}"#;
+        let future = br#"{"format": "certify-grasp-proof", "version": 3, "kind": "regions"}"#;
         let err = read_proof(future).unwrap_err();
-        assert!(err.to_string().contains("unknown version 2"), "{err}");
-        let kind = br#"{"format": "certify-grasp-proof", "version": 1, "kind": "x"}"#;
+        assert!(err.to_string().contains("unknown version 3"), "{err}");
+        let old = br#"{"format": "certify-grasp-proof", "version": 1, "kind": "regions"}"#;
+        let err = read_proof(old).unwrap_err();
+        assert!(
+            err.to_string().starts_with("version 1 is no longer read"),
+            "{err}"
+        );
+        let kind = br#"{"format": "certify-grasp-proof", "version": 2, "kind": "x"}"#;
         assert!(matches!(read_proof(kind), Err(ReadError::Kind(_))));
-        let body = br#"{"format": "certify-grasp-proof", "version": 1, "kind": "regions"}"#;
+        let body = br#"{"format": "certify-grasp-proof", "version": 2, "kind": "regions"}"#;
         assert!(matches!(read_proof(body), Err(ReadError::Body(_))));
+    }
+
+    #[test]
+    fn non_utf8_and_overlong_strings_are_named() {
+        let bytes = b"{\"format\": \"certify-grasp-proof\xff\"}";
+        let err = read_proof(bytes).unwrap_err();
+        // `{"format": "` is 12 bytes and `certify-grasp-proof` 19 more.
+        assert_eq!(
+            err.to_string(),
+            "not UTF-8 text (byte 31 is not valid UTF-8)"
+        );
+        let long = "1".repeat(MAX_STRING_CHARS + 1);
+        let text = format!(
+            r#"{{"format": "certify-grasp-proof", "version": 2, "mu": "1", "regions": [{{"box": ["0", "{long}"]}}]}}"#
+        );
+        let err = read_proof(text.as_bytes()).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "regions[0].box[1]: a string of 10001 characters; the limit is 10000"
+        );
+        // At the limit the string passes this test (and fails later for other reasons).
+        let text = text.replace(&long, &long[1..]);
+        assert!(matches!(
+            read_proof(text.as_bytes()),
+            Err(ReadError::Kind(_))
+        ));
     }
 }

@@ -10,8 +10,14 @@ use std::fmt;
 
 /// The value of the envelope's `format` field.
 pub const FORMAT: &str = "certify-grasp-proof";
-/// The only format version this build reads and writes.
-pub const VERSION: u64 = 1;
+/// The only format version this build reads and writes (2: the object's mesh format is
+/// recorded, regions carry their number; version 1 is refused with its own message).
+pub const VERSION: u64 = 2;
+/// The longest string a proof may hold (every number is a string): a longer one is refused
+/// before it is parsed, so that a hostile file cannot make the reader build huge integers.
+pub const MAX_STRING_CHARS: usize = 10_000;
+/// The pyramid sizes a proof may use (P3 costs m^4 sign checks).
+pub const M_RANGE: std::ops::RangeInclusive<usize> = 3..=64;
 /// `kind` of a file of region proofs.
 pub const KIND_REGIONS: &str = "regions";
 /// `kind` of a file holding one single-grasp verdict.
@@ -77,6 +83,12 @@ impl<'de> Deserialize<'de> for Rat {
 /// exponents, no spaces), so that reading a proof never builds a number the writer could
 /// not have written.
 pub fn parse_rational(text: &str) -> Result<Q, String> {
+    if text.len() > MAX_STRING_CHARS {
+        return Err(format!(
+            "a number of {} characters: the limit is {MAX_STRING_CHARS}",
+            text.len()
+        ));
+    }
     let integer = |s: &str| {
         let digits = s.strip_prefix('-').unwrap_or(s);
         !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit())
@@ -96,12 +108,44 @@ pub fn parse_rational(text: &str) -> Result<Q, String> {
 /// A point or direction in R^3.
 pub type Point = [Rat; 3];
 
+/// The mesh format an object file is read in, whatever its name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MeshFormat {
+    Off,
+    Obj,
+    /// ASCII or binary STL (binary iff the size is exactly 84 + 50 n for the header's n).
+    Stl,
+    /// ASCII, binary little-endian or binary big-endian PLY.
+    Ply,
+}
+
+impl MeshFormat {
+    /// The name written in proofs.
+    pub fn name(self) -> &'static str {
+        match self {
+            MeshFormat::Off => "off",
+            MeshFormat::Obj => "obj",
+            MeshFormat::Stl => "stl",
+            MeshFormat::Ply => "ply",
+        }
+    }
+}
+
+impl fmt::Display for MeshFormat {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// The object file a proof is about.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectRef {
     /// The path as given: relative to the proof file's directory, or absolute.
     pub path: String,
+    /// The format the object is read in (the checker does not look at the file name).
+    pub format: MeshFormat,
     /// SHA-256 of the file's bytes, lower-case hex.
     pub sha256: String,
     /// The solid's centre of mass (the checker recomputes it).
@@ -157,6 +201,9 @@ pub struct VertexCertificate {
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RegionRecord {
+    /// The region's number, from 1 (its rank in a plan, its position in a claims file): the
+    /// number in the file name `region-NNNN.json` and in every message about it.
+    pub number: usize,
     /// [`CLAIM_EQUILIBRIUM`] or [`CLAIM_FORCE_CLOSURE`].
     pub claim: String,
     /// The `index` of each contact's face (entries of [`RegionsProof::faces`]).
@@ -279,5 +326,9 @@ mod tests {
         assert!(parse_rational("1/-2").is_err());
         assert!(parse_rational(" 1").is_err());
         assert!(parse_rational("").is_err());
+        let long = "7".repeat(MAX_STRING_CHARS);
+        assert!(parse_rational(&long).is_ok());
+        let err = parse_rational(&format!("{long}7")).unwrap_err();
+        assert!(err.contains("the limit is 10000"), "{err}");
     }
 }

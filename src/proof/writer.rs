@@ -2,11 +2,12 @@
 //! vertices) and writing proof files atomically with deterministic bytes.
 
 use super::types::{
-    point, FaceRecord, ObjectRef, Proof, Rat, Rect, RegionRecord, RegionsProof, VertexCertificate,
-    CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, FORMAT, KIND_REGIONS, VERSION,
+    point, FaceRecord, MeshFormat, ObjectRef, Proof, Rat, Rect, RegionRecord, RegionsProof,
+    VertexCertificate, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, FORMAT, KIND_REGIONS, VERSION,
 };
 use crate::check;
 use crate::grasp::friction::Pyramid;
+use crate::grasp::mesh::{Format, MeshError};
 use crate::grasp::Object;
 use crate::linalg::Vec3;
 use crate::lp::{self, LpOutcome};
@@ -60,11 +61,14 @@ impl std::error::Error for BuildError {}
 pub struct RegionInput<'a> {
     pub object: &'a Object,
     /// The object path to record: relative to the proof file's directory, or absolute.
-    /// Its extension gives the mesh format.
     pub object_path: &'a str,
+    /// The mesh format the object was read in (recorded; the checker reads it so).
+    pub object_format: MeshFormat,
     /// The object file's bytes (hashed into the proof, and read back by the checker).
     pub object_bytes: &'a [u8],
     pub mu: &'a Q,
+    /// The region's number, from 1 (its rank in a plan, its position in a claims file).
+    pub number: usize,
     /// The four faces (indices into `object.faces`).
     pub faces: [usize; 4],
     /// s_i = +1 (focus point in the internal cone) or -1.
@@ -73,6 +77,20 @@ pub struct RegionInput<'a> {
     pub pyramids: [&'a Pyramid; 4],
     /// Per contact `[a-, a+, b-, b+]`.
     pub bounds: [[Q; 4]; 4],
+}
+
+/// The proof's name for a mesh format of the planner's readers.
+pub fn mesh_format(format: Format) -> MeshFormat {
+    match format {
+        Format::Off => MeshFormat::Off,
+        Format::Obj => MeshFormat::Obj,
+        Format::Stl => MeshFormat::Stl,
+    }
+}
+
+/// The format the planner reads the object file `path` in (by its extension).
+pub fn object_format(path: &Path) -> Result<MeshFormat, MeshError> {
+    Format::of_path(path).map(mesh_format)
 }
 
 fn pt(v: &Vec3) -> super::types::Point {
@@ -310,6 +328,7 @@ pub fn region_proof(input: &RegionInput) -> Result<RegionsProof, BuildError> {
         kind: KIND_REGIONS.to_string(),
         object: ObjectRef {
             path: input.object_path.to_string(),
+            format: input.object_format,
             sha256: check::sha256_hex(input.object_bytes),
             centre_of_mass: pt(&input.object.centre_of_mass),
         },
@@ -317,6 +336,7 @@ pub fn region_proof(input: &RegionInput) -> Result<RegionsProof, BuildError> {
         m: input.pyramids[0].edges.len(),
         faces: faces_sorted,
         regions: vec![RegionRecord {
+            number: input.number,
             claim: CLAIM_FORCE_CLOSURE.to_string(),
             faces: input.faces,
             signs: input.signs,
@@ -324,11 +344,10 @@ pub fn region_proof(input: &RegionInput) -> Result<RegionsProof, BuildError> {
             vertices,
         }],
     };
-    let strongest = check::check_regions(&proof, input.object_path, input.object_bytes);
+    let strongest = check::check_regions(&proof, input.object_bytes);
     if strongest.is_err() {
         proof.regions[0].claim = CLAIM_EQUILIBRIUM.to_string();
-        check::check_regions(&proof, input.object_path, input.object_bytes)
-            .map_err(BuildError::Rejected)?;
+        check::check_regions(&proof, input.object_bytes).map_err(BuildError::Rejected)?;
     }
     Ok(proof)
 }

@@ -109,8 +109,11 @@ fn build_proof(
     let input = RegionInput {
         object: object.object,
         object_path,
+        object_format: crate::proof::writer::object_format(object.path)
+            .map_err(|e| e.to_string())?,
         object_bytes: object.bytes,
         mu: &manifest.mu,
+        number: region.rank,
         faces: region.faces,
         signs: region.signs,
         pyramids: std::array::from_fn(|i| &pyramids[i]),

@@ -9,6 +9,7 @@ use certify_grasp::grasp::friction::{inscribed_pyramid, Pyramid};
 use certify_grasp::grasp::Face;
 use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
+use certify_grasp::proof::types::MeshFormat;
 use certify_grasp::proof::writer::{region_proof, BuildError, RegionInput};
 use certify_grasp::proof::RegionsProof;
 use std::path::PathBuf;
@@ -60,8 +61,10 @@ pub fn tetrahedron_region(half_a: &Q, half_b: &Q) -> Result<RegionsProof, BuildE
     let input = RegionInput {
         object: &object,
         object_path: OBJECT_RECORDED,
+        object_format: MeshFormat::Off,
         object_bytes: &bytes,
         mu: &mu,
+        number: 1,
         faces: [0, 1, 2, 3],
         signs: [1, 1, 1, 1],
         pyramids: [&pyramids[0], &pyramids[1], &pyramids[2], &pyramids[3]],

@@ -1,0 +1,324 @@
+//! The checker's own small, strict mesh readers (OFF, OBJ, ASCII and binary STL, ASCII and
+//! binary PLY), independent of the planner's, and the whole-mesh facts the checker needs:
+//! closed, consistently oriented and connected, the orientation sign, the centre of mass,
+//! convexity. The format is the one the proof declares, never guessed from the file name;
+//! each reader refuses content it does not understand (trailing data, unknown statements),
+//! so that the same bytes cannot be read as two different solids.
+
+mod obj;
+mod off;
+mod ply;
+mod stl;
+
+use super::vector::{self, V};
+use crate::num::Q;
+use crate::proof::types::{MeshFormat, MAX_STRING_CHARS};
+use std::collections::BTreeMap;
+
+/// Vertices and polygons (vertex indices) in file order.
+#[derive(Debug)]
+pub struct Mesh {
+    pub vertices: Vec<V>,
+    pub polygons: Vec<Vec<usize>>,
+}
+
+/// Parses an object file in the declared format.
+pub fn parse(format: MeshFormat, bytes: &[u8]) -> Result<Mesh, String> {
+    let mesh = match format {
+        MeshFormat::Off => off::parse(text(bytes)?)?,
+        MeshFormat::Obj => obj::parse(text(bytes)?)?,
+        MeshFormat::Stl => weld(stl::parse(bytes)?),
+        MeshFormat::Ply => ply::parse(bytes)?,
+    };
+    if mesh.polygons.is_empty() {
+        return Err(format!("the {format} file has no polygons"));
+    }
+    for (k, polygon) in mesh.polygons.iter().enumerate() {
+        if polygon.len() < 3 || polygon.iter().any(|&i| i >= mesh.vertices.len()) {
+            return Err(format!(
+                "polygon {k}: fewer than 3 vertices or an index out of range"
+            ));
+        }
+    }
+    Ok(mesh)
+}
+
+fn text(bytes: &[u8]) -> Result<&str, String> {
+    std::str::from_utf8(bytes).map_err(|e| {
+        let line = 1 + bytes[..e.valid_up_to()]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        format!("line {line}: not UTF-8 text")
+    })
+}
+
+/// An exact number token (at most [`MAX_STRING_CHARS`] characters).
+fn number(token: &str, line: usize) -> Result<Q, String> {
+    if token.len() > MAX_STRING_CHARS {
+        return Err(format!(
+            "line {line}: a number of {} characters; the limit is {MAX_STRING_CHARS}",
+            token.len()
+        ));
+    }
+    token.parse::<Q>().map_err(|e| format!("line {line}: {e}"))
+}
+
+/// Exactly three coordinates.
+fn point(tokens: &[&str], line: usize) -> Result<V, String> {
+    match tokens {
+        [x, y, z] => Ok([number(x, line)?, number(y, line)?, number(z, line)?]),
+        _ => Err(format!(
+            "line {line}: expected three coordinates, found {} tokens",
+            tokens.len()
+        )),
+    }
+}
+
+/// The tokens of a line before any `#` comment.
+fn tokens(line: &str) -> Vec<&str> {
+    line.split('#')
+        .next()
+        .unwrap_or("")
+        .split_whitespace()
+        .collect()
+}
+
+/// Triangles given by their corners (STL), with equal points made one vertex.
+fn weld(triangles: Vec<[V; 3]>) -> Mesh {
+    let mut index: BTreeMap<V, usize> = BTreeMap::new();
+    let mut vertices = Vec::new();
+    let mut polygons = Vec::new();
+    for triangle in triangles {
+        let mut polygon = Vec::new();
+        for p in triangle {
+            let next = vertices.len();
+            let i = *index.entry(p.clone()).or_insert(next);
+            if i == next {
+                vertices.push(p);
+            }
+            polygon.push(i);
+        }
+        polygons.push(polygon);
+    }
+    Mesh { vertices, polygons }
+}
+
+impl Mesh {
+    /// The polygon's corners.
+    pub fn corners(&self, polygon: usize) -> Vec<&V> {
+        self.polygons[polygon]
+            .iter()
+            .map(|&i| &self.vertices[i])
+            .collect()
+    }
+
+    /// Twice the polygon's vector area (Newell), along its winding's right-hand normal.
+    pub fn area_vector(&self, polygon: usize) -> V {
+        area_vector(&self.corners(polygon))
+    }
+
+    /// Every edge is used exactly once in each direction: the mesh is closed and its
+    /// polygons are consistently oriented.
+    pub fn closed_and_oriented(&self) -> Result<(), String> {
+        let mut edges: Vec<(usize, usize)> = Vec::new();
+        for polygon in &self.polygons {
+            for k in 0..polygon.len() {
+                edges.push((polygon[k], polygon[(k + 1) % polygon.len()]));
+            }
+        }
+        edges.sort_unstable();
+        for pair in edges.windows(2) {
+            if pair[0] == pair[1] {
+                return Err(format!(
+                    "mesh edge {}-{} is used twice in the same direction",
+                    pair[0].0, pair[0].1
+                ));
+            }
+        }
+        for &(a, b) in &edges {
+            if a == b || edges.binary_search(&(b, a)).is_err() {
+                return Err(format!(
+                    "mesh edge {a}-{b} has no opposite edge: not closed"
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The polygons form one piece: every polygon is reached from the first through shared
+    /// edges. (One winding sign for several pieces is not enough: an inside-out second piece
+    /// would turn its outward normals into "inward" ones, so a mesh of several is refused.)
+    pub fn connected(&self) -> Result<(), String> {
+        let mut edges: Vec<((usize, usize), usize)> = Vec::new();
+        for (p, polygon) in self.polygons.iter().enumerate() {
+            for k in 0..polygon.len() {
+                let (a, b) = (polygon[k], polygon[(k + 1) % polygon.len()]);
+                edges.push(((a.min(b), a.max(b)), p));
+            }
+        }
+        edges.sort_unstable();
+        let mut parent: Vec<usize> = (0..self.polygons.len()).collect();
+        fn root(parent: &mut [usize], mut x: usize) -> usize {
+            while parent[x] != x {
+                parent[x] = parent[parent[x]];
+                x = parent[x];
+            }
+            x
+        }
+        for pair in edges.windows(2) {
+            if pair[0].0 == pair[1].0 {
+                let (a, b) = (root(&mut parent, pair[0].1), root(&mut parent, pair[1].1));
+                parent[a.max(b)] = a.min(b);
+            }
+        }
+        let pieces = (0..parent.len())
+            .filter(|&p| root(&mut parent, p) == p)
+            .count();
+        if pieces == 1 {
+            Ok(())
+        } else {
+            Err(format!(
+                "the mesh has {pieces} connected components (polygons joined by shared \
+                 edges); the object must be one closed connected surface"
+            ))
+        }
+    }
+
+    /// Six times the signed volume and its first moment, summed over fan tetrahedra.
+    fn volume_and_moment(&self) -> (Q, V) {
+        let mut volume = Q::zero();
+        let mut moment = vector::zero();
+        for polygon in 0..self.polygons.len() {
+            let c = self.corners(polygon);
+            for k in 1..c.len() - 1 {
+                let d = vector::det(c[0], c[k], c[k + 1]);
+                let sum = vector::add(&vector::add(c[0], c[k]), c[k + 1]);
+                moment = vector::add(&moment, &vector::scale(&sum, &d));
+                volume += d;
+            }
+        }
+        (volume, moment)
+    }
+
+    /// +1 when polygons wind counter-clockwise seen from outside (positive volume), -1 when
+    /// clockwise; an error for zero volume.
+    pub fn orientation(&self) -> Result<Q, String> {
+        let (volume, _) = self.volume_and_moment();
+        if volume.is_zero() {
+            return Err("the mesh encloses zero volume".to_string());
+        }
+        Ok(if volume.is_positive() {
+            Q::one()
+        } else {
+            -Q::one()
+        })
+    }
+
+    /// The solid's centre of mass (exact, from signed tetrahedron volumes).
+    pub fn centre_of_mass(&self) -> Option<V> {
+        let (volume, moment) = self.volume_and_moment();
+        let k = (volume * Q::from_int(4)).recip()?;
+        Some(vector::scale(&moment, &k))
+    }
+
+    /// Every vertex lies on the inner side of (or on) every polygon's plane; `sigma` is
+    /// [`Mesh::orientation`].
+    pub fn is_convex(&self, sigma: &Q) -> bool {
+        (0..self.polygons.len()).all(|p| {
+            let inward = vector::scale(&self.area_vector(p), &-sigma);
+            let base = self.corners(p)[0];
+            self.vertices
+                .iter()
+                .all(|x| !vector::dot(&vector::sub(x, base), &inward).is_negative())
+        })
+    }
+}
+
+/// Twice the vector area of a closed polygon (Newell's formula, exact).
+pub fn area_vector(corners: &[&V]) -> V {
+    let mut sum = vector::zero();
+    for k in 0..corners.len() {
+        let next = corners[(k + 1) % corners.len()];
+        sum = vector::add(&sum, &vector::cross(corners[k], next));
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TETRA: &str = "OFF\n4 4 6\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n\
+                         3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n";
+
+    #[test]
+    fn tetrahedron_is_closed_outward_and_centred() {
+        let mesh = parse(MeshFormat::Off, TETRA.as_bytes()).unwrap();
+        mesh.closed_and_oriented().unwrap();
+        mesh.connected().unwrap();
+        assert_eq!(mesh.orientation().unwrap(), Q::one());
+        assert_eq!(mesh.centre_of_mass().unwrap(), vector::zero());
+        assert!(mesh.is_convex(&Q::one()));
+    }
+
+    #[test]
+    fn formats_agree_on_the_same_solid() {
+        let obj =
+            "v 1 1 1\nv 1 -1 -1\nv -1 1 -1\nv -1 -1 1\nf 1 2 3\nf 1 4 2\nf 1/1 3 4\nf -3 -1 -2\n";
+        let a = parse(MeshFormat::Obj, obj.as_bytes()).unwrap();
+        let b = parse(MeshFormat::Off, TETRA.as_bytes()).unwrap();
+        assert_eq!(a.vertices, b.vertices);
+        assert_eq!(a.polygons, b.polygons);
+    }
+
+    #[test]
+    fn an_open_mesh_is_refused() {
+        let open = "OFF\n4 3 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n";
+        let mesh = parse(MeshFormat::Off, open.as_bytes()).unwrap();
+        assert!(mesh.closed_and_oriented().is_err());
+    }
+
+    /// The tetrahedron and a copy moved by (10, 0, 0), its winding reversed or not.
+    fn two_tetrahedra(inside_out: bool) -> String {
+        let mut text = String::from("OFF\n8 8 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n");
+        text.push_str("11 1 1\n11 -1 -1\n9 1 -1\n9 -1 1\n");
+        text.push_str("3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n");
+        let second = if inside_out {
+            "3 4 6 5\n3 4 5 7\n3 4 7 6\n3 5 6 7\n"
+        } else {
+            "3 4 5 6\n3 4 7 5\n3 4 6 7\n3 5 7 6\n"
+        };
+        text + second
+    }
+
+    #[test]
+    fn a_mesh_of_two_pieces_is_refused_whatever_their_windings() {
+        for inside_out in [false, true] {
+            let mesh = parse(MeshFormat::Off, two_tetrahedra(inside_out).as_bytes()).unwrap();
+            // Closed and consistently oriented edge by edge: only connectedness refuses it.
+            mesh.closed_and_oriented().unwrap();
+            let err = mesh.connected().unwrap_err();
+            assert!(
+                err.starts_with("the mesh has 2 connected components"),
+                "{err}"
+            );
+        }
+    }
+
+    #[test]
+    fn pieces_touching_at_a_vertex_are_two_components() {
+        // The second tetrahedron moved by (2, 2, 2): it touches the first at (1, 1, 1)
+        // only, and shares that vertex (index 0) but no edge.
+        let text = "OFF\n7 8 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n\
+                    3 1 1\n1 3 1\n1 1 3\n\
+                    3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n\
+                    3 0 5 4\n3 0 4 6\n3 0 6 5\n3 4 5 6\n";
+        let mesh = parse(MeshFormat::Off, text.as_bytes()).unwrap();
+        let err = mesh.connected().unwrap_err();
+        assert!(
+            err.starts_with("the mesh has 2 connected components"),
+            "{err}"
+        );
+    }
+}
