@@ -1,15 +1,87 @@
-//! The adversarial proofs in `proofs/rejected/`: one per mutation class, each derived from
-//! a golden proof (the tetrahedron box, or a single-grasp verdict) by a mutation written here, with the checker's expected message (a
-//! substring, predicted from the mutation) in `NAME.expected`. The files are regenerated and
-//! compared byte for byte (CERTIFY_GRASP_REGENERATE=1 rewrites them), and each must be
-//! rejected with its expected message.
+//! The adversarial proofs: each derived from a golden proof (the tetrahedron box, or a
+//! single-grasp verdict) by a mutation written here, with the checker's expected message (a
+//! substring, predicted from the mutation) in `NAME.expected`. Proofs whose claim must be
+//! rejected (exit 1) live in `proofs/rejected/`, files that are not proofs this checker
+//! reads (exit 2) in `proofs/malformed/`, and the hostile object files some of them name in
+//! `proofs/rejected/objects/`. Everything is regenerated and compared byte for byte
+//! (CERTIFY_GRASP_REGENERATE=1 rewrites the files), and each proof must fail with its
+//! expected message and kind.
 
 mod proof_support;
 
-use certify_grasp::check::{check_file, CheckError};
+use certify_grasp::check::{check_file, sha256_hex, CheckError};
 use certify_grasp::num::Q;
 use proof_support::*;
 use serde_json::{json, Value};
+
+/// How a case must fail: rejected (exit 1) or not a proof (exit 2).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Kind {
+    Rejected,
+    Malformed,
+}
+
+impl Kind {
+    fn dir(self) -> &'static str {
+        match self {
+            Kind::Rejected => "proofs/rejected",
+            Kind::Malformed => "proofs/malformed",
+        }
+    }
+}
+
+/// One adversarial file: name, kind, expected message, bytes.
+struct Case {
+    name: &'static str,
+    kind: Kind,
+    expected: String,
+    bytes: Vec<u8>,
+}
+
+fn case(name: &'static str, kind: Kind, expected: &str, bytes: Vec<u8>) -> Case {
+    Case {
+        name,
+        kind,
+        expected: expected.to_string(),
+        bytes,
+    }
+}
+
+/// The tetrahedron of `corpus/objects/tetrahedron.off` and a copy half its size moved by
+/// (10, 0, 0) and turned inside out (every polygon's winding reversed). Both pieces are
+/// closed and consistently oriented and the total signed volume is 7/8 of the first's, so
+/// one winding sign for the whole mesh calls the copy's outward normals "inward".
+fn two_tetrahedra() -> String {
+    let mut text = std::fs::read_to_string(repo(OBJECT))
+        .unwrap()
+        .replace("4 4 0", "8 8 0");
+    let faces_at = text.find("3 1 0 3").unwrap();
+    let copy = "21/2 1/2 1/2\n21/2 -1/2 -1/2\n19/2 1/2 -1/2\n19/2 -1/2 1/2\n";
+    text.insert_str(faces_at, copy);
+    text + "3 7 4 5\n3 5 4 6\n3 7 5 6\n3 6 4 7\n"
+}
+
+/// The tetrahedron's OFF file followed by the OBJ statements of a cube: as OFF (if content
+/// after the faces were ignored) a tetrahedron, as OBJ (if unknown lines were skipped) a
+/// cube.
+fn polyglot() -> String {
+    let mut text = std::fs::read_to_string(repo(OBJECT)).unwrap();
+    for v in ["0 0 0", "1 0 0", "1 1 0", "0 1 0", "0 0 1", "1 0 1", "1 1 1", "0 1 1"] {
+        text.push_str(&format!("v {v}\n"));
+    }
+    for f in ["1 4 3 2", "5 6 7 8", "1 2 6 5", "2 3 7 6", "3 4 8 7", "4 1 5 8"] {
+        text.push_str(&format!("f {f}\n"));
+    }
+    text
+}
+
+/// The hostile object files (name, bytes), in `proofs/rejected/objects/`.
+fn objects() -> Vec<(&'static str, Vec<u8>)> {
+    vec![
+        ("two-tetrahedra.off", two_tetrahedra().into_bytes()),
+        ("polyglot.off", polyglot().into_bytes()),
+    ]
+}
 
 fn rat(v: &Value) -> Q {
     v.as_str().unwrap().parse().unwrap()
@@ -19,52 +91,65 @@ fn text(q: &Q) -> Value {
     Value::String(q.to_string())
 }
 
-/// (name, expected message, mutated file bytes).
-fn cases() -> Vec<(&'static str, String, Vec<u8>)> {
+fn cases() -> Vec<Case> {
     let golden_bytes = std::fs::read(repo(GOLDEN)).unwrap();
     let golden: Value = serde_json::from_slice(&golden_bytes).unwrap();
     let mut base = golden.clone();
-    // The rejected files live one directory deeper.
+    // The adversarial files live one directory deeper.
     base["object"]["path"] = json!("../../corpus/objects/tetrahedron.off");
     let mutate = |f: &dyn Fn(&mut Value)| {
         let mut v = base.clone();
         f(&mut v);
         certify_grasp::proof::layout::to_vec(&v).unwrap()
     };
+    let on_object = |name: &str, format: &str, centre: [&str; 3]| {
+        let bytes = objects().into_iter().find(|(n, _)| *n == name).unwrap().1;
+        mutate(&|v| {
+            v["object"]["path"] = json!(format!("objects/{name}"));
+            v["object"]["format"] = json!(format);
+            v["object"]["sha256"] = json!(sha256_hex(&bytes));
+            v["object"]["centre_of_mass"] = json!(centre);
+        })
+    };
+    let (r, m) = (Kind::Rejected, Kind::Malformed);
     let mut out = Vec::new();
 
     // A corner moved off its face's plane (every normal has no zero coordinate).
-    out.push((
+    out.push(case(
         "changed-coordinate",
-        "face 0: corner 1 is off the face's plane".to_string(),
+        r,
+        "face 0: corner 1 is off the face's plane",
         mutate(&|v| {
             let c = &mut v["faces"][0]["corners"][1][0];
             *c = text(&(rat(c) + Q::new(1, 3).unwrap()));
         }),
     ));
     // mu halved: the inscribed pyramid for 1/4 sticks out of the cone of 1/8.
-    out.push((
+    out.push(case(
         "changed-mu",
-        "face 0, pyramid: edge 0".to_string(),
+        r,
+        "face 0, pyramid: edge 0",
         mutate(&|v| v["mu"] = json!("1/8")),
     ));
     // Contacts 0 and 1 swap faces: the recorded forces no longer point at the focus.
-    out.push((
+    out.push(case(
         "swapped-faces",
-        "region 0, vertex 0: force 0".to_string(),
+        r,
+        "region 1, vertex 0: force 0",
         mutate(&|v| v["regions"][0]["faces"] = json!([1, 0, 2, 3])),
     ));
     // The focus point moved far outside the object, outside contact 0's cone.
-    out.push((
+    out.push(case(
         "focus-outside-cone",
-        "region 0, vertex 5: focus point (5, 0, 0) is outside the signed cone of contact"
-            .to_string(),
+        r,
+        "region 1, vertex 5: focus point (5, 0, 0) is outside the signed cone of contact",
         mutate(&|v| v["regions"][0]["vertices"][5]["focus"] = json!(["5", "0", "0"])),
     ));
     // Force 0 doubled: still along its line, but the forces no longer cancel.
-    out.push((
+    out.push(case(
         "forces-not-zero",
-        "region 0, vertex 7: force sum is".to_string(),
+        r,
+        "region 1, vertex 7: force sum is",
         mutate(&|v| {
             let f = &mut v["regions"][0]["vertices"][7]["forces"][0];
             for k in 0..3 {
@@ -75,9 +160,10 @@ fn cases() -> Vec<(&'static str, String, Vec<u8>)> {
     ));
     // Pyramid edge 0 of face 2 replaced by N + u: tangential part |u| = 2 sqrt 2, normal
     // part |N| = sqrt 3, far outside the cone of 1/4.
-    out.push((
+    out.push(case(
         "pyramid-edge-outside-cone",
-        "face 2, pyramid: edge 0".to_string(),
+        r,
+        "face 2, pyramid: edge 0",
         mutate(&|v| {
             let face = v["faces"][2].clone();
             let e: Vec<Value> = (0..3)
@@ -87,9 +173,10 @@ fn cases() -> Vec<(&'static str, String, Vec<u8>)> {
         }),
     ));
     // One hex digit of the object's hash changed.
-    out.push((
+    out.push(case(
         "wrong-object-hash",
-        "object: SHA-256 of the object file is".to_string(),
+        r,
+        "object: SHA-256 of the object file is",
         mutate(&|v| {
             let h = v["object"]["sha256"].as_str().unwrap().to_string();
             let last = if h.ends_with('0') { "1" } else { "0" };
@@ -98,34 +185,140 @@ fn cases() -> Vec<(&'static str, String, Vec<u8>)> {
     ));
     // a_0+ grown by 1/10 with the certificates unchanged: at vertex 1 (the first with
     // a_0+) the contact moves about 0.28 away, so the focus (0, 0, 0) leaves its cone.
-    out.push((
+    out.push(case(
         "box-larger-than-certified",
-        "region 0, vertex 1: focus point (0, 0, 0) is outside the signed cone of contact 0"
-            .to_string(),
+        r,
+        "region 1, vertex 1: focus point (0, 0, 0) is outside the signed cone of contact 0",
         mutate(&|v| {
             let a = &mut v["regions"][0]["box"][0]["a"][1];
             *a = text(&(rat(a) + Q::new(1, 10).unwrap()));
         }),
     ));
-    // The golden file cut in half.
+    // The golden proof on the tetrahedron plus an inside-out copy: faces, pyramids and
+    // certificates are unchanged (polygons 0 to 3 are the same), the centre of mass is the
+    // one recomputed by hand: (0 - (V/8)(10, 0, 0)) / (V - V/8) = (-10/7, 0, 0). With one
+    // winding sign for the whole mesh this was VERIFIED.
+    out.push(case(
+        "mixed-orientation-two-components",
+        r,
+        "object: the mesh has 2 connected components",
+        on_object("two-tetrahedra.off", "off", ["-10/7", "0", "0"]),
+    ));
+    // The golden proof on the OFF/OBJ polyglot, read as OFF (was VERIFIED: the OFF reader
+    // ignored the cube after the faces) and as OBJ (unknown lines were skipped).
+    out.push(case(
+        "polyglot-read-as-off",
+        r,
+        "object: line 12: content after the last of the 4 faces",
+        on_object("polyglot.off", "off", ["0", "0", "0"]),
+    ));
+    out.push(case(
+        "polyglot-read-as-obj",
+        r,
+        "object: line 1: unknown OBJ statement 'OFF'",
+        on_object("polyglot.off", "obj", ["0", "0", "0"]),
+    ));
+    // The tetrahedron's OFF file declared as STL.
+    out.push(case(
+        "declared-format-is-not-the-file",
+        r,
+        "object: line 1: expected 'solid'",
+        mutate(&|v| v["object"]["format"] = json!("stl")),
+    ));
+    // No region: the file claims nothing (it was VERIFIED, printing no claim).
+    out.push(case(
+        "empty-regions",
+        r,
+        "proof: claims no region (a proof must claim at least one)",
+        mutate(&|v| v["regions"] = json!([])),
+    ));
+    out.push(case(
+        "no-faces-no-regions",
+        r,
+        "proof: claims no region (a proof must claim at least one)",
+        mutate(&|v| {
+            v["regions"] = json!([]);
+            v["faces"] = json!([]);
+        }),
+    ));
+    // m = 256: P3 would be 256^4 checks; refused before any work.
+    out.push(case(
+        "m-256",
+        r,
+        "proof: m = 256 is outside 3 to 64",
+        mutate(&|v| v["m"] = json!(256)),
+    ));
+    out.push(case(
+        "region-number-0",
+        r,
+        "proof: region 0 of the list has number 0; regions are numbered from 1",
+        mutate(&|v| v["regions"][0]["number"] = json!(0)),
+    ));
+    out.push(case(
+        "region-number-twice",
+        r,
+        "proof: region number 1 is used twice",
+        mutate(&|v| {
+            let region = v["regions"][0].clone();
+            v["regions"].as_array_mut().unwrap().push(region);
+        }),
+    ));
+
+    // Files that are not proofs this checker reads.
     let mut truncated = certify_grasp::proof::layout::to_vec(&base).unwrap();
     truncated.truncate(truncated.len() / 2);
-    out.push((
-        "truncated",
-        "not a complete JSON document".to_string(),
-        truncated,
-    ));
-    out.push((
+    out.push(case("truncated", m, "not a complete JSON document", truncated));
+    out.push(case(
         "unknown-version",
-        "unknown version 2".to_string(),
-        mutate(&|v| v["version"] = json!(2)),
+        m,
+        "unknown version 3: this checker reads version 2",
+        mutate(&|v| v["version"] = json!(3)),
+    ));
+    out.push(case(
+        "version-1",
+        m,
+        "version 1 is no longer read (it does not record the object's mesh format)",
+        mutate(&|v| {
+            v["version"] = json!(1);
+            v["object"].as_object_mut().unwrap().remove("format");
+        }),
+    ));
+    out.push(case(
+        "no-object-format",
+        m,
+        "malformed proof: missing field `format`",
+        mutate(&|v| {
+            v["object"].as_object_mut().unwrap().remove("format");
+        }),
+    ));
+    out.push(case(
+        "unknown-object-format",
+        m,
+        "malformed proof: unknown variant `3ds`, expected one of `off`, `obj`, `stl`, `ply`",
+        mutate(&|v| v["object"]["format"] = json!("3ds")),
+    ));
+    let mut not_utf8 = mutate(&|_| {});
+    let at = not_utf8.windows(4).position(|w| w == b"\"1/4").unwrap() + 1;
+    not_utf8[at] = 0xff;
+    out.push(case(
+        "not-utf8",
+        m,
+        &format!("not UTF-8 text (byte {at} is not valid UTF-8)"),
+        not_utf8,
+    ));
+    // A 10,001-digit number (parsing a 2 MB one took 10 s).
+    out.push(case(
+        "huge-number",
+        m,
+        "regions[0].box[0].a[1]: a string of 10001 characters; the limit is 10000",
+        mutate(&|v| v["regions"][0]["box"][0]["a"][1] = json!("1".repeat(10_001))),
     ));
     out.extend(verdict_cases());
     out
 }
 
 /// Mutations of the golden single-grasp verdict proofs (`proofs/grasp-NAME.proof.json`).
-fn verdict_cases() -> Vec<(&'static str, String, Vec<u8>)> {
+fn verdict_cases() -> Vec<Case> {
     let mutate = |name: &str, f: &dyn Fn(&mut Value)| {
         let bytes = std::fs::read(repo(&format!("proofs/grasp-{name}.proof.json"))).unwrap();
         let mut v: Value = serde_json::from_slice(&bytes).unwrap();
@@ -136,20 +329,22 @@ fn verdict_cases() -> Vec<(&'static str, String, Vec<u8>)> {
         f(&mut v);
         certify_grasp::proof::layout::to_vec(&v).unwrap()
     };
+    let r = Kind::Rejected;
     vec![
         // A force-closure certificate whose claim sentence says something else.
-        (
+        case(
             "verdict-claim-mismatch",
-            "claim 'the grasp is not in equilibrium' does not match verdict 'force-closure'"
-                .to_string(),
+            r,
+            "claim 'the grasp is not in equilibrium' does not match verdict 'force-closure'",
             mutate("tetrahedron-centres", &|v| {
                 v["claim"] = json!("the grasp is not in equilibrium")
             }),
         ),
         // One positive multiplier doubled: the combination moves by a non-zero wrench.
-        (
+        case(
             "verdict-multiplier-doubled",
-            "the positive combination of the wrenches is not 0".to_string(),
+            r,
+            "the positive combination of the wrenches is not 0",
             mutate("tetrahedron-centres", &|v| {
                 let m = &mut v["certificate"]["multipliers"][0];
                 *m = text(&(rat(m) * Q::from_int(2)));
@@ -157,72 +352,120 @@ fn verdict_cases() -> Vec<(&'static str, String, Vec<u8>)> {
         ),
         // The Gordan wrench negated. Wrench 0 is the edge (0, 4999/10000, 1) at
         // (1/4, 1/4, 0): force z 1, moment x 1/4, so h . w = -(1/80000 + 1/80000).
-        (
+        case(
             "verdict-separator-negated",
-            "separating wrench has h . w = -1/40000 at primitive wrench 0".to_string(),
+            r,
+            "separating wrench has h . w = -1/40000 at primitive wrench 0",
             mutate("cube-one-face", &|v| {
                 for h in v["certificate"]["separator"].as_array_mut().unwrap() {
                     *h = text(&-rat(h));
                 }
             }),
         ),
+        // "Not in equilibrium" turned into "marginal" by a zero direction at contact 0 with
+        // multiplier 1 on it and 0 elsewhere: the combination is 0 and the Gordan wrench
+        // still has h . w >= 0 everywhere. This was VERIFIED.
+        case(
+            "verdict-zero-direction",
+            r,
+            "verdict: contact 0, direction 4 is the zero vector",
+            mutate("cube-one-face", &|v| {
+                v["verdict"] = json!("marginal");
+                v["claim"] = json!(
+                    "the grasp is in equilibrium but not in force closure (marginal)"
+                );
+                v["contacts"][0]["directions"]
+                    .as_array_mut()
+                    .unwrap()
+                    .push(json!(["0", "0", "0"]));
+                let mut multipliers = vec![json!("0"); 13];
+                multipliers[4] = json!("1");
+                v["certificate"]["multipliers"] = json!(multipliers);
+            }),
+        ),
+        // A grasp with no contact: "not in equilibrium" for nothing (was VERIFIED).
+        case(
+            "verdict-no-contact",
+            r,
+            "verdict: the grasp has no contact: it claims nothing",
+            mutate("cube-one-face", &|v| v["contacts"] = json!([])),
+        ),
     ]
 }
 
+/// Writes (with CERTIFY_GRASP_REGENERATE) or compares a generated file.
+fn golden_file(path: &std::path::Path, bytes: &[u8], regenerate: bool) {
+    if regenerate {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, bytes).unwrap();
+    }
+    assert!(
+        std::fs::read(path).unwrap() == bytes,
+        "{} is stale",
+        path.display()
+    );
+}
+
+/// Checks a file and returns its failure's kind and message.
+fn failure(path: &std::path::Path) -> (Kind, String) {
+    match check_file(path, None) {
+        Err(CheckError::Rejected(failure)) => (Kind::Rejected, failure.to_string()),
+        Err(CheckError::NotAProof { error, .. }) => (Kind::Malformed, error.to_string()),
+        other => panic!("{}: neither rejected nor malformed: {other:?}", path.display()),
+    }
+}
+
+const CASES: usize = 29;
+
 #[test]
-fn adversarial_proofs_are_reproduced_and_rejected_with_their_message() {
-    let dir = repo("proofs/rejected");
+fn adversarial_proofs_are_reproduced_and_fail_with_their_message() {
     let regenerate = std::env::var_os("CERTIFY_GRASP_REGENERATE").is_some();
+    for (name, bytes) in objects() {
+        golden_file(&repo(&format!("proofs/rejected/objects/{name}")), &bytes, regenerate);
+    }
     let cases = cases();
-    assert_eq!(cases.len(), 13);
-    for (name, expected, bytes) in cases {
-        let path = dir.join(format!("{name}.json"));
-        let expected_path = dir.join(format!("{name}.expected"));
-        if regenerate {
-            std::fs::write(&path, &bytes).unwrap();
-            std::fs::write(&expected_path, format!("{expected}\n")).unwrap();
-        }
-        assert!(
-            std::fs::read(&path).unwrap() == bytes,
-            "{name}.json is stale"
+    assert_eq!(cases.len(), CASES);
+    for c in cases {
+        let dir = repo(c.kind.dir());
+        let path = dir.join(format!("{}.json", c.name));
+        golden_file(&path, &c.bytes, regenerate);
+        golden_file(
+            &dir.join(format!("{}.expected", c.name)),
+            format!("{}\n", c.expected).as_bytes(),
+            regenerate,
         );
-        let recorded = std::fs::read_to_string(&expected_path).unwrap();
-        assert_eq!(recorded.trim_end(), expected, "{name}.expected is stale");
-        match check_file(&path, None) {
-            Err(CheckError::Rejected(failure)) => {
-                let message = failure.to_string();
-                assert!(
-                    message.contains(&expected),
-                    "{name}: got '{message}', expected '{expected}'"
-                );
-            }
-            other => panic!("{name}: not rejected: {other:?}"),
-        }
+        let (kind, message) = failure(&path);
+        assert_eq!(kind, c.kind, "{}: {message}", c.name);
+        assert!(
+            message.contains(&c.expected),
+            "{}: got '{message}', expected '{}'",
+            c.name,
+            c.expected
+        );
     }
 }
 
 #[test]
-fn every_committed_adversarial_proof_has_an_expected_message_and_is_rejected() {
+fn every_committed_adversarial_proof_has_an_expected_message_and_fails() {
     if std::env::var_os("CERTIFY_GRASP_REGENERATE").is_some() {
         return; // the other test is rewriting the files
     }
     let mut count = 0;
-    for entry in std::fs::read_dir(repo("proofs/rejected")).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "json") {
-            let expected = std::fs::read_to_string(path.with_extension("expected")).unwrap();
-            match check_file(&path, None) {
-                Err(CheckError::Rejected(failure)) => {
-                    assert!(
-                        failure.to_string().contains(expected.trim_end()),
-                        "{}: {failure}",
-                        path.display()
-                    );
-                }
-                other => panic!("{}: not rejected: {other:?}", path.display()),
+    for kind in [Kind::Rejected, Kind::Malformed] {
+        for entry in std::fs::read_dir(repo(kind.dir())).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "json") {
+                let expected = std::fs::read_to_string(path.with_extension("expected")).unwrap();
+                let (found, message) = failure(&path);
+                assert_eq!(found, kind, "{}: {message}", path.display());
+                assert!(
+                    message.contains(expected.trim_end()),
+                    "{}: {message}",
+                    path.display()
+                );
+                count += 1;
             }
-            count += 1;
         }
     }
-    assert_eq!(count, 13);
+    assert_eq!(count, CASES);
 }
