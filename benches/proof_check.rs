@@ -45,6 +45,17 @@ fn main() {
     let check = median(runs, || {
         check_regions(&proof, &object).expect("check");
     });
+    // Every pyramid edge times a 4,000-digit integer: the same claim, with huge numbers.
+    let mut big = (*proof).clone();
+    let k = Q::from_int(10).pow(3999) + Q::from_int(7);
+    for edge in big.faces.iter_mut().flat_map(|f| f.pyramid.iter_mut()) {
+        for c in edge.iter_mut() {
+            c.0 = &c.0 * &k;
+        }
+    }
+    let big_check = median(3, || {
+        check_regions(&big, &object).expect("check with 4,000-digit edges");
+    });
     let file = median(runs, || {
         check_file(&proof_path, None).expect("file");
     });
@@ -84,14 +95,15 @@ fn main() {
         "proof_check: golden tetrahedron region, m = 4, 256 vertices, {} bytes",
         bytes.len()
     );
-    println!("{:<44} {:>12}", "step (median)", "time");
+    println!("{:<48} {:>12}", "step (median)", "time");
     for (name, t) in [
         ("read + parse the proof", read),
         ("object, faces, pyramids (items 1-2)", faces),
         ("whole check (items 1-6)", check),
+        ("whole check, edges times a 4,000-digit integer", big_check),
         ("check_file (read object and proof, check)", file),
         ("build the proof (region_proof, incl. check)", build),
     ] {
-        println!("{name:<44} {:>9.2} ms", t.as_secs_f64() * 1000.0);
+        println!("{name:<48} {:>9.2} ms", t.as_secs_f64() * 1000.0);
     }
 }

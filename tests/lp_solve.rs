@@ -2,7 +2,10 @@
 //! heavy degeneracy), with every certificate checked and tampered certificates rejected.
 
 use certify_grasp::linalg::Matrix;
-use certify_grasp::lp::{self, Constraint, LinearProgram, LpOutcome, Relation, Sense};
+use certify_grasp::lp::{
+    self, CertificateError, Constraint, FarkasCertificate, LinearProgram, LpOutcome,
+    OptimalSolution, Relation, Sense, UnboundedRay,
+};
 use certify_grasp::num::Q;
 use proptest::prelude::*;
 
@@ -347,64 +350,290 @@ fn hand_solved_problem_and_its_duals() {
     assert_eq!(s.duals, qs(&[1, 0, 0, 0, 0, 1]));
 }
 
-#[test]
-fn tampered_certificates_are_rejected() {
-    let lp = square_lp();
-    let LpOutcome::Optimal(s) = solve_checked(&lp) else {
-        panic!("expected optimal");
+/// `verify` on an optimal certificate with these parts.
+fn verify_optimal(
+    lp: &LinearProgram,
+    x: &[i64],
+    value: i64,
+    duals: &[i64],
+) -> Result<(), CertificateError> {
+    let s = OptimalSolution {
+        x: qs(x),
+        value: q(value),
+        duals: qs(duals),
     };
-    let mut bad = s.clone();
-    bad.value = q(7);
-    assert!(lp::verify(&lp, &LpOutcome::Optimal(bad)).is_err());
-    let mut bad = s.clone();
-    bad.x = qs(&[3, 2]);
-    assert!(lp::verify(&lp, &LpOutcome::Optimal(bad)).is_err());
-    let mut bad = s.clone();
-    bad.duals[0] = q(2);
-    assert!(lp::verify(&lp, &LpOutcome::Optimal(bad)).is_err());
-    let mut bad = s.clone();
-    // Absent bound (upper bound of x) must carry a zero multiplier.
-    bad.duals[4] = q(1);
-    bad.duals[0] = q(0);
-    bad.duals[5] = q(2);
-    assert!(lp::verify(&lp, &LpOutcome::Optimal(bad)).is_err());
-    let mut bad = s;
-    bad.duals.pop();
-    assert!(lp::verify(&lp, &LpOutcome::Optimal(bad)).is_err());
+    lp::verify(lp, &LpOutcome::Optimal(s))
+}
 
-    // Infeasible: x >= 5 with x + y <= 4, y >= 0.
+/// The square LP with one more row, `coeffs (relation) rhs`, placed after the two others.
+fn square_lp_with(coeffs: &[i64], relation: Relation, rhs: i64) -> LinearProgram {
+    let mut lp = square_lp();
+    lp.constraints.push(Constraint {
+        coeffs: qs(coeffs),
+        relation,
+        rhs: q(rhs),
+    });
+    lp
+}
+
+fn sign_error(row: usize, value: i64) -> CertificateError {
+    CertificateError::MultiplierSign {
+        row,
+        value: Box::new(q(value)),
+    }
+}
+
+/// Each tamper below fails exactly one check of the certificate checker: every other check
+/// passes (the combination is still c and the dual value still the optimum unless that is
+/// the check tampered with), so each test names the error it must get.
+#[test]
+fn each_optimality_check_rejects_its_own_tamper() {
+    let lp = square_lp();
+    // Layout [x + y <= 4, x <= 3, x >= 0, y >= 0, x <= (absent), y <= 2].
+    assert_eq!(verify_optimal(&lp, &[2, 2], 6, &[1, 0, 0, 0, 0, 1]), Ok(()));
+    // Claimed value 7: c . x = 6 and the dual value 6 both differ from it.
+    assert!(matches!(
+        verify_optimal(&lp, &[2, 2], 7, &[1, 0, 0, 0, 0, 1]),
+        Err(CertificateError::Value { .. })
+    ));
+    // A feasible point of value 5 with the optimum's duals: only the primal value differs.
+    assert_eq!(
+        verify_optimal(&lp, &[1, 2], 6, &[1, 0, 0, 0, 0, 1]),
+        Err(CertificateError::Value {
+            claimed: Box::new(q(6)),
+            primal: Box::new(q(5)),
+            dual: Box::new(q(6)),
+        })
+    );
+    // Duals on x <= 3 and y <= 2 (1, 2): they combine to c = (1, 2) with signs right, but
+    // their value is 3 + 4 = 7.
+    assert_eq!(
+        verify_optimal(&lp, &[2, 2], 6, &[0, 1, 0, 0, 0, 2]),
+        Err(CertificateError::Value {
+            claimed: Box::new(q(6)),
+            primal: Box::new(q(6)),
+            dual: Box::new(q(7)),
+        })
+    );
+    // x + y <= 4 violated.
+    assert_eq!(
+        verify_optimal(&lp, &[3, 2], 8, &[1, 0, 0, 0, 0, 1]),
+        Err(CertificateError::Infeasible { row: 0 })
+    );
+    // The upper bound y <= 2 violated (a unit row).
+    assert_eq!(
+        verify_optimal(&lp, &[1, 3], 7, &[1, 0, 0, 0, 0, 1]),
+        Err(CertificateError::Infeasible { row: 5 })
+    );
+    // The lower bound y >= 0 violated.
+    assert_eq!(
+        verify_optimal(&lp, &[2, -1], 0, &[1, 0, 0, 0, 0, 1]),
+        Err(CertificateError::Infeasible { row: 3 })
+    );
+    // Multiplier 2 on x + y <= 4: the combination is (2, 3), not c.
+    assert_eq!(
+        verify_optimal(&lp, &[2, 2], 6, &[2, 0, 0, 0, 0, 1]),
+        Err(CertificateError::Combination {
+            var: 0,
+            found: Box::new(q(2)),
+            expected: Box::new(q(1)),
+        })
+    );
+    // A multiplier on the absent upper bound of x: it enters no sum, so only the rule
+    // "absent bounds carry 0" rejects it.
+    assert_eq!(
+        verify_optimal(&lp, &[2, 2], 6, &[1, 0, 0, 0, 5, 1]),
+        Err(sign_error(4, 5))
+    );
+    // A `<=` row with a negative multiplier: x + y <= 4 listed twice, multipliers 2 and -1
+    // still combine to (1, 1) with value 4.
+    let twice = square_lp_with(&[1, 1], Relation::LessEq, 4);
+    assert_eq!(
+        verify_optimal(&twice, &[2, 2], 6, &[1, 0, 0, 0, 0, 0, 1]),
+        Ok(())
+    );
+    assert_eq!(
+        verify_optimal(&twice, &[2, 2], 6, &[2, 0, -1, 0, 0, 0, 1]),
+        Err(sign_error(2, -1))
+    );
+    // A `>=` row with a positive multiplier: -x - y >= -4 beside x + y <= 4; multipliers 2
+    // and 1 combine to (1, 1) with value 4. (Its valid multiplier is -1.)
+    let negated = square_lp_with(&[-1, -1], Relation::GreaterEq, -4);
+    assert_eq!(
+        verify_optimal(&negated, &[2, 2], 6, &[0, 0, -1, 0, 0, 0, 1]),
+        Ok(())
+    );
+    assert_eq!(
+        verify_optimal(&negated, &[2, 2], 6, &[2, 0, 1, 0, 0, 0, 1]),
+        Err(sign_error(2, 1))
+    );
+    // An equality row takes a multiplier of either sign: x + y = 4 with multiplier -1 and 2
+    // on x + y <= 4 combine to (1, 1) with value 4.
+    let equal = square_lp_with(&[1, 1], Relation::Equal, 4);
+    assert_eq!(
+        verify_optimal(&equal, &[2, 2], 6, &[2, 0, -1, 0, 0, 0, 1]),
+        Ok(())
+    );
+    assert_eq!(
+        verify_optimal(&equal, &[2, 2], 6, &[0, 0, 1, 0, 0, 0, 1]),
+        Ok(())
+    );
+    assert_eq!(
+        verify_optimal(&equal, &[1, 2], 5, &[0, 0, 1, 0, 0, 0, 1]),
+        Err(CertificateError::Infeasible { row: 2 })
+    );
+    // Lengths.
+    assert!(matches!(
+        verify_optimal(&lp, &[2, 2], 6, &[1, 0, 0, 0, 0]),
+        Err(CertificateError::WrongLength {
+            found: 5,
+            expected: 6,
+            ..
+        })
+    ));
+    assert!(matches!(
+        verify_optimal(&lp, &[2], 6, &[1, 0, 0, 0, 0, 1]),
+        Err(CertificateError::WrongLength {
+            found: 1,
+            expected: 2,
+            ..
+        })
+    ));
+    // For a minimum the signs flip: min -x - 2y is the same problem, duals negated.
+    let mut min = square_lp();
+    min.sense = Sense::Minimize;
+    min.objective = qs(&[-1, -2]);
+    assert_eq!(
+        verify_optimal(&min, &[2, 2], -6, &[-1, 0, 0, 0, 0, -1]),
+        Ok(())
+    );
+    assert_eq!(
+        verify_optimal(&min, &[2, 2], -6, &[1, 0, 0, 0, 0, 1]),
+        Err(sign_error(0, -1))
+    );
+    assert!(matches!(
+        verify_optimal(&min, &[2, 2], -5, &[-1, 0, 0, 0, 0, -1]),
+        Err(CertificateError::Value { .. })
+    ));
+}
+
+#[test]
+fn each_infeasibility_and_unboundedness_check_rejects_its_own_tamper() {
+    // Infeasible: x >= 5 with x + y <= 4, y >= 0: 1 * (x + y <= 4) - 1 * (x >= 5) - 1 *
+    // (y >= 0) gives 0 <= -1.
     let mut inf = square_lp();
     inf.lower[0] = Some(q(5));
-    let outcome = solve_checked(&inf);
-    let LpOutcome::Infeasible(f) = outcome else {
+    let farkas = |m: &[i64]| {
+        lp::verify(
+            &inf,
+            &LpOutcome::Infeasible(FarkasCertificate { multipliers: qs(m) }),
+        )
+    };
+    assert_eq!(farkas(&[1, 0, -1, -1, 0, 0]), Ok(()));
+    let LpOutcome::Infeasible(f) = solve_checked(&inf) else {
         panic!("expected infeasible");
     };
-    let mut bad = f.clone();
-    for v in bad.multipliers.iter_mut() {
-        *v = -&*v;
-    }
-    assert!(lp::verify(&inf, &LpOutcome::Infeasible(bad)).is_err());
-    let mut bad = f;
-    let first = bad.multipliers.iter().position(|v| !v.is_zero()).unwrap();
-    bad.multipliers[first] = q(0);
-    assert!(lp::verify(&inf, &LpOutcome::Infeasible(bad)).is_err());
+    assert_eq!(lp::verify(&inf, &LpOutcome::Infeasible(f)), Ok(()));
+    // All multipliers negated: the first non-zero one has the wrong sign.
+    assert_eq!(farkas(&[-1, 0, 1, 1, 0, 0]), Err(sign_error(0, -1)));
+    // One dropped: the rows no longer cancel.
+    assert!(matches!(
+        farkas(&[1, 0, 0, -1, 0, 0]),
+        Err(CertificateError::Combination { var: 0, .. })
+    ));
+    // All zero: they cancel, but 0 <= 0 is no contradiction.
+    assert_eq!(
+        farkas(&[0, 0, 0, 0, 0, 0]),
+        Err(CertificateError::NotContradictory {
+            rhs: Box::new(q(0))
+        })
+    );
+    // x <= 3 and x >= 5 alone would do too: 1 * (x <= 3) - 1 * (x >= 5) gives 0 <= -2.
+    assert_eq!(farkas(&[0, 1, -1, 0, 0, 0]), Ok(()));
+    assert!(matches!(
+        farkas(&[0, 1, -1, 0, 0]),
+        Err(CertificateError::WrongLength { .. })
+    ));
 
-    // Unbounded: drop x + y <= 4 and the bound on y.
+    // Unbounded: drop x + y <= 4 and the bound on y; layout [x <= 3, x >= 0, y >= 0,
+    // x <= (absent), y <= (absent)].
     let mut unb = square_lp();
     unb.constraints.remove(0);
     unb.upper[1] = None;
-    let LpOutcome::Unbounded(u) = solve_checked(&unb) else {
-        panic!("expected unbounded");
+    let ray = |x: &[i64], r: &[i64]| {
+        lp::verify(
+            &unb,
+            &LpOutcome::Unbounded(UnboundedRay {
+                x: qs(x),
+                ray: qs(r),
+            }),
+        )
     };
-    let mut bad = u.clone();
-    bad.ray = qs(&[1, 0]);
-    assert!(lp::verify(&unb, &LpOutcome::Unbounded(bad)).is_err());
-    let mut bad = u.clone();
-    bad.ray = qs(&[0, -1]);
-    assert!(lp::verify(&unb, &LpOutcome::Unbounded(bad)).is_err());
-    let mut bad = u;
-    bad.x = qs(&[4, 0]);
-    assert!(lp::verify(&unb, &LpOutcome::Unbounded(bad)).is_err());
+    assert_eq!(ray(&[0, 0], &[0, 1]), Ok(()));
+    assert_eq!(ray(&[3, 5], &[0, 2]), Ok(()));
+    assert_eq!(
+        ray(&[0, 0], &[1, 0]),
+        Err(CertificateError::RayLeaves { row: 0 })
+    );
+    assert_eq!(
+        ray(&[0, 0], &[0, -1]),
+        Err(CertificateError::RayLeaves { row: 2 })
+    );
+    assert_eq!(
+        ray(&[0, 0], &[0, 0]),
+        Err(CertificateError::RayNotImproving {
+            slope: Box::new(q(0))
+        })
+    );
+    // The ray (-1, 1) stays in the cone only where x may decrease: x >= 0 stops it.
+    assert_eq!(
+        ray(&[0, 0], &[-1, 1]),
+        Err(CertificateError::RayLeaves { row: 1 })
+    );
+    assert_eq!(
+        ray(&[4, 0], &[0, 1]),
+        Err(CertificateError::Infeasible { row: 0 })
+    );
+    assert!(matches!(
+        ray(&[0, 0], &[0]),
+        Err(CertificateError::WrongLength { .. })
+    ));
+    assert!(matches!(
+        ray(&[0], &[0, 1]),
+        Err(CertificateError::WrongLength { .. })
+    ));
+    // For a minimum the ray must decrease the objective: min -y along (0, 1), not (0, 0).
+    let mut min = unb.clone();
+    min.sense = Sense::Minimize;
+    min.objective = qs(&[0, -1]);
+    let min_ray = |r: &[i64]| {
+        lp::verify(
+            &min,
+            &LpOutcome::Unbounded(UnboundedRay {
+                x: qs(&[0, 0]),
+                ray: qs(r),
+            }),
+        )
+    };
+    assert_eq!(min_ray(&[0, 1]), Ok(()));
+    assert!(matches!(
+        min_ray(&[1, 0]),
+        Err(CertificateError::RayLeaves { .. })
+    ));
+    let mut flat = min.clone();
+    flat.objective = qs(&[0, 1]);
+    assert_eq!(
+        lp::verify(
+            &flat,
+            &LpOutcome::Unbounded(UnboundedRay {
+                x: qs(&[0, 0]),
+                ray: qs(&[0, 1]),
+            })
+        ),
+        Err(CertificateError::RayNotImproving {
+            slope: Box::new(q(1))
+        })
+    );
 }
 
 #[test]
