@@ -18,7 +18,11 @@ fn check(args: &[&str]) -> (i32, String, String) {
         .output()
         .unwrap();
     let text = |b: Vec<u8>| String::from_utf8(b).unwrap();
-    (out.status.code().unwrap_or(-1), text(out.stdout), text(out.stderr))
+    (
+        out.status.code().unwrap_or(-1),
+        text(out.stdout),
+        text(out.stderr),
+    )
 }
 
 #[test]
@@ -51,7 +55,8 @@ fn verified_repeats_the_whole_claim() {
         "  contact 0: face 0, a in [19/40, 21/40], b in [-19/105, -16/105]"
     );
     assert!(
-        lines[7].starts_with("    corners (29/105, -173/420, 131/420) (29/105, -131/420, 173/420) "),
+        lines[7]
+            .starts_with("    corners (29/105, -173/420, 131/420) (29/105, -131/420, 173/420) "),
         "{}",
         lines[7]
     );
@@ -96,7 +101,10 @@ fn a_rejected_claim_exits_1_naming_the_file() {
     let path = repo("proofs/rejected/forces-not-zero.json");
     let (code, out, err) = check(&[path.to_str().unwrap()]);
     assert_eq!(code, 1, "{out}{err}");
-    let expected = format!("REJECTED\n{}: region 1, vertex 7: force sum is", path.display());
+    let expected = format!(
+        "REJECTED\n{}: region 1, vertex 7: force sum is",
+        path.display()
+    );
     assert!(out.starts_with(&expected), "{out}");
 }
 
@@ -107,14 +115,20 @@ fn a_file_that_is_not_a_proof_exits_2_naming_the_file() {
         ("not-utf8", "not UTF-8 text"),
         ("version-1", "version 1 is no longer read"),
         ("unknown-version", "unknown version 3"),
-        ("huge-number", "a string of 10001 characters; the limit is 10000"),
+        (
+            "huge-number",
+            "a string of 10001 characters; the limit is 10000",
+        ),
     ] {
         let path = repo(&format!("proofs/malformed/{name}.json"));
         let (code, out, err) = check(&[path.to_str().unwrap()]);
         assert_eq!(code, 2, "{name}: {out}{err}");
         assert!(out.is_empty(), "{name}: {out}");
         let expected = format!("{}: not a proof this checker reads: ", path.display());
-        assert!(err.contains(&expected) && err.contains(message), "{name}: {err}");
+        assert!(
+            err.contains(&expected) && err.contains(message),
+            "{name}: {err}"
+        );
     }
 }
 

@@ -66,10 +66,14 @@ fn two_tetrahedra() -> String {
 /// cube.
 fn polyglot() -> String {
     let mut text = std::fs::read_to_string(repo(OBJECT)).unwrap();
-    for v in ["0 0 0", "1 0 0", "1 1 0", "0 1 0", "0 0 1", "1 0 1", "1 1 1", "0 1 1"] {
+    for v in [
+        "0 0 0", "1 0 0", "1 1 0", "0 1 0", "0 0 1", "1 0 1", "1 1 1", "0 1 1",
+    ] {
         text.push_str(&format!("v {v}\n"));
     }
-    for f in ["1 4 3 2", "5 6 7 8", "1 2 6 5", "2 3 7 6", "3 4 8 7", "4 1 5 8"] {
+    for f in [
+        "1 4 3 2", "5 6 7 8", "1 2 6 5", "2 3 7 6", "3 4 8 7", "4 1 5 8",
+    ] {
         text.push_str(&format!("f {f}\n"));
     }
     text
@@ -267,7 +271,12 @@ fn cases() -> Vec<Case> {
     // Files that are not proofs this checker reads.
     let mut truncated = certify_grasp::proof::layout::to_vec(&base).unwrap();
     truncated.truncate(truncated.len() / 2);
-    out.push(case("truncated", m, "not a complete JSON document", truncated));
+    out.push(case(
+        "truncated",
+        m,
+        "not a complete JSON document",
+        truncated,
+    ));
     out.push(case(
         "unknown-version",
         m,
@@ -371,9 +380,8 @@ fn verdict_cases() -> Vec<Case> {
             "verdict: contact 0, direction 4 is the zero vector",
             mutate("cube-one-face", &|v| {
                 v["verdict"] = json!("marginal");
-                v["claim"] = json!(
-                    "the grasp is in equilibrium but not in force closure (marginal)"
-                );
+                v["claim"] =
+                    json!("the grasp is in equilibrium but not in force closure (marginal)");
                 v["contacts"][0]["directions"]
                     .as_array_mut()
                     .unwrap()
@@ -411,7 +419,10 @@ fn failure(path: &std::path::Path) -> (Kind, String) {
     match check_file(path, None) {
         Err(CheckError::Rejected(failure)) => (Kind::Rejected, failure.to_string()),
         Err(CheckError::NotAProof { error, .. }) => (Kind::Malformed, error.to_string()),
-        other => panic!("{}: neither rejected nor malformed: {other:?}", path.display()),
+        other => panic!(
+            "{}: neither rejected nor malformed: {other:?}",
+            path.display()
+        ),
     }
 }
 
@@ -421,7 +432,11 @@ const CASES: usize = 29;
 fn adversarial_proofs_are_reproduced_and_fail_with_their_message() {
     let regenerate = std::env::var_os("CERTIFY_GRASP_REGENERATE").is_some();
     for (name, bytes) in objects() {
-        golden_file(&repo(&format!("proofs/rejected/objects/{name}")), &bytes, regenerate);
+        golden_file(
+            &repo(&format!("proofs/rejected/objects/{name}")),
+            &bytes,
+            regenerate,
+        );
     }
     let cases = cases();
     assert_eq!(cases.len(), CASES);

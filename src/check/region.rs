@@ -362,4 +362,40 @@ mod tests {
         assert!(segment_meets_rect(&(q(1), q(1)), &(q(1), q(1)), &r));
         assert!(!segment_meets_rect(&(q(3), q(1)), &(q(3), q(1)), &r));
     }
+
+    #[test]
+    fn segments_touching_the_rectangle_meet_it() {
+        // Closed sets: a segment that ends on a side, or a point on a side, meets the
+        // rectangle [0, 2] x [0, 2]; one just beyond it does not.
+        let r = rect(0, 2, 0, 2);
+        let meets = |p: (i64, i64), t: (i64, i64)| {
+            segment_meets_rect(&(q(p.0), q(p.1)), &(q(t.0), q(t.1)), &r)
+        };
+        // A point of each side and a point outside beyond it, in both directions.
+        for (side, outside) in [
+            ((2, 1), (3, 1)),
+            ((0, 1), (-1, 1)),
+            ((1, 2), (1, 3)),
+            ((1, 0), (1, -1)),
+        ] {
+            assert!(meets(side, outside), "{side:?}-{outside:?}");
+            assert!(meets(outside, side), "{outside:?}-{side:?}");
+            assert!(meets(side, side), "{side:?}");
+            assert!(!meets(outside, outside), "{outside:?}");
+        }
+        assert!(!meets((3, 1), (4, 1)));
+        assert!(!meets((1, 3), (1, 4)));
+        assert!(!meets((-2, 1), (-1, 1)));
+        assert!(!meets((1, -2), (1, -1)));
+        // The diagonal x + y = 4 through the corner (2, 2), in both directions (the
+        // rectangle's corners are then all on one side or on the line, with either sign
+        // of the segment's normal), and x + y = 5 beside it.
+        assert!(meets((0, 4), (4, 0)));
+        assert!(meets((4, 0), (0, 4)));
+        assert!(!meets((0, 5), (5, 0)));
+        // The diagonal x - y = 2 through the corner (2, 0) from below-right, both ways.
+        assert!(meets((3, 1), (1, -1)));
+        assert!(meets((1, -1), (3, 1)));
+        assert!(!meets((4, 1), (2, -1)));
+    }
 }
