@@ -1,7 +1,8 @@
 //! Laws of the planner on random convex polyhedra (hulls of random small-integer points,
 //! built by brute force over triples with exact plane tests): every reported box vertex
 //! has an exact equilibrium certificate that the independent checker accepts, and every
-//! box vertex lies in the exact P_s (some focus point works, by an LP of its own).
+//! box vertex lies in the exact P_s (some focus point works, by an LP of its own). The
+//! random hulls come from a fixed seed and the test asserts that regions were checked.
 
 use certify_grasp::grasp::faces::{load_object, object_from_polygons};
 use certify_grasp::linalg::Vec3;
@@ -242,30 +243,64 @@ fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, Test
     Ok(false)
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(6))]
-
-    #[test]
-    fn every_box_vertex_of_random_hulls_is_certified(
-        points in proptest::collection::vec(proptest::array::uniform3(-3i64..=3), 5..8)
-    ) {
-        let Some((vertices, polygons)) = hull(&points) else {
-            return Ok(());
-        };
-        if object_from_polygons(vertices.clone(), polygons.clone()).is_err() {
-            return Ok(());
-        }
-        let path = std::env::temp_dir().join(format!(
-            "certify-grasp-hull-{}-{}.off",
-            std::process::id(),
-            points.iter().flatten().map(|c| (c + 3).to_string()).collect::<String>()
-        ));
-        let text = off_text(&vertices, &polygons);
-        std::fs::write(&path, &text).map_err(|e| TestCaseError::fail(e.to_string()))?;
-        let result = check_first_region(&path, text.as_bytes());
-        let _ = std::fs::remove_file(&path);
-        result?;
+/// Plans the first region of the hull of `points` and checks it (see
+/// [`check_first_region`]); returns whether a region was checked.
+fn check_hull(points: &[[i64; 3]]) -> Result<bool, TestCaseError> {
+    let Some((vertices, polygons)) = hull(points) else {
+        return Ok(false);
+    };
+    if object_from_polygons(vertices.clone(), polygons.clone()).is_err() {
+        return Ok(false);
     }
+    let path = std::env::temp_dir().join(format!(
+        "certify-grasp-hull-{}-{}.off",
+        std::process::id(),
+        points
+            .iter()
+            .flatten()
+            .map(|c| (c + 3).to_string())
+            .collect::<String>()
+    ));
+    let text = off_text(&vertices, &polygons);
+    std::fs::write(&path, &text).map_err(|e| TestCaseError::fail(e.to_string()))?;
+    let result = check_first_region(&path, text.as_bytes());
+    let _ = std::fs::remove_file(&path);
+    result
+}
+
+/// Random hulls from a fixed seed (and the committed regressions), so that the number of
+/// regions actually checked is known to be positive: degenerate hulls, hulls without a P3
+/// quadruple and empty boxes check nothing, and a run of only those would prove nothing.
+#[test]
+fn every_box_vertex_of_random_hulls_is_certified() {
+    use proptest::test_runner::{
+        Config, FileFailurePersistence, RngAlgorithm, TestRng, TestRunner,
+    };
+    let config = Config {
+        cases: 12,
+        source_file: Some(file!()),
+        failure_persistence: Some(Box::new(FileFailurePersistence::SourceParallel(
+            "proptest-regressions",
+        ))),
+        ..Config::default()
+    };
+    let rng = TestRng::deterministic_rng(RngAlgorithm::ChaCha);
+    let mut runner = TestRunner::new_with_rng(config, rng);
+    let checked = std::cell::Cell::new(0);
+    let points = proptest::collection::vec(proptest::array::uniform3(-3i64..=3), 5..8);
+    runner
+        .run(&points, |points| {
+            if check_hull(&points)? {
+                checked.set(checked.get() + 1);
+            }
+            Ok(())
+        })
+        .unwrap();
+    assert!(
+        checked.get() >= 2,
+        "only {} of the hulls gave a region to check",
+        checked.get()
+    );
 }
 
 #[test]
