@@ -45,12 +45,16 @@ fn main() {
     let check = median(runs, || {
         check_regions(&proof, &object).expect("check");
     });
-    // Every pyramid edge times a 4,000-digit integer: the same claim, with huge numbers.
+    // Every pyramid edge e made K e + P + (3j + k + 1) (tests/check_big_numbers.rs): the
+    // same claim with 4,000-digit coordinates that have no common factor.
     let mut big = (*proof).clone();
     let k = Q::from_int(10).pow(3999) + Q::from_int(7);
-    for edge in big.faces.iter_mut().flat_map(|f| f.pyramid.iter_mut()) {
-        for c in edge.iter_mut() {
-            c.0 = &c.0 * &k;
+    let p = Q::from_int(10).pow(3987);
+    for face in &mut big.faces {
+        for (j, edge) in face.pyramid.iter_mut().enumerate() {
+            for (i, c) in edge.iter_mut().enumerate() {
+                c.0 = &c.0 * &k + &p + Q::from_int((3 * j + i + 1) as i64);
+            }
         }
     }
     let big_check = median(3, || {
@@ -100,7 +104,7 @@ fn main() {
         ("read + parse the proof", read),
         ("object, faces, pyramids (items 1-2)", faces),
         ("whole check (items 1-6)", check),
-        ("whole check, edges times a 4,000-digit integer", big_check),
+        ("whole check, 4,000-digit pyramid edges", big_check),
         ("check_file (read object and proof, check)", file),
         ("build the proof (region_proof, incl. check)", build),
     ] {

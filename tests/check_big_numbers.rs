@@ -1,8 +1,10 @@
-//! Large numbers in a valid proof: the golden proof with every pyramid edge multiplied by a
-//! 4,000-digit integer is the same claim (an edge's positive multiple spans the same cone)
-//! and must be VERIFIED; the checker reduces such vectors with an integer gcd (a rational
-//! Euclid took 40-80 s here). How long it takes is measured by `cargo bench --bench
-//! proof_check`, not asserted.
+//! Large numbers in a valid proof: the golden proof with every pyramid edge e replaced by
+//! K e + (P + 3j + k + 1) in coordinate k of edge j, K = 10^3999 + 7 and P = 10^3987 (a
+//! 4,000-digit multiple, moved by a relative 1e-12: still strictly inside the cone, convex,
+//! P3 and every focus point with room to spare), must be VERIFIED. Its coordinates have no
+//! common factor, so reducing them is a real gcd of 4,000-digit numbers (the checker's
+//! rational Euclid took 40-80 s on such a proof; exact multiples were fast). How long it
+//! takes is measured by `cargo bench --bench proof_check`, not asserted.
 
 mod proof_support;
 
@@ -16,11 +18,12 @@ use proof_support::*;
 fn a_proof_with_4000_digit_pyramid_edges_verifies() {
     let mut proof = golden();
     let k = Q::from_int(10).pow(3999) + Q::from_int(7);
+    let p = Q::from_int(10).pow(3987);
     assert_eq!(k.to_string().len(), 4000);
     for face in &mut proof.faces {
-        for edge in &mut face.pyramid {
-            for c in edge.iter_mut() {
-                c.0 = &c.0 * &k;
+        for (j, edge) in face.pyramid.iter_mut().enumerate() {
+            for (i, c) in edge.iter_mut().enumerate() {
+                c.0 = &c.0 * &k + &p + Q::from_int((3 * j + i + 1) as i64);
             }
         }
     }
