@@ -76,7 +76,9 @@ fn check_corners(face: &Face, item: &Item) -> Result<(), Failure> {
     let c = &face.corners;
     let n = c.len();
     ensure(n >= 3, item, || format!("{n} corners, need at least 3"))?;
-    ensure(!vec::is_zero(&face.normal), item, || "normal is 0".into())?;
+    ensure(!vec::is_zero(&face.normal), item, || {
+        "normal is the zero vector".into()
+    })?;
     for (k, corner) in c.iter().enumerate() {
         ensure(
             vec::dot(&vec::sub(corner, &c[0]), &face.normal).is_zero(),
@@ -103,6 +105,12 @@ fn check_corners(face: &Face, item: &Item) -> Result<(), Failure> {
 /// The origin lies in the plane; u and v lie in it and are independent.
 fn check_parametrisation(face: &Face, item: &Item) -> Result<(), Failure> {
     let n = &face.normal;
+    ensure(!vec::is_zero(&face.u), item, || {
+        "u is the zero vector".into()
+    })?;
+    ensure(!vec::is_zero(&face.v), item, || {
+        "v is the zero vector".into()
+    })?;
     ensure(face.height(&face.corners[0]).is_zero(), item, || {
         "origin is off the face's plane".into()
     })?;

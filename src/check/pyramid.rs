@@ -35,6 +35,9 @@ pub fn check(edges: &[V], normal: &V, mu: &Q, m: usize, face: usize) -> Result<P
         format!("{} edges, but m is {m} (at least 3)", edges.len())
     })?;
     for (j, e) in edges.iter().enumerate() {
+        ensure(!vec::is_zero(e), &item, || {
+            format!("edge {j} is the zero vector")
+        })?;
         ensure(strictly_in_cone(e, normal, mu), &item, || {
             format!(
                 "edge {j} {} is not strictly inside the friction cone of mu = {mu}",
@@ -128,6 +131,12 @@ mod tests {
         assert!(check(&square, &n, &mu, 4, 0).is_ok());
         let crossed = [v(1, 0, 10), v(-1, 0, 10), v(0, 1, 10), v(0, -1, 10)];
         assert!(check(&crossed, &n, &mu, 4, 0).is_err());
+        let zero = [v(1, 0, 10), v(0, 0, 0), v(-1, 0, 10), v(0, -1, 10)];
+        let err = check(&zero, &n, &mu, 4, 3).map(|_| ()).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "face 3, pyramid: edge 1 is the zero vector"
+        );
     }
 
     #[test]
