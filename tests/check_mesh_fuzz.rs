@@ -30,7 +30,7 @@ fn cube_ply(format: &str) -> Vec<u8> {
         [1, 1, 1],
         [0, 1, 1],
     ];
-    let faces = [
+    let faces: [[i32; 4]; 6] = [
         [0, 3, 2, 1],
         [4, 5, 6, 7],
         [0, 1, 5, 4],
@@ -67,7 +67,6 @@ fn cube_ply(format: &str) -> Vec<u8> {
         } else {
             bytes.push(4);
             for i in f {
-                let i = i as i32;
                 bytes.extend(if big {
                     i.to_be_bytes()
                 } else {

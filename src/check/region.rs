@@ -147,8 +147,9 @@ fn coordinates(face: &Face, x: &V) -> Option<(Q, Q)> {
 }
 
 /// Whether the closed segment p-q (in (a, b) coordinates) meets the closed rectangle:
-/// they are disjoint iff separated along an axis or along the segment's normal.
-fn segment_meets_rect(p: &(Q, Q), q: &(Q, Q), r: &Rect) -> bool {
+/// they are disjoint iff separated along an axis or along the segment's normal. (Public
+/// for `tests/check_geometry.rs`, whose hand cases touch every side and corner.)
+pub fn segment_meets_rect(p: &(Q, Q), q: &(Q, Q), r: &Rect) -> bool {
     let (a0, a1, b0, b1) = (&r.a[0].0, &r.a[1].0, &r.b[0].0, &r.b[1].0);
     let apart = |lo: &Q, hi: &Q, s: &Q, t: &Q| s.max(t) < lo || s.min(t) > hi;
     if apart(a0, a1, &p.0, &q.0) || apart(b0, b1, &p.1, &q.1) {
@@ -345,57 +346,5 @@ mod tests {
         let (certified, first) = triple_012(rects);
         assert!(certified);
         assert_eq!(first, Some([0, 1, 2]));
-    }
-
-    #[test]
-    fn segment_rectangle_tests_by_hand() {
-        let r = rect(0, 2, 0, 2);
-        // A diagonal passing by the corner (2, 2) at distance: x + y = 5.
-        assert!(!segment_meets_rect(&(q(5), q(0)), &(q(0), q(5)), &r));
-        // Touching the corner exactly: x + y = 4.
-        assert!(segment_meets_rect(&(q(4), q(0)), &(q(0), q(4)), &r));
-        // Crossing the rectangle.
-        assert!(segment_meets_rect(&(q(-1), q(1)), &(q(3), q(1)), &r));
-        // Beside it, overlapping in a but not in b.
-        assert!(!segment_meets_rect(&(q(-1), q(3)), &(q(3), q(3)), &r));
-        // A point inside and outside.
-        assert!(segment_meets_rect(&(q(1), q(1)), &(q(1), q(1)), &r));
-        assert!(!segment_meets_rect(&(q(3), q(1)), &(q(3), q(1)), &r));
-    }
-
-    #[test]
-    fn segments_touching_the_rectangle_meet_it() {
-        // Closed sets: a segment that ends on a side, or a point on a side, meets the
-        // rectangle [0, 2] x [0, 2]; one just beyond it does not.
-        let r = rect(0, 2, 0, 2);
-        let meets = |p: (i64, i64), t: (i64, i64)| {
-            segment_meets_rect(&(q(p.0), q(p.1)), &(q(t.0), q(t.1)), &r)
-        };
-        // A point of each side and a point outside beyond it, in both directions.
-        for (side, outside) in [
-            ((2, 1), (3, 1)),
-            ((0, 1), (-1, 1)),
-            ((1, 2), (1, 3)),
-            ((1, 0), (1, -1)),
-        ] {
-            assert!(meets(side, outside), "{side:?}-{outside:?}");
-            assert!(meets(outside, side), "{outside:?}-{side:?}");
-            assert!(meets(side, side), "{side:?}");
-            assert!(!meets(outside, outside), "{outside:?}");
-        }
-        assert!(!meets((3, 1), (4, 1)));
-        assert!(!meets((1, 3), (1, 4)));
-        assert!(!meets((-2, 1), (-1, 1)));
-        assert!(!meets((1, -2), (1, -1)));
-        // The diagonal x + y = 4 through the corner (2, 2), in both directions (the
-        // rectangle's corners are then all on one side or on the line, with either sign
-        // of the segment's normal), and x + y = 5 beside it.
-        assert!(meets((0, 4), (4, 0)));
-        assert!(meets((4, 0), (0, 4)));
-        assert!(!meets((0, 5), (5, 0)));
-        // The diagonal x - y = 2 through the corner (2, 0) from below-right, both ways.
-        assert!(meets((3, 1), (1, -1)));
-        assert!(meets((1, -1), (3, 1)));
-        assert!(!meets((4, 1), (2, -1)));
     }
 }
