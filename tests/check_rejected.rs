@@ -255,7 +255,7 @@ fn cases() -> Vec<Case> {
     out.push(case(
         "region-number-0",
         r,
-        "proof: region 0 of the list has number 0; regions are numbered from 1",
+        "proof: the region at position 0 of the list has number 0; regions are numbered from 1",
         mutate(&|v| v["regions"][0]["number"] = json!(0)),
     ));
     out.push(case(

@@ -163,7 +163,9 @@ fn check_claim_shape(proof: &RegionsProof) -> Result<(), Failure> {
     for (k, region) in proof.regions.iter().enumerate() {
         let number = region.number;
         failure::ensure(number >= 1, &item, || {
-            format!("region {k} of the list has number 0; regions are numbered from 1")
+            format!(
+                "the region at position {k} of the list has number 0; regions are numbered from 1"
+            )
         })?;
         failure::ensure(
             proof.regions[..k].iter().all(|r| r.number != number),
