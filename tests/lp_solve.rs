@@ -499,6 +499,15 @@ fn each_optimality_check_rejects_its_own_tamper() {
             ..
         })
     ));
+    // The messages name the item.
+    assert_eq!(
+        sign_error(2, -1).to_string(),
+        "multiplier -1 of row 2 has the wrong sign"
+    );
+    assert_eq!(
+        CertificateError::Infeasible { row: 5 }.to_string(),
+        "the point violates row 5"
+    );
     // For a minimum the signs flip: min -x - 2y is the same problem, duals negated.
     let mut min = square_lp();
     min.sense = Sense::Minimize;
@@ -649,8 +658,54 @@ fn inequality_form_certificates_verify() {
     let c = qs(&[2, 1, 0]);
     let outcome = lp::maximize_inequalities(&c, &rows);
     lp::verify_inequalities(&c, &rows, &outcome).unwrap();
-    match outcome {
-        LpOutcome::Optimal(s) => assert_eq!(s.value, q(2)),
-        other => panic!("expected optimal, got {other:?}"),
-    }
+    let LpOutcome::Optimal(s) = outcome else {
+        panic!("expected optimal, got {outcome:?}");
+    };
+    assert_eq!(s.value, q(2));
+    // The same checks apply in this form: a wrong value, a dual too few, a row too short.
+    let mut bad = s.clone();
+    bad.value = q(3);
+    assert!(matches!(
+        lp::verify_inequalities(&c, &rows, &LpOutcome::Optimal(bad)),
+        Err(CertificateError::Value { .. })
+    ));
+    let mut bad = s.clone();
+    bad.duals.pop();
+    assert!(matches!(
+        lp::verify_inequalities(&c, &rows, &LpOutcome::Optimal(bad)),
+        Err(CertificateError::WrongLength {
+            found: 7,
+            expected: 8,
+            ..
+        })
+    ));
+    let mut short = rows.clone();
+    short[3].0.pop();
+    assert!(matches!(
+        lp::verify_inequalities(&c, &short, &LpOutcome::Optimal(s)),
+        Err(CertificateError::WrongLength {
+            found: 2,
+            expected: 3,
+            ..
+        })
+    ));
+    // Infeasible in this form: x <= -1 and -x <= 0; 1 * both gives 0 <= -1.
+    let rows = vec![(qs(&[1]), q(-1)), (qs(&[-1]), q(0))];
+    let farkas = |m: &[i64]| {
+        lp::verify_inequalities(
+            &qs(&[1]),
+            &rows,
+            &LpOutcome::Infeasible(FarkasCertificate { multipliers: qs(m) }),
+        )
+    };
+    assert_eq!(farkas(&[1, 1]), Ok(()));
+    assert_eq!(farkas(&[-1, -1]), Err(sign_error(0, -1)));
+    assert!(matches!(
+        farkas(&[1]),
+        Err(CertificateError::WrongLength {
+            found: 1,
+            expected: 2,
+            ..
+        })
+    ));
 }
