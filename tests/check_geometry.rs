@@ -61,3 +61,158 @@ fn segments_touching_the_rectangle_meet_it() {
     assert!(meets((1, -1), (3, 1)));
     assert!(!meets((4, 1), (2, -1)));
 }
+
+mod recorded_directions {
+    //! Item 5 where the focus point is a contact: the direction recorded there must be a
+    //! non-zero direction of that contact's pyramid. Contacts x0 = 0, x1 = (1, 0, 0),
+    //! x2 = (0, 1, 0), x3 = (0, 0, 1), focus x0, signs ++++: the lines from x1, x2, x3 point
+    //! along -e1, -e2, -e3, and with the recorded d = (1, 1, 1) at x0 the unit forces
+    //! d, -e1, -e2, -e3 sum to 0; their moments vanish since every line passes through x0.
+
+    use certify_grasp::check::face::Face;
+    use certify_grasp::check::pyramid::Pyramid;
+    use certify_grasp::check::region::{check_vertex, Contact};
+    use certify_grasp::check::vector::V;
+    use certify_grasp::check::Item;
+    use certify_grasp::num::Q;
+    use certify_grasp::proof::types::{point, VertexCertificate};
+
+    fn v(x: i64, y: i64, z: i64) -> V {
+        [Q::from_int(x), Q::from_int(y), Q::from_int(z)]
+    }
+
+    /// A face through `origin` with no corners (so every point of its plane is in it).
+    fn face(origin: V) -> Face {
+        Face {
+            corners: Vec::new(),
+            normal: v(1, 0, 0),
+            origin,
+            u: v(0, 1, 0),
+            v: v(0, 0, 1),
+        }
+    }
+
+    /// A pyramid given by its inward facet normals.
+    fn pyramid(facets: &[V]) -> Pyramid {
+        Pyramid {
+            edges: Vec::new(),
+            facets: facets.to_vec(),
+        }
+    }
+
+    fn x() -> [V; 4] {
+        [v(0, 0, 0), v(1, 0, 0), v(0, 1, 0), v(0, 0, 1)]
+    }
+
+    /// Checks the vertex with contact 0's pyramid `first` and the recorded directions.
+    fn check(first: &Pyramid, directions: Vec<Option<V>>, focus: V) -> Result<(), String> {
+        let faces = x().map(face);
+        let others = [
+            pyramid(&[v(-1, 0, 0)]),
+            pyramid(&[v(0, -1, 0)]),
+            pyramid(&[v(0, 0, -1)]),
+        ];
+        let contacts = [
+            Contact {
+                face: &faces[0],
+                pyramid: first,
+            },
+            Contact {
+                face: &faces[1],
+                pyramid: &others[0],
+            },
+            Contact {
+                face: &faces[2],
+                pyramid: &others[1],
+            },
+            Contact {
+                face: &faces[3],
+                pyramid: &others[2],
+            },
+        ];
+        let cert = VertexCertificate {
+            focus: point(focus),
+            forces: [
+                point(v(1, 1, 1)),
+                point(v(-1, 0, 0)),
+                point(v(0, -1, 0)),
+                point(v(0, 0, -1)),
+            ],
+            directions: directions.into_iter().map(|d| d.map(point)).collect(),
+        };
+        let item = Item::Vertex {
+            region: 1,
+            vertex: 0,
+        };
+        check_vertex(&contacts, &[1, 1, 1, 1], &x(), &cert, &item).map_err(|f| f.to_string())
+    }
+
+    fn octant() -> Pyramid {
+        pyramid(&[v(1, 0, 0), v(0, 1, 0), v(0, 0, 1)])
+    }
+
+    #[test]
+    fn a_direction_of_the_pyramid_is_accepted() {
+        assert_eq!(
+            check(
+                &octant(),
+                vec![Some(v(1, 1, 1)), None, None, None],
+                v(0, 0, 0)
+            ),
+            Ok(())
+        );
+    }
+
+    #[test]
+    fn a_direction_outside_the_pyramid_is_refused() {
+        // The same certificate, but contact 0's pyramid is x <= 0: (1, 1, 1) is outside.
+        let err = check(
+            &pyramid(&[v(-1, 0, 0)]),
+            vec![Some(v(1, 1, 1)), None, None, None],
+            v(0, 0, 0),
+        )
+        .unwrap_err();
+        assert_eq!(
+            err,
+            "region 1, vertex 0: recorded direction 0 is not a non-zero direction of the pyramid"
+        );
+    }
+
+    #[test]
+    fn a_zero_direction_is_refused() {
+        let err = check(
+            &octant(),
+            vec![Some(v(0, 0, 0)), None, None, None],
+            v(0, 0, 0),
+        );
+        assert_eq!(
+            err.unwrap_err(),
+            "region 1, vertex 0: recorded direction 0 is not a non-zero direction of the pyramid"
+        );
+    }
+
+    #[test]
+    fn a_direction_is_recorded_exactly_where_the_focus_is_a_contact() {
+        let none = check(&octant(), Vec::new(), v(0, 0, 0)).unwrap_err();
+        assert_eq!(
+            none,
+            "region 1, vertex 0: focus point equals contact 0 but no direction is recorded"
+        );
+        let extra = check(
+            &octant(),
+            vec![Some(v(1, 1, 1)), Some(v(-1, 0, 0)), None, None],
+            v(0, 0, 0),
+        )
+        .unwrap_err();
+        assert_eq!(
+            extra,
+            "region 1, vertex 0: a direction is recorded for contact 1 but the focus point is \
+             not the contact"
+        );
+        let three = check(&octant(), vec![Some(v(1, 1, 1)), None, None], v(0, 0, 0));
+        assert_eq!(
+            three.unwrap_err(),
+            "region 1, vertex 0: 3 directions recorded, expected 0 or 4"
+        );
+    }
+}
