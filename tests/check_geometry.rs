@@ -216,3 +216,95 @@ mod recorded_directions {
         );
     }
 }
+
+mod pyramids {
+    //! Item 3 by hand: strict cone membership, convex cyclic order, a zero edge, and the
+    //! positive-spanning test of P3.
+
+    use certify_grasp::check::pyramid::{check, positively_span, strictly_in_cone};
+    use certify_grasp::check::vector::V;
+    use certify_grasp::num::Q;
+
+    fn v(x: i64, y: i64, z: i64) -> V {
+        [Q::from_int(x), Q::from_int(y), Q::from_int(z)]
+    }
+
+    #[test]
+    fn cone_membership_is_strict() {
+        let n = v(0, 0, 1);
+        let quarter = Q::new(1, 4).unwrap();
+        // (1, 0, 4) is exactly on the cone of mu = 1/4: not strictly inside.
+        assert!(!strictly_in_cone(&v(1, 0, 4), &n, &quarter));
+        assert!(strictly_in_cone(&v(1, 0, 5), &n, &quarter));
+        assert!(!strictly_in_cone(&v(0, 0, -1), &n, &quarter));
+        // Along the normal, and perpendicular to it (e . n = 0).
+        assert!(strictly_in_cone(&v(0, 0, 1), &n, &quarter));
+        assert!(!strictly_in_cone(&v(1, 0, 0), &n, &quarter));
+    }
+
+    #[test]
+    fn pyramids_in_convex_cyclic_order_are_accepted_and_others_refused() {
+        let n = v(0, 0, 10);
+        let mu = Q::one();
+        let square = [v(1, 0, 10), v(0, 1, 10), v(-1, 0, 10), v(0, -1, 10)];
+        let p = check(&square, &n, &mu, 4, 0)
+            .map_err(|e| e.to_string())
+            .unwrap();
+        // The facets, turned towards the normal, are primitive: e_j x e_(j+1).
+        assert_eq!(p.facets[0], v(-10, -10, 1));
+        assert!(p.contains(&v(0, 0, 1)));
+        assert!(!p.contains(&v(1, 1, 1)));
+        // The reverse order gives the same cone.
+        let mut reversed = square.clone();
+        reversed.reverse();
+        assert!(check(&reversed, &n, &mu, 4, 0).is_ok());
+        let crossed = [v(1, 0, 10), v(-1, 0, 10), v(0, 1, 10), v(0, -1, 10)];
+        let err = check(&crossed, &n, &mu, 4, 0).map(|_| ()).unwrap_err();
+        assert!(err.to_string().contains("facet 0 is degenerate"), "{err}");
+        // A quadrilateral around the axis taken out of order, no two consecutive edges in a
+        // plane with the normal: every facet is proper, but the order is not convex.
+        let star = [v(2, 1, 10), v(-1, -1, 10), v(-1, 2, 10), v(1, -1, 10)];
+        let err = check(&star, &n, &mu, 4, 0).map(|_| ()).unwrap_err();
+        assert!(
+            err.to_string().contains("not in convex cyclic order"),
+            "{err}"
+        );
+        let zero = [v(1, 0, 10), v(0, 0, 0), v(-1, 0, 10), v(0, -1, 10)];
+        let err = check(&zero, &n, &mu, 4, 3).map(|_| ()).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "face 3, pyramid: edge 1 is the zero vector"
+        );
+        let err = check(&square, &n, &mu, 5, 0).map(|_| ()).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "face 0, pyramid: 4 edges, but m is 5 (at least 3)"
+        );
+        let wide = [v(1, 0, 1), v(0, 1, 10), v(-1, 0, 10), v(0, -1, 10)];
+        let err = check(&wide, &n, &Q::new(1, 2).unwrap(), 4, 0)
+            .map(|_| ())
+            .unwrap_err();
+        assert!(
+            err.to_string()
+                .contains("edge 0 (1, 0, 1) is not strictly inside"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn tetrahedron_directions_positively_span() {
+        let (a, b, c, d) = (v(1, 1, 1), v(1, -1, -1), v(-1, 1, -1), v(-1, -1, 1));
+        assert!(positively_span([&a, &b, &c, &d]));
+        assert!(positively_span([&b, &a, &c, &d]));
+        let e = v(1, 1, 2);
+        assert!(!positively_span([&a, &b, &c, &e]));
+        // Three in a plane with the fourth: a zero cofactor.
+        let flat = v(0, 0, 1);
+        assert!(!positively_span([
+            &v(1, 0, 0),
+            &v(0, 1, 0),
+            &v(-1, -1, 0),
+            &flat
+        ]));
+    }
+}
