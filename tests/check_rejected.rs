@@ -252,6 +252,30 @@ fn cases() -> Vec<Case> {
         "proof: m = 256 is outside 3 to 64",
         mutate(&|v| v["m"] = json!(256)),
     ));
+    // The region's shape: a sign that is not +-1, an empty interval, a vertex missing.
+    out.push(case(
+        "sign-not-unit",
+        r,
+        "region 1: signs [2, 1, 1, 1] are not all +1 or -1",
+        mutate(&|v| v["regions"][0]["signs"][0] = json!(2)),
+    ));
+    out.push(case(
+        "empty-interval",
+        r,
+        "region 1: rectangle 2 has an empty interval",
+        mutate(&|v| {
+            let b = v["regions"][0]["box"][2]["b"].clone();
+            v["regions"][0]["box"][2]["b"] = json!([b[1], b[0]]);
+        }),
+    ));
+    out.push(case(
+        "vertex-missing",
+        r,
+        "region 1: 255 vertex certificates, expected 256",
+        mutate(&|v| {
+            v["regions"][0]["vertices"].as_array_mut().unwrap().pop();
+        }),
+    ));
     out.push(case(
         "region-number-0",
         r,
@@ -391,6 +415,66 @@ fn verdict_cases() -> Vec<Case> {
                 v["certificate"]["multipliers"] = json!(multipliers);
             }),
         ),
+        // A force-closure basis with a repeated wrench: its determinant is 0.
+        case(
+            "verdict-basis-dependent",
+            r,
+            "verdict: basis wrenches are dependent: rank below 6",
+            mutate("tetrahedron-centres", &|v| {
+                v["certificate"]["basis"][1] = json!(0)
+            }),
+        ),
+        case(
+            "verdict-basis-out-of-range",
+            r,
+            "verdict: basis is not six primitive wrench indices",
+            mutate("tetrahedron-centres", &|v| {
+                v["certificate"]["basis"][5] = json!(16)
+            }),
+        ),
+        // A force-closure multiplier set to 0 (and so the combination no longer 0 either:
+        // the positivity check comes first).
+        case(
+            "verdict-multiplier-zero",
+            r,
+            "verdict: a multiplier is not positive",
+            mutate("tetrahedron-centres", &|v| {
+                v["certificate"]["multipliers"][3] = json!("0")
+            }),
+        ),
+        // The marginal grasp's separator (h . w = 0 at some wrenches) offered as a Gordan
+        // certificate of "none": it must be strictly positive on every wrench.
+        case(
+            "verdict-marginal-as-none",
+            r,
+            "verdict: separating wrench has h . w = 0 at primitive wrench",
+            mutate("cube-antipodal", &|v| {
+                v["verdict"] = json!("none");
+                v["claim"] = json!("the grasp is not in equilibrium");
+                v["certificate"]
+                    .as_object_mut()
+                    .unwrap()
+                    .remove("multipliers");
+            }),
+        ),
+        case(
+            "verdict-separator-zero",
+            r,
+            "verdict: separating wrench is 0",
+            mutate("cube-antipodal", &|v| {
+                v["certificate"]["separator"] = json!(["0", "0", "0", "0", "0", "0"])
+            }),
+        ),
+        // Marginal multipliers all zero: no equilibrium combination.
+        case(
+            "verdict-marginal-multipliers-zero",
+            r,
+            "verdict: multipliers are not non-negative and non-zero",
+            mutate("cube-antipodal", &|v| {
+                let n = v["certificate"]["multipliers"].as_array().unwrap().len();
+                v["certificate"]["multipliers"] = json!(vec!["0"; n]);
+            }),
+        ),
         // A grasp with no contact: "not in equilibrium" for nothing (was VERIFIED).
         case(
             "verdict-no-contact",
@@ -426,7 +510,7 @@ fn failure(path: &std::path::Path) -> (Kind, String) {
     }
 }
 
-const CASES: usize = 29;
+const CASES: usize = 38;
 
 #[test]
 fn adversarial_proofs_are_reproduced_and_fail_with_their_message() {
