@@ -2,6 +2,8 @@
 //! vertex another face shares with it): closed sets, so touching counts as meeting, on
 //! every side and corner of the rectangle [0, 2] x [0, 2], from either end of the segment.
 
+mod proof_support;
+
 use certify_grasp::check::region::segment_meets_rect;
 use certify_grasp::num::Q;
 use certify_grasp::proof::types::{Rat, Rect};
@@ -306,5 +308,75 @@ mod pyramids {
             &v(-1, -1, 0),
             &flat
         ]));
+    }
+}
+
+mod rectangles_apart {
+    //! Item 6's second certificate on the golden tetrahedron box: its rectangles miss the
+    //! other faces; grown onto an edge or a corner of their face, they meet the face on the
+    //! other side. Face 0 is (1,-1,-1) + a (0,2,2) + b (4,2,-2), its corners (a, b) = (0, 0),
+    //! (1, 0) and (1/2, -1/2) (by hand: (1,1,1) is a = 1, and (-1,-1,1) is a = 1/2,
+    //! b = -1/2); its edge b = 0 is shared with the face through (1,1,1), (1,-1,-1) and
+    //! (-1,1,-1).
+
+    use certify_grasp::check::region::{check_rects_apart, Contact};
+    use certify_grasp::check::{check_object_and_faces, Item};
+    use certify_grasp::num::Q;
+    use certify_grasp::proof::read_proof;
+    use certify_grasp::proof::types::{Rat, Rect};
+    use certify_grasp::proof::Proof;
+
+    use super::proof_support::*;
+
+    fn check(grow: impl Fn(&mut [Rect; 4])) -> Result<(), String> {
+        let bytes = std::fs::read(repo(GOLDEN)).unwrap();
+        let Ok(Proof::Regions(proof)) = read_proof(&bytes) else {
+            unreachable!("the golden is a region proof")
+        };
+        let object = std::fs::read(repo(OBJECT)).unwrap();
+        let verified = check_object_and_faces(&proof, &object).unwrap();
+        let contacts = [0, 1, 2, 3].map(|i| Contact {
+            face: &verified.faces[i].1,
+            pyramid: &verified.faces[i].2,
+        });
+        let mut rects = proof.regions[0].rects.clone();
+        grow(&mut rects);
+        let item = Item::Region { region: 1 };
+        check_rects_apart(&contacts, &rects, &item).map_err(|f| f.to_string())
+    }
+
+    fn rat(n: i64, d: i64) -> Rat {
+        Rat(Q::new(n, d).unwrap())
+    }
+
+    #[test]
+    fn the_golden_rectangles_are_apart() {
+        assert_eq!(check(|_| {}), Ok(()));
+    }
+
+    #[test]
+    fn a_rectangle_reaching_an_edge_meets_the_neighbouring_face() {
+        // Rectangle 0's b+ moved from -16/105 onto the edge b = 0.
+        let err = check(|r| r[0].b[1] = rat(0, 1)).unwrap_err();
+        assert!(
+            err.starts_with("region 1: rectangle 0 meets the face of contact "),
+            "{err}"
+        );
+        // Just short of the edge it is apart.
+        assert_eq!(check(|r| r[0].b[1] = rat(-1, 1000)), Ok(()));
+    }
+
+    #[test]
+    fn a_rectangle_reaching_a_corner_meets_the_faces_there() {
+        // Rectangle 0 grown to [0, 21/40] x [-19/105, 0] holds the corner (0, 0).
+        let err = check(|r| {
+            r[0].a[0] = rat(0, 1);
+            r[0].b[1] = rat(0, 1);
+        })
+        .unwrap_err();
+        assert!(
+            err.contains("rectangle 0 meets the face of contact"),
+            "{err}"
+        );
     }
 }
