@@ -106,8 +106,19 @@ mod recorded_directions {
         [v(0, 0, 0), v(1, 0, 0), v(0, 1, 0), v(0, 0, 1)]
     }
 
-    /// Checks the vertex with contact 0's pyramid `first` and the recorded directions.
+    /// Checks the vertex with contact 0's pyramid `first`, the recorded directions and the
+    /// unit forces d, -e1, -e2, -e3.
     fn check(first: &Pyramid, directions: Vec<Option<V>>, focus: V) -> Result<(), String> {
+        let forces = [v(1, 1, 1), v(-1, 0, 0), v(0, -1, 0), v(0, 0, -1)];
+        check_forces(first, directions, focus, forces)
+    }
+
+    fn check_forces(
+        first: &Pyramid,
+        directions: Vec<Option<V>>,
+        focus: V,
+        forces: [V; 4],
+    ) -> Result<(), String> {
         let faces = x().map(face);
         let others = [
             pyramid(&[v(-1, 0, 0)]),
@@ -134,12 +145,7 @@ mod recorded_directions {
         ];
         let cert = VertexCertificate {
             focus: point(focus),
-            forces: [
-                point(v(1, 1, 1)),
-                point(v(-1, 0, 0)),
-                point(v(0, -1, 0)),
-                point(v(0, 0, -1)),
-            ],
+            forces: forces.map(point),
             directions: directions.into_iter().map(|d| d.map(point)).collect(),
         };
         let item = Item::Vertex {
@@ -162,6 +168,36 @@ mod recorded_directions {
                 v(0, 0, 0)
             ),
             Ok(())
+        );
+    }
+
+    #[test]
+    fn forces_must_be_positive_multiples_of_their_directions() {
+        let d = Some(v(1, 1, 1));
+        let dirs = || vec![d.clone(), None, None, None];
+        // Twice the unit forces: accepted.
+        let twice = [v(2, 2, 2), v(-2, 0, 0), v(0, -2, 0), v(0, 0, -2)];
+        assert_eq!(check_forces(&octant(), dirs(), v(0, 0, 0), twice), Ok(()));
+        // Forces 1 and 2 moved by -+t, t = (-1, 1, 0) along x2 - x1: the force and moment
+        // sums stay 0 ((x1 - x2) x t = 0), but force 1 is off its line (f . w > 0 still).
+        let skew = [v(2, 2, 2), v(-3, 1, 0), v(1, -3, 0), v(0, 0, -2)];
+        assert_eq!(
+            check_forces(&octant(), dirs(), v(0, 0, 0), skew).unwrap_err(),
+            "region 1, vertex 0: force 1 (-3, 1, 0) is not a positive multiple of its \
+             direction (-1, 0, 0)"
+        );
+        // Force 3 reversed on its line.
+        let reversed = [v(1, 1, 1), v(-1, 0, 0), v(0, -1, 0), v(0, 0, 1)];
+        assert!(check_forces(&octant(), dirs(), v(0, 0, 0), reversed)
+            .unwrap_err()
+            .starts_with("region 1, vertex 0: force 3 (0, 0, 1) is not a positive multiple"));
+        // Every force on its line, force 0 twice as long: the sum is d. (With every line
+        // through the focus the moments sum to focus x (force sum), so the moment check
+        // cannot fail alone.)
+        let unbalanced = [v(2, 2, 2), v(-1, 0, 0), v(0, -1, 0), v(0, 0, -1)];
+        assert_eq!(
+            check_forces(&octant(), dirs(), v(0, 0, 0), unbalanced).unwrap_err(),
+            "region 1, vertex 0: force sum is (1, 1, 1), not 0"
         );
     }
 

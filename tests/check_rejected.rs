@@ -10,6 +10,8 @@
 mod proof_support;
 
 use certify_grasp::check::{check_file, sha256_hex, CheckError};
+use certify_grasp::grasp::faces::load_object;
+use certify_grasp::grasp::friction::inscribed_pyramid;
 use certify_grasp::num::Q;
 use proof_support::*;
 use serde_json::{json, Value};
@@ -251,6 +253,30 @@ fn cases() -> Vec<Case> {
         r,
         "proof: m = 256 is outside 3 to 64",
         mutate(&|v| v["m"] = json!(256)),
+    ));
+    // The pyramids inscribed in the cones of mu = 1/2 (the geometry code's), with mu = 1/2:
+    // every edge is inside its cone and every focus point still in the (wider) pyramids,
+    // but P3 fails for the tetrahedron at mu = 1/2 (README: it holds only up to about
+    // 0.370), so positive multipliers are not guaranteed inside the box.
+    let object = load_object(&repo(OBJECT)).unwrap();
+    out.push(case(
+        "p3-fails",
+        r,
+        "region 1: P3 fails: pyramid edges (",
+        mutate(&|v| {
+            v["mu"] = json!("1/2");
+            for f in v["faces"].as_array_mut().unwrap() {
+                let index = f["index"].as_u64().unwrap() as usize;
+                let wide =
+                    inscribed_pyramid(&object.faces[index], &Q::new(1, 2).unwrap(), 4).unwrap();
+                let edges: Vec<Value> = wide
+                    .edges
+                    .iter()
+                    .map(|e| json!(e.0.iter().map(Q::to_string).collect::<Vec<_>>()))
+                    .collect();
+                f["pyramid"] = Value::Array(edges);
+            }
+        }),
     ));
     // The region's shape: a sign that is not +-1, an empty interval, a vertex missing.
     out.push(case(
@@ -510,7 +536,7 @@ fn failure(path: &std::path::Path) -> (Kind, String) {
     }
 }
 
-const CASES: usize = 38;
+const CASES: usize = 39;
 
 #[test]
 fn adversarial_proofs_are_reproduced_and_fail_with_their_message() {
