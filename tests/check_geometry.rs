@@ -416,3 +416,94 @@ mod rectangles_apart {
         );
     }
 }
+
+mod triangles {
+    //! Item 6's first certificate by hand: contacts x0 = (0, a0, 0), x1 = (1, a1, 0),
+    //! x2 = (2, 3/2, 0) and x3 = (0, 0, 5) (faces in planes x = const, coordinates (a, b)
+    //! along y and z). The triangle 012 has normal D = (0, 0, 3/2 + a0 - 2 a1), zero where
+    //! a1 = (a0 + 3/2) / 2; the triangle 013 has D = (5 (a1 - a0), -5, -a0), never zero.
+
+    use certify_grasp::check::face::Face;
+    use certify_grasp::check::pyramid::Pyramid;
+    use certify_grasp::check::region::{non_collinear_triple, Contact};
+    use certify_grasp::check::vector::V;
+    use certify_grasp::num::Q;
+    use certify_grasp::proof::types::{Rat, Rect};
+
+    fn q(n: i64, d: i64) -> Q {
+        Q::new(n, d).unwrap()
+    }
+
+    fn face(origin: V) -> Face {
+        let v = |x, y, z| [Q::from_int(x), Q::from_int(y), Q::from_int(z)];
+        Face {
+            corners: Vec::new(),
+            normal: v(1, 0, 0),
+            origin,
+            u: v(0, 1, 0),
+            v: v(0, 0, 1),
+        }
+    }
+
+    /// The first certified triple with a0 in `a0`, a1 in `a1` (all other coordinates 0).
+    fn triple(a0: [Q; 2], a1: [Q; 2]) -> Option<[usize; 3]> {
+        let z = || Q::from_int(0);
+        let faces = [
+            face([z(), z(), z()]),
+            face([Q::from_int(1), z(), z()]),
+            face([Q::from_int(2), q(3, 2), z()]),
+            face([z(), z(), Q::from_int(5)]),
+        ];
+        let pyramid = Pyramid {
+            edges: Vec::new(),
+            facets: Vec::new(),
+        };
+        let contacts = faces.each_ref().map(|f| Contact {
+            face: f,
+            pyramid: &pyramid,
+        });
+        let point = || [Rat(z()), Rat(z())];
+        let rect = |a: [Q; 2]| Rect {
+            a: a.map(Rat),
+            b: point(),
+        };
+        let rects = [rect(a0), rect(a1), rect([z(), z()]), rect([z(), z()])];
+        non_collinear_triple(&contacts, &rects)
+    }
+
+    #[test]
+    fn a_triangle_degenerating_inside_the_box_is_skipped() {
+        // a0 in [-1, 1], a1 in [0, 1]: 012 degenerates at a0 = -1/2, a1 = 1/2 (not at the
+        // centre, where D = (0, 0, 1/2)); 013 never does.
+        assert_eq!(
+            triple([q(-1, 1), q(1, 1)], [q(0, 1), q(1, 1)]),
+            Some([0, 1, 3])
+        );
+    }
+
+    #[test]
+    fn a_triangle_that_never_degenerates_is_found_first() {
+        // a0 in [0, 1/4], a1 = 1/2: D_z = 1/2 + a0 in [1/2, 3/4], positive; at the centre
+        // 5/8 (at twice the centre it would be -1/4).
+        assert_eq!(
+            triple([q(0, 1), q(1, 4)], [q(1, 2), q(1, 2)]),
+            Some([0, 1, 2])
+        );
+        // a0 in [0, 1/4], a1 = 1: D_z = a0 - 1/2 in [-1/2, -1/4], negative, and so is c;
+        // (at minus the half-width, (-1/8, 0), it would be 11/8).
+        assert_eq!(
+            triple([q(0, 1), q(1, 4)], [q(1, 1), q(1, 1)]),
+            Some([0, 1, 2])
+        );
+    }
+
+    #[test]
+    fn a_triangle_degenerate_at_the_centre_is_skipped() {
+        // The point box a0 = 1/2, a1 = 1: x0, x1, x2 are collinear there (D_z = 0, so
+        // c = 0); 013 is certified.
+        assert_eq!(
+            triple([q(1, 2), q(1, 2)], [q(1, 1), q(1, 1)]),
+            Some([0, 1, 3])
+        );
+    }
+}
