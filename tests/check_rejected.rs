@@ -450,6 +450,16 @@ fn verdict_cases() -> Vec<Case> {
                 v["certificate"]["basis"][1] = json!(0)
             }),
         ),
+        // Six distinct wrenches, four of them of contact 0: (d, p x d) is linear in d, so
+        // one contact's wrenches span at most 3 dimensions and these six are dependent.
+        case(
+            "verdict-basis-one-contact",
+            r,
+            "verdict: basis wrenches are dependent: rank below 6",
+            mutate("tetrahedron-centres", &|v| {
+                v["certificate"]["basis"] = json!([0, 1, 2, 3, 4, 8])
+            }),
+        ),
         case(
             "verdict-basis-out-of-range",
             r,
@@ -536,7 +546,7 @@ fn failure(path: &std::path::Path) -> (Kind, String) {
     }
 }
 
-const CASES: usize = 39;
+const CASES: usize = 40;
 
 #[test]
 fn adversarial_proofs_are_reproduced_and_fail_with_their_message() {
