@@ -355,6 +355,7 @@ mod rectangles_apart {
     //! b = -1/2); its edge b = 0 is shared with the face through (1,1,1), (1,-1,-1) and
     //! (-1,1,-1).
 
+    use certify_grasp::check::face::Face;
     use certify_grasp::check::region::{check_rects_apart, Contact};
     use certify_grasp::check::{check_object_and_faces, Item};
     use certify_grasp::num::Q;
@@ -365,14 +366,32 @@ mod rectangles_apart {
     use super::proof_support::*;
 
     fn check(grow: impl Fn(&mut [Rect; 4])) -> Result<(), String> {
+        check_skewed(false, grow)
+    }
+
+    /// As [`check`]; with `skew`, face 0's frame is (u, v + u) instead of (u, v), so that
+    /// x = origin + a u + b (v + u): its corners are then (a, b) = (0, 0), (1, 0), (1, -1/2).
+    fn check_skewed(skew: bool, grow: impl Fn(&mut [Rect; 4])) -> Result<(), String> {
         let bytes = std::fs::read(repo(GOLDEN)).unwrap();
         let Ok(Proof::Regions(proof)) = read_proof(&bytes) else {
             unreachable!("the golden is a region proof")
         };
         let object = std::fs::read(repo(OBJECT)).unwrap();
         let verified = check_object_and_faces(&proof, &object).unwrap();
+        let f0 = &verified.faces[0].1;
+        let skewed = Face {
+            corners: f0.corners.clone(),
+            normal: f0.normal.clone(),
+            origin: f0.origin.clone(),
+            u: f0.u.clone(),
+            v: [0, 1, 2].map(|k| &f0.v[k] + &f0.u[k]),
+        };
         let contacts = [0, 1, 2, 3].map(|i| Contact {
-            face: &verified.faces[i].1,
+            face: if i == 0 && skew {
+                &skewed
+            } else {
+                &verified.faces[i].1
+            },
             pyramid: &verified.faces[i].2,
         });
         let mut rects = proof.regions[0].rects.clone();
@@ -400,6 +419,37 @@ mod rectangles_apart {
         );
         // Just short of the edge it is apart.
         assert_eq!(check(|r| r[0].b[1] = rat(-1, 1000)), Ok(()));
+    }
+
+    #[test]
+    fn in_a_skewed_frame_too() {
+        // u . (v + u) = 8: the (a, b) coordinates of the shared corners need the whole
+        // Gram matrix. The edge b = 0 from (0, 0) to (1, 0) is shared, as before.
+        let set = |a: [Rat; 2], b: [Rat; 2]| {
+            move |r: &mut [Rect; 4]| {
+                r[0] = Rect {
+                    a: a.clone(),
+                    b: b.clone(),
+                }
+            }
+        };
+        let near = set([rat(1, 2), rat(3, 5)], [rat(-1, 10), rat(-1, 100)]);
+        assert_eq!(check_skewed(true, near), Ok(()));
+        let onto = set([rat(1, 2), rat(3, 5)], [rat(-1, 10), rat(0, 1)]);
+        let err = check_skewed(true, onto).unwrap_err();
+        assert!(
+            err.starts_with("region 1: rectangle 0 meets the face of contact "),
+            "{err}"
+        );
+        // Holding the corner (1, 0) only: a in [1, 11/10], b in [-1/10, 0].
+        let corner = set([rat(1, 1), rat(11, 10)], [rat(-1, 10), rat(0, 1)]);
+        assert!(check_skewed(true, corner).is_err());
+        // Beside the corner (1, -1/2), inside the face near its edge from (1, 0) to
+        // (1, -1/2) (the edge a = 1, shared with another face): a in [9/10, 99/100].
+        let beside = set([rat(9, 10), rat(99, 100)], [rat(-3, 10), rat(-1, 5)]);
+        assert_eq!(check_skewed(true, beside), Ok(()));
+        let reaching = set([rat(9, 10), rat(1, 1)], [rat(-3, 10), rat(-1, 5)]);
+        assert!(check_skewed(true, reaching).is_err());
     }
 
     #[test]
