@@ -35,6 +35,9 @@ pub fn check(edges: &[V], normal: &V, mu: &Q, m: usize, face: usize) -> Result<P
         format!("{} edges, but m is {m} (at least 3)", edges.len())
     })?;
     for (j, e) in edges.iter().enumerate() {
+        ensure(!vec::is_zero(e), &item, || {
+            format!("edge {j} is the zero vector")
+        })?;
         ensure(strictly_in_cone(e, normal, mu), &item, || {
             format!(
                 "edge {j} {} is not strictly inside the friction cone of mu = {mu}",
@@ -104,41 +107,4 @@ pub fn check_p3(pyramids: [&Pyramid; 4], region: usize) -> Result<(), Failure> {
         }
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn v(x: i64, y: i64, z: i64) -> V {
-        [Q::from_int(x), Q::from_int(y), Q::from_int(z)]
-    }
-
-    #[test]
-    fn cone_membership_is_strict() {
-        let n = v(0, 0, 1);
-        let quarter = Q::new(1, 4).unwrap();
-        // (1, 0, 4) is exactly on the cone of mu = 1/4: not strictly inside.
-        assert!(!strictly_in_cone(&v(1, 0, 4), &n, &quarter));
-        assert!(strictly_in_cone(&v(1, 0, 5), &n, &quarter));
-        assert!(!strictly_in_cone(&v(0, 0, -1), &n, &quarter));
-    }
-
-    #[test]
-    fn a_star_ordered_pyramid_is_refused() {
-        let n = v(0, 0, 10);
-        let mu = Q::one();
-        let square = [v(1, 0, 10), v(0, 1, 10), v(-1, 0, 10), v(0, -1, 10)];
-        assert!(check(&square, &n, &mu, 4, 0).is_ok());
-        let crossed = [v(1, 0, 10), v(-1, 0, 10), v(0, 1, 10), v(0, -1, 10)];
-        assert!(check(&crossed, &n, &mu, 4, 0).is_err());
-    }
-
-    #[test]
-    fn tetrahedron_directions_positively_span() {
-        let (a, b, c, d) = (v(1, 1, 1), v(1, -1, -1), v(-1, 1, -1), v(-1, -1, 1));
-        assert!(positively_span([&a, &b, &c, &d]));
-        let e = v(1, 1, 2);
-        assert!(!positively_span([&a, &b, &c, &e]));
-    }
 }

@@ -200,7 +200,7 @@ pub struct RegionClaimsFile {
 /// One claimed region, parsed.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct NamedClaim {
-    /// Its position, with the name when it has one: `0 (best box)`.
+    /// Its number from 1, with the name when it has one: `1 (best box)`.
     pub label: String,
     pub kind: RegionClaimKind,
     pub claim: BoxClaim,
@@ -250,10 +250,12 @@ fn named_claim(
     r: &RegionClaimRecord,
     i: usize,
 ) -> Result<NamedClaim, FormatError> {
+    // Regions are numbered from 1, as the proofs `--proofs` writes (region-0001, ...).
+    let number = i + 1;
     let label = r
         .name
         .as_ref()
-        .map_or_else(|| i.to_string(), |n| format!("{i} ({n})"));
+        .map_or_else(|| number.to_string(), |n| format!("{number} ({n})"));
     let (claim, projected) = match (&r.faces, &r.boxes, &r.rectangles) {
         (Some(faces), Some(boxes), None) => (ab_claim(faces, boxes, r.signs)?, Vec::new()),
         (None, None, Some(rectangles)) => object_claim(object, rectangles, r.signs)?,

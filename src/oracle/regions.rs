@@ -174,6 +174,7 @@ fn equilibrium_status(
 /// the strongest claim accepted).
 fn concurrent_region_proof(
     file: &RegionClaimsFile,
+    number: usize,
     claim: &BoxClaim,
     decision: &BoxDecision,
     pyramids: &[Pyramid],
@@ -186,11 +187,15 @@ fn concurrent_region_proof(
          holds boxes only"
             .to_string()
     })?;
+    let object_format = crate::proof::writer::object_format(&file.object_file)
+        .map_err(|e| format!("no region proof: {e}"))?;
     let input = RegionInput {
         object: &file.object,
         object_path: &file.object_path,
+        object_format,
         object_bytes: &file.object_bytes,
         mu: &file.mu,
+        number,
         faces: claim.faces,
         signs,
         pyramids: [&pyramids[0], &pyramids[1], &pyramids[2], &pyramids[3]],
@@ -238,7 +243,7 @@ pub fn judge(
         (Some(c), None) => cone_conclusion(file, claim, c.vertex),
         _ => None,
     };
-    let proof = concurrent_region_proof(file, claim, &decision, &pyramids);
+    let proof = concurrent_region_proof(file, index + 1, claim, &decision, &pyramids);
     let whole = whole_box_force_closure(&proof);
     Ok(Judged {
         label: named.label.clone(),
