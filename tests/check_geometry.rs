@@ -351,9 +351,10 @@ mod rectangles_apart {
     //! Item 6's second certificate on the golden tetrahedron box: its rectangles miss the
     //! other faces; grown onto an edge or a corner of their face, they meet the face on the
     //! other side. Face 0 is (1,-1,-1) + a (0,2,2) + b (-2,-1,1), its corners (a, b) = (0, 0),
-    //! (1, 0) and (1/2, 1) (by hand: (1,1,1) is a = 1, and (-1,-1,1) = (1,-1,-1) + 1/2 (0,2,2)
-    //! + (-2,-1,1)); its edges b = 0, 2a + b = 2 and b = 2a are each shared with another face
-    //! of the tetrahedron (b = 0 with the face through (1,1,1), (1,-1,-1) and (-1,1,-1)).
+    //! (1, 0) and (1/2, 1) (by hand: (1,1,1) is a = 1, and (-1,-1,1) is the origin plus
+    //! 1/2 (0,2,2) plus (-2,-1,1)); its edges b = 0, 2a + b = 2 and b = 2a are each shared with
+    //! another face of the tetrahedron (b = 0 with the face through (1,1,1), (1,-1,-1) and
+    //! (-1,1,-1)).
 
     use certify_grasp::check::face::Face;
     use certify_grasp::check::region::{check_rects_apart, Contact};
