@@ -91,6 +91,7 @@ mod recorded_directions {
             origin,
             u: v(0, 1, 0),
             v: v(0, 0, 1),
+            whole: true,
         }
     }
 
@@ -387,6 +388,7 @@ mod rectangles_apart {
             origin: f0.origin.clone(),
             u: f0.u.clone(),
             v: [0, 1, 2].map(|k| &f0.v[k] + &f0.u[k]),
+            whole: f0.whole,
         };
         let contacts = [0, 1, 2, 3].map(|i| Contact {
             face: if i == 0 && skew {
@@ -495,6 +497,7 @@ mod triangles {
             origin,
             u: v(0, 1, 0),
             v: v(0, 0, 1),
+            whole: true,
         }
     }
 

@@ -38,7 +38,11 @@ fn proofs_verify(out: &Path, result: &Value) -> usize {
         let proof = out.join(region["proof"].as_str().expect("a proof per region"));
         let report = check_file(&proof, None)
             .unwrap_or_else(|failure| panic!("{}: {failure}", proof.display()));
-        assert!(report.claims[0].contains("equilibrium"), "{:?}", report.claims);
+        assert!(
+            report.claims[0].contains("equilibrium"),
+            "{:?}",
+            report.claims
+        );
     }
     regions.len()
 }
@@ -135,7 +139,11 @@ fn the_cube_is_held_on_four_side_faces_with_tilted_pyramids() {
         "--tilt",
         "never",
     ]);
-    assert!(stdout(&never).contains("never positively span"), "{}", stdout(&never));
+    assert!(
+        stdout(&never).contains("never positively span"),
+        "{}",
+        stdout(&never)
+    );
 }
 
 #[test]
@@ -148,7 +156,10 @@ fn prisms_and_frusta_get_proved_regions() {
         assert!(count > 0, "{name}: no region");
         let object = load_object(&path).unwrap();
         let (best, width) = (best_shortest_side(&result), smallest_face_width(&object));
-        assert!(best >= 0.01 * width, "{name}: best side {best}, face width {width}");
+        assert!(
+            best >= 0.01 * width,
+            "{name}: best side {best}, face width {width}"
+        );
     }
 }
 
@@ -178,7 +189,10 @@ fn faces_on_one_side_cannot_balance_and_the_answer_says_so() {
     ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let result: Value = serde_json::from_str(&stdout(&o)).unwrap();
-    assert!(result["summary"]["tilt_impossible"].as_u64().unwrap() >= 1, "{result}");
+    assert!(
+        result["summary"]["tilt_impossible"].as_u64().unwrap() >= 1,
+        "{result}"
+    );
 }
 
 proptest! {

@@ -1,5 +1,7 @@
-//! Item 1 for one face: the claimed face is the union of the listed mesh polygons, a convex
-//! polygon with the claimed corners, with an inward normal and a valid parametrisation.
+//! Item 1 for one face: the claimed face is the union of the listed mesh polygons, or a
+//! convex piece of that union (a non-convex planar face is split into convex pieces), a
+//! convex polygon with the claimed corners, with an inward normal and a valid
+//! parametrisation.
 
 use super::failure::{ensure, Failure, Item};
 use super::mesh::{self, Mesh};
@@ -14,6 +16,9 @@ pub struct Face {
     pub origin: V,
     pub u: V,
     pub v: V,
+    /// Whether the face is the whole union of its source polygons (not a convex piece of a
+    /// larger, non-convex planar region).
+    pub whole: bool,
 }
 
 impl Face {
@@ -57,16 +62,17 @@ pub fn check(record: &FaceRecord, mesh: &Mesh, sigma: &Q) -> Result<Face, Failur
     let item = Item::Face {
         index: record.index,
     };
-    let face = Face {
+    let mut face = Face {
         corners: record.corners.iter().map(vec::of).collect(),
         normal: vec::of(&record.normal),
         origin: vec::of(&record.origin),
         u: vec::of(&record.u),
         v: vec::of(&record.v),
+        whole: false,
     };
     check_corners(&face, &item)?;
     check_parametrisation(&face, &item)?;
-    check_sources(record, &face, mesh, sigma, &item)?;
+    face.whole = check_sources(record, &face, mesh, sigma, &item)?;
     Ok(face)
 }
 
@@ -141,15 +147,16 @@ fn check_parametrisation(face: &Face, item: &Item) -> Result<(), Failure> {
 }
 
 /// The listed polygons are mesh polygons in the face's plane, wound like it (so the normal
-/// is inward), inside the corner polygon, covering its corners, with total area equal to
-/// the corner polygon's: their union is the face.
+/// is inward), and the corners are vertices of them; then either they lie inside the corner
+/// polygon with total area equal to its own, so their union is the face (`Ok(true)`), or
+/// the face is a convex piece of their union (`Ok(false)`, see [`is_piece_of_union`]).
 fn check_sources(
     record: &FaceRecord,
     face: &Face,
     mesh: &Mesh,
     sigma: &Q,
     item: &Item,
-) -> Result<(), Failure> {
+) -> Result<bool, Failure> {
     let mut sorted = record.source_polygons.clone();
     sorted.sort_unstable();
     sorted.dedup();
@@ -159,6 +166,7 @@ fn check_sources(
         || "source polygons are empty or repeated".into(),
     )?;
     let mut area = Q::zero();
+    let mut inside = true;
     for &p in &sorted {
         ensure(p < mesh.polygons.len(), item, || {
             format!(
@@ -181,9 +189,7 @@ fn check_sources(
             ensure(face.height(x).is_zero(), item, || {
                 format!("source polygon {p} is not in the face's plane")
             })?;
-            ensure(face.contains(x), item, || {
-                format!("source polygon {p} has a vertex outside the corners' polygon")
-            })?;
+            inside &= face.contains(x);
         }
         area += vec::dot(&inward, &face.normal);
     }
@@ -195,16 +201,135 @@ fn check_sources(
     }
     let corners: Vec<&V> = face.corners.iter().collect();
     let hull = -vec::dot(&mesh::area_vector(&corners), &face.normal);
-    ensure(area == hull, item, || {
-        "the source polygons' area differs from the corners' polygon's".into()
-    })
+    if inside {
+        ensure(area == hull, item, || {
+            "the source polygons' area differs from the corners' polygon's".into()
+        })?;
+        return Ok(true);
+    }
+    let polygons: Vec<Vec<&V>> = sorted.iter().map(|&p| mesh.corners(p)).collect();
+    ensure(is_piece_of_union(face, &polygons), item, || {
+        "a source polygon has a vertex outside the corners' polygon, and the face is not a \
+         convex piece of the source polygons' union (an edge of the union crosses it, or it \
+         lies outside)"
+            .into()
+    })?;
+    Ok(false)
 }
 
-/// For force closure: the face is maximal, i.e. every mesh polygon in its plane is listed.
+/// Whether the convex face lies inside the union U of `polygons` (coplanar, wound like the
+/// face, interior-disjoint, as the mesh's are). The edges of U's boundary are among the
+/// polygon edges not shared, reversed, by another listed polygon. If none of them meets the
+/// open face, the open face (connected) lies wholly inside U or wholly outside; its
+/// centroid decides which. So the face is inside U iff no boundary edge meets its interior
+/// and its centroid lies in one of the (closed) polygons. A partly shared edge counts as
+/// boundary: that can only refuse a true piece, never accept a false one.
+pub fn is_piece_of_union(face: &Face, polygons: &[Vec<&V>]) -> bool {
+    let mut edges: Vec<(&V, &V)> = Vec::new();
+    for polygon in polygons {
+        let n = polygon.len();
+        for k in 0..n {
+            edges.push((polygon[k], polygon[(k + 1) % n]));
+        }
+    }
+    let boundary = edges
+        .iter()
+        .filter(|(p, q)| !edges.iter().any(|(r, s)| r == q && s == p));
+    for (p, q) in boundary {
+        if segment_meets_open_face(face, p, q) {
+            return false;
+        }
+    }
+    let n = Q::from_int(face.corners.len() as i64);
+    let sum = face
+        .corners
+        .iter()
+        .fold(vec::zero(), |acc, c| vec::add(&acc, c));
+    let centroid = vec::scale(&sum, &(Q::one() / n));
+    polygons
+        .iter()
+        .any(|polygon| in_closed_polygon(&centroid, polygon, &face.normal))
+}
+
+/// `((q - p) x (x - p)) . n`: negative when `x` is to the inner side of the edge p->q of a
+/// face wound counter-clockwise from outside; affine in `x`.
+fn turn_value(p: &V, q: &V, x: &V, n: &V) -> Q {
+    vec::dot(&vec::cross(&vec::sub(q, p), &vec::sub(x, p)), n)
+}
+
+/// Whether the segment `[p, q]` (in the face's plane) meets the open face: some `t` in
+/// `[0, 1]` with `p + t (q - p)` strictly inside every edge. Each edge's value is affine in
+/// `t`, `A + t B < 0`; the feasible `t` form an interval whose ends are kept with their
+/// openness.
+fn segment_meets_open_face(face: &Face, p: &V, q: &V) -> bool {
+    let c = &face.corners;
+    let m = c.len();
+    let (mut lo, mut lo_open) = (Q::zero(), false);
+    let (mut hi, mut hi_open) = (Q::one(), false);
+    for k in 0..m {
+        let (e0, e1) = (&c[k], &c[(k + 1) % m]);
+        let a = turn_value(e0, e1, p, &face.normal);
+        let b = &turn_value(e0, e1, q, &face.normal) - &a;
+        if b.is_zero() {
+            if !a.is_negative() {
+                return false;
+            }
+            continue;
+        }
+        // A + t B < 0  <=>  t < -A/B (B > 0)  or  t > -A/B (B < 0).
+        let bound = -(&a / &b);
+        if b.is_positive() {
+            if bound < hi || (bound == hi && !hi_open) {
+                hi = bound;
+                hi_open = true;
+            }
+        } else if bound > lo || (bound == lo && !lo_open) {
+            lo = bound;
+            lo_open = true;
+        }
+    }
+    lo < hi || (lo == hi && !lo_open && !hi_open)
+}
+
+/// Whether `x` (in the plane of `polygon`, with normal `n`) lies in the closed simple
+/// polygon: on an edge, or inside by the crossing number of a ray in the plane.
+fn in_closed_polygon(x: &V, polygon: &[&V], n: &V) -> bool {
+    // Coordinates in the plane: drop the coordinate of the normal's largest component.
+    let drop = (0..3).max_by_key(|&k| n[k].abs()).unwrap_or(2);
+    let keep: Vec<usize> = (0..3).filter(|&k| k != drop).collect();
+    let at = |p: &V| (p[keep[0]].clone(), p[keep[1]].clone());
+    let (x0, y0) = at(x);
+    let m = polygon.len();
+    let mut inside = false;
+    for k in 0..m {
+        let (ax, ay) = at(polygon[k]);
+        let (bx, by) = at(polygon[(k + 1) % m]);
+        let cross = &(&(&bx - &ax) * &(&y0 - &ay)) - &(&(&by - &ay) * &(&x0 - &ax));
+        let within = |lo: &Q, v: &Q, hi: &Q| (lo <= v && v <= hi) || (hi <= v && v <= lo);
+        if cross.is_zero() && within(&ax, &x0, &bx) && within(&ay, &y0, &by) {
+            return true;
+        }
+        // Half-open rule: the edge counts when it straddles the line y = y0 from below.
+        if (ay > y0) != (by > y0) {
+            let t = &(&y0 - &ay) / &(&by - &ay);
+            let cx = &ax + &(&t * &(&bx - &ax));
+            if cx > x0 {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
+/// For force closure: the face is maximal, i.e. the whole union of its source polygons and
+/// every mesh polygon in its plane is listed.
 pub fn check_maximal(record: &FaceRecord, face: &Face, mesh: &Mesh) -> Result<(), Failure> {
     let item = Item::Face {
         index: record.index,
     };
+    ensure(face.whole, &item, || {
+        "the face is a convex piece of a non-convex planar region: it is not maximal".into()
+    })?;
     for p in 0..mesh.polygons.len() {
         let coplanar = mesh.corners(p).iter().all(|x| face.height(x).is_zero());
         ensure(
@@ -231,7 +356,57 @@ mod tests {
             origin: v(0, 0),
             u: v(1, 0),
             v: v(0, 1),
+            whole: true,
         }
+    }
+
+    #[test]
+    fn convex_pieces_of_an_l_shaped_region_are_recognised() {
+        // The L = [0,2]x[0,1] u [0,1]x[0,2] as one polygon, counter-clockwise about +z.
+        let point = |x: i64, y: i64| [Q::from_int(x), Q::from_int(y), Q::zero()];
+        let l: Vec<V> = [[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]]
+            .iter()
+            .map(|p| point(p[0], p[1]))
+            .collect();
+        let polygon: Vec<&V> = l.iter().collect();
+        let union = std::slice::from_ref(&polygon);
+        // A piece: the rectangle [0,2]x[0,1], and the square [0,1]x[0,2].
+        assert!(is_piece_of_union(
+            &face(&[[0, 0], [2, 0], [2, 1], [0, 1]]),
+            union
+        ));
+        assert!(is_piece_of_union(
+            &face(&[[0, 0], [1, 0], [1, 2], [0, 2]]),
+            union
+        ));
+        // Not pieces: the convex hull of the L (the notch edges cross it), the triangle in
+        // the notch (corners on the L, interior outside: its centroid decides), a rectangle
+        // reaching into the notch.
+        assert!(!is_piece_of_union(
+            &face(&[[0, 0], [2, 0], [2, 1], [1, 2], [0, 2]]),
+            union
+        ));
+        assert!(!is_piece_of_union(&face(&[[1, 1], [2, 1], [1, 2]]), union));
+        assert!(!is_piece_of_union(
+            &face(&[[0, 0], [2, 0], [2, 2], [0, 2]]),
+            union
+        ));
+        // The same L as two interior-disjoint polygons sharing the edge (1,0)-(1,1): the
+        // shared edge is no boundary, so the rectangle across it is a piece.
+        let a: Vec<V> = [[0, 0], [1, 0], [1, 1], [1, 2], [0, 2]]
+            .iter()
+            .map(|p| point(p[0], p[1]))
+            .collect();
+        let b: Vec<V> = [[1, 0], [2, 0], [2, 1], [1, 1]]
+            .iter()
+            .map(|p| point(p[0], p[1]))
+            .collect();
+        let two = [a.iter().collect::<Vec<&V>>(), b.iter().collect::<Vec<&V>>()];
+        assert!(is_piece_of_union(
+            &face(&[[0, 0], [2, 0], [2, 1], [0, 1]]),
+            &two
+        ));
+        assert!(!is_piece_of_union(&face(&[[1, 1], [2, 1], [1, 2]]), &two));
     }
 
     /// The quadratic test `check_corners` had: every corner other than an edge's ends

@@ -267,6 +267,7 @@ mod tests {
             origin,
             u: v(0, 1, 0),
             v: v(0, 0, 1),
+            whole: true,
         }
     }
 
