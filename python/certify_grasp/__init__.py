@@ -57,11 +57,13 @@ class GraspVerdict:
 
 @dataclass(frozen=True)
 class ProofCheck:
-    """The checker's answer: ``verified`` with the ``claims`` it verified, or not, with the
+    """The checker's answer: ``verified`` with the ``claims`` it verified and the whole
+    verified claim in ``lines`` (as ``certify-grasp check`` prints it), or not, with the
     ``reason`` (the first failure)."""
 
     verified: bool
     claims: List[str]
+    lines: List[str]
     reason: Optional[str]
 
 

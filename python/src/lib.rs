@@ -521,21 +521,26 @@ fn check<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let outcome = guarded(py, move || {
         match check_file(&proof_path, object.as_deref()) {
-            Ok(claims) => Ok(Ok(claims)),
+            Ok(report) => Ok(Ok(report)),
             Err(CheckError::Rejected(failure)) => Ok(Err(failure.to_string())),
+            // Not a proof this checker reads (truncated, not JSON, another version): not
+            // verified, with the reason, as a rejected claim is.
+            Err(not_a_proof @ CheckError::NotAProof { .. }) => Ok(Err(not_a_proof.to_string())),
             Err(unreadable) => Err(unreadable.to_string()),
         }
     })?;
     let out = PyDict::new(py);
     match outcome {
-        Ok(claims) => {
+        Ok(report) => {
             out.set_item("verified", true)?;
-            out.set_item("claims", claims)?;
+            out.set_item("claims", report.claims)?;
+            out.set_item("lines", report.lines)?;
             out.set_item("reason", py.None())?;
         }
         Err(reason) => {
             out.set_item("verified", false)?;
             out.set_item("claims", PyList::empty(py))?;
+            out.set_item("lines", PyList::empty(py))?;
             out.set_item("reason", reason)?;
         }
     }

@@ -90,4 +90,11 @@ def test_check_agrees_with_the_checker_on_the_golden_proofs(cli, path):
     out = subprocess.run([cli, "check", str(path)], capture_output=True, text=True, timeout=600)
     result = cg.check(path)
     assert result.verified == (out.returncode == 0)
-    assert out.stdout.splitlines()[1:] == (result.claims if result.verified else [result.reason])
+    printed = out.stdout.splitlines()
+    assert printed[0] == ("VERIFIED" if result.verified else "REJECTED")
+    # VERIFIED is followed by the whole claim, REJECTED by the file and the first failure.
+    if result.verified:
+        assert printed[1:] == result.lines
+        assert all(claim in printed for claim in result.claims)
+    else:
+        assert result.reason in out.stdout

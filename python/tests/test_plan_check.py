@@ -42,6 +42,10 @@ def test_every_planned_proof_is_verified(planned):
         checked = cg.check(out / region["proof"])
         assert checked.verified, checked.reason
         assert checked.claims
+        # The whole verified claim, as the command line prints it after VERIFIED: the
+        # object, then the region, numbered as its file (region-0001.json is region 1).
+        assert checked.lines[0].startswith("object: ")
+        assert any(line.startswith(f"region {region['rank']}: ") for line in checked.lines)
 
 
 def test_plan_returns_what_the_command_line_prints(planned, cli):
