@@ -2,7 +2,8 @@
 //! (18 variables, ~800 rows) and polytope-redundancy-like problems (11 variables, 28-44
 //! rows, one LP per row). Run with `cargo bench --bench lp`.
 
-use certify_grasp::lp::{self, float, LpOutcome};
+use certify_grasp::float::lp as float;
+use certify_grasp::lp::{self, LpOutcome};
 use certify_grasp::num::Q;
 use std::time::{Duration, Instant};
 

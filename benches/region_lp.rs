@@ -7,18 +7,18 @@
 //!
 //! Run with `cargo bench --bench region_lp` (`-- --lengths-only` for the second part).
 
+use certify_grasp::float::plan::{float_maximise, FloatLp};
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::num::Q;
-use certify_grasp::polytope::projection::{project, Method};
-use certify_grasp::regions::box_lp::{build_region_lp, RegionLp, VertexRows, Weights};
-use certify_grasp::regions::float_plan::{float_maximise, FloatLp};
-use certify_grasp::regions::pipeline::{
+use certify_grasp::plan::pipeline::{
     is_feasible, p3_at, pattern_polytope, plan_quadruple, project_pattern, pyramids, PlanOptions,
     TiltMode,
 };
-use certify_grasp::regions::quadruples::quadruples;
-use certify_grasp::regions::record::PatternOutcome;
-use certify_grasp::regions::record::{sign_patterns, signs_text};
+use certify_grasp::plan::quadruples::quadruples;
+use certify_grasp::plan::record::PatternOutcome;
+use certify_grasp::plan::record::{sign_patterns, signs_text};
+use certify_grasp::polytope::projection::{project, Method};
+use certify_grasp::regions::box_lp::{build_region_lp, RegionLp, VertexRows, Weights};
 use certify_grasp::regions::solve::{float_rows, solve_region_lp, Hint};
 use num_bigint::BigInt;
 use num_integer::Integer;

@@ -1,7 +1,7 @@
 //! Exact force-closure verdicts (with certificate and its re-check) against the float test,
 //! side by side on the same grasps: `cargo bench --bench verdicts`.
 
-use certify_grasp::grasp::float_fc::{float_grasp_verdict, FloatContact, DEFAULT_TOLERANCE};
+use certify_grasp::float::force_closure::{float_grasp_verdict, FloatContact, DEFAULT_TOLERANCE};
 use certify_grasp::grasp::friction::inscribed_pyramid_about;
 use certify_grasp::grasp::verdict::decide_grasp;
 use certify_grasp::grasp::wrench::{Contact, Grasp};

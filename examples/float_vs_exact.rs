@@ -1,5 +1,5 @@
 //! Compares a `plan --float` run with an exact `plan` run of the same object, pattern by
-//! pattern (`regions::compare`): each float region's 256 box vertices are decided exactly
+//! pattern (`float::compare`): each float region's 256 box vertices are decided exactly
 //! (a focus point in the exact P_s or not), and regions the exact planner has and the float
 //! planner misses (or the other way round) are counted.
 //!
@@ -11,9 +11,9 @@
 //!
 //! Prints one line per pattern that is not "both empty", then the counts.
 
+use certify_grasp::float::compare::{compare_records, Difference};
 use certify_grasp::grasp::faces::load_object;
-use certify_grasp::regions::compare::{compare_records, Difference};
-use certify_grasp::regions::store::{read_manifest, read_records};
+use certify_grasp::plan::store::{read_manifest, read_records};
 use std::path::PathBuf;
 use std::process::ExitCode;
 

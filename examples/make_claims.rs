@@ -1,5 +1,5 @@
 //! Regenerates the claims files in `corpus/claims/`: boundary cases of force closure with the
-//! verdict the float test (`grasp::float_fc`, tolerance 1e-9) claims for each.
+//! verdict the float test (`float::force_closure`, tolerance 1e-9) claims for each.
 //!
 //! `cargo run --release --example make_claims [OUT_DIR]` (default `corpus/claims`). Every
 //! number is written as a decimal string; the float test reads it with `str::parse::<f64>`,
@@ -7,7 +7,7 @@
 //! (edges on the Coulomb cone) in the float test and the exact inscribed pyramid in the
 //! oracle: that difference is one of the things the oracle exposes.
 
-use certify_grasp::grasp::float_fc::{
+use certify_grasp::float::force_closure::{
     float_grasp_verdict, float_pyramid, FloatContact, DEFAULT_TOLERANCE,
 };
 use serde_json::{json, Value};

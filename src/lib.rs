@@ -6,6 +6,7 @@
 
 pub mod check;
 pub mod cli;
+pub mod float;
 pub mod formats;
 pub mod grasp;
 pub mod io;
@@ -13,6 +14,7 @@ pub mod linalg;
 pub mod lp;
 pub mod num;
 pub mod oracle;
+pub mod plan;
 pub mod polytope;
 pub mod proof;
 pub mod regions;

@@ -12,7 +12,7 @@ fn main() -> ExitCode {
 fn quiet_float_solver_panics() {
     let default = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
-        if !certify_grasp::regions::float_plan::in_float_solve() {
+        if !certify_grasp::float::plan::in_float_solve() {
             default(info);
         }
     }));

@@ -7,6 +7,8 @@ mod proof_support;
 use certify_grasp::check::check_file;
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::num::Q;
+use certify_grasp::plan::pipeline::{pattern_polytope, project_pattern, pyramids};
+use certify_grasp::plan::record::sign_patterns;
 use certify_grasp::polytope::projection::Method;
 use certify_grasp::polytope::Inequality;
 use certify_grasp::proof::types::MeshFormat;
@@ -14,8 +16,6 @@ use certify_grasp::proof::types::CLAIM_FORCE_CLOSURE;
 use certify_grasp::proof::writer::{region_proof, write_proof, RegionInput};
 use certify_grasp::proof::Proof;
 use certify_grasp::regions::box_lp::{build_region_lp, lower_var, VertexRows, Weights, NUM_VARS};
-use certify_grasp::regions::pipeline::{pattern_polytope, project_pattern, pyramids};
-use certify_grasp::regions::record::sign_patterns;
 use certify_grasp::regions::solve::{solve_region_lp, Hint};
 use proof_support::{repo, OBJECT};
 

@@ -1,8 +1,9 @@
 //! The float hint changes nothing but speed: the exact answer with and without a starting
 //! basis (from minilp, or deliberately wrong) is the same, and every certificate verifies.
 
+use certify_grasp::float::lp as float;
 use certify_grasp::linalg::Matrix;
-use certify_grasp::lp::{self, float, LpOutcome};
+use certify_grasp::lp::{self, LpOutcome};
 use certify_grasp::num::Q;
 use proptest::prelude::*;
 

@@ -7,20 +7,19 @@
 //! pyramids' facet normals; its row normals span R^3, so it is non-empty iff one of its
 //! vertices (the intersection of three independent rows, by Cramer's rule) satisfies every row.
 
+use certify_grasp::float::compare::vertices_without_focus;
+use certify_grasp::float::pipeline::plan_quadruple_float;
+use certify_grasp::float::plan::DEFAULT_TOLERANCE;
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::grasp::friction::{inscribed_pyramid, Pyramid};
 use certify_grasp::grasp::Object;
 use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
+use certify_grasp::plan::pipeline::{plan_quadruple, PlanOptions, TiltMode};
+use certify_grasp::plan::{PatternOutcome, QuadrupleRecord, RegionRecord};
 use certify_grasp::polytope::projection::Method;
-use certify_grasp::regions::compare::vertices_without_focus;
-use certify_grasp::regions::float_pipeline::plan_quadruple_float;
-use certify_grasp::regions::float_plan::DEFAULT_TOLERANCE;
-use certify_grasp::regions::pipeline::{plan_quadruple, PlanOptions, TiltMode};
 use certify_grasp::regions::solve::Hint;
-use certify_grasp::regions::{
-    GraspBox, PatternOutcome, QuadrupleRecord, RegionRecord, VertexRows, Weights,
-};
+use certify_grasp::regions::{GraspBox, VertexRows, Weights};
 use std::path::Path;
 
 const FACES: [usize; 4] = [0, 1, 2, 3];

@@ -7,16 +7,16 @@
 use certify_grasp::grasp::faces::{load_object, object_from_polygons};
 use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
+use certify_grasp::plan::pipeline::{
+    fix_grasp, is_feasible, pattern_polytope, plan_quadruple_p3, PlanOptions, TiltMode,
+};
+use certify_grasp::plan::quadruples;
+use certify_grasp::plan::record::{planned_mu, QuadrupleRecord};
 use certify_grasp::polytope::projection::lifted_facets::projection_is_full_dimensional;
 use certify_grasp::polytope::projection::{project, Method};
 use certify_grasp::proof::types::MeshFormat;
 use certify_grasp::proof::writer::{region_proof, RegionInput};
 use certify_grasp::regions::box_lp::{build_region_lp, VertexRows, Weights};
-use certify_grasp::regions::pipeline::{
-    fix_grasp, is_feasible, pattern_polytope, plan_quadruple_p3, PlanOptions, TiltMode,
-};
-use certify_grasp::regions::quadruples;
-use certify_grasp::regions::record::{planned_mu, QuadrupleRecord};
 use certify_grasp::regions::solve::{solve_region_lp, Hint};
 use proptest::prelude::*;
 use std::cmp::Ordering;

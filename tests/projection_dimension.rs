@@ -6,11 +6,11 @@
 
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::num::Q;
+use certify_grasp::plan::pipeline::{is_feasible, pattern_polytope, pyramids};
 use certify_grasp::polytope::projection::contour::ContourError;
 use certify_grasp::polytope::projection::lifted_facets::projection_is_full_dimensional;
 use certify_grasp::polytope::projection::{project, Method, ProjectionError};
 use certify_grasp::regions::focus_bound::bound_focus_point;
-use certify_grasp::regions::pipeline::{is_feasible, pattern_polytope, pyramids};
 use std::path::Path;
 
 const FOCUS: [usize; 3] = [8, 9, 10];

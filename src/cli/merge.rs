@@ -2,8 +2,8 @@
 //! into the result one run would have given, byte for byte.
 
 use super::{CliError, CliResult, Outcome};
-use crate::regions::output::{finish, print_result, ObjectFile};
-use crate::regions::store::merge_records;
+use crate::plan::output::{finish, print_result, ObjectFile};
+use crate::plan::store::merge_records;
 use clap::Args;
 use std::path::PathBuf;
 
@@ -31,13 +31,13 @@ pub fn run(args: MergeArgs) -> CliResult {
     let (manifest, records) = merge_records(&args.dirs)?;
     let object_path = PathBuf::from(&manifest.object);
     let (object, bytes) =
-        crate::regions::stages::load_object_and_bytes(&object_path).map_err(|e| -> CliError {
+        crate::plan::stages::load_object_and_bytes(&object_path).map_err(|e| -> CliError {
             format!(
                 "{e} (the object named by the manifest; run merge from the directory plan ran in)"
             )
             .into()
         })?;
-    let sha = crate::regions::stages::sha256_hex(&bytes);
+    let sha = crate::plan::stages::sha256_hex(&bytes);
     if sha != manifest.object_sha256 {
         return Err(format!(
             "{}: SHA-256 {sha} differs from the planned object's {}",

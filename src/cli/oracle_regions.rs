@@ -11,10 +11,10 @@ use crate::oracle::regions::{
     count, equilibrium_line, force_closure_line, judge_all, report_json, vertices_checked, Judged,
     Status,
 };
+use crate::plan::output::relative_to;
 use crate::proof::writer::write_proof;
 use crate::proof::Proof;
 use crate::regions::claim::box_vertex;
-use crate::regions::output::relative_to;
 use std::path::Path;
 
 /// Runs `oracle --regions`; with `proofs`, writes the region proof of every box that is a

@@ -2,18 +2,18 @@
 //! the region LP, ranking; the regions written as proof files the checker accepts.
 
 use super::{CliError, CliResult, Outcome};
+use crate::float::pipeline::plan_quadruple_float;
+use crate::float::plan::DEFAULT_TOLERANCE;
 use crate::num::Q;
+use crate::plan::driver::{run_quadruples, thread_pool, RunOutput, RunSettings};
+use crate::plan::output::{finish, print_result, ObjectFile};
+use crate::plan::pipeline::{plan_quadruple, PlanOptions, TiltMode};
+use crate::plan::quadruples::{quadruples, Shard};
+use crate::plan::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
 use crate::polytope::projection::Method;
 use crate::regions::box_lp::{VertexRows, Weights};
-use crate::regions::driver::{run_quadruples, thread_pool, RunOutput, RunSettings};
-use crate::regions::float_pipeline::plan_quadruple_float;
-use crate::regions::float_plan::DEFAULT_TOLERANCE;
-use crate::regions::output::{finish, print_result, ObjectFile};
-use crate::regions::pipeline::{plan_quadruple, PlanOptions, TiltMode};
-use crate::regions::quadruples::{quadruples, Shard};
 use crate::regions::ranking::{PlanResult, Selection};
 use crate::regions::solve::Hint;
-use crate::regions::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
 use clap::{Args, ValueEnum};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -216,13 +216,13 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
     if args.resume && args.out.is_none() {
         return Err("--resume needs --out DIR".into());
     }
-    let (object, bytes) = crate::regions::stages::load_object_and_bytes(&args.object)?;
+    let (object, bytes) = crate::plan::stages::load_object_and_bytes(&args.object)?;
     let tilt = args.tilt.mode().resolved(&object);
     let manifest = Manifest {
         format: MANIFEST_FORMAT.to_string(),
         version: MANIFEST_VERSION,
         object: args.object.to_string_lossy().into_owned(),
-        object_sha256: crate::regions::stages::sha256_hex(&bytes),
+        object_sha256: crate::plan::stages::sha256_hex(&bytes),
         faces: object.faces.len(),
         quadruples: quadruples(object.faces.len()).len() as u64,
         mu: mu.clone(),
@@ -313,7 +313,7 @@ pub fn timings(output: &RunOutput) -> String {
                 out,
                 "{:>8}  {:<5} {:>8} {:>7} {:>9} {:>12.4} {:>12.4}",
                 index,
-                crate::regions::record::signs_text(&s.signs),
+                crate::plan::record::signs_text(&s.signs),
                 s.polytope_rows,
                 s.facets,
                 s.vertex_rows,

@@ -53,7 +53,7 @@ pub fn run(args: RenderArgs) -> CliResult {
             .into()
         })?;
     let object_path = resolve(&path, &result.manifest.object);
-    let object = crate::regions::stages::load_object(&object_path)?;
+    let object = crate::plan::stages::load_object(&object_path)?;
     let view = match &args.view {
         Some(text) => parse_view(text)?,
         None => best_view(&object, region),
@@ -140,7 +140,7 @@ fn approx(v: &Vec3) -> P3 {
     [v.0[0].to_f64(), v.0[1].to_f64(), v.0[2].to_f64()]
 }
 
-fn approx_point(p: &crate::regions::record::Point) -> P3 {
+fn approx_point(p: &crate::plan::record::Point) -> P3 {
     std::array::from_fn(|k| p.0.get(k).map(|q| q.to_f64()).unwrap_or(0.0))
 }
 
@@ -414,7 +414,7 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
         gx + 6.0,
         gy + 14.0
     );
-    let signs = crate::regions::record::signs_text(&region.signs);
+    let signs = crate::plan::record::signs_text(&region.signs);
     let _ = writeln!(
         svg,
         "<text x=\"16\" y=\"646\" font-size=\"13\">region {} (quadruple {}): faces {} {} {} {}, \

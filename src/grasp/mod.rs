@@ -4,7 +4,6 @@
 pub mod concurrent;
 pub mod coulomb;
 pub mod faces;
-pub mod float_fc;
 pub mod friction;
 pub mod mesh;
 pub mod object;

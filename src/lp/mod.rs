@@ -1,5 +1,6 @@
 //! Exact linear programming: a simplex method with every pivot over Q, certificates for
-//! every answer (optimal, infeasible, unbounded), their checker, and the float hint path.
+//! every answer (optimal, infeasible, unbounded) and their checker (the float LP and its
+//! starting-basis hint are `crate::float::lp`).
 //!
 //! # Entry points
 //! - [`solve`] for a general [`LinearProgram`] (`<=`, `>=`, `=` rows, bounds, either sense);
@@ -25,16 +26,11 @@
 //! [`maximize_inequalities`] uses one multiplier per row, all `>= 0`, with the same meaning.
 
 mod core;
-pub mod float;
 pub mod inequality;
 pub mod problem;
 pub mod simplex;
 pub mod verify;
 
-pub use float::{
-    basis_hint, maximize_inequalities_hinted, solve_float, solve_hinted, solve_with_hint,
-    BasisHint, FloatSolution, FloatStatus,
-};
 pub use inequality::{maximize_inequalities, maximize_inequalities_from, LpRow};
 pub use problem::{
     Constraint, FarkasCertificate, LinearProgram, LpOutcome, OptimalSolution, Relation, Sense,

@@ -3,13 +3,13 @@
 //! no regions.
 
 use super::box_lp::{axis_lengths, GraspBox, GRASP_DIM};
-use super::record::{
+use crate::grasp::{Face, Object};
+use crate::num::Q;
+use crate::plan::record::{
     planned_mu, q_list, q_option, q_text, sign_patterns, P3Record, PatternOutcome, Point,
     QuadrupleRecord, RegionRecord, Signs, TiltFailure, TiltRecord,
 };
-use super::store::Manifest;
-use crate::grasp::{Face, Object};
-use crate::num::Q;
+use crate::plan::store::Manifest;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -360,7 +360,7 @@ pub fn why_empty(summary: &Summary, mu: &Q) -> Option<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::regions::record::PatternRecord;
+    use crate::plan::record::PatternRecord;
 
     fn region(optimum: i64) -> PatternOutcome {
         PatternOutcome::Region(Box::new(RegionRecord {
@@ -464,7 +464,7 @@ mod tests {
         .into_iter()
         .map(|r| (r.index, r))
         .collect();
-        let manifest = crate::regions::store::tests_support::manifest();
+        let manifest = crate::plan::store::tests_support::manifest();
         let object = Object {
             vertices: Vec::new(),
             faces: Vec::new(),

@@ -2,7 +2,7 @@
 //! proposed by the float LP. A wrong proposal costs pivots, never correctness.
 
 use super::box_lp::{GraspBox, RegionLp, U, V};
-use super::float_plan::{float_maximise, FloatLp, FloatRow};
+use crate::float::plan::{float_maximise, FloatLp, FloatRow};
 use crate::linalg::integer::CommonDenominator;
 use crate::lp::{maximize_inequalities_from, verify_inequalities, LpOutcome, OptimalSolution};
 use crate::num::Q;

@@ -2,10 +2,10 @@
 //! float planner's region is right (every box vertex has an exact focus point, hence an
 //! exact equilibrium), wrong, missing, or extra.
 
-use super::pipeline::{fix_grasp, is_feasible, pattern_polytope, pyramids, PlanError};
-use super::record::{planned_mu, PatternOutcome, QuadrupleRecord, RegionRecord, Signs};
 use crate::grasp::Object;
 use crate::num::Q;
+use crate::plan::pipeline::{fix_grasp, is_feasible, pattern_polytope, pyramids, PlanError};
+use crate::plan::record::{planned_mu, PatternOutcome, QuadrupleRecord, RegionRecord, Signs};
 use std::fmt;
 
 /// How the float planner's answer for one pattern relates to the exact one.
@@ -44,7 +44,7 @@ pub struct Comparison {
 impl fmt::Display for Comparison {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let [a, b, c, d] = self.faces;
-        let signs = super::record::signs_text(&self.signs);
+        let signs = crate::plan::record::signs_text(&self.signs);
         write!(f, "faces {a} {b} {c} {d} {signs}: ")?;
         match &self.difference {
             Difference::Agree { optimum_gap } => write!(

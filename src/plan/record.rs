@@ -1,8 +1,8 @@
 //! What planning one face quadruple produced, as stored in a plan directory and merged
 //! across shards. Numbers are exact rationals written as strings (`"3/4"`).
 
-use super::box_lp::GraspBox;
 use crate::num::Q;
+use crate::regions::box_lp::GraspBox;
 use serde::{Deserialize, Serialize};
 
 /// Serde for `Q` as its exact `p/q` string.

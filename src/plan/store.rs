@@ -484,14 +484,14 @@ pub mod tests_support {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::regions::record::P3Record;
+    use crate::plan::record::P3Record;
 
     use super::tests_support::manifest;
 
     fn record(index: u64) -> QuadrupleRecord {
         QuadrupleRecord {
             index,
-            faces: crate::regions::quadruples::quadruples(6)[index as usize],
+            faces: crate::plan::quadruples::quadruples(6)[index as usize],
             p3: P3Record::Fails {
                 largest_mu: None,
                 reason: "normals".to_string(),
@@ -570,7 +570,7 @@ mod tests {
             v: Q::zero(),
             optimum: Q::zero(),
             lp_optimum: Q::zero(),
-            focus: crate::regions::record::Point(vec![Q::zero(); 3]),
+            focus: crate::plan::record::Point(vec![Q::zero(); 3]),
             forces: Vec::new(),
         };
         let planned = || QuadrupleRecord {
@@ -579,7 +579,7 @@ mod tests {
             p3: P3Record::Holds,
             patterns: sign_patterns()
                 .into_iter()
-                .map(|signs| crate::regions::record::PatternRecord {
+                .map(|signs| crate::plan::record::PatternRecord {
                     signs,
                     outcome: PatternOutcome::Region(Box::new(region())),
                 })

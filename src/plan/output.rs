@@ -3,7 +3,6 @@
 //! and the readable table. The same records give the same bytes.
 
 use super::pipeline::planned_pyramids;
-use super::ranking::{rank, why_empty, PlanResult, RankedRegion, Selection};
 use super::record::P3Record;
 use super::record::{signs_text, QuadrupleRecord};
 use super::store::{self, Manifest, StoreError};
@@ -11,6 +10,7 @@ use crate::grasp::Object;
 use crate::num::Q;
 use crate::proof::writer::{region_proof, write_proof, RegionInput};
 use crate::proof::Proof;
+use crate::regions::ranking::{rank, why_empty, PlanResult, RankedRegion, Selection};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;

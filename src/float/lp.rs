@@ -5,9 +5,9 @@
 //! float optimum, which the exact simplex tries as its starting basis. A wrong hint costs
 //! Phase 1 pivots, never correctness: the exact path re-derives everything over Q.
 
-use super::inequality::{maximize_inequalities_from, LpRow};
-use super::problem::{LinearProgram, LpOutcome, Relation, Sense};
-use super::simplex::solve_from;
+use crate::lp::inequality::{maximize_inequalities_from, LpRow};
+use crate::lp::problem::{LinearProgram, LpOutcome, Relation, Sense};
+use crate::lp::simplex::solve_from;
 use good_lp::{
     microlp, variable, Expression, ProblemVariables, Solution, SolverModel, WithTimeLimit,
 };

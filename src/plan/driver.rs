@@ -177,7 +177,7 @@ fn progress_bar(total: u64, show: bool) -> ProgressBar {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::regions::record::P3Record;
+    use crate::plan::record::P3Record;
 
     fn fake(index: u64, faces: [usize; 4]) -> Result<QuadrupleOutput, PlanError> {
         Ok(QuadrupleOutput {

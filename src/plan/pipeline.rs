@@ -2,15 +2,10 @@
 //! sign patterns, P_s, exact emptiness, projection to 8-D, the region LP, and the
 //! representative grasp's focus point and forces.
 
-use super::box_lp::{
-    axis_lengths, build_region_lp, GraspBox, RegionLpError, VertexRows, Weights, GRASP_DIM,
-};
-use super::focus_bound::bound_focus_point;
 use super::record::{
     sign_patterns, P3Record, PatternOutcome, PatternRecord, Point, QuadrupleRecord, RegionRecord,
     Signs, TiltFailure, TiltRecord,
 };
-use super::solve::{solve_region_lp, Hint, RegionSolution, RegionSolveError};
 use crate::grasp::concurrent::{concurrent_grasp_polytope, ConcurrentError};
 use crate::grasp::friction::{inscribed_pyramid, tilted_pyramid, FrictionError, Pyramid};
 use crate::grasp::p3::{p3_holds_with_normals, P3Result};
@@ -23,6 +18,11 @@ use crate::polytope::projection::contour::ContourError;
 use crate::polytope::projection::lifted_facets::projection_is_full_dimensional;
 use crate::polytope::projection::{project, Method, ProjectionError};
 use crate::polytope::{HPolytope, Inequality};
+use crate::regions::box_lp::{
+    axis_lengths, build_region_lp, GraspBox, RegionLpError, VertexRows, Weights, GRASP_DIM,
+};
+use crate::regions::focus_bound::bound_focus_point;
+use crate::regions::solve::{solve_region_lp, Hint, RegionSolution, RegionSolveError};
 use rayon::prelude::*;
 use std::fmt;
 use std::time::{Duration, Instant};

@@ -6,11 +6,11 @@
 //! removal with the minilp solver that rejects rows at distance `<= tolerance`; the region
 //! LP is the same 18-variable LP as the exact one, solved by minilp.
 
-use super::box_lp::{lower_var, upper_var, GRASP_DIM, NUM_VARS, U, V};
+use crate::float::lp::FLOAT_TIME_LIMIT_SECONDS;
 use crate::grasp::Face;
 use crate::linalg::Vec3;
-use crate::lp::float::FLOAT_TIME_LIMIT_SECONDS;
 use crate::polytope::HPolytope;
+use crate::regions::box_lp::{lower_var, upper_var, GRASP_DIM, NUM_VARS, U, V};
 use good_lp::{
     variable, Expression, ProblemVariables, ResolutionError, Solution, SolverModel, WithTimeLimit,
 };

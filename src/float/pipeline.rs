@@ -1,17 +1,19 @@
 //! The float planner run over a quadruple (`plan --float`): the exact P3 filter and P_s,
 //! then everything else in `f64` ([`super::float_plan`]), with the float box recorded exactly.
 
-use super::box_lp::GraspBox;
-use super::float_plan::{
+use super::plan::{
     float_feasible, float_region_lp, float_tuple_projection, FloatBox, FloatFrame, FloatPolytope,
 };
-use super::pipeline::{
+use crate::grasp::{Face, Object};
+use crate::num::Q;
+use crate::plan::pipeline::{
     pattern_polytope, plan_quadruple_p3, representative_forces, PatternStats, PlanError,
     PlanOptions, QuadrupleOutput,
 };
-use super::record::{sign_patterns, PatternOutcome, PatternRecord, QuadrupleRecord, RegionRecord};
-use crate::grasp::{Face, Object};
-use crate::num::Q;
+use crate::plan::record::{
+    sign_patterns, PatternOutcome, PatternRecord, QuadrupleRecord, RegionRecord,
+};
+use crate::regions::box_lp::GraspBox;
 use std::time::Instant;
 
 /// The exact value of a float (non-finite values become zero; they do not occur for

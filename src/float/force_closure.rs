@@ -8,8 +8,8 @@
 //!   (Gaussian elimination with partial pivoting, pivots below tolerance times the largest
 //!   entry count as zero) is 6; else `marginal`.
 
-use super::verdict::Verdict;
-use crate::lp::float::FLOAT_TIME_LIMIT_SECONDS;
+use crate::float::lp::FLOAT_TIME_LIMIT_SECONDS;
+use crate::grasp::verdict::Verdict;
 use good_lp::{
     constraint, microlp, variable, Expression, ProblemVariables, Solution, SolverModel,
     WithTimeLimit,

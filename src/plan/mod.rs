@@ -1,0 +1,16 @@
+//! The planning pipeline over all face quadruples: one quadruple planned exactly
+//! (`pipeline`: P3, the 16 sign patterns, projection, region LP), the quadruples and their
+//! shards, the run over them (`driver`: parallel, resumable), the plan directory and its
+//! records (`store`, `record`), and the end of a run (`output`: ranking, proofs,
+//! `result.json`).
+
+pub mod driver;
+pub mod output;
+pub mod pipeline;
+pub mod quadruples;
+pub mod record;
+pub mod stages;
+pub mod store;
+
+pub use quadruples::{quadruples, Shard};
+pub use record::{P3Record, PatternOutcome, PatternRecord, QuadrupleRecord, RegionRecord, Signs};
