@@ -275,11 +275,26 @@ pub fn tilted_pyramid(
     let edges: Vec<Vec3> = tangential_offsets(&a2, &face.u, &face.v, mu, m)
         .iter()
         .map(|(x, y)| {
-            axis.add(&face.u.scale(&(x * scale)))
-                .add(&face.v.scale(&(y * scale)))
+            axis.add(&face.u.scale(&shrunk_simply(&(x * scale))))
+                .add(&face.v.scale(&shrunk_simply(&(y * scale))))
         })
         .collect();
     pyramid_of_edges_in_cone(edges, &axis, &face.normal, mu)
+}
+
+/// The simplest rational between `(1 - 1/64) t` and `t` (towards zero for negative `t`):
+/// smaller numbers for a tilted pyramid's edges, at most 1/64 of its size lost. The offsets
+/// of an edge shrink coordinate by coordinate, each by a function of its absolute value, so
+/// the pyramid keeps its two symmetries and, being symmetric and convex, contains the
+/// shrunk one: what held for it (edges strictly inside the cone, P3) holds for the new one.
+fn shrunk_simply(t: &Q) -> Q {
+    let inner = t - &(t / &Q::from_int(64));
+    if t.is_negative() {
+        Q::simplest_between(t, &inner)
+    } else {
+        Q::simplest_between(&inner, t)
+    }
+    .unwrap_or_else(|| t.clone())
 }
 
 /// A pyramid from user-given primitive force directions: each must point into the open
@@ -427,6 +442,26 @@ mod tests {
 
     fn q(n: i64, d: i64) -> Q {
         Q::new(n, d).unwrap()
+    }
+
+    #[test]
+    fn shrunk_offsets_lie_within_a_64th_towards_zero_keep_symmetry_and_get_simpler() {
+        for (n, d) in [
+            (7488189, 40960000),
+            (311619213, 696320000),
+            (1, 3),
+            (5, 1),
+            (2118, 4096),
+        ] {
+            let t = q(n, d);
+            let s = shrunk_simply(&t);
+            assert!(s <= t && s >= &t - &(&t / &q(64, 1)), "{t} -> {s}");
+            assert!(s.denom() <= t.denom(), "{t} -> {s}");
+            assert_eq!(shrunk_simply(&-t.clone()), -s.clone());
+        }
+        assert_eq!(shrunk_simply(&q(1, 3)), q(1, 3));
+        assert_eq!(shrunk_simply(&q(7488189, 40960000)), q(2, 11));
+        assert_eq!(shrunk_simply(&Q::zero()), Q::zero());
     }
 
     #[test]

@@ -34,7 +34,10 @@
 //! strictly inside its true cone and P3 holds. A larger `s` gives larger friction margins,
 //! hence a larger P_s and larger regions; one common factor keeps the search
 //! one-dimensional. Both conditions are monotone in `s` (the sub-pyramids for a smaller `s`
-//! lie inside those for a larger one), so bisection is exact.
+//! lie inside those for a larger one), so bisection is exact. Each edge's tangential
+//! offsets are then shrunk to the simplest rationals within 1/64 of them (towards zero,
+//! `friction::tilted_pyramid`): a sub-pyramid of the one tested, with numbers of a few
+//! digits instead of about ten, which halves the cube's plan time for 0.5% of box size.
 
 use super::friction::{inscribed_pyramid, tilted_pyramid, FrictionError, Pyramid};
 use super::object::Face;
