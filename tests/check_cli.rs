@@ -100,7 +100,7 @@ fn object_override_is_hash_checked() {
 
 #[test]
 fn a_rejected_claim_exits_1_naming_the_file() {
-    let path = repo("proofs/rejected/forces-not-zero.json");
+    let path = repo("proofs/rejected/v2-forces-not-zero.json");
     let (code, out, err) = check(&[path.to_str().unwrap()]);
     assert_eq!(code, 1, "{out}{err}");
     let expected = format!(
@@ -116,7 +116,8 @@ fn a_file_that_is_not_a_proof_exits_2_naming_the_file() {
         ("truncated", "not a complete JSON document"),
         ("not-utf8", "not UTF-8 text"),
         ("version-1", "version 1 is no longer read"),
-        ("unknown-version", "unknown version 3"),
+        ("unknown-version", "unknown version 4"),
+        ("v3-with-forces", "version 3 records no forces"),
         (
             "huge-number",
             "a string of 10001 characters; the limit is 10000",

@@ -107,18 +107,27 @@ mod recorded_directions {
         [v(0, 0, 0), v(1, 0, 0), v(0, 1, 0), v(0, 0, 1)]
     }
 
-    /// Checks the vertex with contact 0's pyramid `first`, the recorded directions and the
-    /// unit forces d, -e1, -e2, -e3.
+    /// Checks the vertex with contact 0's pyramid `first` and the recorded directions, the
+    /// forces derived (version 3).
     fn check(first: &Pyramid, directions: Vec<Option<V>>, focus: V) -> Result<(), String> {
-        let forces = [v(1, 1, 1), v(-1, 0, 0), v(0, -1, 0), v(0, 0, -1)];
-        check_forces(first, directions, focus, forces)
+        check_forces(first, directions, focus, None)
+    }
+
+    /// The same with the forces recorded (version 2).
+    fn check_recorded(
+        first: &Pyramid,
+        directions: Vec<Option<V>>,
+        focus: V,
+        forces: [V; 4],
+    ) -> Result<(), String> {
+        check_forces(first, directions, focus, Some(forces))
     }
 
     fn check_forces(
         first: &Pyramid,
         directions: Vec<Option<V>>,
         focus: V,
-        forces: [V; 4],
+        forces: Option<[V; 4]>,
     ) -> Result<(), String> {
         let faces = x().map(face);
         let others = [
@@ -146,7 +155,7 @@ mod recorded_directions {
         ];
         let cert = VertexCertificate {
             focus: point(focus),
-            forces: forces.map(point),
+            forces: forces.map(|f| f.map(point)),
             directions: directions.into_iter().map(|d| d.map(point)).collect(),
         };
         let item = Item::Vertex {
@@ -173,23 +182,57 @@ mod recorded_directions {
     }
 
     #[test]
+    fn derived_forces_need_cofactors_of_one_sign() {
+        // d = (1, 1, 0) on the octant's boundary: d, -e1, -e2 are dependent (the cofactor
+        // of -e3, -det(d, -e1, -e2) = -(d . e3), is 0), so no positive forces balance.
+        let zero = check(
+            &octant(),
+            vec![Some(v(1, 1, 0)), None, None, None],
+            v(0, 0, 0),
+        );
+        assert_eq!(
+            zero.unwrap_err(),
+            "region 1, vertex 0: cofactor 3 of the force directions is 0 (the other three \
+             directions are linearly dependent): no positive forces along them balance"
+        );
+        // d = (1, 1, -1) in the half-space x >= 0: the cofactors are -1, -1, -1 and
+        // -(d . e3) = 1 (d, -e1, -e2, -e3 all lie in the half-space z <= 0).
+        let mixed = check(
+            &pyramid(&[v(1, 0, 0)]),
+            vec![Some(v(1, 1, -1)), None, None, None],
+            v(0, 0, 0),
+        );
+        assert_eq!(
+            mixed.unwrap_err(),
+            "region 1, vertex 0: the cofactors of the force directions have signs - - - +: \
+             the directions do not positively span R^3, no positive forces along them balance"
+        );
+        // Recorded forces are judged as recorded: the balancing unit forces pass with d =
+        // (1, 1, 1), and the same d with derived forces passes too.
+        let unit = [v(1, 1, 1), v(-1, 0, 0), v(0, -1, 0), v(0, 0, -1)];
+        let dirs = vec![Some(v(1, 1, 1)), None, None, None];
+        assert_eq!(check_recorded(&octant(), dirs.clone(), v(0, 0, 0), unit), Ok(()));
+        assert_eq!(check(&octant(), dirs, v(0, 0, 0)), Ok(()));
+    }
+
+    #[test]
     fn forces_must_be_positive_multiples_of_their_directions() {
         let d = Some(v(1, 1, 1));
         let dirs = || vec![d.clone(), None, None, None];
         // Twice the unit forces: accepted.
         let twice = [v(2, 2, 2), v(-2, 0, 0), v(0, -2, 0), v(0, 0, -2)];
-        assert_eq!(check_forces(&octant(), dirs(), v(0, 0, 0), twice), Ok(()));
+        assert_eq!(check_recorded(&octant(), dirs(), v(0, 0, 0), twice), Ok(()));
         // Forces 1 and 2 moved by -+t, t = (-1, 1, 0) along x2 - x1: the force and moment
         // sums stay 0 ((x1 - x2) x t = 0), but force 1 is off its line (f . w > 0 still).
         let skew = [v(2, 2, 2), v(-3, 1, 0), v(1, -3, 0), v(0, 0, -2)];
         assert_eq!(
-            check_forces(&octant(), dirs(), v(0, 0, 0), skew).unwrap_err(),
+            check_recorded(&octant(), dirs(), v(0, 0, 0), skew).unwrap_err(),
             "region 1, vertex 0: force 1 (-3, 1, 0) is not a positive multiple of its \
              direction (-1, 0, 0)"
         );
         // Force 3 reversed on its line.
         let reversed = [v(1, 1, 1), v(-1, 0, 0), v(0, -1, 0), v(0, 0, 1)];
-        assert!(check_forces(&octant(), dirs(), v(0, 0, 0), reversed)
+        assert!(check_recorded(&octant(), dirs(), v(0, 0, 0), reversed)
             .unwrap_err()
             .starts_with("region 1, vertex 0: force 3 (0, 0, 1) is not a positive multiple"));
         // Every force on its line, force 0 twice as long: the sum is d. (With every line
@@ -197,7 +240,7 @@ mod recorded_directions {
         // cannot fail alone.)
         let unbalanced = [v(2, 2, 2), v(-1, 0, 0), v(0, -1, 0), v(0, 0, -1)];
         assert_eq!(
-            check_forces(&octant(), dirs(), v(0, 0, 0), unbalanced).unwrap_err(),
+            check_recorded(&octant(), dirs(), v(0, 0, 0), unbalanced).unwrap_err(),
             "region 1, vertex 0: force sum is (1, 1, 1), not 0"
         );
     }

@@ -2,7 +2,8 @@
 //! - changing any one rational of the proof makes the checker reject it, unless the changed
 //!   claim is still true, which is then confirmed independently of the checker (with the
 //!   geometry code: the corpus object's own faces, its cone and pyramid predicates, its P3,
-//!   and a direct recomputation of the forces and moments at every vertex);
+//!   and at every vertex forces from the null space of the directions (exact elimination,
+//!   not the checker's cofactors), strictly inside the cones, with force and moment sums 0);
 //! - a single vertex's certificate checks on its own.
 
 mod proof_support;
@@ -11,9 +12,9 @@ use certify_grasp::check::{check_object_and_faces, check_one_vertex, check_proof
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::grasp::friction::{pyramid_from_edges, strictly_inside_cone};
 use certify_grasp::grasp::p3::p3_holds;
-use certify_grasp::linalg::Vec3;
+use certify_grasp::linalg::{Matrix, Vec3};
 use certify_grasp::num::Q;
-use certify_grasp::proof::types::{Point, RegionsProof};
+use certify_grasp::proof::types::{Point, Rat, RegionsProof};
 use certify_grasp::proof::{read_proof, Proof};
 use proof_support::*;
 use proptest::prelude::*;
@@ -121,28 +122,58 @@ fn confirmed(proof: &RegionsProof, golden: &RegionsProof) -> bool {
         return false;
     }
     for (k, cert) in region.vertices.iter().enumerate() {
+        if cert.forces.is_some() {
+            return false; // version 3 records none
+        }
         let focus = v3(&cert.focus);
-        let mut force = Vec3::zero();
-        let mut moment = Vec3::zero();
+        let mut x = Vec::new();
+        let mut w = Vec::new();
         for i in 0..4 {
             let face = &object.faces[region.faces[i]];
             let r = &region.rects[i];
             let a = &r.a[(k >> (2 * i)) & 1].0;
             let b = &r.b[(k >> (2 * i + 1)) & 1].0;
-            let x = face.point(a, b);
-            let f = v3(&cert.forces[i]);
-            let w = focus
-                .sub(&x)
+            x.push(face.point(a, b));
+            let d = focus
+                .sub(&x[i])
                 .scale(&Q::from_int(i64::from(region.signs[i])));
-            let on_line = f.cross(&w).is_zero() && f.dot(&w).is_positive();
-            if !on_line
-                || !pyramids[region.faces[i]].contains(&w)
-                || !strictly_inside_cone(&f, &face.normal, mu)
-            {
+            let recorded = cert.directions.get(i).and_then(Option::as_ref).map(v3);
+            let d = match (d.is_zero(), recorded) {
+                (false, None) => d,
+                (true, Some(r)) if !r.is_zero() => r,
+                _ => return false,
+            };
+            if !pyramids[region.faces[i]].contains(&d) {
+                return false;
+            }
+            w.push(d);
+        }
+        // The multipliers: the null space of the 3 x 4 matrix of directions, one-dimensional
+        // and strictly of one sign.
+        let rows = (0..3)
+            .map(|c| w.iter().map(|d| d.0[c].clone()).collect())
+            .collect();
+        let null = Matrix::from_rows(rows).unwrap().null_space();
+        let [alpha] = null.as_slice() else {
+            return false;
+        };
+        let sign = if alpha.iter().all(Q::is_positive) {
+            Q::one()
+        } else if alpha.iter().all(Q::is_negative) {
+            -Q::one()
+        } else {
+            return false;
+        };
+        let mut force = Vec3::zero();
+        let mut moment = Vec3::zero();
+        for i in 0..4 {
+            let f = w[i].scale(&(&alpha[i] * &sign));
+            let face = &object.faces[region.faces[i]];
+            if !strictly_inside_cone(&f, &face.normal, mu) {
                 return false;
             }
             force = force.add(&f);
-            moment = moment.add(&x.cross(&f));
+            moment = moment.add(&x[i].cross(&f));
         }
         if !force.is_zero() || !moment.is_zero() {
             return false;
@@ -198,11 +229,11 @@ fn a_single_vertex_certificate_checks_on_its_own() {
         check_one_vertex(&fx.golden, &verified, 0, k).unwrap();
     }
     let mut broken = fx.golden.clone();
-    let f = &mut broken.regions[0].vertices[100].forces[2];
-    f[0].0 = &f[0].0 * Q::from_int(3);
+    broken.regions[0].vertices[100].focus = [5, 0, 0].map(|c| Rat(Q::from_int(c)));
     let err = check_one_vertex(&broken, &verified, 0, 100).unwrap_err();
     assert!(
-        err.to_string().starts_with("region 1, vertex 100: force 2"),
+        err.to_string()
+            .starts_with("region 1, vertex 100: focus point (5, 0, 0) is outside"),
         "{err}"
     );
     check_one_vertex(&broken, &verified, 0, 99).unwrap();

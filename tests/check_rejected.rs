@@ -1,5 +1,6 @@
-//! The adversarial proofs: each derived from a golden proof (the tetrahedron box, or a
-//! single-grasp verdict) by a mutation written here, with the checker's expected message (a
+//! The adversarial proofs: each derived from a golden proof (the tetrahedron box in format
+//! version 3, its version-2 twin `proofs/tetrahedron-small-box-v2.proof.json` with the
+//! forces recorded, or a single-grasp verdict) by a mutation written here, with the checker's expected message (a
 //! substring, predicted from the mutation) in `NAME.expected`. Proofs whose claim must be
 //! rejected (exit 1) live in `proofs/rejected/`, files that are not proofs this checker
 //! reads (exit 2) in `proofs/malformed/`, and the hostile object files some of them name in
@@ -12,6 +13,7 @@ mod proof_support;
 use certify_grasp::check::{check_file, sha256_hex, CheckError};
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::grasp::friction::inscribed_pyramid;
+use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
 use proof_support::*;
 use serde_json::{json, Value};
@@ -97,17 +99,59 @@ fn text(q: &Q) -> Value {
     Value::String(q.to_string())
 }
 
-fn cases() -> Vec<Case> {
-    let golden_bytes = std::fs::read(repo(GOLDEN)).unwrap();
-    let golden: Value = serde_json::from_slice(&golden_bytes).unwrap();
-    let mut base = golden.clone();
-    // The adversarial files live one directory deeper.
+/// A golden proof as JSON, its object path as seen from the adversarial files (one
+/// directory deeper).
+fn golden_value(golden: &str) -> Value {
+    let mut base: Value = serde_json::from_slice(&std::fs::read(repo(golden)).unwrap()).unwrap();
     base["object"]["path"] = json!("../../corpus/objects/tetrahedron.off");
-    let mutate = |f: &dyn Fn(&mut Value)| {
+    base
+}
+
+/// Pyramids inscribed in the cones of `mu` (the geometry code's) for every face of `v`.
+fn pyramids_of(v: &mut Value, mu: &str) {
+    let object = load_object(&repo(OBJECT)).unwrap();
+    let mu: Q = mu.parse().unwrap();
+    for f in v["faces"].as_array_mut().unwrap() {
+        let index = f["index"].as_u64().unwrap() as usize;
+        let wide = inscribed_pyramid(&object.faces[index], &mu, 4).unwrap();
+        let edges: Vec<Value> = wide
+            .edges
+            .iter()
+            .map(|e| json!(e.0.iter().map(Q::to_string).collect::<Vec<_>>()))
+            .collect();
+        f["pyramid"] = Value::Array(edges);
+    }
+}
+
+/// The four contacts of the golden region at box vertex 0 (every a_i-, b_i-), from the
+/// geometry code's faces.
+fn contacts_at_vertex_0(v: &Value) -> Vec<Vec3> {
+    let object = load_object(&repo(OBJECT)).unwrap();
+    let region = &v["regions"][0];
+    (0..4)
+        .map(|i| {
+            let face = &object.faces[region["faces"][i].as_u64().unwrap() as usize];
+            let r = &region["box"][i];
+            face.point(&rat(&r["a"][0]), &rat(&r["b"][0]))
+        })
+        .collect()
+}
+
+fn point_value(p: &Vec3) -> Value {
+    json!(p.0.iter().map(Q::to_string).collect::<Vec<_>>())
+}
+
+fn cases() -> Vec<Case> {
+    let base = golden_value(GOLDEN);
+    let base_v2 = golden_value(GOLDEN_V2);
+    assert_eq!((base["version"].as_u64(), base_v2["version"].as_u64()), (Some(3), Some(2)));
+    let mutate_from = |base: &Value, f: &dyn Fn(&mut Value)| {
         let mut v = base.clone();
         f(&mut v);
         certify_grasp::proof::layout::to_vec(&v).unwrap()
     };
+    let mutate = |f: &dyn Fn(&mut Value)| mutate_from(&base, f);
+    let mutate_v2 = |f: &dyn Fn(&mut Value)| mutate_from(&base_v2, f);
     let on_object = |name: &str, format: &str, centre: [&str; 3]| {
         let bytes = objects().into_iter().find(|(n, _)| *n == name).unwrap().1;
         mutate(&|v| {
@@ -137,12 +181,15 @@ fn cases() -> Vec<Case> {
         "face 0, pyramid: edge 0",
         mutate(&|v| v["mu"] = json!("1/8")),
     ));
-    // Contacts 0 and 1 swap faces: the recorded forces no longer point at the focus.
+    // Version 2: contacts 0 and 1 swap faces: the recorded forces no longer point at the
+    // focus. (In version 3 the same swap is a true claim: every rectangle is the same in
+    // its face's coordinates and the regular tetrahedron's faces are alike, so the swapped
+    // contacts are the same four points.)
     out.push(case(
-        "swapped-faces",
+        "v2-swapped-faces",
         r,
         "region 1, vertex 0: force 0",
-        mutate(&|v| v["regions"][0]["faces"] = json!([1, 0, 2, 3])),
+        mutate_v2(&|v| v["regions"][0]["faces"] = json!([1, 0, 2, 3])),
     ));
     // The focus point moved far outside the object, outside contact 0's cone.
     out.push(case(
@@ -151,12 +198,13 @@ fn cases() -> Vec<Case> {
         "region 1, vertex 5: focus point (5, 0, 0) is outside the signed cone of contact",
         mutate(&|v| v["regions"][0]["vertices"][5]["focus"] = json!(["5", "0", "0"])),
     ));
-    // Force 0 doubled: still along its line, but the forces no longer cancel.
+    // Version 2, force 0 doubled: still along its line, but the recorded forces no longer
+    // cancel (a version-2 checker verifies them as recorded).
     out.push(case(
-        "forces-not-zero",
+        "v2-forces-not-zero",
         r,
         "region 1, vertex 7: force sum is",
-        mutate(&|v| {
+        mutate_v2(&|v| {
             let f = &mut v["regions"][0]["vertices"][7]["forces"][0];
             for k in 0..3 {
                 let x = rat(&f[k]) * Q::from_int(2);
@@ -256,26 +304,53 @@ fn cases() -> Vec<Case> {
     ));
     // The pyramids inscribed in the cones of mu = 1/2 (the geometry code's), with mu = 1/2:
     // every edge is inside its cone and every focus point still in the (wider) pyramids,
-    // but P3 fails for the tetrahedron at mu = 1/2 (README: it holds only up to about
-    // 0.370), so positive multipliers are not guaranteed inside the box.
-    let object = load_object(&repo(OBJECT)).unwrap();
+    // where the four directions positively span (the vertex certificates hold), but P3
+    // fails for the tetrahedron at mu = 1/2 (README: it holds only up to about 0.370), so
+    // positive multipliers are not guaranteed inside the box.
     out.push(case(
         "p3-fails",
         r,
         "region 1: P3 fails: pyramid edges (",
         mutate(&|v| {
             v["mu"] = json!("1/2");
-            for f in v["faces"].as_array_mut().unwrap() {
-                let index = f["index"].as_u64().unwrap() as usize;
-                let wide =
-                    inscribed_pyramid(&object.faces[index], &Q::new(1, 2).unwrap(), 4).unwrap();
-                let edges: Vec<Value> = wide
-                    .edges
-                    .iter()
-                    .map(|e| json!(e.0.iter().map(Q::to_string).collect::<Vec<_>>()))
-                    .collect();
-                f["pyramid"] = Value::Array(edges);
-            }
+            pyramids_of(v, "1/2");
+        }),
+    ));
+    // Version 3's own certificate: the four directions' cofactors, non-zero and of one sign.
+    // Given P3 and a focus point in every signed pyramid they always are (P3 fails for
+    // these wide pyramids too, and is checked after the vertices), so the pyramids of
+    // mu = 2 (edges about 55 degrees from the normal) are used to reach them. The contacts
+    // at vertex 0 lie near the face centroids -v/3 (v the opposite corner), a tetrahedron
+    // that reaches only about 0.19 along (1, 1, 1): a focus point (1/5, 1/5, 1/5) is in
+    // every wide pyramid (at most about 35 degrees from each normal) but beyond the
+    // contacts' face opposite contact 2 (face 2 is the one opposite the corner (1, 1, 1)),
+    // so contact 2's barycentric coordinate, its cofactor, alone has the other sign.
+    let focus_at_vertex_0 = |v: &mut Value, focus: Value| {
+        v["mu"] = json!("2");
+        pyramids_of(v, "2");
+        v["regions"][0]["vertices"][0]["focus"] = focus;
+    };
+    out.push(case(
+        "cofactors-mixed-sign",
+        r,
+        "region 1, vertex 0: the cofactors of the force directions have signs - - + -: the \
+         directions do not positively span R^3",
+        mutate(&|v| focus_at_vertex_0(v, json!(["1/5", "1/5", "1/5"]))),
+    ));
+    // The focus point at the centroid of contacts 1, 2, 3 (of vertex 0): the directions from
+    // them lie in their plane, so cofactor 0 = det(w_1, w_2, w_3) is exactly 0. Each of these
+    // directions points from a contact towards the centre of the contacts' triangle, about
+    // 19.5 degrees from its face's normal (cos = sqrt(8/9) for a regular tetrahedron), inside
+    // the pyramids of mu = 2.
+    out.push(case(
+        "zero-cofactor",
+        r,
+        "region 1, vertex 0: cofactor 0 of the force directions is 0 (the other three \
+         directions are linearly dependent)",
+        mutate(&|v| {
+            let x = contacts_at_vertex_0(v);
+            let centroid = x[1].add(&x[2]).add(&x[3]).scale(&Q::new(1, 3).unwrap());
+            focus_at_vertex_0(v, point_value(&centroid));
         }),
     ));
     // The region's shape: a sign that is not +-1, an empty interval, a vertex missing.
@@ -330,8 +405,32 @@ fn cases() -> Vec<Case> {
     out.push(case(
         "unknown-version",
         m,
-        "unknown version 3: this checker reads version 2",
-        mutate(&|v| v["version"] = json!(3)),
+        "unknown version 4: this checker reads versions 2 and 3",
+        mutate(&|v| v["version"] = json!(4)),
+    ));
+    // Forces in a version-3 file (the right ones, the version-2 twin's) and a version-2
+    // file with a vertex whose forces are missing: each version has its own fields.
+    out.push(case(
+        "v3-with-forces",
+        m,
+        "malformed proof: regions[0].vertices[0]: version 3 records no forces (the checker \
+         derives them from the focus point); remove them or declare version 2",
+        mutate(&|v| {
+            v["regions"][0]["vertices"][0]["forces"] =
+                base_v2["regions"][0]["vertices"][0]["forces"].clone();
+        }),
+    ));
+    out.push(case(
+        "v2-without-forces",
+        m,
+        "malformed proof: regions[0].vertices[3]: version 2 records the forces at every \
+         vertex; they are missing",
+        mutate_v2(&|v| {
+            v["regions"][0]["vertices"][3]
+                .as_object_mut()
+                .unwrap()
+                .remove("forces");
+        }),
     ));
     out.push(case(
         "version-1",
@@ -521,6 +620,24 @@ fn verdict_cases() -> Vec<Case> {
     ]
 }
 
+/// The cofactor cases fail because of their focus point, not their wide pyramids: with
+/// vertex 0's focus point restored the same files pass every vertex and fail at P3.
+#[test]
+fn the_cofactor_cases_fail_at_their_focus_point() {
+    for name in ["cofactors-mixed-sign", "zero-cofactor"] {
+        let path = repo(&format!("proofs/rejected/{name}.json"));
+        let mut v: Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
+        v["regions"][0]["vertices"][0]["focus"] = json!(["0", "0", "0"]);
+        v["object"]["path"] = json!(repo(OBJECT));
+        let restored =
+            std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{name}.json"));
+        std::fs::write(&restored, serde_json::to_vec(&v).unwrap()).unwrap();
+        let (kind, message) = failure(&restored);
+        assert_eq!(kind, Kind::Rejected);
+        assert!(message.contains("region 1: P3 fails"), "{name}: {message}");
+    }
+}
+
 /// Writes (with CERTIFY_GRASP_REGENERATE) or compares a generated file.
 fn golden_file(path: &std::path::Path, bytes: &[u8], regenerate: bool) {
     if regenerate {
@@ -546,7 +663,7 @@ fn failure(path: &std::path::Path) -> (Kind, String) {
     }
 }
 
-const CASES: usize = 40;
+const CASES: usize = 44;
 
 #[test]
 fn adversarial_proofs_are_reproduced_and_fail_with_their_message() {

@@ -25,6 +25,24 @@ fn tetrahedron_golden_proof_is_reproduced_byte_for_byte_and_verifies() {
     assert_eq!(claims, vec![format!("region 1: {CLAIM_FORCE_CLOSURE}")]);
 }
 
+/// Version 2 is still read: the golden region as the version-2 builder wrote it (forces
+/// recorded at every vertex, verified as recorded) verifies with the same report as the
+/// version-3 golden, which is five times smaller.
+#[test]
+fn the_version_2_twin_verifies_with_the_same_report() {
+    let v2 = std::fs::read(repo(GOLDEN_V2)).unwrap();
+    let Ok(Proof::Regions(p)) = certify_grasp::proof::read_proof(&v2) else {
+        panic!("{GOLDEN_V2} is not a region proof");
+    };
+    assert_eq!(p.version, 2);
+    assert!(p.regions[0].vertices.iter().all(|v| v.forces.is_some()));
+    let old = check_file(&repo(GOLDEN_V2), None).unwrap();
+    let new = check_file(&repo(GOLDEN), None).unwrap();
+    assert_eq!(old, new);
+    let v3 = std::fs::read(repo(GOLDEN)).unwrap();
+    assert!(v3.len() * 5 < v2.len(), "{} and {} bytes", v3.len(), v2.len());
+}
+
 #[test]
 fn every_committed_golden_proof_verifies() {
     let mut count = 0;

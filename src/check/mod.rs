@@ -18,6 +18,7 @@ pub use report::Report;
 use crate::proof::reader::{read_proof, ReadError};
 use crate::proof::types::{
     ObjectRef, Proof, RegionRecord, RegionsProof, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, M_RANGE,
+    VERSIONS_READ,
 };
 use sha2::{Digest, Sha256};
 use std::fmt;
@@ -133,10 +134,25 @@ pub struct Verified {
     pub faces: Vec<(usize, face::Face, pyramid::Pyramid)>,
 }
 
-/// What a proof must claim before anything is computed: mu > 0, m in [`M_RANGE`], at
-/// least one region, region numbers from 1 and distinct.
+/// What a proof must claim before anything is computed: a version this checker reads, with
+/// forces recorded in version 2 only, mu > 0, m in [`M_RANGE`], at least one region,
+/// region numbers from 1 and distinct. (The reader refuses the first two already; a proof
+/// built in memory comes here without it.)
 fn check_claim_shape(proof: &RegionsProof) -> Result<(), Failure> {
     let item = Item::Proof;
+    failure::ensure(VERSIONS_READ.contains(&proof.version), &item, || {
+        format!("version {} is not read by this checker", proof.version)
+    })?;
+    if let Some(m) = proof.misplaced_forces() {
+        let region = proof.regions[m.region].number;
+        return Err(Failure::at(
+            Item::Vertex {
+                region,
+                vertex: m.vertex,
+            },
+            m.detail,
+        ));
+    }
     let mu = &proof.mu.0;
     failure::ensure(mu.is_positive(), &item, || {
         format!("mu = {mu} is not positive")
@@ -281,7 +297,8 @@ pub fn check_regions(proof: &RegionsProof, bytes: &[u8]) -> Result<Report, Failu
         region::check_shape(region, &item)?;
         let picked = region_faces(&verified, region, &item)?;
         let contacts = contacts(&verified, &picked);
-        pyramid::check_p3(contacts.each_ref().map(|c| c.pyramid), region.number)?;
+        // Each vertex's certificate first (it stands on its own), then P3, which extends
+        // them to every grasp of the box.
         for (k, cert) in region.vertices.iter().enumerate() {
             let x = region::vertex_contacts(&contacts, &region.rects, k);
             region::check_vertex(
@@ -295,6 +312,7 @@ pub fn check_regions(proof: &RegionsProof, bytes: &[u8]) -> Result<Report, Failu
                 },
             )?;
         }
+        pyramid::check_p3(contacts.each_ref().map(|c| c.pyramid), region.number)?;
         if region.claim == CLAIM_FORCE_CLOSURE
             && region::non_collinear_triple(&contacts, &region.rects).is_none()
         {

@@ -76,15 +76,22 @@ pub fn check(edges: &[V], normal: &V, mu: &Q, m: usize, face: usize) -> Result<P
     })
 }
 
-/// Whether four vectors positively span R^3: the cofactors (-1)^i det(u_j, j != i) are all
-/// non-zero and of one sign.
-pub fn positively_span(u: [&V; 4]) -> bool {
-    let l = [
+/// The cofactors `(-1)^i det(u_j, j != i)` of four vectors: `sum_i l_i u_i = 0` always (the
+/// Laplace expansion along a repeated row of the 4x4 matrix with rows `(u_i)_k` and
+/// `(u_i)`), and when `u` has rank 3 every dependency is a multiple of `l`.
+pub fn cofactors(u: [&V; 4]) -> [Q; 4] {
+    [
         vec::det(u[1], u[2], u[3]),
         -vec::det(u[0], u[2], u[3]),
         vec::det(u[0], u[1], u[3]),
         -vec::det(u[0], u[1], u[2]),
-    ];
+    ]
+}
+
+/// Whether four vectors positively span R^3: the cofactors are all non-zero and of one
+/// sign (then `l` or `-l` is a strictly positive dependency, and the rank is 3).
+pub fn positively_span(u: [&V; 4]) -> bool {
+    let l = cofactors(u);
     l.iter().all(Q::is_positive) || l.iter().all(Q::is_negative)
 }
 

@@ -26,8 +26,9 @@ pub fn vertex_contacts(contacts: &[Contact; 4], rects: &[Rect; 4], k: usize) -> 
     [point(0), point(1), point(2), point(3)]
 }
 
-/// Item 4 at one vertex: contacts in their faces, the focus point in the signed pyramids,
-/// forces along the lines through it (positive multiples), summing to zero force and moment.
+/// Item 5 at one vertex: contacts in their faces, the focus point in the signed pyramids,
+/// and forces along the lines through it that balance: derived from the directions'
+/// cofactors (version 3), or the recorded ones (version 2).
 pub fn check_vertex(
     contacts: &[Contact; 4],
     signs: &[i8; 4],
@@ -46,8 +47,7 @@ pub fn check_vertex(
             )
         },
     )?;
-    let mut force_sum = vec::zero();
-    let mut moment_sum = vec::zero();
+    let mut directions = Vec::with_capacity(4);
     for i in 0..4 {
         let c = &contacts[i];
         ensure(c.face.contains(&x[i]), item, || {
@@ -87,15 +87,74 @@ pub fn check_vertex(
                 ))
             }
         };
-        let f = vec::of(&cert.forces[i]);
+        directions.push(direction);
+    }
+    let directions = [0, 1, 2, 3].map(|i| directions[i].clone());
+    match &cert.forces {
+        None => check_derived_forces(&directions, item),
+        Some(forces) => check_recorded_forces(x, &directions, forces, item),
+    }
+}
+
+/// Version 3: the forces `l_i d_i`, with `l` the cofactors of the four (non-zero) directions
+/// `d_i`, sum to zero for any `d` (`pyramid::cofactors`), and so do their moments: every
+/// `d_i` is along the line from `x_i` through the focus point x0 (or `x_i = x0`), so
+/// `x_i x l_i d_i = x0 x l_i d_i` and the moments sum to `x0 x 0`. Neither sum is recomputed.
+/// What must be checked is that the forces are positive multiples of the directions:
+/// the cofactors non-zero and of one sign (then `l` or `-l` is the multiplier vector).
+/// Given P3 and the focus point in every signed pyramid this always holds (a choice of
+/// directions in a closed half-space would give a choice of edges there), so it is the
+/// vertex's own certificate, checked before P3 and so also by [`super::check_one_vertex`].
+fn check_derived_forces(directions: &[V; 4], item: &Item) -> Result<(), Failure> {
+    // Positive multiples (primitive integer vectors): the same signs, integer arithmetic.
+    let d = directions.each_ref().map(vec::primitive);
+    let l = super::pyramid::cofactors(d.each_ref());
+    if let Some(i) = l.iter().position(Q::is_zero) {
+        return Err(Failure::at(
+            item.clone(),
+            format!(
+                "cofactor {i} of the force directions is 0 (the other three directions are \
+                 linearly dependent): no positive forces along them balance"
+            ),
+        ));
+    }
+    let signs: Vec<&str> = l
+        .iter()
+        .map(|x| if x.is_positive() { "+" } else { "-" })
+        .collect();
+    ensure(
+        l.iter().all(Q::is_positive) || l.iter().all(Q::is_negative),
+        item,
+        || {
+            format!(
+                "the cofactors of the force directions have signs {}: the directions do not \
+                 positively span R^3, no positive forces along them balance",
+                signs.join(" ")
+            )
+        },
+    )
+}
+
+/// Version 2: the recorded forces are positive multiples of the directions (`f x d = 0`,
+/// `f . d > 0`) and sum to zero force and moment.
+fn check_recorded_forces(
+    x: &[V; 4],
+    directions: &[V; 4],
+    forces: &[crate::proof::types::Point; 4],
+    item: &Item,
+) -> Result<(), Failure> {
+    let mut force_sum = vec::zero();
+    let mut moment_sum = vec::zero();
+    for i in 0..4 {
+        let (f, direction) = (vec::of(&forces[i]), &directions[i]);
         ensure(
-            vec::is_zero(&vec::cross(&f, &direction)) && vec::dot(&f, &direction).is_positive(),
+            vec::is_zero(&vec::cross(&f, direction)) && vec::dot(&f, direction).is_positive(),
             item,
             || {
                 format!(
                     "force {i} {} is not a positive multiple of its direction {}",
                     vec::show(&f),
-                    vec::show(&direction)
+                    vec::show(direction)
                 )
             },
         )?;
@@ -306,6 +365,42 @@ mod tests {
         Rect {
             a: a.map(Rat),
             b: b.map(Rat),
+        }
+    }
+
+    /// Why `check_derived_forces` recomputes neither sum: for any four directions d_i and
+    /// any focus x0, with contacts x_i = x0 - s_i d_i (so d_i = s_i (x0 - x_i)), the
+    /// forces l_i d_i from the cofactors sum to zero force and zero moment. Checked on
+    /// pseudo-random rational vectors (a linear congruential sequence), dependent ones too.
+    #[test]
+    fn cofactor_forces_balance_for_any_directions() {
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let n = ((seed >> 33) % 41) as i64 - 20;
+            let d = ((seed >> 20) % 7) as i64 + 1;
+            Q::new(n, d).unwrap()
+        };
+        for trial in 0..200 {
+            let mut d: [V; 4] = std::array::from_fn(|_| [next(), next(), next()]);
+            if trial % 10 == 0 {
+                d[3] = vec::add(&d[0], &d[1]); // rank below 3 among d_0, d_1, d_3
+            }
+            let x0 = [next(), next(), next()];
+            let signs = [1, -1, 1, -1].map(|s: i64| Q::from_int(s));
+            let l = super::super::pyramid::cofactors(d.each_ref());
+            let mut force = vec::zero();
+            let mut moment = vec::zero();
+            for i in 0..4 {
+                let x = vec::sub(&x0, &vec::scale(&d[i], &signs[i]));
+                let f = vec::scale(&d[i], &l[i]);
+                force = vec::add(&force, &f);
+                moment = vec::add(&moment, &vec::cross(&x, &f));
+            }
+            assert!(vec::is_zero(&force), "trial {trial}: force sum {force:?}");
+            assert!(vec::is_zero(&moment), "trial {trial}: moment sum {moment:?}");
         }
     }
 

@@ -5,7 +5,7 @@
 
 use super::types::{
     GraspVerdictProof, Proof, RegionsProof, FORMAT, KIND_GRASP_VERDICT, KIND_REGIONS,
-    MAX_STRING_CHARS, VERSION,
+    MAX_STRING_CHARS, VERSIONS_READ,
 };
 use serde_json::Value;
 use std::fmt;
@@ -21,12 +21,25 @@ pub enum ReadError {
     TooLong { field: String, chars: usize },
     /// The `format` field is missing or is not [`FORMAT`].
     Format(String),
-    /// The `version` field is missing or is not [`VERSION`].
+    /// The `version` field is missing or is not one of [`VERSIONS_READ`].
     Version(String),
     /// The `kind` field is missing or unknown.
     Kind(String),
     /// The document has the right envelope but a body that does not fit the format.
     Body(serde_json::Error),
+    /// A field of one version in a file of another (forces in version 3, none in 2), at the
+    /// JSON path `field`.
+    WrongVersionField { field: String, detail: String },
+}
+
+/// "versions 2 and 3" (the versions read).
+fn versions_read() -> String {
+    let names: Vec<String> = VERSIONS_READ.iter().map(u64::to_string).collect();
+    match names.split_last() {
+        Some((last, [])) => format!("version {last}"),
+        Some((last, rest)) => format!("versions {} and {last}", rest.join(", ")),
+        None => "no version".to_string(),
+    }
 }
 
 impl fmt::Display for ReadError {
@@ -46,17 +59,22 @@ impl fmt::Display for ReadError {
             ReadError::Version(found) if found == "1" => write!(
                 f,
                 "version 1 is no longer read (it does not record the object's mesh format): \
-                 this checker reads version {VERSION}; rebuild the proof"
+                 this checker reads {}; rebuild the proof",
+                versions_read()
             ),
             ReadError::Version(found) => write!(
                 f,
-                "unknown version {found}: this checker reads version {VERSION}"
+                "unknown version {found}: this checker reads {}",
+                versions_read()
             ),
             ReadError::Kind(found) => write!(
                 f,
                 "unknown kind {found}: expected \"{KIND_REGIONS}\" or \"{KIND_GRASP_VERDICT}\""
             ),
             ReadError::Body(e) => write!(f, "malformed proof: {e}"),
+            ReadError::WrongVersionField { field, detail } => {
+                write!(f, "malformed proof: {field}: {detail}")
+            }
         }
     }
 }
@@ -116,14 +134,23 @@ pub fn read_proof(bytes: &[u8]) -> Result<Proof, ReadError> {
     if value.get("format").and_then(Value::as_str) != Some(FORMAT) {
         return Err(ReadError::Format(field("format")));
     }
-    if value.get("version").and_then(Value::as_u64) != Some(VERSION) {
+    let version = value.get("version").and_then(Value::as_u64);
+    if !version.is_some_and(|v| VERSIONS_READ.contains(&v)) {
         return Err(ReadError::Version(field("version")));
     }
     // The body is read from the text, not the value, so that errors give line and column.
     match value.get("kind").and_then(Value::as_str) {
-        Some(KIND_REGIONS) => serde_json::from_str::<RegionsProof>(text)
-            .map(|p| Proof::Regions(Box::new(p)))
-            .map_err(ReadError::Body),
+        Some(KIND_REGIONS) => {
+            let proof = serde_json::from_str::<RegionsProof>(text).map_err(ReadError::Body)?;
+            if let Some(m) = proof.misplaced_forces() {
+                let field = format!("regions[{}].vertices[{}]", m.region, m.vertex);
+                return Err(ReadError::WrongVersionField {
+                    field,
+                    detail: m.detail,
+                });
+            }
+            Ok(Proof::Regions(Box::new(proof)))
+        }
         Some(KIND_GRASP_VERDICT) => serde_json::from_str::<GraspVerdictProof>(text)
             .map(|p| Proof::GraspVerdict(Box::new(p)))
             .map_err(ReadError::Body),
@@ -141,9 +168,12 @@ mod tests {
         assert!(matches!(read_proof(truncated), Err(ReadError::NotJson(_))));
         let other = br#"{"format": "something-else", "version": 2}"#;
         assert!(matches!(read_proof(other), Err(ReadError::Format(_))));
-        let future = br#"{"format": "certify-grasp-proof", "version": 3, "kind": "regions"}"#;
+        let future = br#"{"format": "certify-grasp-proof", "version": 4, "kind": "regions"}"#;
         let err = read_proof(future).unwrap_err();
-        assert!(err.to_string().contains("unknown version 3"), "{err}");
+        assert_eq!(
+            err.to_string(),
+            "unknown version 4: this checker reads versions 2 and 3"
+        );
         let old = br#"{"format": "certify-grasp-proof", "version": 1, "kind": "regions"}"#;
         let err = read_proof(old).unwrap_err();
         assert!(
@@ -152,8 +182,48 @@ mod tests {
         );
         let kind = br#"{"format": "certify-grasp-proof", "version": 2, "kind": "x"}"#;
         assert!(matches!(read_proof(kind), Err(ReadError::Kind(_))));
-        let body = br#"{"format": "certify-grasp-proof", "version": 2, "kind": "regions"}"#;
-        assert!(matches!(read_proof(body), Err(ReadError::Body(_))));
+        for version in [2, 3] {
+            let body = format!(
+                r#"{{"format": "certify-grasp-proof", "version": {version}, "kind": "regions"}}"#
+            );
+            assert!(matches!(read_proof(body.as_bytes()), Err(ReadError::Body(_))));
+        }
+    }
+
+    /// A region proof of `version` whose one region has the vertex certificates `vertices`
+    /// (a JSON list); everything else is a placeholder the reader does not judge.
+    fn with_vertices(version: u64, vertices: &str) -> String {
+        format!(
+            r#"{{"format": "certify-grasp-proof", "version": {version}, "kind": "regions",
+              "object": {{"path": "x.off", "format": "off", "sha256": "",
+                         "centre_of_mass": ["0", "0", "0"]}},
+              "mu": "1", "m": 4, "faces": [],
+              "regions": [{{"number": 1, "claim": "", "faces": [0, 1, 2, 3],
+                "signs": [1, 1, 1, 1],
+                "box": [{{"a": ["0", "0"], "b": ["0", "0"]}}, {{"a": ["0", "0"], "b": ["0", "0"]}},
+                        {{"a": ["0", "0"], "b": ["0", "0"]}}, {{"a": ["0", "0"], "b": ["0", "0"]}}],
+                "vertices": {vertices}}}]}}"#
+        )
+    }
+
+    #[test]
+    fn forces_are_read_in_version_2_only() {
+        let zero = r#"["0", "0", "0"]"#;
+        let focus = format!(r#"{{"focus": {zero}}}"#);
+        let forces = format!(r#"{{"focus": {zero}, "forces": [{zero}, {zero}, {zero}, {zero}]}}"#);
+        let read = |version, vertices: &str| read_proof(with_vertices(version, vertices).as_bytes());
+        assert!(read(3, &format!("[{focus}, {focus}]")).is_ok());
+        assert!(read(2, &format!("[{forces}, {forces}]")).is_ok());
+        assert_eq!(
+            read(3, &format!("[{focus}, {forces}]")).unwrap_err().to_string(),
+            "malformed proof: regions[0].vertices[1]: version 3 records no forces (the checker \
+             derives them from the focus point); remove them or declare version 2"
+        );
+        assert_eq!(
+            read(2, &format!("[{forces}, {focus}]")).unwrap_err().to_string(),
+            "malformed proof: regions[0].vertices[1]: version 2 records the forces at every \
+             vertex; they are missing"
+        );
     }
 
     #[test]

@@ -10,9 +10,14 @@ use std::fmt;
 
 /// The value of the envelope's `format` field.
 pub const FORMAT: &str = "certify-grasp-proof";
-/// The only format version this build reads and writes (2: the object's mesh format is
-/// recorded, regions carry their number; version 1 is refused with its own message).
-pub const VERSION: u64 = 2;
+/// The format version this build writes (3: a vertex certificate is its focus point, the
+/// checker derives the forces).
+pub const VERSION: u64 = 3;
+/// The versions this build reads: 2 (forces recorded at every vertex, verified as recorded)
+/// and 3. Version 1 is refused with its own message.
+pub const VERSIONS_READ: [u64; 2] = [2, 3];
+/// The version whose vertex certificates record the forces.
+pub const VERSION_WITH_FORCES: u64 = 2;
 /// The longest string a proof may hold (every number is a string): a longer one is refused
 /// before it is parsed, so that a hostile file cannot make the reader build huge integers.
 pub const MAX_STRING_CHARS: usize = 10_000;
@@ -189,8 +194,10 @@ pub struct Rect {
 pub struct VertexCertificate {
     /// The focus point x0 all four lines of force pass through.
     pub focus: Point,
-    /// The contact forces f_i = alpha_i w_i, alpha_i > 0.
-    pub forces: [Point; 4],
+    /// Version 2 only: the contact forces f_i = alpha_i w_i, alpha_i > 0. Version 3 records
+    /// none: the checker derives them from the directions' cofactors.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub forces: Option<[Point; 4]>,
     /// Empty, or four entries: `Some(w_i)` exactly where x0 = x_i (a direction inside the
     /// pyramid), `None` elsewhere.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -223,7 +230,7 @@ pub struct RegionRecord {
 pub struct RegionsProof {
     /// Always [`FORMAT`].
     pub format: String,
-    /// Always [`VERSION`].
+    /// [`VERSION`] as written; one of [`VERSIONS_READ`] as read.
     pub version: u64,
     /// Always [`KIND_REGIONS`].
     pub kind: String,
@@ -234,6 +241,43 @@ pub struct RegionsProof {
     pub m: usize,
     pub faces: Vec<FaceRecord>,
     pub regions: Vec<RegionRecord>,
+}
+
+/// A vertex certificate whose forces do not fit the proof's version: `region` and
+/// `vertex` are positions in the lists, `detail` says what is wrong.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MisplacedForces {
+    pub region: usize,
+    pub vertex: usize,
+    pub detail: String,
+}
+
+impl RegionsProof {
+    /// The first vertex certificate whose forces do not fit the version: version 2 records
+    /// them at every vertex, version 3 at none (its checker derives them).
+    pub fn misplaced_forces(&self) -> Option<MisplacedForces> {
+        let with_forces = self.version == VERSION_WITH_FORCES;
+        self.regions.iter().enumerate().find_map(|(region, r)| {
+            let vertex = r
+                .vertices
+                .iter()
+                .position(|v| v.forces.is_some() != with_forces)?;
+            let detail = if with_forces {
+                format!("version {VERSION_WITH_FORCES} records the forces at every vertex; they are missing")
+            } else {
+                format!(
+                    "version {} records no forces (the checker derives them from the focus \
+                     point); remove them or declare version {VERSION_WITH_FORCES}",
+                    self.version
+                )
+            };
+            Some(MisplacedForces {
+                region,
+                vertex,
+                detail,
+            })
+        })
+    }
 }
 
 /// One contact of a single grasp: a point and its primitive force directions.

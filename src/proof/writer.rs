@@ -1,5 +1,5 @@
-//! Building region proofs (an explicit equilibrium certificate at each of the 256 box
-//! vertices) and writing proof files atomically with deterministic bytes.
+//! Building region proofs (a focus point at each of the 256 box vertices, from which the
+//! checker derives the forces) and writing proof files atomically with deterministic bytes.
 
 use super::types::{
     point, FaceRecord, MeshFormat, ObjectRef, Proof, Rat, Rect, RegionRecord, RegionsProof,
@@ -24,8 +24,6 @@ pub enum BuildError {
     DegeneratePyramid { contact: usize },
     /// At box vertex `vertex` no focus point satisfies the signed pyramid constraints.
     NoFocusPoint { vertex: usize },
-    /// At box vertex `vertex` the four directions do not positively span R^3.
-    NoPositiveForces { vertex: usize },
     /// The built proof did not pass the checker (a bug, or inconsistent inputs).
     Rejected(check::Failure),
 }
@@ -46,10 +44,6 @@ impl fmt::Display for BuildError {
                     "box vertex {vertex}: no focus point lies in all four signed cones"
                 )
             }
-            BuildError::NoPositiveForces { vertex } => write!(
-                f,
-                "box vertex {vertex}: the force directions do not positively span R^3"
-            ),
             BuildError::Rejected(failure) => write!(f, "the built proof is rejected: {failure}"),
         }
     }
@@ -172,40 +166,9 @@ fn focus_rows(signs: &[i8; 4], facets: &[Vec<Vec3>; 4], x: &[Vec3; 4]) -> Vec<(V
     rows
 }
 
-/// The smallest positive integer multiple of `l` (clears denominators, divides out the gcd).
-fn primitive(l: [Q; 4]) -> [Q; 4] {
-    let lcm = l.iter().fold(num_bigint::BigInt::from(1), |acc, x| {
-        crate::num::lcm(&acc, x.denom())
-    });
-    let ints: Vec<Q> = l.iter().map(|x| x * Q::from_bigint(lcm.clone())).collect();
-    let gcd = ints.iter().fold(num_bigint::BigInt::from(0), |acc, x| {
-        crate::num::gcd(&acc, x.numer())
-    });
-    match Q::from_bigint(gcd).recip() {
-        Some(inv) => [0, 1, 2, 3].map(|i| &ints[i] * &inv),
-        None => l,
-    }
-}
-
-/// Positive multipliers alpha with sum alpha_i w_i = 0 (the cofactor vector), if the four
-/// directions positively span R^3.
-fn positive_multipliers(w: &[Vec3; 4]) -> Option<[Q; 4]> {
-    let l = [
-        Vec3::triple(&w[1], &w[2], &w[3]),
-        -Vec3::triple(&w[0], &w[2], &w[3]),
-        Vec3::triple(&w[0], &w[1], &w[3]),
-        -Vec3::triple(&w[0], &w[1], &w[2]),
-    ];
-    if l.iter().all(Q::is_positive) {
-        Some(l)
-    } else if l.iter().all(Q::is_negative) {
-        Some(l.map(|x| -x))
-    } else {
-        None
-    }
-}
-
-/// The certificate at one box vertex with contacts `x`.
+/// The certificate at one box vertex with contacts `x`: a focus point in the four signed
+/// pyramids (the first candidate that is, else one from an LP) and, where it is a contact,
+/// the pyramid's interior direction (the sum of its edges). The checker derives the forces.
 fn vertex_certificate(
     input: &RegionInput,
     facets: &[Vec<Vec3>; 4],
@@ -219,31 +182,22 @@ fn vertex_certificate(
         Some(p) => (*p).clone(),
         None => focus_point(&rows).ok_or(BuildError::NoFocusPoint { vertex })?,
     };
-    let mut directions = Vec::new();
-    let mut w = Vec::new();
-    for (i, xi) in x.iter().enumerate() {
-        let d = focus.sub(xi).scale(&Q::from_int(i64::from(input.signs[i])));
-        if d.is_zero() {
-            let axis = input.pyramids[i]
-                .edges
-                .iter()
-                .fold(Vec3::zero(), |s, e| s.add(e));
-            directions.push(Some(pt(&axis)));
-            w.push(axis);
-        } else {
-            directions.push(None);
-            w.push(d);
-        }
-    }
-    let w: [Vec3; 4] = [w[0].clone(), w[1].clone(), w[2].clone(), w[3].clone()];
-    let alpha = primitive(positive_multipliers(&w).ok_or(BuildError::NoPositiveForces { vertex })?);
-    let f = |i: usize| pt(&w[i].scale(&alpha[i]));
+    let mut directions: Vec<Option<super::types::Point>> = x
+        .iter()
+        .zip(input.pyramids)
+        .map(|(xi, pyramid)| {
+            (focus == *xi).then(|| {
+                let axis = pyramid.edges.iter().fold(Vec3::zero(), |s, e| s.add(e));
+                pt(&axis)
+            })
+        })
+        .collect();
     if directions.iter().all(Option::is_none) {
         directions.clear();
     }
     Ok(VertexCertificate {
         focus: pt(&focus),
-        forces: [f(0), f(1), f(2), f(3)],
+        forces: None,
         directions,
     })
 }

@@ -23,6 +23,9 @@ pub fn repo(path: &str) -> PathBuf {
 }
 
 pub const GOLDEN: &str = "proofs/tetrahedron-small-box.proof.json";
+/// The same region in format version 2 (forces recorded), as the version-2 builder wrote
+/// it; kept to show that version 2 is still read and verified.
+pub const GOLDEN_V2: &str = "proofs/tetrahedron-small-box-v2.proof.json";
 pub const OBJECT: &str = "corpus/objects/tetrahedron.off";
 /// The object path as recorded in the golden proof (relative to `proofs/`).
 pub const OBJECT_RECORDED: &str = "../corpus/objects/tetrahedron.off";
