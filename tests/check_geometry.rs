@@ -211,7 +211,10 @@ mod recorded_directions {
         // (1, 1, 1), and the same d with derived forces passes too.
         let unit = [v(1, 1, 1), v(-1, 0, 0), v(0, -1, 0), v(0, 0, -1)];
         let dirs = vec![Some(v(1, 1, 1)), None, None, None];
-        assert_eq!(check_recorded(&octant(), dirs.clone(), v(0, 0, 0), unit), Ok(()));
+        assert_eq!(
+            check_recorded(&octant(), dirs.clone(), v(0, 0, 0), unit),
+            Ok(())
+        );
         assert_eq!(check(&octant(), dirs, v(0, 0, 0)), Ok(()));
     }
 

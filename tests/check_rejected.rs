@@ -141,10 +141,49 @@ fn point_value(p: &Vec3) -> Value {
     json!(p.0.iter().map(Q::to_string).collect::<Vec<_>>())
 }
 
+/// For the golden region with contact 0's focus point at x_0 (vertex 0): the direction
+/// d = -(w_1 + w_2 + 10 w_3), w_j = x_0 - x_j, outside the Coulomb cone of 1/4 at face 0
+/// (so outside its pyramid) while the cofactors of d, w_1, w_2, w_3 are non-zero and of one
+/// sign (d is in the interior of -cone(w_1, w_2, w_3)). Both asserted here with the
+/// geometry code's vectors, not the checker.
+fn direction_outside_the_pyramid(v: &Value) -> Vec3 {
+    let x = contacts_at_vertex_0(v);
+    let w: Vec<Vec3> = (1..4).map(|j| x[0].sub(&x[j])).collect();
+    let d = w[0]
+        .add(&w[1])
+        .add(&w[2].scale(&Q::from_int(10)))
+        .scale(&Q::from_int(-1));
+    let all = [&d, &w[0], &w[1], &w[2]];
+    let l: Vec<Q> = (0..4)
+        .map(|i| {
+            let o: Vec<&Vec3> = (0..4).filter(|&j| j != i).map(|j| all[j]).collect();
+            let t = Vec3::triple(o[0], o[1], o[2]);
+            if i % 2 == 0 {
+                t
+            } else {
+                -t
+            }
+        })
+        .collect();
+    assert!(
+        l.iter().all(Q::is_positive) || l.iter().all(Q::is_negative),
+        "cofactors {l:?}"
+    );
+    let object = load_object(&repo(OBJECT)).unwrap();
+    let n = &object.faces[v["regions"][0]["faces"][0].as_u64().unwrap() as usize].normal;
+    let along = d.dot(n);
+    let tangential = &(&d.norm_squared() * &n.norm_squared()) - &(&along * &along);
+    assert!(along.is_positive() && tangential > &(&along * &along) / &Q::from_int(16));
+    d
+}
+
 fn cases() -> Vec<Case> {
     let base = golden_value(GOLDEN);
     let base_v2 = golden_value(GOLDEN_V2);
-    assert_eq!((base["version"].as_u64(), base_v2["version"].as_u64()), (Some(3), Some(2)));
+    assert_eq!(
+        (base["version"].as_u64(), base_v2["version"].as_u64()),
+        (Some(3), Some(2))
+    );
     let mutate_from = |base: &Value, f: &dyn Fn(&mut Value)| {
         let mut v = base.clone();
         f(&mut v);
@@ -351,6 +390,49 @@ fn cases() -> Vec<Case> {
             let x = contacts_at_vertex_0(v);
             let centroid = x[1].add(&x[2]).add(&x[3]).scale(&Q::new(1, 3).unwrap());
             focus_at_vertex_0(v, point_value(&centroid));
+        }),
+    ));
+    // The focus point at contact 0 (of vertex 0), where s_0 (x0 - x_0) = 0 satisfies every
+    // facet inequality of its pyramid: the direction there must be recorded, non-zero and in
+    // the pyramid. Faces 1..3 get the pyramids of mu = 2 (the directions from contacts 1..3
+    // to contact 0 are about 35 degrees from their normals, inside them); face 0 keeps the
+    // golden's pyramid of mu = 1/4 (about 14 degrees), which is inside the cone of mu = 2 too.
+    let focus_at_contact_0 = |v: &mut Value, directions: Option<Value>| {
+        v["mu"] = json!("2");
+        let narrow = v["faces"][0]["pyramid"].clone();
+        pyramids_of(v, "2");
+        v["faces"][0]["pyramid"] = narrow;
+        let x = contacts_at_vertex_0(v);
+        let vertex = &mut v["regions"][0]["vertices"][0];
+        vertex["focus"] = point_value(&x[0]);
+        if let Some(d) = directions {
+            vertex["directions"] = d;
+        }
+    };
+    // No direction recorded: w_0 = 0 would zero the forces of contacts 1..3 (their
+    // cofactors contain w_0) and every sum with them.
+    out.push(case(
+        "focus-at-contact-no-direction",
+        r,
+        "region 1, vertex 0: focus point equals contact 0 but no direction is recorded",
+        mutate(&|v| focus_at_contact_0(v, None)),
+    ));
+    // The zero direction recorded: it satisfies every facet inequality of the pyramid.
+    out.push(case(
+        "focus-at-contact-zero-direction",
+        r,
+        "region 1, vertex 0: recorded direction 0 is not a non-zero direction of the pyramid",
+        mutate(&|v| focus_at_contact_0(v, Some(json!([["0", "0", "0"], null, null, null])))),
+    ));
+    // A direction outside face 0's pyramid whose cofactors with the other three are of one
+    // sign (`direction_outside_the_pyramid`): only the membership test rejects it.
+    out.push(case(
+        "focus-at-contact-direction-outside-pyramid",
+        r,
+        "region 1, vertex 0: recorded direction 0 is not a non-zero direction of the pyramid",
+        mutate(&|v| {
+            let d = direction_outside_the_pyramid(v);
+            focus_at_contact_0(v, Some(json!([point_value(&d), null, null, null])));
         }),
     ));
     // The region's shape: a sign that is not +-1, an empty interval, a vertex missing.
@@ -620,19 +702,51 @@ fn verdict_cases() -> Vec<Case> {
     ]
 }
 
+/// The committed adversarial file `name` changed by `change` (its object path made
+/// absolute), checked: how it fails.
+fn changed(name: &str, change: &dyn Fn(&mut Value)) -> (Kind, String) {
+    let path = repo(&format!("proofs/rejected/{name}.json"));
+    let mut v: Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
+    change(&mut v);
+    v["object"]["path"] = json!(repo(OBJECT));
+    let restored = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{name}.json"));
+    std::fs::write(&restored, serde_json::to_vec(&v).unwrap()).unwrap();
+    failure(&restored)
+}
+
 /// The cofactor cases fail because of their focus point, not their wide pyramids: with
 /// vertex 0's focus point restored the same files pass every vertex and fail at P3.
 #[test]
 fn the_cofactor_cases_fail_at_their_focus_point() {
     for name in ["cofactors-mixed-sign", "zero-cofactor"] {
-        let path = repo(&format!("proofs/rejected/{name}.json"));
-        let mut v: Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
-        v["regions"][0]["vertices"][0]["focus"] = json!(["0", "0", "0"]);
-        v["object"]["path"] = json!(repo(OBJECT));
-        let restored =
-            std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{name}.json"));
-        std::fs::write(&restored, serde_json::to_vec(&v).unwrap()).unwrap();
-        let (kind, message) = failure(&restored);
+        let (kind, message) = changed(name, &|v| {
+            v["regions"][0]["vertices"][0]["focus"] = json!(["0", "0", "0"]);
+        });
+        assert_eq!(kind, Kind::Rejected);
+        assert!(message.contains("region 1: P3 fails"), "{name}: {message}");
+    }
+}
+
+/// A focus point at a contact is a valid certificate with a direction of that contact's
+/// pyramid (the writer records the sum of its edges): the focus-at-contact files with
+/// that direction pass every vertex and fail only at P3 (their pyramids of mu = 2).
+#[test]
+fn a_focus_point_at_a_contact_with_a_pyramid_direction_passes_the_vertex() {
+    for name in [
+        "focus-at-contact-no-direction",
+        "focus-at-contact-zero-direction",
+        "focus-at-contact-direction-outside-pyramid",
+    ] {
+        let (kind, message) = changed(name, &|v| {
+            let mut axis = [Q::zero(), Q::zero(), Q::zero()];
+            for e in v["faces"][0]["pyramid"].as_array().unwrap() {
+                for (k, c) in axis.iter_mut().enumerate() {
+                    *c = &*c + &rat(&e[k]);
+                }
+            }
+            let axis: Vec<Value> = axis.iter().map(text).collect();
+            v["regions"][0]["vertices"][0]["directions"] = json!([axis, null, null, null]);
+        });
         assert_eq!(kind, Kind::Rejected);
         assert!(message.contains("region 1: P3 fails"), "{name}: {message}");
     }
@@ -663,7 +777,7 @@ fn failure(path: &std::path::Path) -> (Kind, String) {
     }
 }
 
-const CASES: usize = 44;
+const CASES: usize = 47;
 
 #[test]
 fn adversarial_proofs_are_reproduced_and_fail_with_their_message() {

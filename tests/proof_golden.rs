@@ -40,7 +40,12 @@ fn the_version_2_twin_verifies_with_the_same_report() {
     let new = check_file(&repo(GOLDEN), None).unwrap();
     assert_eq!(old, new);
     let v3 = std::fs::read(repo(GOLDEN)).unwrap();
-    assert!(v3.len() * 5 < v2.len(), "{} and {} bytes", v3.len(), v2.len());
+    assert!(
+        v3.len() * 5 < v2.len(),
+        "{} and {} bytes",
+        v3.len(),
+        v2.len()
+    );
 }
 
 #[test]

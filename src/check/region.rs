@@ -400,7 +400,10 @@ mod tests {
                 moment = vec::add(&moment, &vec::cross(&x, &f));
             }
             assert!(vec::is_zero(&force), "trial {trial}: force sum {force:?}");
-            assert!(vec::is_zero(&moment), "trial {trial}: moment sum {moment:?}");
+            assert!(
+                vec::is_zero(&moment),
+                "trial {trial}: moment sum {moment:?}"
+            );
         }
     }
 

@@ -186,7 +186,10 @@ mod tests {
             let body = format!(
                 r#"{{"format": "certify-grasp-proof", "version": {version}, "kind": "regions"}}"#
             );
-            assert!(matches!(read_proof(body.as_bytes()), Err(ReadError::Body(_))));
+            assert!(matches!(
+                read_proof(body.as_bytes()),
+                Err(ReadError::Body(_))
+            ));
         }
     }
 
@@ -211,16 +214,21 @@ mod tests {
         let zero = r#"["0", "0", "0"]"#;
         let focus = format!(r#"{{"focus": {zero}}}"#);
         let forces = format!(r#"{{"focus": {zero}, "forces": [{zero}, {zero}, {zero}, {zero}]}}"#);
-        let read = |version, vertices: &str| read_proof(with_vertices(version, vertices).as_bytes());
+        let read =
+            |version, vertices: &str| read_proof(with_vertices(version, vertices).as_bytes());
         assert!(read(3, &format!("[{focus}, {focus}]")).is_ok());
         assert!(read(2, &format!("[{forces}, {forces}]")).is_ok());
         assert_eq!(
-            read(3, &format!("[{focus}, {forces}]")).unwrap_err().to_string(),
+            read(3, &format!("[{focus}, {forces}]"))
+                .unwrap_err()
+                .to_string(),
             "malformed proof: regions[0].vertices[1]: version 3 records no forces (the checker \
              derives them from the focus point); remove them or declare version 2"
         );
         assert_eq!(
-            read(2, &format!("[{forces}, {focus}]")).unwrap_err().to_string(),
+            read(2, &format!("[{forces}, {focus}]"))
+                .unwrap_err()
+                .to_string(),
             "malformed proof: regions[0].vertices[1]: version 2 records the forces at every \
              vertex; they are missing"
         );
