@@ -113,6 +113,20 @@ fn open_nonblocking(path: &Path) -> std::io::Result<File> {
     options.open(path)
 }
 
+/// Checks that `path` is a regular file (for a file that is opened by a library, such as a
+/// database, rather than read here), without opening it.
+pub fn check_regular(path: &Path) -> Result<(), ReadError> {
+    let fail = |kind| ReadError {
+        path: path.to_path_buf(),
+        kind,
+    };
+    let metadata = std::fs::metadata(path).map_err(|e| fail(ReadErrorKind::Io(e)))?;
+    match not_regular(&metadata) {
+        Some(what) => Err(fail(ReadErrorKind::NotRegular(what))),
+        None => Ok(()),
+    }
+}
+
 /// The bytes of the regular file `path`, at most `cap` of them.
 pub fn read_bytes(path: &Path, cap: u64) -> Result<Vec<u8>, ReadError> {
     let fail = |kind| ReadError {

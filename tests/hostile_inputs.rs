@@ -5,7 +5,7 @@
 
 mod cli_support;
 
-use cli_support::{repo, run_within, scratch, Bounded};
+use cli_support::{edit_records, repo, run_within, scratch, Bounded};
 use std::path::Path;
 
 /// The time any of these runs may take (each takes well under a second when right).
@@ -136,16 +136,12 @@ fn files_beyond_their_cap_are_refused_before_reading() {
     }
 }
 
-/// Copies a plan directory (manifest, records, result).
+/// Copies a plan directory (manifest, records database, result).
 fn copy_plan(from: &Path, to: &Path) {
     let _ = std::fs::remove_dir_all(to);
-    std::fs::create_dir_all(to.join("quadruples")).unwrap();
-    for name in ["manifest.json", "result.json"] {
+    std::fs::create_dir_all(to).unwrap();
+    for name in ["manifest.json", "result.json", "records.sqlite"] {
         std::fs::copy(from.join(name), to.join(name)).unwrap();
-    }
-    for entry in std::fs::read_dir(from.join("quadruples")).unwrap() {
-        let path = entry.unwrap().path();
-        std::fs::copy(&path, to.join("quadruples").join(path.file_name().unwrap())).unwrap();
     }
 }
 
@@ -170,35 +166,51 @@ fn merge_and_resume_check_plan_directories_alike() {
     ];
     let out = run_within(&args, &dir, LIMIT);
     assert_eq!(out.code, 0, "{}", out.stderr);
-    let record = Path::new("quadruples/q-000000.json");
-    let faces = "\"faces\": [\n    0,\n    1,\n    2,\n    3\n  ]";
-    let with_faces = |f: [usize; 4]| {
+    // Records changed in the database as a hostile writer could: each SQL edit, and what the
+    // error says besides the database's name.
+    let faces = |f: &str| {
         format!(
-            "\"faces\": [\n    {},\n    {},\n    {},\n    {}\n  ]",
-            f[0], f[1], f[2], f[3]
+            "UPDATE records SET record = replace(record, '\"faces\":[0,1,2,3]', \
+             '\"faces\":{f}') WHERE quadruple = 0"
         )
     };
-    let record_cases: Vec<(String, String, &str)> = vec![
+    let record_cases: Vec<(String, &str)> = vec![
         (
-            faces.to_string(),
-            with_faces([0, 1, 2, 9]),
-            "faces [0, 1, 2, 9] are not four increasing face indices below the face count 4",
+            faces("[0,1,2,9]"),
+            "quadruple 0: faces [0, 1, 2, 9] are not four increasing face indices below the \
+             face count 4",
         ),
         (
-            faces.to_string(),
-            with_faces([0, 1, 2, 2]),
-            "faces [0, 1, 2, 2] are not four increasing",
+            faces("[0,1,2,2]"),
+            "quadruple 0: faces [0, 1, 2, 2] are not four increasing",
+        ),
+        // P3 holds and no patterns.
+        (
+            "UPDATE records SET record = json_set(record, '$.patterns', json('[]'))".to_string(),
+            "quadruple 0: 0 sign patterns",
+        ),
+        (
+            "UPDATE records SET record = substr(record, 1, 100)".to_string(),
+            "quadruple 0: EOF while parsing",
+        ),
+        (
+            "UPDATE records SET quadruple = 3".to_string(),
+            "quadruple 3: holds the record of quadruple 0",
+        ),
+        (
+            "PRAGMA application_id = 0".to_string(),
+            "not a certify-grasp records database",
+        ),
+        (
+            "ALTER TABLE records RENAME TO other".to_string(),
+            "the table 'records' is missing",
         ),
     ];
-    // A record with P3 holding and no patterns: drop the patterns list.
-    let text = std::fs::read_to_string(dir.join("good").join(record)).unwrap();
-    let at = text.find("\"patterns\"").unwrap();
-    let no_patterns = format!("{}\"patterns\": []\n}}\n", &text[..at]);
-    for (k, (from, to, says)) in record_cases.iter().enumerate() {
+    for (k, (sql, says)) in record_cases.iter().enumerate() {
         for resume in [false, true] {
             let name = format!("bad-{k}-{resume}");
             copy_plan(&dir.join("good"), &dir.join(&name));
-            edit(&dir.join(&name).join(record), from, to);
+            edit_records(&dir.join(&name), sql);
             let args: Vec<&str> = if resume {
                 vec![
                     "plan",
@@ -214,35 +226,59 @@ fn merge_and_resume_check_plan_directories_alike() {
                 vec!["merge", &name]
             };
             let out = run_within(&args, &dir, LIMIT);
-            expect_error(&out, &args, &["q-000000.json", says]);
+            expect_error(&out, &args, &["records.sqlite", says]);
         }
     }
-    for resume in [false, true] {
-        let name = format!("empty-{resume}");
-        copy_plan(&dir.join("good"), &dir.join(&name));
-        std::fs::write(dir.join(&name).join(record), &no_patterns).unwrap();
-        let args: Vec<&str> = if resume {
-            vec![
-                "plan",
-                "object.off",
-                "--mu",
-                "1/4",
-                "--out",
-                &name,
-                "--resume",
-                "--quiet",
-            ]
-        } else {
-            vec!["merge", &name]
-        };
-        let out = run_within(&args, &dir, LIMIT);
-        expect_error(&out, &args, &["q-000000.json", "0 sign patterns"]);
+    // A database that is not one, a FIFO in its place (refused before SQLite opens it), and
+    // none at all (merge needs the records).
+    let fifo = "a FIFO (named pipe), not a regular file";
+    let replaced: [(&str, &str); 3] = [
+        ("text", "records database: file is not a database"),
+        ("fifo", fifo),
+        ("none", "No such file"),
+    ];
+    for (what, says) in replaced {
+        for resume in [false, true] {
+            if what == "none" && resume {
+                continue; // resuming with no database is starting afresh
+            }
+            let name = format!("db-{what}-{resume}");
+            copy_plan(&dir.join("good"), &dir.join(&name));
+            let db = dir.join(&name).join("records.sqlite");
+            std::fs::remove_file(&db).unwrap();
+            match what {
+                "text" => std::fs::write(&db, "not a database\n".repeat(200)).unwrap(),
+                "fifo" => cli_support::mkfifo(&db),
+                _ => {}
+            }
+            let args: Vec<&str> = if resume {
+                vec![
+                    "plan",
+                    "object.off",
+                    "--mu",
+                    "1/4",
+                    "--out",
+                    &name,
+                    "--resume",
+                    "--quiet",
+                ]
+            } else {
+                vec!["merge", &name]
+            };
+            let out = run_within(&args, &dir, LIMIT);
+            expect_error(&out, &args, &["records.sqlite", says]);
+        }
     }
     let manifest_cases: &[(&str, &str, &str)] = &[
         (
-            "\"version\": 1",
             "\"version\": 2",
-            "version 2 of the plan directory layout",
+            "\"version\": 3",
+            "version 3 of the plan directory layout",
+        ),
+        (
+            "\"version\": 2",
+            "\"version\": 1",
+            "version 1 of the plan directory layout (one file per record",
         ),
         (
             "\"faces\": 4",

@@ -2,7 +2,9 @@
 //! that `check` accepts, byte-identical results across thread counts, shards merged into
 //! the bytes of one run, resuming, and empty answers that say why.
 
-use std::collections::BTreeMap;
+mod cli_support;
+
+use cli_support::{edit_records, plan_dir, record_rows};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -40,28 +42,6 @@ fn stdout(output: &Output) -> String {
     String::from_utf8_lossy(&output.stdout).into_owned()
 }
 
-/// Every file under `dir`, by path relative to it.
-fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    let mut out = BTreeMap::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for entry in std::fs::read_dir(&d).unwrap() {
-            let path = entry.unwrap().path();
-            if path.is_dir() {
-                stack.push(path);
-            } else {
-                let rel = path
-                    .strip_prefix(dir)
-                    .unwrap()
-                    .to_string_lossy()
-                    .into_owned();
-                out.insert(rel, std::fs::read(&path).unwrap());
-            }
-        }
-    }
-    out
-}
-
 /// Copies the corpus object into `dir` so that plans run there name it `object.off`.
 fn object_in(dir: &Path, name: &str) {
     std::fs::copy(corpus(name), dir.join("object.off")).unwrap();
@@ -87,11 +67,16 @@ fn threads_shards_merge_and_resume_give_the_same_bytes() {
     );
     let two = plan(&["--threads", "2", "--out", "two"]);
     assert_eq!(stdout(&two), stdout(&whole));
-    assert_eq!(files(&dir.join("two")), files(&dir.join("whole")));
+    assert_eq!(plan_dir(&dir.join("two")), plan_dir(&dir.join("whole")));
+    let whole_dir = plan_dir(&dir.join("whole"));
     assert_eq!(
-        files(&dir.join("whole")).len(),
-        15 + 2,
-        "15 records, manifest, result"
+        whole_dir.files.keys().collect::<Vec<_>>(),
+        ["manifest.json", "result.json"]
+    );
+    assert_eq!(
+        whole_dir.records.iter().map(|r| r.0).collect::<Vec<_>>(),
+        (0..15).collect::<Vec<i64>>(),
+        "one record per quadruple"
     );
     for shard in ["0/3", "1/3", "2/3"] {
         let out = format!("shard{}", &shard[..1]);
@@ -110,7 +95,15 @@ fn threads_shards_merge_and_resume_give_the_same_bytes() {
         String::from_utf8_lossy(&merged.stderr)
     );
     assert_eq!(stdout(&merged), stdout(&whole));
-    assert_eq!(files(&dir.join("merged")), files(&dir.join("whole")));
+    assert_eq!(plan_dir(&dir.join("merged")), whole_dir);
+    // Each shard's database holds its own records only.
+    assert_eq!(
+        record_rows(&dir.join("shard1"))
+            .iter()
+            .map(|r| r.0)
+            .collect::<Vec<_>>(),
+        [1, 4, 7, 10, 13]
+    );
     // Shards of a different run are refused, naming the field.
     let other = plan(&["--mu", "1/4", "--shard", "0/3", "--out", "other"]);
     assert_eq!(other.status.code(), Some(0));
@@ -118,18 +111,19 @@ fn threads_shards_merge_and_resume_give_the_same_bytes() {
     assert_eq!(refused.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&refused.stderr).contains("'mu'"));
     // An interrupted run: records lost, a half-written temporary file left behind.
-    for index in [0, 5, 14] {
-        std::fs::remove_file(dir.join(format!("whole/quadruples/q-{index:06}.json"))).unwrap();
-    }
+    edit_records(
+        &dir.join("whole"),
+        "DELETE FROM records WHERE quadruple IN (0, 5, 14)",
+    );
     std::fs::remove_file(dir.join("whole/result.json")).unwrap();
-    let temp = dir.join("whole/quadruples/.q-000005.json.tmp-1");
+    let temp = dir.join("whole/.result.json.tmp-1");
     std::fs::write(&temp, "{\"ind").unwrap();
     let again = plan(&["--out", "whole", "--resume", "--timings"]);
     assert_eq!(again.status.code(), Some(0));
     let err = String::from_utf8_lossy(&again.stderr);
     assert!(err.contains("3 quadruples computed, 12 resumed"), "{err}");
-    std::fs::remove_file(&temp).unwrap();
-    assert_eq!(files(&dir.join("whole")), files(&dir.join("two")));
+    assert!(!temp.exists(), "the stale temporary file is removed");
+    assert_eq!(plan_dir(&dir.join("whole")), plan_dir(&dir.join("two")));
     let _ = std::fs::remove_dir_all(&dir);
 }
 

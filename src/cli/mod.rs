@@ -23,6 +23,9 @@ pub enum Outcome {
     Success,
     /// Refuted, rejected, or a disagreement found: exit 1.
     Refuted,
+    /// Stopped by a signal (`plan` on SIGINT or SIGTERM): exit 128 + the signal's number
+    /// (130, 143), as a shell reports a process the signal ended.
+    Interrupted(i32),
 }
 
 /// Any failure to do the job (bad input, unreadable file): exit 2.
@@ -38,7 +41,7 @@ pub type CliResult = Result<Outcome, CliError>;
     long_about = "Computes and proves stable four-finger grasps of polyhedral objects in exact \
                   rational arithmetic (Ponce, Sullivan, Sudsang, Boissonnat, Merlet, IJRR 1997).\n\n\
                   Exit codes: 0 ok / certified / verified, 1 refuted / rejected / disagreement, \
-                  2 bad input or error."
+                  2 bad input or error, 130 / 143 plan stopped by SIGINT / SIGTERM."
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -87,6 +90,9 @@ pub fn run() -> ExitCode {
     match result {
         Ok(Outcome::Success) => ExitCode::from(0),
         Ok(Outcome::Refuted) => ExitCode::from(1),
+        Ok(Outcome::Interrupted(signal)) => {
+            ExitCode::from(u8::try_from(128 + signal.clamp(0, 127)).unwrap_or(255))
+        }
         Err(error) => {
             eprintln!("error: {error}");
             ExitCode::from(2)

@@ -6,7 +6,8 @@ use crate::float::pipeline::plan_quadruple_float;
 use crate::float::plan::DEFAULT_TOLERANCE;
 use crate::num::Q;
 use crate::plan::driver::{run_quadruples, thread_pool, RunOutput, RunSettings};
-use crate::plan::output::{finish, print_result, ObjectFile};
+use crate::plan::interrupt::{shell_words, signal_name, Interrupt};
+use crate::plan::output::{finish, finish_interrupted, print_result, ObjectFile};
 use crate::plan::pipeline::{plan_quadruple, PlanOptions, TiltMode};
 use crate::plan::quadruples::{quadruples, Shard};
 use crate::plan::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
@@ -184,14 +185,49 @@ pub fn selection(top: Option<usize>, min_side: Option<&str>) -> Result<Selection
 }
 
 pub fn run(args: PlanArgs) -> CliResult {
-    let result = plan(&args)?;
+    let interrupt = Interrupt::on_signals()
+        .map_err(|e| -> CliError { format!("cannot handle SIGINT and SIGTERM: {e}").into() })?;
+    let result = plan_until(&args, Some(&interrupt))?;
     print_result(&result, args.json);
-    Ok(Outcome::Success)
+    let Some(signal) = interrupt.signal().filter(|_| result.interrupted.is_some()) else {
+        return Ok(Outcome::Success);
+    };
+    eprintln!("{}", interrupted_message(&args, &result, signal));
+    Ok(Outcome::Interrupted(signal))
+}
+
+/// What an interrupted run tells the user: what is saved and the command that goes on.
+fn interrupted_message(args: &PlanArgs, result: &PlanResult, signal: i32) -> String {
+    let head = format!(
+        "plan: stopped by {}: {} of {} quadruples have records",
+        signal_name(signal),
+        result.summary.quadruples,
+        result.manifest.quadruples
+    );
+    let Some(dir) = &args.out else {
+        return format!("{head}; without --out nothing was saved to resume from");
+    };
+    let mut words: Vec<String> = std::env::args().collect();
+    if !words.iter().any(|w| w == "--resume") {
+        words.push("--resume".to_string());
+    }
+    format!(
+        "{head} in {}; {} marks the run incomplete (\"interrupted\"); go on with:\n  {}",
+        crate::plan::store::records_path(dir).display(),
+        dir.join("result.json").display(),
+        shell_words(words)
+    )
 }
 
 /// Plans as `certify-grasp plan` does (records and proofs written with `--out`) and returns
 /// the result instead of printing it: the entry point of library callers (Python `plan`).
 pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
+    plan_until(args, None)
+}
+
+/// [`plan`], stopping early when `interrupt` is set: then the result is marked
+/// `interrupted` and has no proofs.
+pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<PlanResult, CliError> {
     let mu = parse_q("mu", &args.mu)?;
     if !mu.is_positive() {
         return Err(format!("--mu must be positive, not {mu}").into());
@@ -253,6 +289,18 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
     };
     if let Some(dir) = &args.out {
         store::prepare(dir, &manifest)?;
+        if args.resume {
+            let removed = store::remove_stale_temporaries(dir)?;
+            if removed > 0 && !args.quiet {
+                eprintln!("plan: removed {removed} temporary files of an interrupted run");
+            }
+        }
+    }
+    if !args.quiet {
+        eprintln!(
+            "{}",
+            announcement(&object, &options, &manifest, shard, args.threads)
+        );
     }
     let settings = RunSettings {
         dir: args.out.as_deref(),
@@ -261,6 +309,7 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
         shard,
         threads: args.threads,
         progress: !args.quiet,
+        interrupt,
     };
     let output = if args.float {
         run_quadruples(object.faces.len(), &settings, |index, faces| {
@@ -273,6 +322,16 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
     };
     if args.timings {
         eprint!("{}", timings(&output));
+    }
+    if let Some(signal) = output.interrupted {
+        return Ok(finish_interrupted(
+            &manifest,
+            &output.records,
+            &object,
+            &selection,
+            args.out.as_deref(),
+            signal,
+        )?);
     }
     let file = ObjectFile {
         object: &object,
@@ -289,6 +348,51 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
         )
     })?;
     Ok(result)
+}
+
+/// The line printed before a run: faces, quadruples (of the shard), and an estimate from the
+/// P3 stage (the test, and where it fails the largest mu' or tilted pyramids) timed on a
+/// few quadruples.
+fn announcement(
+    object: &crate::grasp::Object,
+    options: &PlanOptions,
+    manifest: &Manifest,
+    shard: Shard,
+    threads: Option<usize>,
+) -> String {
+    let in_shard = manifest
+        .quadruples
+        .saturating_sub(shard.index)
+        .div_ceil(shard.count);
+    let mut text = format!(
+        "plan: {} faces, {} quadruples",
+        manifest.faces, manifest.quadruples
+    );
+    if shard.count > 1 {
+        let _ = write!(
+            text,
+            ", {in_shard} in shard {}/{}",
+            shard.index, shard.count
+        );
+    }
+    let sample = crate::plan::progress::sample_quadruples(object.faces.len(), 8);
+    let started = std::time::Instant::now();
+    let timed = sample
+        .iter()
+        .filter(|faces| {
+            crate::plan::pipeline::plan_quadruple_p3(object, 0, **faces, options).is_ok()
+        })
+        .count();
+    if timed > 0 {
+        let threads = threads.unwrap_or_else(rayon::current_num_threads);
+        let per = started.elapsed() / timed as u32;
+        let _ = write!(
+            text,
+            "; {}",
+            crate::plan::progress::estimate_line(in_shard, threads, per, timed)
+        );
+    }
+    text
 }
 
 /// The paper's Table 3 for this run: per planned sign pattern, rows of P_s, facets of Q_s,

@@ -1,19 +1,20 @@
-//! Running a plan for real: the quadruples of one shard in parallel (rayon), each record
-//! written whole as soon as it is done, `--resume` skipping finished ones, a progress bar on
-//! stderr. Records are collected and sorted by index, so the result does not depend on the
-//! number of threads or the order in which quadruples finish.
+//! Running a plan for real: the quadruples of one shard in parallel (rayon), records
+//! committed to the directory's database in batches as they finish, `--resume` skipping
+//! finished ones, progress on stderr (`progress`), a clean stop on SIGINT or SIGTERM
+//! (`interrupt`). Records are collected and sorted by index, so the result does not depend
+//! on the number of threads or the order in which quadruples finish.
 
+use super::interrupt::Interrupt;
 use super::pipeline::{PatternStats, PlanError, QuadrupleOutput};
+use super::progress::{Counts, Progress};
 use super::quadruples::{quadruples, Shard};
 use super::record::{PatternOutcome, QuadrupleRecord};
-use super::store::{self, Manifest, StoreError};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use super::store::{self, Manifest, RecordWriter, StoreError};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::fmt;
-use std::io::IsTerminal;
 use std::path::Path;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 /// How to run.
@@ -28,8 +29,10 @@ pub struct RunSettings<'a> {
     pub shard: Shard,
     /// Worker threads (none: all cores).
     pub threads: Option<usize>,
-    /// Show the progress bar (it is hidden anyway when stderr is not a terminal).
+    /// Report progress on stderr (a bar on a terminal, else a line every few seconds).
     pub progress: bool,
+    /// Stop early when this is set (no new quadruple is started).
+    pub interrupt: Option<&'a Interrupt>,
 }
 
 /// What a run produced.
@@ -42,6 +45,8 @@ pub struct RunOutput {
     /// Quadruples taken from existing records.
     pub resumed: u64,
     pub elapsed: Duration,
+    /// The signal that stopped the run before every quadruple of the shard was planned.
+    pub interrupted: Option<i32>,
 }
 
 /// Why a run stopped.
@@ -101,77 +106,84 @@ where
     F: Fn(u64, [usize; 4]) -> Result<QuadrupleOutput, PlanError> + Sync,
 {
     let started = Instant::now();
+    let mut existing = match (settings.resume, settings.dir, settings.manifest) {
+        (true, Some(dir), Some(manifest)) => store::resumable_records(dir, manifest)?,
+        _ => BTreeMap::new(),
+    };
+    existing.retain(|index, _| settings.shard.contains(*index));
     let todo: Vec<(u64, [usize; 4])> = quadruples(face_count)
         .into_iter()
         .enumerate()
         .map(|(i, q)| (i as u64, q))
-        .filter(|(i, _)| settings.shard.contains(*i))
+        .filter(|(i, _)| settings.shard.contains(*i) && !existing.contains_key(i))
         .collect();
-    let bar = progress_bar(todo.len() as u64, settings.progress);
-    let regions = AtomicU64::new(0);
+    let writer = settings
+        .dir
+        .map(RecordWriter::open)
+        .transpose()?
+        .map(Mutex::new);
+    let resumed = existing.len() as u64;
+    let progress = Progress::start(
+        Counts {
+            done: resumed,
+            total: resumed + todo.len() as u64,
+            resumed,
+            regions: existing.values().map(region_count).sum(),
+        },
+        settings.progress,
+    );
+    let stopped = || settings.interrupt.is_some_and(Interrupt::requested);
     let pool = thread_pool(settings.threads)?;
-    type Done = (u64, QuadrupleRecord, Option<Vec<PatternStats>>);
+    type Done = Option<(u64, QuadrupleOutput)>;
     let results: Vec<Result<Done, RunError>> = pool.install(|| {
         todo.par_iter()
             .map(|&(index, faces)| {
-                let existing = match (settings.resume, settings.dir, settings.manifest) {
-                    (true, Some(dir), Some(manifest)) => store::read_record(dir, index, manifest)?,
-                    _ => None,
-                };
-                let done = match existing {
-                    Some(record) => (index, record, None),
-                    None => {
-                        let output = plan_one(index, faces).map_err(|error| RunError::Plan {
-                            quadruple: index,
-                            error,
-                        })?;
-                        if let Some(dir) = settings.dir {
-                            store::write_record(dir, &output.record)?;
-                        }
-                        (index, output.record, Some(output.stats))
-                    }
-                };
-                let found = regions.fetch_add(region_count(&done.1), Ordering::Relaxed)
-                    + region_count(&done.1);
-                bar.set_message(format!("{found} regions"));
-                bar.inc(1);
-                Ok(done)
+                if stopped() {
+                    return Ok(None);
+                }
+                let output = plan_one(index, faces).map_err(|error| RunError::Plan {
+                    quadruple: index,
+                    error,
+                })?;
+                if let Some(writer) = &writer {
+                    let mut writer = writer.lock().unwrap_or_else(|e| e.into_inner());
+                    writer.push(&output.record)?;
+                }
+                progress.record(region_count(&output.record));
+                Ok(Some((index, output)))
             })
             .collect()
     });
-    bar.finish_and_clear();
+    progress.finish();
+    // Whatever happened to other quadruples, the finished ones are kept.
+    if let Some(writer) = writer {
+        writer
+            .into_inner()
+            .unwrap_or_else(|e| e.into_inner())
+            .commit()?;
+    }
     let mut output = RunOutput {
-        records: BTreeMap::new(),
+        records: existing,
         stats: BTreeMap::new(),
-        resumed: 0,
+        resumed,
         elapsed: Duration::ZERO,
+        interrupted: None,
     };
+    let mut skipped = false;
     for result in results {
-        let (index, record, stats) = result?;
-        match stats {
-            Some(stats) => {
-                output.stats.insert(index, stats);
+        match result? {
+            Some((index, done)) => {
+                output.stats.insert(index, done.stats);
+                output.records.insert(index, done.record);
             }
-            None => output.resumed += 1,
+            None => skipped = true,
         }
-        output.records.insert(index, record);
+    }
+    if skipped {
+        output.interrupted = settings.interrupt.and_then(Interrupt::signal);
     }
     output.elapsed = started.elapsed();
     Ok(output)
-}
-
-/// A progress bar on stderr, hidden when asked or when stderr is not a terminal.
-fn progress_bar(total: u64, show: bool) -> ProgressBar {
-    if !show || !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
-    if let Ok(style) =
-        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} quadruples, {msg}")
-    {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar
 }
 
 #[cfg(test)]
@@ -203,6 +215,7 @@ mod tests {
             shard,
             threads: Some(threads),
             progress: false,
+            interrupt: None,
         }
     }
 

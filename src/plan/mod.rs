@@ -1,12 +1,15 @@
 //! The planning pipeline over all face quadruples: one quadruple planned exactly
 //! (`pipeline`: P3, the 16 sign patterns, projection, region LP), the quadruples and their
-//! shards, the run over them (`driver`: parallel, resumable), the plan directory and its
+//! shards, the run over them (`driver`: parallel, resumable), what the user sees of it
+//! (`progress`) and how it stops on a signal (`interrupt`), the plan directory and its
 //! records (`store`, `record`), and the end of a run (`output`: ranking, proofs,
 //! `result.json`).
 
 pub mod driver;
+pub mod interrupt;
 pub mod output;
 pub mod pipeline;
+pub mod progress;
 pub mod quadruples;
 pub mod record;
 pub mod stages;

@@ -38,12 +38,7 @@ pub fn finish(
         return Ok(result);
     };
     store::prepare(dir, manifest)?;
-    for record in records.values() {
-        let present = store::read_record(dir, record.index, manifest);
-        if present.ok().flatten().as_ref() != Some(record) {
-            store::write_record(dir, record)?;
-        }
-    }
+    store::RecordWriter::open(dir)?.store_all(records)?;
     let regions_dir = dir.join("regions");
     std::fs::create_dir_all(&regions_dir).map_err(|error| StoreError::Io {
         path: regions_dir.clone(),
@@ -72,6 +67,26 @@ pub fn finish(
     }
     let path = dir.join("result.json");
     store::write_atomic(&path, &store::to_json_bytes(&result))?;
+    Ok(result)
+}
+
+/// The end of a run stopped by `signal`: the records done so far ranked, and `result.json`
+/// written with `complete: false` and `interrupted` naming the signal, without proofs (the
+/// `--resume` run writes them). The records are already in the database.
+pub fn finish_interrupted(
+    manifest: &Manifest,
+    records: &BTreeMap<u64, QuadrupleRecord>,
+    object: &Object,
+    selection: &Selection,
+    out: Option<&Path>,
+    signal: i32,
+) -> Result<PlanResult, StoreError> {
+    let mut result = rank(manifest, records, object, selection);
+    result.complete = false;
+    result.interrupted = Some(super::interrupt::signal_name(signal));
+    if let Some(dir) = out {
+        store::write_atomic(&dir.join("result.json"), &store::to_json_bytes(&result))?;
+    }
     Ok(result)
 }
 
@@ -183,6 +198,12 @@ pub fn table(result: &PlanResult) -> String {
         m.wv,
         if m.float { " (float planner)" } else { "" }
     );
+    if let Some(signal) = &result.interrupted {
+        let _ = writeln!(
+            out,
+            "interrupted by {signal}: no proofs written (resume to finish)"
+        );
+    }
     if !result.complete {
         let _ = writeln!(
             out,

@@ -1,30 +1,46 @@
-//! A plan directory: the run's manifest, one record file per finished quadruple (written
-//! whole to a temporary file, then renamed, so an interrupted run loses nothing it wrote),
-//! the ranked result, and the region proofs.
+//! A plan directory: the run's manifest, the records of the finished quadruples in one
+//! SQLite database (WAL journal, one transaction per batch of records, so an interrupted run
+//! keeps every batch it committed), the ranked result, and the region proofs.
 //!
 //! ```text
 //! DIR/manifest.json            what was planned (object, mu, m, method, weights, ...)
-//! DIR/quadruples/q-000123.json one QuadrupleRecord per finished quadruple
+//! DIR/records.sqlite           table records(quadruple, record): one QuadrupleRecord each
 //! DIR/result.json              summary and ranked regions
 //! DIR/regions/region-0001.json one proof file per ranked region
 //! ```
+//!
+//! A database is read as hostile input: it must be a regular file, carry this program's
+//! application id and schema, and every record is checked against the manifest
+//! ([`check_record`]) before it is used.
 
 use super::quadruples::{quadruple_count, quadruple_index};
 use super::record::{
     q_text, sign_patterns, P3Record, PatternOutcome, QuadrupleRecord, RegionRecord,
 };
 use crate::num::Q;
+use rusqlite::{Connection, OpenFlags};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt;
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 /// The format tag of a plan directory's manifest.
 pub const MANIFEST_FORMAT: &str = "certify-grasp-plan";
-/// The version of the plan directory layout.
-pub const MANIFEST_VERSION: u64 = 1;
+/// The version of the plan directory layout (1: one JSON file per record; 2: the records
+/// in `records.sqlite`).
+pub const MANIFEST_VERSION: u64 = 2;
+/// The records database of a plan directory.
+pub const RECORDS_FILE: &str = "records.sqlite";
+/// `PRAGMA application_id` of a records database ("CGRP").
+pub const RECORDS_APPLICATION_ID: i64 = 0x4347_5250;
+/// `PRAGMA user_version` of a records database: the version of its schema.
+pub const RECORDS_SCHEMA_VERSION: i64 = 1;
+/// The table of a records database: a record is the compact JSON of a `QuadrupleRecord`.
+const RECORDS_SCHEMA: &str =
+    "CREATE TABLE records (quadruple INTEGER PRIMARY KEY, record TEXT NOT NULL) STRICT";
 
 /// What a plan run computes: two runs (or shards) with equal manifests give records that
 /// may be merged.
@@ -79,14 +95,17 @@ pub enum StoreError {
     },
     /// The directory holds the records of a different run.
     ManifestMismatch { path: PathBuf, field: &'static str },
+    /// The records database could not be opened, read or written.
+    Db {
+        path: PathBuf,
+        error: rusqlite::Error,
+    },
     /// Two directories hold different records for the same quadruple.
     Conflict {
         quadruple: u64,
         first: PathBuf,
         second: PathBuf,
     },
-    /// The record file's name and its content disagree.
-    Misplaced { path: PathBuf, index: u64 },
     /// A manifest or record that this program cannot have written (what is wrong).
     Invalid { path: PathBuf, message: String },
 }
@@ -97,6 +116,9 @@ impl fmt::Display for StoreError {
             StoreError::Io { path, error } => write!(f, "{}: {error}", path.display()),
             StoreError::Read(error) => write!(f, "{error}"),
             StoreError::Json { path, error } => write!(f, "{}: {error}", path.display()),
+            StoreError::Db { path, error } => {
+                write!(f, "{}: records database: {error}", path.display())
+            }
             StoreError::ManifestMismatch { path, field } => write!(
                 f,
                 "{}: manifest differs in '{field}': these records come from a different run",
@@ -111,11 +133,6 @@ impl fmt::Display for StoreError {
                 "quadruple {quadruple}: {} and {} hold different records",
                 first.display(),
                 second.display()
-            ),
-            StoreError::Misplaced { path, index } => write!(
-                f,
-                "{}: holds the record of quadruple {index}",
-                path.display()
             ),
             StoreError::Invalid { path, message } => write!(f, "{}: {message}", path.display()),
         }
@@ -153,16 +170,10 @@ pub fn to_json_bytes<T: Serialize>(value: &T) -> Vec<u8> {
     bytes
 }
 
-/// The path of the record file of quadruple `index`.
-pub fn record_path(dir: &Path, index: u64) -> PathBuf {
-    dir.join("quadruples").join(format!("q-{index:06}.json"))
-}
-
 /// Makes the directory ready for a run with `manifest`: creates it, and writes the manifest,
 /// or checks that the one present is equal (a directory of another run is an error).
 pub fn prepare(dir: &Path, manifest: &Manifest) -> Result<(), StoreError> {
-    let quadruples = dir.join("quadruples");
-    fs::create_dir_all(&quadruples).map_err(io_error(&quadruples))?;
+    fs::create_dir_all(dir).map_err(io_error(dir))?;
     let path = dir.join("manifest.json");
     if path.exists() {
         let present = read_manifest(dir)?;
@@ -189,6 +200,13 @@ pub fn read_manifest(dir: &Path) -> Result<Manifest, StoreError> {
 pub fn check_manifest(m: &Manifest) -> Result<(), String> {
     if m.format != MANIFEST_FORMAT {
         return Err(format!("format is '{}', not '{MANIFEST_FORMAT}'", m.format));
+    }
+    if m.version == 1 {
+        return Err(format!(
+            "version 1 of the plan directory layout (one file per record in quadruples/); \
+             this program reads version {MANIFEST_VERSION} (records in {RECORDS_FILE}): plan \
+             again into a new directory"
+        ));
     }
     if m.version != MANIFEST_VERSION {
         return Err(format!(
@@ -354,63 +372,299 @@ pub fn first_difference(a: &Manifest, b: &Manifest) -> Option<&'static str> {
     fields.iter().find(|(_, same)| !same).map(|(name, _)| *name)
 }
 
-/// Writes one quadruple's record atomically.
-pub fn write_record(dir: &Path, record: &QuadrupleRecord) -> Result<(), StoreError> {
-    write_atomic(&record_path(dir, record.index), &to_json_bytes(record))
+/// The records database of the plan directory `dir`.
+pub fn records_path(dir: &Path) -> PathBuf {
+    dir.join(RECORDS_FILE)
 }
 
-/// The record of quadruple `index`, checked against `manifest` ([`check_record`]): `None`
-/// when there is no record file, an error when there is one that cannot be read or is not
-/// a valid record of this quadruple.
-pub fn read_record(
-    dir: &Path,
-    index: u64,
-    manifest: &Manifest,
-) -> Result<Option<QuadrupleRecord>, StoreError> {
-    let path = record_path(dir, index);
-    if !path.exists() {
-        return Ok(None);
+fn db_error(path: &Path) -> impl FnOnce(rusqlite::Error) -> StoreError + '_ {
+    move |error| StoreError::Db {
+        path: path.to_path_buf(),
+        error,
     }
-    let record: QuadrupleRecord = read_json(&path)?;
-    if record.index != index {
-        return Err(StoreError::Misplaced {
+}
+
+fn invalid(path: &Path, message: impl Into<String>) -> StoreError {
+    StoreError::Invalid {
+        path: path.to_path_buf(),
+        message: message.into(),
+    }
+}
+
+/// A record as the database holds it: compact JSON.
+fn record_text(record: &QuadrupleRecord, path: &Path) -> Result<String, StoreError> {
+    serde_json::to_string(record).map_err(|error| StoreError::Json {
+        path: path.to_path_buf(),
+        error,
+    })
+}
+
+/// The database key of quadruple `index`.
+fn key(index: u64, path: &Path) -> Result<i64, StoreError> {
+    i64::try_from(index).map_err(|_| {
+        invalid(
             path,
-            index: record.index,
-        });
-    }
-    check_record(&record, manifest).map_err(|message| StoreError::Invalid { path, message })?;
-    Ok(Some(record))
+            format!("quadruple {index} is beyond the records database's keys"),
+        )
+    })
 }
 
-/// Every record of the directory, by quadruple index (temporary files are ignored), each
-/// checked against `manifest` ([`check_record`]).
+/// Limits that hold whoever wrote the database: no text longer than a JSON input may be,
+/// and no function of the schema (views, triggers) is trusted.
+fn harden(conn: &Connection, path: &Path) -> Result<(), StoreError> {
+    let cap = i32::try_from(crate::io::JSON_CAP).unwrap_or(i32::MAX);
+    conn.set_limit(rusqlite::limits::Limit::SQLITE_LIMIT_LENGTH, cap)
+        .map_err(db_error(path))?;
+    conn.pragma_update(None, "trusted_schema", false)
+        .map_err(db_error(path))
+}
+
+/// Whether the database is a records database this program writes: its application id,
+/// schema version and `records` table.
+fn check_schema(conn: &Connection, path: &Path) -> Result<(), StoreError> {
+    let id: i64 = conn
+        .pragma_query_value(None, "application_id", |row| row.get(0))
+        .map_err(db_error(path))?;
+    if id != RECORDS_APPLICATION_ID {
+        return Err(invalid(
+            path,
+            format!("not a certify-grasp records database (application id {id:#x})"),
+        ));
+    }
+    let version: i64 = conn
+        .pragma_query_value(None, "user_version", |row| row.get(0))
+        .map_err(db_error(path))?;
+    if version != RECORDS_SCHEMA_VERSION {
+        return Err(invalid(
+            path,
+            format!(
+                "records schema version {version}; this program reads version \
+                 {RECORDS_SCHEMA_VERSION}"
+            ),
+        ));
+    }
+    let sql: Option<String> = conn
+        .query_row(
+            "SELECT sql FROM sqlite_schema WHERE type = 'table' AND name = 'records'",
+            [],
+            |row| row.get(0),
+        )
+        .map(Some)
+        .or_else(|e| match e {
+            rusqlite::Error::QueryReturnedNoRows => Ok(None),
+            e => Err(e),
+        })
+        .map_err(db_error(path))?;
+    if sql.as_deref() != Some(RECORDS_SCHEMA) {
+        return Err(invalid(
+            path,
+            "the table 'records' is missing or is not the one plan creates",
+        ));
+    }
+    Ok(())
+}
+
+/// Every record of the directory's database, by quadruple index, each checked against
+/// `manifest` ([`check_record`]) and against its row's key. A directory without a database
+/// is an error.
 pub fn read_records(
     dir: &Path,
     manifest: &Manifest,
 ) -> Result<BTreeMap<u64, QuadrupleRecord>, StoreError> {
-    let quadruples = dir.join("quadruples");
-    let mut names: Vec<PathBuf> = Vec::new();
-    for entry in fs::read_dir(&quadruples).map_err(io_error(&quadruples))? {
-        let entry = entry.map_err(io_error(&quadruples))?;
-        let name = entry.file_name().to_string_lossy().into_owned();
-        if name.starts_with("q-") && name.ends_with(".json") {
-            names.push(entry.path());
-        }
-    }
-    names.sort();
+    let path = records_path(dir);
+    crate::io::check_regular(&path).map_err(StoreError::Read)?;
+    let flags = OpenFlags::SQLITE_OPEN_READ_ONLY | OpenFlags::SQLITE_OPEN_NO_MUTEX;
+    let conn = Connection::open_with_flags(&path, flags).map_err(db_error(&path))?;
+    harden(&conn, &path)?;
+    check_schema(&conn, &path)?;
+    let mut statement = conn
+        .prepare("SELECT quadruple, record FROM records ORDER BY quadruple")
+        .map_err(db_error(&path))?;
+    let mut rows = statement.query([]).map_err(db_error(&path))?;
     let mut records = BTreeMap::new();
-    for path in names {
-        let record: QuadrupleRecord = read_json(&path)?;
-        if record_path(dir, record.index) != path {
-            return Err(StoreError::Misplaced {
-                path,
-                index: record.index,
-            });
+    while let Some(row) = rows.next().map_err(db_error(&path))? {
+        let quadruple: i64 = row.get(0).map_err(db_error(&path))?;
+        let text = match row.get_ref(1).map_err(db_error(&path))? {
+            rusqlite::types::ValueRef::Text(text) => text,
+            _ => return Err(invalid(&path, format!("quadruple {quadruple}: not text"))),
+        };
+        let record: QuadrupleRecord = serde_json::from_slice(text)
+            .map_err(|e| invalid(&path, format!("quadruple {quadruple}: {e}")))?;
+        if i64::try_from(record.index).ok() != Some(quadruple) {
+            return Err(invalid(
+                &path,
+                format!(
+                    "quadruple {quadruple}: holds the record of quadruple {}",
+                    record.index
+                ),
+            ));
         }
-        check_record(&record, manifest).map_err(|message| StoreError::Invalid { path, message })?;
+        check_record(&record, manifest)
+            .map_err(|message| invalid(&path, format!("quadruple {quadruple}: {message}")))?;
         records.insert(record.index, record);
     }
     Ok(records)
+}
+
+/// The records already in `dir` for `--resume`: those of [`read_records`], or none when the
+/// directory has no database yet.
+pub fn resumable_records(
+    dir: &Path,
+    manifest: &Manifest,
+) -> Result<BTreeMap<u64, QuadrupleRecord>, StoreError> {
+    match fs::symlink_metadata(records_path(dir)) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(BTreeMap::new()),
+        _ => read_records(dir, manifest),
+    }
+}
+
+/// Removes the temporary files an interrupted run left in `dir` and `dir/regions` (the
+/// `.NAME.tmp-PID` files of [`write_atomic`]); returns how many.
+pub fn remove_stale_temporaries(dir: &Path) -> Result<usize, StoreError> {
+    let mut removed = 0;
+    for folder in [dir.to_path_buf(), dir.join("regions")] {
+        let entries = match fs::read_dir(&folder) {
+            Ok(entries) => entries,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => continue,
+            Err(e) => return Err(io_error(&folder)(e)),
+        };
+        for entry in entries {
+            let entry = entry.map_err(io_error(&folder))?;
+            let name = entry.file_name().to_string_lossy().into_owned();
+            if name.starts_with('.') && name.contains(".tmp-") {
+                let path = entry.path();
+                fs::remove_file(&path).map_err(io_error(&path))?;
+                removed += 1;
+            }
+        }
+    }
+    Ok(removed)
+}
+
+/// Records committed together: at most this many in one transaction ...
+pub const BATCH_RECORDS: usize = 256;
+/// ... or those finished within this time.
+pub const BATCH_TIME: Duration = Duration::from_secs(2);
+
+/// Writes records to a directory's database in batches, one transaction each (WAL journal,
+/// `synchronous = NORMAL`: a committed batch survives the process being killed).
+pub struct RecordWriter {
+    conn: Connection,
+    path: PathBuf,
+    pending: Vec<(i64, String)>,
+    last_commit: Instant,
+}
+
+impl RecordWriter {
+    /// Opens the database of `dir`, creating it (and its table) if there is none; an
+    /// existing file must be a records database of this program.
+    pub fn open(dir: &Path) -> Result<RecordWriter, StoreError> {
+        let path = records_path(dir);
+        let exists = fs::symlink_metadata(&path).is_ok();
+        if exists {
+            crate::io::check_regular(&path).map_err(StoreError::Read)?;
+        }
+        let conn = Connection::open(&path).map_err(db_error(&path))?;
+        harden(&conn, &path)?;
+        let mode: String = conn
+            .pragma_update_and_check(None, "journal_mode", "WAL", |row| row.get(0))
+            .map_err(db_error(&path))?;
+        if !mode.eq_ignore_ascii_case("wal") {
+            return Err(invalid(&path, format!("journal mode {mode}, not WAL")));
+        }
+        conn.pragma_update(None, "synchronous", "NORMAL")
+            .map_err(db_error(&path))?;
+        let tables: i64 = conn
+            .query_row("SELECT count(*) FROM sqlite_schema", [], |row| row.get(0))
+            .map_err(db_error(&path))?;
+        if tables == 0 {
+            conn.execute_batch(&format!(
+                "PRAGMA application_id = {RECORDS_APPLICATION_ID}; \
+                 PRAGMA user_version = {RECORDS_SCHEMA_VERSION}; {RECORDS_SCHEMA};"
+            ))
+            .map_err(db_error(&path))?;
+        }
+        check_schema(&conn, &path)?;
+        Ok(RecordWriter {
+            conn,
+            path,
+            pending: Vec::new(),
+            last_commit: Instant::now(),
+        })
+    }
+
+    /// Adds a record; the batch is committed when it is full or old enough.
+    pub fn push(&mut self, record: &QuadrupleRecord) -> Result<(), StoreError> {
+        let text = record_text(record, &self.path)?;
+        self.pending.push((key(record.index, &self.path)?, text));
+        if self.pending.len() >= BATCH_RECORDS || self.last_commit.elapsed() >= BATCH_TIME {
+            self.commit()?;
+        }
+        Ok(())
+    }
+
+    /// Commits the pending records in one transaction.
+    pub fn commit(&mut self) -> Result<(), StoreError> {
+        if self.pending.is_empty() {
+            return Ok(());
+        }
+        let path = self.path.clone();
+        let tx = self.conn.transaction().map_err(db_error(&path))?;
+        {
+            let mut insert = tx
+                .prepare_cached(
+                    "INSERT OR REPLACE INTO records (quadruple, record) VALUES (?1, ?2)",
+                )
+                .map_err(db_error(&path))?;
+            for (quadruple, text) in self.pending.drain(..) {
+                insert
+                    .execute(rusqlite::params![quadruple, text])
+                    .map_err(db_error(&path))?;
+            }
+        }
+        tx.commit().map_err(db_error(&path))?;
+        self.last_commit = Instant::now();
+        Ok(())
+    }
+
+    /// Makes the database hold exactly these records for their quadruples (a row that
+    /// differs is replaced, a missing one added), in one transaction.
+    pub fn store_all(
+        &mut self,
+        records: &BTreeMap<u64, QuadrupleRecord>,
+    ) -> Result<(), StoreError> {
+        self.commit()?;
+        let path = self.path.clone();
+        let tx = self.conn.transaction().map_err(db_error(&path))?;
+        {
+            let mut select = tx
+                .prepare_cached("SELECT record FROM records WHERE quadruple = ?1")
+                .map_err(db_error(&path))?;
+            let mut insert = tx
+                .prepare_cached(
+                    "INSERT OR REPLACE INTO records (quadruple, record) VALUES (?1, ?2)",
+                )
+                .map_err(db_error(&path))?;
+            for record in records.values() {
+                let quadruple = key(record.index, &path)?;
+                let text = record_text(record, &path)?;
+                let present: Option<String> = select
+                    .query_row([quadruple], |row| row.get(0))
+                    .map(Some)
+                    .or_else(|e| match e {
+                        rusqlite::Error::QueryReturnedNoRows => Ok(None),
+                        e => Err(e),
+                    })
+                    .map_err(db_error(&path))?;
+                if present.as_deref() != Some(text.as_str()) {
+                    insert
+                        .execute(rusqlite::params![quadruple, text])
+                        .map_err(db_error(&path))?;
+                }
+            }
+        }
+        tx.commit().map_err(db_error(&path))
+    }
 }
 
 /// The records of several directories of the same run, merged: equal manifests are
@@ -422,7 +676,6 @@ pub fn merge_records(
     let mut merged: BTreeMap<u64, (QuadrupleRecord, PathBuf)> = BTreeMap::new();
     for dir in dirs {
         let present = read_manifest(dir)?;
-        let records = read_records(dir, &present)?;
         if let Some(first) = &manifest {
             if let Some(field) = first_difference(first, &present) {
                 return Err(StoreError::ManifestMismatch {
@@ -430,9 +683,9 @@ pub fn merge_records(
                     field,
                 });
             }
-        } else {
-            manifest = Some(present);
         }
+        let records = read_records(dir, &present)?;
+        manifest.get_or_insert(present);
         for (index, record) in records {
             if let Some((other, other_dir)) = merged.get(&index) {
                 if other != &record {
@@ -508,20 +761,25 @@ mod tests {
         dir
     }
 
+    fn write(dir: &Path, records: &[QuadrupleRecord]) {
+        let mut writer = RecordWriter::open(dir).unwrap();
+        for r in records {
+            writer.push(r).unwrap();
+        }
+        writer.commit().unwrap();
+    }
+
     #[test]
     fn records_written_are_read_back_and_merged() {
         let a = temp_dir("a");
         let b = temp_dir("b");
         prepare(&a, &manifest()).unwrap();
         prepare(&b, &manifest()).unwrap();
-        write_record(&a, &record(0)).unwrap();
-        write_record(&a, &record(2)).unwrap();
-        write_record(&b, &record(1)).unwrap();
-        write_record(&b, &record(2)).unwrap();
-        // A stray temporary file is ignored.
-        fs::write(a.join("quadruples").join(".q-000003.json.tmp-1"), "{").unwrap();
-        assert_eq!(read_record(&a, 2, &manifest()).unwrap(), Some(record(2)));
-        assert_eq!(read_record(&a, 3, &manifest()).unwrap(), None);
+        write(&a, &[record(0), record(2)]);
+        write(&b, &[record(1), record(2)]);
+        let read = read_records(&a, &manifest()).unwrap();
+        assert_eq!(read.keys().copied().collect::<Vec<_>>(), vec![0, 2]);
+        assert_eq!(read[&2], record(2));
         let (m, records) = merge_records(&[a.clone(), b.clone()]).unwrap();
         assert_eq!(m, manifest());
         assert_eq!(records.keys().copied().collect::<Vec<_>>(), vec![0, 1, 2]);
@@ -531,21 +789,161 @@ mod tests {
             reason: "another".to_string(),
             tilt: None,
         };
-        write_record(&b, &other).unwrap();
+        write(&b, &[other.clone()]);
+        assert_eq!(read_records(&b, &manifest()).unwrap()[&2], other);
         assert!(matches!(
             merge_records(&[a.clone(), b.clone()]),
             Err(StoreError::Conflict { quadruple: 2, .. })
         ));
+        // store_all makes the rows equal to the records given, and leaves the others.
+        RecordWriter::open(&b)
+            .unwrap()
+            .store_all(&BTreeMap::from([(2, record(2)), (3, record(3))]))
+            .unwrap();
+        let read = read_records(&b, &manifest()).unwrap();
+        assert_eq!(read.keys().copied().collect::<Vec<_>>(), vec![1, 2, 3]);
+        assert_eq!(read[&2], record(2));
         let _ = fs::remove_dir_all(&a);
         let _ = fs::remove_dir_all(&b);
+    }
+
+    #[test]
+    fn a_batch_is_committed_when_full_and_pending_records_are_not_visible() {
+        let dir = temp_dir("batch");
+        prepare(&dir, &manifest()).unwrap();
+        let mut writer = RecordWriter::open(&dir).unwrap();
+        writer.push(&record(0)).unwrap();
+        assert!(read_records(&dir, &manifest()).unwrap().is_empty());
+        writer.commit().unwrap();
+        assert_eq!(read_records(&dir, &manifest()).unwrap().len(), 1);
+        // BATCH_RECORDS pushes commit by themselves (indices need not be quadruples of the
+        // manifest here: they are only read back by count).
+        for _ in 0..BATCH_RECORDS {
+            writer.push(&record(1)).unwrap();
+        }
+        assert_eq!(read_records(&dir, &manifest()).unwrap().len(), 2);
+        drop(writer);
+        let _ = fs::remove_dir_all(&dir);
+    }
+
+    /// A records database with `sql` run on it after it is created by plan's writer.
+    fn tampered(name: &str, sql: &str) -> PathBuf {
+        let dir = temp_dir(name);
+        prepare(&dir, &manifest()).unwrap();
+        write(&dir, &[record(0), record(1)]);
+        let conn = Connection::open(records_path(&dir)).unwrap();
+        conn.execute_batch(sql).unwrap();
+        drop(conn);
+        dir
+    }
+
+    #[test]
+    fn tampered_databases_are_refused_with_the_reason() {
+        let cases: [(&str, &str, &str); 9] = [
+            (
+                "app",
+                "PRAGMA application_id = 7;",
+                "not a certify-grasp records database (application id 0x7)",
+            ),
+            (
+                "schema",
+                "PRAGMA user_version = 9;",
+                "records schema version 9",
+            ),
+            (
+                "table",
+                "DROP TABLE records; CREATE TABLE records (quadruple INTEGER, record TEXT);",
+                "the table 'records' is missing or is not the one plan creates",
+            ),
+            (
+                "view",
+                "DROP TABLE records; CREATE VIEW records AS SELECT 0 AS quadruple, 'x' AS record;",
+                "missing or is not the one plan creates",
+            ),
+            (
+                "json",
+                "UPDATE records SET record = '{\"index\": 0' WHERE quadruple = 0;",
+                "quadruple 0: EOF while parsing",
+            ),
+            (
+                "text",
+                "UPDATE records SET record = 'x' WHERE quadruple = 1; \
+                 UPDATE records SET quadruple = 5 WHERE quadruple = 1;",
+                "quadruple 5: expected value",
+            ),
+            (
+                "moved",
+                "UPDATE records SET quadruple = 7 WHERE quadruple = 1;",
+                "quadruple 7: holds the record of quadruple 1",
+            ),
+            (
+                "negative",
+                "UPDATE records SET quadruple = -1 WHERE quadruple = 1;",
+                "quadruple -1: holds the record of quadruple 1",
+            ),
+            (
+                "faces",
+                "UPDATE records SET record = replace(record, '[0,1,2,3]', '[0,1,2,9]') \
+                 WHERE quadruple = 0;",
+                "quadruple 0: faces [0, 1, 2, 9] are not four increasing face indices below \
+                 the face count 6",
+            ),
+        ];
+        for (name, sql, says) in cases {
+            let dir = tampered(name, sql);
+            let e = read_records(&dir, &manifest()).unwrap_err().to_string();
+            assert!(e.contains(RECORDS_FILE) && e.contains(says), "{name}: {e}");
+            let e = merge_records(std::slice::from_ref(&dir))
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains(says), "{name}: {e}");
+            let _ = fs::remove_dir_all(&dir);
+        }
+        // Not a database at all, a directory, none.
+        let dir = temp_dir("garbage");
+        prepare(&dir, &manifest()).unwrap();
+        fs::write(records_path(&dir), b"not a database, just text".repeat(100)).unwrap();
+        let e = read_records(&dir, &manifest()).unwrap_err().to_string();
+        assert!(
+            e.contains("records database: file is not a database"),
+            "{e}"
+        );
+        assert!(RecordWriter::open(&dir).is_err());
+        fs::remove_file(records_path(&dir)).unwrap();
+        assert!(resumable_records(&dir, &manifest()).unwrap().is_empty());
+        let e = read_records(&dir, &manifest()).unwrap_err().to_string();
+        assert!(e.contains("No such file"), "{e}");
+        fs::create_dir(records_path(&dir)).unwrap();
+        let e = read_records(&dir, &manifest()).unwrap_err().to_string();
+        assert!(e.contains("a directory, not a regular file"), "{e}");
+        let _ = fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn stale_temporary_files_are_removed() {
+        let dir = temp_dir("stale");
+        prepare(&dir, &manifest()).unwrap();
+        fs::create_dir_all(dir.join("regions")).unwrap();
+        fs::write(dir.join(".result.json.tmp-99"), "{").unwrap();
+        fs::write(dir.join("regions/.region-0001.json.tmp-99"), "{").unwrap();
+        fs::write(dir.join("regions/region-0001.json"), "{}").unwrap();
+        assert_eq!(remove_stale_temporaries(&dir).unwrap(), 2);
+        assert!(dir.join("regions/region-0001.json").exists());
+        assert!(dir.join("manifest.json").exists());
+        assert_eq!(remove_stale_temporaries(&dir).unwrap(), 0);
+        let _ = fs::remove_dir_all(&dir);
     }
 
     #[test]
     fn manifests_and_records_plan_cannot_write_are_refused() {
         assert_eq!(check_manifest(&manifest()), Ok(()));
         type Edit<T> = (fn(&mut T), &'static str);
-        let edits: [Edit<Manifest>; 6] = [
-            (|m| m.version = 2, "version 2"),
+        let edits: [Edit<Manifest>; 7] = [
+            (
+                |m| m.version = 1,
+                "version 1 of the plan directory layout (one file per",
+            ),
+            (|m| m.version = 3, "version 3"),
             (|m| m.faces = 1_000_000, "15 quadruples, but 1000000 faces"),
             (
                 |m| m.quadruples = 1_000_000_000_000,

@@ -105,6 +105,10 @@ pub struct PlanResult {
     pub manifest: Manifest,
     /// Whether every quadruple of the run has a record.
     pub complete: bool,
+    /// The signal (`SIGINT`, `SIGTERM`) that stopped the run before its shard was done;
+    /// absent otherwise. `plan --resume` goes on where it stopped.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interrupted: Option<String>,
     pub summary: Summary,
     /// The `--min-side` of the selection, in object units.
     #[serde(default, with = "q_option")]
@@ -236,6 +240,7 @@ pub fn rank(
     PlanResult {
         manifest: manifest.clone(),
         complete: records.len() as u64 == manifest.quadruples,
+        interrupted: None,
         summary: summarise(records.values()),
         min_side: selection.min_side.clone(),
         dropped_below_min_side,

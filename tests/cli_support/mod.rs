@@ -92,3 +92,63 @@ pub fn mkfifo(path: &Path) {
         "mkfifo {path:?}"
     );
 }
+
+/// A plan directory as runs are compared: every file but the records database, by path
+/// relative to the directory, and the database's rows (quadruple, record) in order. (The
+/// database file's bytes depend on the order in which records were written; its rows do
+/// not.)
+#[derive(Debug, PartialEq, Eq)]
+pub struct PlanDir {
+    pub files: std::collections::BTreeMap<String, Vec<u8>>,
+    pub records: Vec<(i64, String)>,
+}
+
+/// Reads a plan directory for comparison.
+pub fn plan_dir(dir: &Path) -> PlanDir {
+    let mut files = std::collections::BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d).unwrap() {
+            let path = entry.unwrap().path();
+            let rel = path
+                .strip_prefix(dir)
+                .unwrap()
+                .to_string_lossy()
+                .into_owned();
+            if path.is_dir() {
+                stack.push(path);
+            } else if !rel.starts_with("records.sqlite") {
+                files.insert(rel, std::fs::read(&path).unwrap());
+            }
+        }
+    }
+    PlanDir {
+        files,
+        records: record_rows(dir),
+    }
+}
+
+/// The rows of a plan directory's records database, by quadruple.
+pub fn record_rows(dir: &Path) -> Vec<(i64, String)> {
+    let conn = rusqlite::Connection::open_with_flags(
+        dir.join("records.sqlite"),
+        rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY,
+    )
+    .unwrap();
+    let mut statement = conn
+        .prepare("SELECT quadruple, record FROM records ORDER BY quadruple")
+        .unwrap();
+    let rows = statement
+        .query_map([], |row| Ok((row.get(0)?, row.get(1)?)))
+        .unwrap()
+        .map(|r| r.unwrap())
+        .collect();
+    rows
+}
+
+/// Runs SQL on a plan directory's records database (to tamper with it, or to lose records
+/// as an interrupted run would).
+pub fn edit_records(dir: &Path, sql: &str) {
+    let conn = rusqlite::Connection::open(dir.join("records.sqlite")).unwrap();
+    conn.execute_batch(sql).unwrap();
+}

@@ -1,0 +1,126 @@
+//! Stopping a run cleanly on SIGINT or SIGTERM: the first signal asks the run to stop (no
+//! new quadruple is started, those in flight finish and their records are committed, an
+//! incomplete `result.json` is written); a second one ends the process at once, with the
+//! shell's code for the signal (the records committed so far stay in the database).
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Arc;
+
+/// SIGINT's number.
+pub const SIGINT: i32 = 2;
+/// SIGTERM's number.
+pub const SIGTERM: i32 = 15;
+
+/// Whether a stop was asked for, and by which signal.
+#[derive(Clone, Debug, Default)]
+pub struct Interrupt {
+    requested: Arc<AtomicBool>,
+    signal: Arc<AtomicUsize>,
+}
+
+impl Interrupt {
+    /// An interrupt that only [`Interrupt::request`] sets (library callers, tests).
+    pub fn new() -> Interrupt {
+        Interrupt::default()
+    }
+
+    /// An interrupt set by SIGINT and SIGTERM; a second signal exits at once with 128 + its
+    /// number.
+    #[cfg(unix)]
+    pub fn on_signals() -> std::io::Result<Interrupt> {
+        let interrupt = Interrupt::new();
+        for signal in [SIGINT, SIGTERM] {
+            // Registered first, so it sees the flag as the previous signal left it.
+            signal_hook::flag::register_conditional_shutdown(
+                signal,
+                128 + signal,
+                Arc::clone(&interrupt.requested),
+            )?;
+            signal_hook::flag::register_usize(
+                signal,
+                Arc::clone(&interrupt.signal),
+                signal as usize,
+            )?;
+            signal_hook::flag::register(signal, Arc::clone(&interrupt.requested))?;
+        }
+        Ok(interrupt)
+    }
+
+    /// Without Unix signals, an interrupt nothing sets.
+    #[cfg(not(unix))]
+    pub fn on_signals() -> std::io::Result<Interrupt> {
+        Ok(Interrupt::new())
+    }
+
+    /// Asks the run to stop, as `signal` would.
+    pub fn request(&self, signal: i32) {
+        self.signal.store(signal as usize, Ordering::SeqCst);
+        self.requested.store(true, Ordering::SeqCst);
+    }
+
+    /// Whether a stop was asked for.
+    pub fn requested(&self) -> bool {
+        self.requested.load(Ordering::SeqCst)
+    }
+
+    /// The signal that asked for the stop, if one did.
+    pub fn signal(&self) -> Option<i32> {
+        if !self.requested() {
+            return None;
+        }
+        Some(self.signal.load(Ordering::SeqCst) as i32)
+    }
+}
+
+/// A signal's name: `SIGINT`, `SIGTERM`, or `signal N`.
+pub fn signal_name(signal: i32) -> String {
+    match signal {
+        SIGINT => "SIGINT".to_string(),
+        SIGTERM => "SIGTERM".to_string(),
+        n => format!("signal {n}"),
+    }
+}
+
+/// A command line as a POSIX shell reads it back: words of safe characters as they are,
+/// the others in single quotes.
+pub fn shell_words<I: IntoIterator<Item = String>>(words: I) -> String {
+    let safe = |c: char| c.is_ascii_alphanumeric() || "-_./=:,+@%".contains(c);
+    words
+        .into_iter()
+        .map(|w| {
+            if !w.is_empty() && w.chars().all(safe) {
+                w
+            } else {
+                format!("'{}'", w.replace('\'', "'\\''"))
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_request_names_its_signal() {
+        let interrupt = Interrupt::new();
+        assert!(!interrupt.requested());
+        assert_eq!(interrupt.signal(), None);
+        let seen_by_workers = interrupt.clone();
+        interrupt.request(SIGTERM);
+        assert!(seen_by_workers.requested());
+        assert_eq!(seen_by_workers.signal(), Some(15));
+        assert_eq!(signal_name(15), "SIGTERM");
+        assert_eq!(signal_name(2), "SIGINT");
+    }
+
+    #[test]
+    fn words_are_quoted_only_when_needed() {
+        let words = ["plan", "my object.off", "--mu", "1/4", "it's", ""].map(String::from);
+        assert_eq!(
+            shell_words(words),
+            "plan 'my object.off' --mu 1/4 'it'\\''s' ''"
+        );
+    }
+}
