@@ -15,7 +15,7 @@ use certify_grasp::grasp::Object;
 use certify_grasp::num::Q;
 use certify_grasp::plan::pipeline::{plan_quadruple, PlanOptions, TiltMode};
 use certify_grasp::plan::record::QuadrupleRecord;
-use certify_grasp::plan::store::{check_manifest, check_record, Manifest};
+use certify_grasp::plan::store::{check_manifest, check_record, Manifest, MANIFEST_VERSION};
 use certify_grasp::polytope::cdd::{read_ext, read_ine};
 use certify_grasp::proof::read_proof;
 use certify_grasp::regions::box_lp::{VertexRows, Weights};
@@ -390,7 +390,7 @@ fn plan() -> &'static Plan {
             .record;
         let manifest = Manifest {
             format: "certify-grasp-plan".into(),
-            version: 1,
+            version: MANIFEST_VERSION,
             object: "tetrahedron.off".into(),
             object_sha256: "00".into(),
             faces: 4,

@@ -375,7 +375,8 @@ fn announcement(
             shard.index, shard.count
         );
     }
-    let sample = crate::plan::progress::sample_quadruples(object.faces.len(), 8);
+    let count = usize::try_from(in_shard.min(32)).unwrap_or(32);
+    let sample = crate::plan::progress::sample_quadruples(object.faces.len(), count);
     let started = std::time::Instant::now();
     let timed = sample
         .iter()

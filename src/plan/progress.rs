@@ -87,20 +87,44 @@ pub fn line(counts: Counts, elapsed: Duration) -> String {
     text
 }
 
-/// `count` quadruples spread over `faces` faces (at least 4), the same each time: the
-/// sample that the up-front estimate times.
+/// SplitMix64: a fixed, well-mixed sequence of 64-bit numbers from a counter.
+fn splitmix64(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// `count` quadruples of `faces` faces (at least 4) drawn pseudo-randomly, the same each
+/// time: the sample that the up-front estimate times (uniform, so that its mean cost is
+/// the mean over all quadruples).
 pub fn sample_quadruples(faces: usize, count: usize) -> Vec<[usize; 4]> {
     if faces < 4 {
         return Vec::new();
     }
+    let mut draw = (0u64..).map(splitmix64);
     (0..count)
-        .map(|k| {
-            let start = k * 7919 % faces;
-            let mut q: [usize; 4] = std::array::from_fn(|j| (start + j * faces / 4) % faces);
+        .map(|_| {
+            let mut q: Vec<usize> = Vec::with_capacity(4);
+            while q.len() < 4 {
+                let face = (draw.next().unwrap_or(0) % faces as u64) as usize;
+                if !q.contains(&face) {
+                    q.push(face);
+                }
+            }
             q.sort_unstable();
-            q
+            [q[0], q[1], q[2], q[3]]
         })
         .collect()
+}
+
+/// `n thread` or `n threads`.
+fn threads_text(n: usize) -> String {
+    if n == 1 {
+        "1 thread".to_string()
+    } else {
+        format!("{n} threads")
+    }
 }
 
 /// The up-front estimate: `quadruples` to plan on `threads` threads, the P3 stage timed on
@@ -114,13 +138,14 @@ pub fn estimate_line(
     let micros = per_quadruple.as_micros();
     let seconds = micros * u128::from(quadruples) / threads.max(1) as u128 / 1_000_000;
     format!(
-        "the P3 stage takes {}.{} ms a quadruple ({sampled} sampled): at least {} on {threads} \
-         threads, more for each quadruple that passes P3",
+        "the P3 stage takes {}.{} ms a quadruple ({sampled} sampled): at least {} on {}, more \
+         for each quadruple that passes P3",
         micros / 1000,
         micros % 1000 / 100,
         duration_text(Duration::from_secs(
             u64::try_from(seconds).unwrap_or(u64::MAX)
-        ))
+        )),
+        threads_text(threads)
     )
 }
 
@@ -182,9 +207,16 @@ impl Progress {
     /// One more quadruple done, with `regions` regions.
     pub fn record(&self, regions: u64) {
         let found = self.counts.regions.fetch_add(regions, Ordering::Relaxed) + regions;
-        self.counts.done.fetch_add(1, Ordering::Relaxed);
+        let done = self.counts.done.fetch_add(1, Ordering::Relaxed) + 1;
         if !self.bar.is_hidden() {
-            self.bar.set_message(format!("{found} regions"));
+            let computed = u128::from(done.saturating_sub(self.counts.resumed));
+            let millis = self.counts.started.elapsed().as_millis().max(1);
+            let rate = computed * 10_000 / millis;
+            self.bar.set_message(format!(
+                "{found} regions, {}.{} quadruples/s",
+                rate / 10,
+                rate % 10
+            ));
             self.bar.inc(1);
         }
     }
@@ -210,7 +242,7 @@ impl Progress {
 fn bar(counts: Counts) -> ProgressBar {
     let bar = ProgressBar::with_draw_target(Some(counts.total), ProgressDrawTarget::stderr());
     if let Ok(style) = ProgressStyle::with_template(
-        "{elapsed_precise} [{bar:40}] {pos}/{len} quadruples, {msg}, {per_sec}, ETA {eta}",
+        "{elapsed_precise} [{bar:40}] {pos}/{len} quadruples, {msg}, ETA {eta}",
     ) {
         bar.set_style(style.progress_chars("=> "));
     }
@@ -248,19 +280,27 @@ mod tests {
     #[test]
     fn samples_are_quadruples_of_the_object() {
         for faces in [4, 5, 8, 80, 992] {
-            let sample = sample_quadruples(faces, 8);
-            assert_eq!(sample.len(), 8);
-            for q in sample {
+            let sample = sample_quadruples(faces, 32);
+            assert_eq!(sample.len(), 32);
+            for q in &sample {
                 assert!(q.windows(2).all(|w| w[0] < w[1]) && q[3] < faces, "{q:?}");
+            }
+            if faces >= 80 {
+                // Spread: no face in more than a quarter of the sample.
+                let most = (0..faces)
+                    .map(|f| sample.iter().filter(|q| q.contains(&f)).count())
+                    .max();
+                assert!(most < Some(8), "{faces}: {most:?}");
             }
         }
         assert!(sample_quadruples(3, 8).is_empty());
-        // 1000 quadruples at 4 ms on 2 threads: 2 s.
+        // 1000 quadruples at 4 ms on 2 threads: 2 s; on one, 4 s.
         assert_eq!(
             estimate_line(1000, 2, Duration::from_millis(4), 8),
             "the P3 stage takes 4.0 ms a quadruple (8 sampled): at least 2s on 2 threads, more \
              for each quadruple that passes P3"
         );
+        assert!(estimate_line(1000, 1, Duration::from_millis(4), 8).contains("4s on 1 thread,"));
     }
 
     #[test]
