@@ -69,7 +69,9 @@ fn four_shards_run_by_gnu_parallel_and_merged_equal_one_run() {
     assert_eq!(recipe.stdout, whole.stdout);
     assert_eq!(plan_dir(&dir.join("merged")), plan_dir(&dir.join("whole")));
     for i in 0..4 {
-        assert!(dir.join(format!("merged.shard-{i}/records.sqlite")).exists());
+        assert!(dir
+            .join(format!("merged.shard-{i}/records.sqlite"))
+            .exists());
     }
     // Run again: every shard resumes with nothing left to do, and the merge is the same.
     let again = Command::new(repo("examples/shards-parallel.sh"))
