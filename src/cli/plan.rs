@@ -351,8 +351,8 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
 }
 
 /// The line printed before a run: faces, quadruples (of the shard), and an estimate from the
-/// P3 stage (the test, and where it fails the largest mu' or tilted pyramids) timed on a
-/// few quadruples.
+/// P3 stage (the test, and where it fails the largest mu' or tilted pyramids) timed on up
+/// to 32 quadruples, for at most about a second.
 fn announcement(
     object: &crate::grasp::Object,
     options: &PlanOptions,
@@ -378,8 +378,10 @@ fn announcement(
     let count = usize::try_from(in_shard.min(32)).unwrap_or(32);
     let sample = crate::plan::progress::sample_quadruples(object.faces.len(), count);
     let started = std::time::Instant::now();
+    // At most about a second (tilted pyramids can take a tenth of a second a quadruple).
     let timed = sample
         .iter()
+        .take_while(|_| started.elapsed() < std::time::Duration::from_secs(1))
         .filter(|faces| {
             crate::plan::pipeline::plan_quadruple_p3(object, 0, **faces, options).is_ok()
         })
