@@ -106,8 +106,9 @@ impl std::error::Error for FormatError {}
 /// Reads an input file as text through [`crate::io`]: a regular file (a FIFO or a device
 /// is refused before it is opened) of at most [`crate::io::JSON_CAP`] bytes, UTF-8.
 pub fn read_text(path: &Path) -> Result<String, FormatError> {
+    // The reading error's kind only: `in_file` adds the path, which the whole error has too.
     crate::io::read_text(path, crate::io::JSON_CAP)
-        .map_err(|e| FormatError::new(e.to_string()).in_file(path))
+        .map_err(|e| FormatError::new(e.kind.to_string()).in_file(path))
 }
 
 /// A typed record from JSON text; the error has the JSON path, line and column.
@@ -162,6 +163,17 @@ mod tests {
             .within("mu")
             .in_file(Path::new("f.json"));
         assert_eq!(e.to_string(), "f.json: mu: bad");
+    }
+
+    #[test]
+    fn an_unreadable_file_is_named_once() {
+        let path = Path::new("/nonexistent/claims.json");
+        let message = read_text(path).unwrap_err().to_string();
+        assert!(
+            message.starts_with("/nonexistent/claims.json: cannot read: "),
+            "{message}"
+        );
+        assert_eq!(message.matches("claims.json").count(), 1, "{message}");
     }
 
     #[test]
