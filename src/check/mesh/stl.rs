@@ -20,6 +20,16 @@ pub fn parse(bytes: &[u8]) -> Result<Vec<[V; 3]>, String> {
             }
             binary(bytes)
         }
+        // Not binary by its size, and not text: say so, or a binary file whose size does not
+        // match its count is reported as bad ASCII.
+        Some(n) if std::str::from_utf8(bytes).is_err() => ascii(bytes).map_err(|e| {
+            format!(
+                "not a binary STL (its header announces {n} triangles, {} bytes, the file has \
+                 {}) and not an ASCII STL ({e})",
+                84 + 50 * n,
+                bytes.len()
+            )
+        }),
         _ => ascii(bytes),
     }
 }
@@ -114,6 +124,26 @@ mod tests {
 
     fn solid(body: &str) -> Vec<u8> {
         format!("solid t\n{body}endsolid t\n").into_bytes()
+    }
+
+    #[test]
+    fn a_binary_file_of_the_wrong_size_is_not_called_bad_text() {
+        let mut bytes = vec![0u8; 80];
+        bytes.extend_from_slice(&u32::MAX.to_le_bytes());
+        assert_eq!(
+            parse(&bytes).unwrap_err(),
+            "not a binary STL (its header announces 4294967295 triangles, 214748364834 bytes, \
+             the file has 84) and not an ASCII STL (line 1: not UTF-8 text)"
+        );
+        // An ASCII file with an error keeps the ASCII message alone.
+        let typo = String::from_utf8(solid(FACET))
+            .unwrap()
+            .replace("endloop", "endlop");
+        assert!(typo.len() >= 84);
+        assert_eq!(
+            parse(typo.as_bytes()).unwrap_err(),
+            "line 7: expected 'endloop'"
+        );
     }
 
     #[test]
