@@ -129,6 +129,28 @@ fn the_cube_is_held_on_four_side_faces_with_tilted_pyramids() {
     );
     assert!(proofs_verify(&dir, &result) > 0);
     assert!(best_shortest_side(&result) >= 0.01 * smallest_face_width(&object));
+    // The picture says that the pyramids are tilted and draws their axes.
+    let rank = side_region["rank"].as_u64().unwrap().to_string();
+    let svg = dir.join("side.svg");
+    let o = run(&[
+        "render",
+        dir.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+        "--region",
+        &rank,
+    ]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let svg = std::fs::read_to_string(&svg).unwrap();
+    assert!(svg.contains("tilted sub-pyramids"), "{svg}");
+    let caption = svg
+        .lines()
+        .find(|l| l.contains(">axes F"))
+        .unwrap_or_else(|| panic!("no tilt axes in\n{svg}"));
+    for face in sides {
+        assert!(caption.contains(&format!("F{face} (")), "{caption}");
+    }
+    assert_eq!(svg.matches("stroke-dasharray=\"1 3\"").count(), 4, "{svg}");
     // With centred pyramids only there is no region, and the answer says why.
     let never = run(&[
         "plan",

@@ -275,8 +275,8 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
     let mut svg = String::new();
     let _ = writeln!(
         svg,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"700\" \
-         viewBox=\"0 0 640 700\" font-family=\"sans-serif\">"
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"724\" \
+         viewBox=\"0 0 640 724\" font-family=\"sans-serif\">"
     );
     let _ = writeln!(
         svg,
@@ -284,7 +284,7 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
          markerWidth=\"7\" markerHeight=\"7\" orient=\"auto-start-reverse\">\
          <path d=\"M0,0 L10,5 L0,10 z\" fill=\"context-stroke\"/></marker></defs>"
     );
-    let _ = writeln!(svg, "<rect width=\"640\" height=\"700\" fill=\"white\"/>");
+    let _ = writeln!(svg, "<rect width=\"640\" height=\"724\" fill=\"white\"/>");
 
     // Faces, far to near.
     let mut order: Vec<(f64, usize)> = object
@@ -359,8 +359,23 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
         }
     }
 
-    // Lines of force through the focus point, and the forces at the contacts.
+    // Tilted sub-pyramids: each axis as a dotted arrow from its contact.
     let reach = 0.35 * size_of_object;
+    if let Some(tilt) = &region.tilt {
+        for (i, (&x, axis)) in contacts.iter().zip(&tilt.axes).enumerate() {
+            let (x0, y0) = map(x);
+            let (x1, y1) = map(add(x, scale(unit(approx_point(axis)), 0.6 * reach)));
+            let _ = writeln!(
+                svg,
+                "<line x1=\"{x0:.1}\" y1=\"{y0:.1}\" x2=\"{x1:.1}\" y2=\"{y1:.1}\" \
+                 stroke=\"{}\" stroke-width=\"1.5\" stroke-dasharray=\"1 3\" \
+                 marker-end=\"url(#arrow)\"/>",
+                FINGER_COLOURS[i % 4]
+            );
+        }
+    }
+
+    // Lines of force through the focus point, and the forces at the contacts.
     for (i, &x) in contacts.iter().enumerate() {
         let colour = FINGER_COLOURS[i % 4];
         if focus_visible {
@@ -432,6 +447,14 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
         region.region.v.to_decimal(4),
         region.region.optimum.to_decimal(5)
     );
+    if let Some(tilt) = &region.tilt {
+        let [scale, axes] = tilt_caption(tilt, &region.faces);
+        let _ = writeln!(
+            svg,
+            "<text x=\"16\" y=\"700\" font-size=\"11\" fill=\"#444\">{scale}</text>\n\
+             <text x=\"16\" y=\"714\" font-size=\"11\" fill=\"#444\">{axes}</text>"
+        );
+    }
     let note = if focus_visible {
         "dashed: lines of force meeting at the focus point x0; arrows: forces; \
          g: centre of mass; pale: on a hidden face"
@@ -444,6 +467,27 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
     );
     svg.push_str("</svg>\n");
     svg
+}
+
+/// The caption lines of a region planned with tilted sub-pyramids: their common scale, and
+/// each face's axis (dotted arrows in the picture).
+fn tilt_caption(tilt: &crate::plan::record::TiltRecord, faces: &[usize; 4]) -> [String; 2] {
+    let axes: Vec<String> = tilt
+        .axes
+        .iter()
+        .zip(faces)
+        .map(|(axis, face)| {
+            let c: Vec<String> = axis.0.iter().map(|q| q.to_decimal(3)).collect();
+            format!("F{face} ({})", c.join(", "))
+        })
+        .collect();
+    [
+        format!(
+            "tilted sub-pyramids inside the cones (dotted arrows: their axes), common scale {}",
+            tilt.scale.to_decimal(4)
+        ),
+        format!("axes {}", axes.join(", ")),
+    ]
 }
 
 /// Among 256 directions spread over the sphere (a Fibonacci lattice; display only), the
