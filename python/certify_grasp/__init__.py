@@ -16,6 +16,8 @@ NaN and infinities are refused. Exact results are ``fractions.Fraction``.
 Errors are ``CertifyGraspError`` (a ``ValueError``) with the command line's message.
 """
 
+import math
+import os
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Dict, List, Optional
@@ -102,14 +104,26 @@ def decide(claims, base=None) -> Dict[str, Any]:
     ``disagreements``, ``refuted_for_cones``. For regions: ``regions`` with ``status``
     (``VERIFIED``, ``REFUTED``, ``UNDECIDED``) and the counterexample vertex.
     """
-    return _native.decide(claims, None if base is None else str(base))
+    if isinstance(claims, (bytes, os.PathLike)):
+        claims = os.fsdecode(claims)
+    return _native.decide(claims, None if base is None else _path(base, "base"))
 
 
 def _argument(value) -> str:
-    if isinstance(value, float):
-        # The exact value of the double, as the command line reads p/q.
+    if isinstance(value, float) and math.isfinite(value):
+        # The exact value of the double, as the command line reads p/q (NaN and the
+        # infinities go to the command line as written, which refuses them).
         value = Fraction(value)
     return str(value)
+
+
+def _path(value, what: str) -> str:
+    try:
+        return os.fsdecode(value)
+    except TypeError:
+        raise CertifyGraspError(
+            f"{what}: expected a path (str, bytes or os.PathLike), found {type(value).__name__}"
+        ) from None
 
 
 def plan(object_path, mu, m, top=None, out=None, **options) -> Dict[str, Any]:
@@ -125,7 +139,7 @@ def plan(object_path, mu, m, top=None, out=None, **options) -> Dict[str, Any]:
     Returns the plan's result (``result.json``) as a dict, exact numbers as ``Fraction``:
     ``manifest``, ``complete``, ``summary`` and ``regions``, best first.
     """
-    args = [str(object_path), "--mu", _argument(mu), "--cone", str(m), "--quiet"]
+    args = [_path(object_path, "object_path"), "--mu", _argument(mu), "--cone", str(m), "--quiet"]
     if top is not None:
         args += ["--top", str(top)]
     if out is not None:
@@ -146,5 +160,7 @@ def check(proof_path, object=None) -> ProofCheck:
     checked). A proof that is wrong, truncated or not a proof is not verified (``reason``
     says why); a file that cannot be read at all raises ``CertifyGraspError``.
     """
-    result = _native.check(str(proof_path), None if object is None else str(object))
+    result = _native.check(
+        _path(proof_path, "proof_path"), None if object is None else _path(object, "object")
+    )
     return ProofCheck(**result)

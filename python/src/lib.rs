@@ -189,6 +189,18 @@ fn vectors(obj: &Bound<'_, PyAny>, what: &str) -> Result<Vec<Vec3>, String> {
         .collect()
 }
 
+/// A pyramid's number of sides: an integer (any size, not a bool) from 3 to 64.
+fn sides(m: &Bound<'_, PyAny>) -> Result<usize, String> {
+    if m.is_instance_of::<PyBool>() || !m.is_instance_of::<PyInt>() {
+        return Err(format!("expected an integer, found {}", type_name(m)));
+    }
+    let n: BigInt = m.extract().map_err(|e: PyErr| e.to_string())?;
+    usize::try_from(&n)
+        .ok()
+        .filter(|m| (3..=64).contains(m))
+        .ok_or_else(|| format!("{n} sides; a pyramid needs between 3 and 64"))
+}
+
 // ---------------------------------------------------------------------------------------
 // Exact results to Python
 
@@ -291,7 +303,16 @@ fn to_python<'py>(py: Python<'py>, v: &Value, text: bool) -> PyResult<Bound<'py,
 /// A Python value (dicts, lists, numbers, strings) as JSON for the library's readers: a
 /// float becomes the exact rational it is, as a string (the readers refuse JSON floats,
 /// which a JSON parser has rounded; a Python float is exact); a Fraction becomes `"p/q"`.
+/// Containers nested deeper than this are refused, as the JSON readers of the command line
+/// refuse them (serde_json's recursion limit): a dict that contains itself, or one nested
+/// 100,000 deep, would otherwise overflow the stack and crash the interpreter.
+const MAX_DEPTH: usize = 128;
+
 fn to_json(obj: &Bound<'_, PyAny>, place: &str) -> Result<Value, String> {
+    to_json_within(obj, place, 0)
+}
+
+fn to_json_within(obj: &Bound<'_, PyAny>, place: &str, depth: usize) -> Result<Value, String> {
     let at = |e: String| {
         if place.is_empty() {
             e
@@ -317,6 +338,14 @@ fn to_json(obj: &Bound<'_, PyAny>, place: &str) -> Result<Value, String> {
             s.extract().map_err(|e: PyErr| at(e.to_string()))?,
         ));
     }
+    let is_container = obj.cast::<PyDict>().is_ok()
+        || obj.cast::<PyList>().is_ok()
+        || obj.cast::<PyTuple>().is_ok();
+    if is_container && depth >= MAX_DEPTH {
+        return Err(at(format!(
+            "nested more than {MAX_DEPTH} levels deep (a claims file's JSON may not be)"
+        )));
+    }
     if let Ok(d) = obj.cast::<PyDict>() {
         let mut map = Map::new();
         for (k, v) in d.iter() {
@@ -328,7 +357,7 @@ fn to_json(obj: &Bound<'_, PyAny>, place: &str) -> Result<Value, String> {
             } else {
                 format!("{place}.{key}")
             };
-            map.insert(key, to_json(&v, &inner)?);
+            map.insert(key, to_json_within(&v, &inner, depth + 1)?);
         }
         return Ok(Value::Object(map));
     }
@@ -345,12 +374,12 @@ fn to_json(obj: &Bound<'_, PyAny>, place: &str) -> Result<Value, String> {
         return list
             .iter()
             .enumerate()
-            .map(|(i, x)| to_json(x, &format!("{place}[{i}]")))
+            .map(|(i, x)| to_json_within(x, &format!("{place}[{i}]"), depth + 1))
             .collect::<Result<Vec<_>, _>>()
             .map(Value::Array);
     }
     if let Ok(path) = obj.call_method0("__fspath__") {
-        return to_json(&path, place);
+        return to_json_within(&path, place, depth + 1);
     }
     exact(obj).map(|q| Value::String(q.to_string())).map_err(at)
 }
@@ -360,14 +389,14 @@ fn to_json(obj: &Bound<'_, PyAny>, place: &str) -> Result<Value, String> {
 
 /// verdict(points, normals=None, directions=None, mu=None, m=4)
 #[pyfunction]
-#[pyo3(signature = (points, normals=None, directions=None, mu=None, m=4))]
+#[pyo3(signature = (points, normals=None, directions=None, mu=None, m=None))]
 fn verdict<'py>(
     py: Python<'py>,
     points: &Bound<'py, PyAny>,
     normals: Option<&Bound<'py, PyAny>>,
     directions: Option<&Bound<'py, PyAny>>,
     mu: Option<&Bound<'py, PyAny>>,
-    m: i64,
+    m: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let points = vectors(points, "points").map_err(error)?;
     let specs: Vec<ContactSpec> = match (normals, directions) {
@@ -411,10 +440,10 @@ fn verdict<'py>(
     let mu = mu
         .map(|mu| exact(mu).map_err(|e| error(format!("mu: {e}"))))
         .transpose()?;
-    let m = usize::try_from(m)
-        .ok()
-        .filter(|m| (3..=64).contains(m))
-        .ok_or_else(|| error(format!("m: {m} sides; a pyramid needs between 3 and 64")))?;
+    let m = match m {
+        None => 4,
+        Some(m) => sides(m).map_err(|e| error(format!("m: {e}")))?,
+    };
     let (certificate, cones, rank, contacts, wrenches) = guarded(py, move || {
         if let Some(mu) = &mu {
             if !mu.is_positive() {

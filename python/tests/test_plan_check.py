@@ -3,6 +3,7 @@ checker verifies, the same result as `certify-grasp plan --json`, a tampered pro
 rejected, and errors as CertifyGraspError."""
 
 import json
+import os
 import subprocess
 from fractions import Fraction
 from pathlib import Path
@@ -94,3 +95,45 @@ def test_errors_are_certify_grasp_errors_with_the_command_lines_messages(tmp_pat
         cg.decide({"mu": "1"})
     with pytest.raises(cg.CertifyGraspError, match=r"grasps\[0\].contacts\[0\].point\[1\]: NaN"):
         cg.decide({"mu": 0.5, "grasps": [{"claim": "none", "contacts": [{"point": [0, float("nan"), 0], "normal": [1, 0, 0]}]}]})
+
+
+def _nested(depth):
+    claims = {"grasps": []}
+    for _ in range(depth):
+        claims = {"grasps": [claims]}
+    return claims
+
+
+def test_deep_or_cyclic_claims_are_errors_not_crashes():
+    # Each of these overflowed the stack and killed the interpreter (SIGSEGV).
+    with pytest.raises(cg.CertifyGraspError, match="nested more than 128 levels"):
+        cg.decide(_nested(100_000))
+    cyclic = {"mu": "1/2"}
+    cyclic["grasps"] = [cyclic]
+    with pytest.raises(cg.CertifyGraspError, match="nested more than 128 levels"):
+        cg.decide(cyclic)
+    looped = []
+    looped.append(looped)
+    with pytest.raises(cg.CertifyGraspError, match="nested more than 128 levels"):
+        cg.decide({"grasps": looped})
+
+
+def test_shallow_nesting_keeps_the_readers_own_message():
+    with pytest.raises(cg.CertifyGraspError, match="unknown field `grasps`"):
+        cg.decide(_nested(50))
+
+
+@pytest.mark.parametrize("mu", [float("nan"), float("inf")])
+def test_a_non_finite_float_mu_gets_the_command_lines_message(mu):
+    with pytest.raises(cg.CertifyGraspError, match="--mu: '(nan|inf)' is not a number"):
+        cg.plan(TETRAHEDRON, mu=mu, m=4)
+
+
+def test_paths_may_be_bytes_or_path_like_but_not_none():
+    proof = REPO / "proofs" / "tetrahedron-small-box.proof.json"
+    assert cg.check(os.fsencode(proof)).verified
+    assert cg.check(proof).verified
+    with pytest.raises(cg.CertifyGraspError, match="proof_path: expected a path"):
+        cg.check(None)
+    with pytest.raises(cg.CertifyGraspError, match="proof_path: expected a path"):
+        cg.check(3)

@@ -104,3 +104,22 @@ def test_wider_than_double_numpy_floats_are_refused():
 
 def test_the_error_is_a_value_error():
     assert issubclass(cg.CertifyGraspError, ValueError)
+
+
+@pytest.mark.parametrize("m", [2**70, -(2**70), "4", 4.0, True])
+def test_a_bad_m_is_a_certify_grasp_error(m):
+    with pytest.raises(cg.CertifyGraspError, match="^m: "):
+        cg.verdict(CENTRES, normals=INWARD, mu="1/2", m=m)
+
+
+def test_a_dyadic_float_and_the_decimal_it_prints_as_give_different_verdicts():
+    # Two opposite forces along the line from (0, 0, 0) to (10, 1, 0): with 1/10 exactly
+    # their lines coincide (equilibrium, marginal); the double 0.1 is 1/10 + 2^-54 / 10,
+    # so the lines are parallel and distinct (no equilibrium). A verdict that rounded the
+    # float to 1/10 would say marginal.
+    points = [[0, 0, 0], [10, 1, 0]]
+    assert Fraction(0.1) != Fraction(1, 10)
+    assert cg.verdict(points, directions=[[[1, "0.1", 0]], [[-1, "-0.1", 0]]]).verdict == "marginal"
+    v = cg.verdict(points, directions=[[[1, 0.1, 0]], [[-1, -0.1, 0]]])
+    assert v.verdict == "none"
+    assert Fraction(1, 36028797018963968) in v.certificate["separating"]
