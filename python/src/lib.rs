@@ -76,6 +76,10 @@ fn exact(obj: &Bound<'_, PyAny>) -> Result<Q, String> {
         return Q::parse(&text).map_err(|e| e.to_string());
     }
     if let Some(item) = numpy_scalar(obj)? {
+        // Once: an `item()` that returns another array-like object would recurse forever.
+        if item.hasattr("dtype").unwrap_or(false) {
+            return Err(format!("{}.item() is not a Python number", type_name(obj)));
+        }
         return exact(&item);
     }
     if let (Ok(n), Ok(d)) = (obj.getattr("numerator"), obj.getattr("denominator")) {
@@ -145,6 +149,10 @@ fn items<'py>(obj: &Bound<'py, PyAny>) -> Result<Vec<Bound<'py, PyAny>>, String>
         if obj.hasattr("tolist").unwrap_or(false) {
             check_dtype(&dtype)?;
             let list = obj.call_method0("tolist").map_err(|e| e.to_string())?;
+            // Once: a `tolist()` that returns another array-like object would recurse forever.
+            if list.hasattr("dtype").unwrap_or(false) {
+                return Err(format!("{}.tolist() is not a list", type_name(obj)));
+            }
             return items(&list);
         }
     }
@@ -379,7 +387,16 @@ fn to_json_within(obj: &Bound<'_, PyAny>, place: &str, depth: usize) -> Result<V
             .map(Value::Array);
     }
     if let Ok(path) = obj.call_method0("__fspath__") {
-        return to_json_within(&path, place, depth + 1);
+        // As os.fspath: the path is a str (or bytes), never another path-like object.
+        return match path.cast::<PyString>() {
+            Ok(text) => Ok(Value::String(
+                text.extract().map_err(|e: PyErr| at(e.to_string()))?,
+            )),
+            Err(_) => Err(at(format!(
+                "{}.__fspath__() did not return a str",
+                type_name(obj)
+            ))),
+        };
     }
     exact(obj).map(|q| Value::String(q.to_string())).map_err(at)
 }

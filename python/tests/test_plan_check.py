@@ -137,3 +137,13 @@ def test_paths_may_be_bytes_or_path_like_but_not_none():
         cg.check(None)
     with pytest.raises(cg.CertifyGraspError, match="proof_path: expected a path"):
         cg.check(3)
+
+
+class _PathIsItself:
+    def __fspath__(self):
+        return self
+
+
+def test_a_path_like_that_returns_itself_is_an_error_not_a_crash():
+    with pytest.raises(cg.CertifyGraspError, match=r"_PathIsItself.__fspath__\(\) did not return a str"):
+        cg.decide({"grasps": [{"object": _PathIsItself()}]})

@@ -123,3 +123,25 @@ def test_a_dyadic_float_and_the_decimal_it_prints_as_give_different_verdicts():
     v = cg.verdict(points, directions=[[[1, 0.1, 0]], [[-1, -0.1, 0]]])
     assert v.verdict == "none"
     assert Fraction(1, 36028797018963968) in v.certificate["separating"]
+
+
+class _ItemIsItself:
+    dtype = np.dtype("f8")
+
+    def item(self):
+        return self
+
+
+class _ToListIsItself:
+    dtype = np.dtype("f8")
+
+    def tolist(self):
+        return self
+
+
+def test_array_likes_that_return_themselves_are_errors_not_crashes():
+    # Each recursed until the stack overflowed and killed the interpreter (SIGSEGV).
+    with pytest.raises(cg.CertifyGraspError, match=r"points\[0\]\[0\]: _ItemIsItself.item\(\)"):
+        cg.verdict([[_ItemIsItself(), 0, 0]], normals=[[1, 0, 0]], mu=1)
+    with pytest.raises(cg.CertifyGraspError, match=r"_ToListIsItself.tolist\(\) is not a list"):
+        cg.verdict(_ToListIsItself(), normals=[[1, 0, 0]], mu=1)
