@@ -317,10 +317,18 @@ pub fn why_empty(summary: &Summary, mu: &Q) -> Option<String> {
         parts.push("the object has fewer than four faces".to_string());
     }
     if summary.p3_fails > 0 {
+        // Tilted sub-pyramids were not tried (`--tilt auto` tries them only on objects
+        // without four face normals that positively span R^3): they may work at mu itself.
+        let untilted = summary.p3_tilted + summary.tilt_impossible + summary.tilt_not_found == 0;
+        let or_tilt = if untilted {
+            ", or --tilt failing (tilted sub-pyramids inside the cones of mu itself)"
+        } else {
+            ""
+        };
         let best = match (&summary.p3_best_mu, &summary.p3_best_faces) {
             (Some(best), Some(faces)) => format!(
                 "; the best of them, faces {} {} {} {}, would pass at mu' = {} (about {:.4}): \
-                 try --shrink-cone",
+                 try --shrink-cone{or_tilt}",
                 faces[0],
                 faces[1],
                 faces[2],
@@ -453,6 +461,13 @@ mod tests {
         );
         assert!(text.contains("mu' = 2/5"), "{text}");
         assert!(text.contains("1 give an empty box"), "{text}");
+        assert!(text.contains("or --tilt failing"), "{text}");
+        let tilted = Summary {
+            tilt_not_found: 1,
+            ..summary
+        };
+        let text = why_empty(&tilted, &Q::new(1, 2).unwrap()).unwrap();
+        assert!(!text.contains("--tilt"), "tilting was tried: {text}");
     }
 
     #[test]
