@@ -324,3 +324,74 @@ fn hull_of_a_cube_with_extra_points_has_six_square_faces() {
     // Centre of mass of the cube [0,2]^3, by hand.
     assert_eq!(object.centre_of_mass, Vec3::from_ints(1, 1, 1));
 }
+
+/// P3 of four faces by the pipeline's own exact test (the pyramids at mu, m^4 choices).
+fn p3_alone(object: &certify_grasp::grasp::Object, q: [usize; 4], mu: &Q, m: usize) -> bool {
+    certify_grasp::plan::pipeline::p3_at(object, &q, mu, m)
+        .map(|(p3, _)| p3.holds())
+        .unwrap_or(false)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    /// The candidate filter (triple signs as bitsets, i128 and BigInt determinants) returns
+    /// exactly the quadruples that pass P3 alone, on random convex hulls with random mu and
+    /// m; and with one direction per face (the normals, `--shrink-cone`) exactly those whose
+    /// normals positively span R^3.
+    #[test]
+    fn the_candidate_filter_is_exactly_p3(
+        points in proptest::collection::vec(proptest::array::uniform3(-4i64..=4), 6..11),
+        mu_num in 1i64..=6,
+        m in 3usize..=6,
+    ) {
+        use certify_grasp::plan::candidates::{all_candidates, Directions, FilterKind};
+        let Some((vertices, polygons)) = hull(&points) else { return Ok(()); };
+        let Ok(object) = object_from_polygons(vertices, polygons) else { return Ok(()); };
+        let mu = Q::new(mu_num, 8).unwrap();
+        let directions = Directions::new(&object, &mu, m, FilterKind::Pyramids).unwrap();
+        let expected: Vec<[usize; 4]> = quadruples(object.faces.len())
+            .filter(|&q| p3_alone(&object, q, &mu, m))
+            .collect();
+        prop_assert_eq!(&all_candidates(&directions), &expected);
+        prop_assert_eq!(&all_candidates(&directions.big_only()), &expected);
+        let normals = Directions::new(&object, &mu, m, FilterKind::Normals).unwrap();
+        let spanning: Vec<[usize; 4]> = quadruples(object.faces.len())
+            .filter(|&q| {
+                let n: [&Vec3; 4] = std::array::from_fn(|i| &object.faces[q[i]].normal);
+                certify_grasp::grasp::p3::positively_span(n).is_ok()
+            })
+            .collect();
+        prop_assert_eq!(all_candidates(&normals), spanning);
+    }
+}
+
+/// On the corpus objects the filter returns exactly the P3 quadruples of the pipeline's own
+/// test; the regular tetrahedron passes at mu = 1/4 and not at 1/2 (SPEC section 4), and
+/// the perturbed icosahedron (normals spread like a dodecahedron's vertices) has P3
+/// quadruples at both mu, so the comparison is not between two empty lists.
+#[test]
+fn the_candidate_filter_is_exactly_p3_on_the_corpus() {
+    use certify_grasp::plan::candidates::{all_candidates, Directions, FilterKind};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/objects");
+    for (name, mu, expected_count) in [
+        ("perturbed-icosahedron.off", Q::new(1, 8).unwrap(), None),
+        ("perturbed-icosahedron.off", Q::new(1, 4).unwrap(), None),
+        ("irregular.off", Q::new(1, 4).unwrap(), None),
+        ("tetrahedron.off", Q::new(1, 4).unwrap(), Some(1)),
+        ("tetrahedron.off", Q::new(1, 2).unwrap(), Some(0)),
+        ("octahedron.off", Q::new(1, 4).unwrap(), None),
+        ("chamfered-cube.off", Q::new(1, 4).unwrap(), None),
+    ] {
+        let object = load_object(&dir.join(name)).unwrap();
+        let directions = Directions::new(&object, &mu, 4, FilterKind::Pyramids).unwrap();
+        let expected: Vec<[usize; 4]> = quadruples(object.faces.len())
+            .filter(|&q| p3_alone(&object, q, &mu, 4))
+            .collect();
+        assert_eq!(all_candidates(&directions), expected, "{name} at {mu}");
+        match expected_count {
+            Some(count) => assert_eq!(expected.len(), count, "{name} at {mu}"),
+            None if name.starts_with("perturbed") => assert!(!expected.is_empty(), "{name}"),
+            None => {}
+        }
+    }
+}

@@ -2,7 +2,7 @@
 //! into the result one run would have given, byte for byte.
 
 use super::{CliError, CliResult, Outcome};
-use crate::plan::output::{finish, print_result, ObjectFile};
+use crate::plan::output::{finish, print_result, Coverage, ObjectFile};
 use crate::plan::store::merge_records;
 use clap::Args;
 use std::path::PathBuf;
@@ -60,7 +60,28 @@ pub fn run(args: MergeArgs) -> CliResult {
         path: &object_path,
         bytes: &bytes,
     };
-    let result = finish(&manifest, &records, &file, &selection, args.out.as_deref())?;
+    // A run above the filter's threshold has records of its candidates only: count the
+    // rest again (the filter is deterministic in the manifest's settings).
+    let tilt = match manifest.tilt.as_str() {
+        "never" => crate::plan::pipeline::TiltMode::Never,
+        _ => crate::plan::pipeline::TiltMode::Failing,
+    };
+    let kind = crate::plan::candidates::filter_kind_of(tilt, manifest.shrink_cone);
+    let filtered =
+        crate::plan::candidates::filtered_count(&object, &manifest.mu, manifest.cone, kind)
+            .map_err(|e| -> CliError { e.to_string().into() })?;
+    let coverage = Coverage {
+        filtered,
+        best_first: None,
+    };
+    let result = finish(
+        &manifest,
+        &records,
+        &file,
+        &selection,
+        &coverage,
+        args.out.as_deref(),
+    )?;
     print_result(&result, args.json);
     Ok(Outcome::Success)
 }

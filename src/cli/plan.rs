@@ -5,10 +5,12 @@ use super::{CliError, CliResult, Outcome};
 use crate::float::pipeline::plan_quadruple_float;
 use crate::float::plan::DEFAULT_TOLERANCE;
 use crate::num::Q;
-use crate::plan::driver::{run_quadruples, thread_pool, RunOutput, RunSettings};
-use crate::plan::output::{finish, print_result, ObjectFile};
+use crate::plan::best_first::run_best_first;
+use crate::plan::candidates;
+use crate::plan::driver::{run_list, run_quadruples, thread_pool, RunOutput, RunSettings};
+use crate::plan::output::{finish, print_result, Coverage, ObjectFile};
 use crate::plan::pipeline::{plan_quadruple, PlanOptions, TiltMode};
-use crate::plan::quadruples::{quadruples, Shard};
+use crate::plan::quadruples::{quadruple_count, quadruple_index, Shard};
 use crate::plan::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
 use crate::polytope::projection::Method;
 use crate::regions::box_lp::{VertexRows, Weights};
@@ -224,7 +226,7 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
         object: args.object.to_string_lossy().into_owned(),
         object_sha256: crate::plan::stages::sha256_hex(&bytes),
         faces: object.faces.len(),
-        quadruples: quadruples(object.faces.len()).len() as u64,
+        quadruples: quadruple_count(object.faces.len()).unwrap_or(0) as u64,
         mu: mu.clone(),
         cone: args.cone,
         method: args.method.name().to_string(),
@@ -262,14 +264,60 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
         threads: args.threads,
         progress: !args.quiet,
     };
-    let output = if args.float {
-        run_quadruples(object.faces.len(), &settings, |index, faces| {
+    let plan_one = |index: u64, faces: [usize; 4]| {
+        if args.float {
             plan_quadruple_float(&object, index, faces, &options, DEFAULT_TOLERANCE)
-        })?
-    } else {
-        run_quadruples(object.faces.len(), &settings, |index, faces| {
+        } else {
             plan_quadruple(&object, index, faces, &options)
-        })?
+        }
+    };
+    let kind = candidates::filter_kind(&options);
+    let total = quadruple_count(object.faces.len()).unwrap_or(0);
+    let directions = kind
+        .map(|kind| candidates::Directions::new(&object, &options.mu, options.cone, kind))
+        .transpose()
+        .map_err(|e| -> CliError { e.to_string().into() })?;
+    let best_first = args.top.filter(|_| args.shard.is_none());
+    if !args.quiet {
+        eprint!(
+            "{}",
+            up_front(
+                object.faces.len(),
+                total,
+                directions.as_ref(),
+                best_first,
+                &options
+            )
+        );
+    }
+    let mut coverage = Coverage::default();
+    let output = match (best_first, &directions) {
+        (Some(k), _) => {
+            let (output, summary) = run_best_first(
+                &object,
+                &options.weights.wu,
+                directions.as_ref(),
+                &selection,
+                k,
+                &settings,
+                plan_one,
+            )?;
+            coverage.best_first = Some(summary);
+            output
+        }
+        (None, Some(directions)) if total >= candidates::FILTER_FROM_QUADRUPLES => {
+            let n = object.faces.len();
+            let found = candidates::all_candidates(directions);
+            coverage.filtered = (total - found.len() as u128) as u64;
+            let todo: Vec<(u64, [usize; 4])> = found
+                .into_iter()
+                .map(|q| (quadruple_index(&q, n).unwrap_or(0) as u64, q))
+                .filter(|(i, _)| shard.contains(*i))
+                .collect();
+            let count = todo.len() as u64;
+            run_list(todo.into_iter(), count, &settings, plan_one)?
+        }
+        _ => run_quadruples(object.faces.len(), &settings, plan_one)?,
     };
     if args.timings {
         eprint!("{}", timings(&output));
@@ -285,10 +333,59 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
             &output.records,
             &file,
             &selection,
+            &coverage,
             args.out.as_deref(),
         )
     })?;
     Ok(result)
+}
+
+/// CPU seconds a P3 quadruple takes to plan (16 patterns, projections, region LPs), measured
+/// on the corpus (perturbed icosahedron at mu = 1/8: 146 quadruples, 79 s CPU); for the
+/// estimate only.
+const SECONDS_PER_P3_QUADRUPLE: f64 = 0.55;
+
+/// Above this estimated CPU time a full run is called too large and `--top` is suggested.
+const FULL_RUN_SECONDS: f64 = 3600.0;
+
+/// Quadruples sampled for the estimate.
+const SAMPLE: usize = 4096;
+
+/// What is printed before a run: the number of quadruples and an estimate of the P3 ones
+/// (the filter's exact P3 on a fixed sample), and for a full run too large, the advice to
+/// use `--top`. Nothing in it is proportional to the number of quadruples.
+fn up_front(
+    faces: usize,
+    total: u128,
+    directions: Option<&candidates::Directions>,
+    top: Option<usize>,
+    options: &PlanOptions,
+) -> String {
+    let mut out = format!("{faces} faces, {total} quadruples");
+    let Some(directions) = directions else {
+        let _ = writeln!(out, " (no candidate filter with tilted sub-pyramids)");
+        return out;
+    };
+    let sample = candidates::sample_quadruples(faces, SAMPLE.min(total as usize));
+    let passing = sample.iter().filter(|&&q| directions.p3(q)).count();
+    let share = passing as f64 / sample.len().max(1) as f64;
+    let estimate = share * total as f64;
+    let seconds = estimate * SECONDS_PER_P3_QUADRUPLE;
+    let _ = writeln!(
+        out,
+        "; about {estimate:.0} pass P3 at mu = {} ({passing} of a sample of {}), about {:.0} s of CPU to plan them",
+        options.mu,
+        sample.len(),
+        seconds
+    );
+    if top.is_none() && seconds > FULL_RUN_SECONDS {
+        let _ = writeln!(
+            out,
+            "this is too large for a full run (about {:.1} h of CPU): try --top 10, which plans the quadruples best first and stops when no other can rank higher",
+            seconds / 3600.0
+        );
+    }
+    out
 }
 
 /// The paper's Table 3 for this run: per planned sign pattern, rows of P_s, facets of Q_s,

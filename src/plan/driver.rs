@@ -100,20 +100,35 @@ pub fn run_quadruples<F>(
 where
     F: Fn(u64, [usize; 4]) -> Result<QuadrupleOutput, PlanError> + Sync,
 {
-    let started = Instant::now();
-    let todo: Vec<(u64, [usize; 4])> = quadruples(face_count)
-        .into_iter()
+    let total = super::quadruples::quadruple_count(face_count).unwrap_or(0);
+    let share = (total as u64).div_ceil(settings.shard.count);
+    let todo = quadruples(face_count)
         .enumerate()
         .map(|(i, q)| (i as u64, q))
-        .filter(|(i, _)| settings.shard.contains(*i))
-        .collect();
-    let bar = progress_bar(todo.len() as u64, settings.progress);
+        .filter(|(i, _)| settings.shard.contains(*i));
+    run_list(todo, share, settings, plan_one)
+}
+
+/// Plans the quadruples `todo` (index and faces; `total` of them, for the progress bar)
+/// with `plan_one`, streamed: only the records are kept.
+pub fn run_list<I, F>(
+    todo: I,
+    total: u64,
+    settings: &RunSettings<'_>,
+    plan_one: F,
+) -> Result<RunOutput, RunError>
+where
+    I: Iterator<Item = (u64, [usize; 4])> + Send,
+    F: Fn(u64, [usize; 4]) -> Result<QuadrupleOutput, PlanError> + Sync,
+{
+    let started = Instant::now();
+    let bar = progress_bar(total, settings.progress);
     let regions = AtomicU64::new(0);
     let pool = thread_pool(settings.threads)?;
     type Done = (u64, QuadrupleRecord, Option<Vec<PatternStats>>);
     let results: Vec<Result<Done, RunError>> = pool.install(|| {
-        todo.par_iter()
-            .map(|&(index, faces)| {
+        todo.par_bridge()
+            .map(|(index, faces)| {
                 let existing = match (settings.resume, settings.dir, settings.manifest) {
                     (true, Some(dir), Some(manifest)) => store::read_record(dir, index, manifest)?,
                     _ => None,

@@ -4,6 +4,8 @@
 //! records (`store`, `record`), and the end of a run (`output`: ranking, proofs,
 //! `result.json`).
 
+pub mod best_first;
+pub mod candidates;
 pub mod driver;
 pub mod output;
 pub mod pipeline;

@@ -24,6 +24,14 @@ pub struct ObjectFile<'a> {
     pub bytes: &'a [u8],
 }
 
+/// What a run decided without records: quadruples the candidate filter rejected, and the
+/// best-first search's skips.
+#[derive(Clone, Debug, Default)]
+pub struct Coverage {
+    pub filtered: u64,
+    pub best_first: Option<super::best_first::BestFirstSummary>,
+}
+
 /// Ranks the records and, with `out`, writes the manifest, the records, one proof per
 /// ranked region (`regions/region-0001.json`, ...) and `result.json`.
 pub fn finish(
@@ -31,9 +39,13 @@ pub fn finish(
     records: &BTreeMap<u64, QuadrupleRecord>,
     object: &ObjectFile<'_>,
     selection: &Selection,
+    coverage: &Coverage,
     out: Option<&Path>,
 ) -> Result<PlanResult, StoreError> {
     let mut result = rank(manifest, records, object.object, selection);
+    result.summary.p3_filtered = coverage.filtered;
+    result.complete = records.len() as u64 + coverage.filtered == manifest.quadruples;
+    result.best_first = coverage.best_first.clone();
     let Some(dir) = out else {
         return Ok(result);
     };
@@ -183,7 +195,25 @@ pub fn table(result: &PlanResult) -> String {
         m.wv,
         if m.float { " (float planner)" } else { "" }
     );
-    if !result.complete {
+    if let Some(b) = &result.best_first {
+        let _ = writeln!(
+            out,
+            "best-first --top {}: {} quadruples searched, {} skipped by the bound{} (the regions \
+             are the first {} of a full run; the counts below are of the searched quadruples)",
+            b.top,
+            b.searched,
+            b.skipped_by_bound,
+            match &b.next_bound {
+                Some(bound) => format!(
+                    " (their values are at most {}, below the {}-th best)",
+                    bound.to_decimal(6),
+                    b.top
+                ),
+                None => String::new(),
+            },
+            b.top
+        );
+    } else if !result.complete {
         let _ = writeln!(
             out,
             "partial: {} of {} quadruples have records (a shard, or an unfinished run)",
@@ -195,6 +225,14 @@ pub fn table(result: &PlanResult) -> String {
         "P3: {} hold, {} tilted, {} shrunk, {} fail; sign patterns: {} tested, {} empty polytopes, {} empty boxes, {} regions",
         s.p3_holds, s.p3_tilted, s.p3_shrunk, s.p3_fails, s.patterns, s.empty_polytopes, s.empty_boxes, s.regions
     );
+    if s.p3_filtered > 0 {
+        let _ = writeln!(
+            out,
+            "candidate filter: {} quadruples fail P3 exactly (triple signs of the pyramid \
+             edges) and were skipped without records",
+            s.p3_filtered
+        );
+    }
     if s.p3_tilted > 0 {
         let _ = writeln!(
             out,

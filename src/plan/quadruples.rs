@@ -3,20 +3,41 @@
 
 use std::fmt;
 
-/// All 4-subsets of `0..faces`, increasing inside, in lexicographic order. The position
-/// in this list is the quadruple's index.
-pub fn quadruples(faces: usize) -> Vec<[usize; 4]> {
-    let mut list = Vec::new();
-    for a in 0..faces {
-        for b in a + 1..faces {
-            for c in b + 1..faces {
-                for d in c + 1..faces {
-                    list.push([a, b, c, d]);
-                }
-            }
-        }
+/// All 4-subsets of `0..faces`, increasing inside, in lexicographic order, streamed: the
+/// position in this sequence is the quadruple's index, and the iterator holds one
+/// quadruple, whatever their number.
+pub fn quadruples(faces: usize) -> Quadruples {
+    Quadruples {
+        faces,
+        next: (faces >= 4).then_some([0, 1, 2, 3]),
     }
-    list
+}
+
+/// The iterator of [`quadruples`].
+#[derive(Clone, Debug)]
+pub struct Quadruples {
+    faces: usize,
+    next: Option<[usize; 4]>,
+}
+
+impl Iterator for Quadruples {
+    type Item = [usize; 4];
+
+    fn next(&mut self) -> Option<[usize; 4]> {
+        let current = self.next?;
+        // The successor in lexicographic order: raise the last position that can still
+        // grow (position i can reach faces - 4 + i), reset the ones after it.
+        let n = self.faces;
+        self.next = (0..4).rev().find(|&i| current[i] < n - 4 + i).map(|i| {
+            let mut q = current;
+            q[i] += 1;
+            for j in i + 1..4 {
+                q[j] = q[j - 1] + 1;
+            }
+            q
+        });
+        Some(current)
+    }
 }
 
 /// The number of 4-subsets of `faces` faces, C(faces, 4), if it fits in a `u128` (it does
@@ -111,11 +132,24 @@ mod tests {
 
     #[test]
     fn counts_are_binomial_and_order_is_lexicographic() {
-        assert_eq!(quadruples(4), vec![[0, 1, 2, 3]]);
-        assert_eq!(quadruples(3).len(), 0);
-        assert_eq!(quadruples(6).len(), 15);
-        assert_eq!(quadruples(20).len(), 4845);
-        let list = quadruples(7);
+        assert_eq!(quadruples(4).collect::<Vec<_>>(), vec![[0, 1, 2, 3]]);
+        assert_eq!(quadruples(3).count(), 0);
+        assert_eq!(quadruples(0).count(), 0);
+        assert_eq!(quadruples(6).count(), 15);
+        assert_eq!(quadruples(20).count(), 4845);
+        // The nested loops the list was built with before it was streamed.
+        let mut nested = Vec::new();
+        for a in 0..9 {
+            for b in a + 1..9 {
+                for c in b + 1..9 {
+                    for d in c + 1..9 {
+                        nested.push([a, b, c, d]);
+                    }
+                }
+            }
+        }
+        assert_eq!(quadruples(9).collect::<Vec<_>>(), nested);
+        let list: Vec<[usize; 4]> = quadruples(7).collect();
         assert!(list.windows(2).all(|w| w[0] < w[1]));
         assert_eq!(list[1], [0, 1, 2, 4]);
     }
@@ -123,7 +157,7 @@ mod tests {
     #[test]
     fn index_is_the_position_in_the_list() {
         for n in [4, 5, 7, 9] {
-            let list = quadruples(n);
+            let list: Vec<[usize; 4]> = quadruples(n).collect();
             assert_eq!(quadruple_count(n), Some(list.len() as u128));
             for (position, q) in list.iter().enumerate() {
                 assert_eq!(

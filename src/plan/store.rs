@@ -491,7 +491,9 @@ mod tests {
     fn record(index: u64) -> QuadrupleRecord {
         QuadrupleRecord {
             index,
-            faces: crate::plan::quadruples::quadruples(6)[index as usize],
+            faces: crate::plan::quadruples::quadruples(6)
+                .nth(index as usize)
+                .unwrap(),
             p3: P3Record::Fails {
                 largest_mu: None,
                 reason: "normals".to_string(),

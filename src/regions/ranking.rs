@@ -84,6 +84,14 @@ pub struct Summary {
     pub empty_polytopes: u64,
     pub empty_boxes: u64,
     pub regions: u64,
+    /// Quadruples that fail P3, rejected by the exact candidate filter without a record
+    /// (`plan::candidates`; large objects only).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub p3_filtered: u64,
+}
+
+fn is_zero(n: &u64) -> bool {
+    *n == 0
 }
 
 /// Significant digits of the sides written in results.
@@ -112,6 +120,9 @@ pub struct PlanResult {
     /// Regions dropped because their shortest side is below `min_side`.
     #[serde(default)]
     pub dropped_below_min_side: u64,
+    /// What the best-first `--top` search searched and skipped (when it ran).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub best_first: Option<crate::plan::best_first::BestFirstSummary>,
     pub regions: Vec<RankedRegion>,
 }
 
@@ -239,6 +250,7 @@ pub fn rank(
         summary: summarise(records.values()),
         min_side: selection.min_side.clone(),
         dropped_below_min_side,
+        best_first: None,
         regions,
     }
 }
@@ -310,6 +322,13 @@ pub fn why_empty(summary: &Summary, mu: &Q) -> Option<String> {
     let mut parts = Vec::new();
     if summary.quadruples == 0 {
         parts.push("the object has fewer than four faces".to_string());
+    }
+    if summary.p3_filtered > 0 {
+        parts.push(format!(
+            "{} of {} quadruples fail P3 at mu = {mu} (rejected by the exact candidate filter)",
+            summary.p3_filtered,
+            summary.quadruples + summary.p3_filtered
+        ));
     }
     if summary.p3_fails > 0 {
         let best = match (&summary.p3_best_mu, &summary.p3_best_faces) {

@@ -1,0 +1,497 @@
+//! The exact candidate filter: the face quadruples that can pass P3, found without visiting
+//! the others one by one.
+//!
+//! P3 for centred pyramids (SPEC section 4) asks that every choice of one edge per pyramid
+//! has four non-zero cofactors of one sign. Cofactor `lambda_i` does not depend on the edge
+//! of pyramid `i`, so (as in `grasp::p3::p3_sign`) P3 holds iff for each of the four triples
+//! of the quadruple `det(e_x, e_y, e_z)` has one constant non-zero sign over the `m^3` edge
+//! choices, and the four signs agree: with positions `a < b < c < d` and
+//! `sigma = s(a, b, c)`, `s(a, b, d) = -sigma`, `s(a, c, d) = sigma`, `s(b, c, d) = -sigma`.
+//! The sign of a triple depends on three faces only, so it is computed once per triple (not
+//! once per quadruple), and stored as two bitsets per pair of faces (the third faces of
+//! positive and of negative sign). The quadruples of a pair `(a, b)` and a last face `d`
+//! are then the bits of `S_ab[sigma] & S_ad[-sigma] & S_bd[sigma]` between `b` and `d`,
+//! 64 third faces per word: a pair or triple that cannot complete costs one AND, not one
+//! P3 each. The filter is exactly P3, so it drops no P3 quadruple, and every quadruple it
+//! returns is still planned (and its P3 decided again) by the pipeline.
+//!
+//! Determinants use the edges as primitive integer vectors. When every coordinate is below
+//! 2^40 in absolute value, a cross product has coordinates below 2 * 2^80 and a dot product
+//! with a third vector is below 3 * 2 * 2^120 < 2^123, so `i128` is exact without
+//! overflow checks; otherwise every determinant is a `BigInt` one.
+//!
+//! Which directions: the centred pyramids at mu, or with `--shrink-cone` the face normals
+//! (a quadruple is planned at some mu' iff its normals positively span R^3, the m = 1
+//! case of the same test). With tilted sub-pyramids (`--tilt failing`, `always`, or `auto`
+//! on an object where it resolves to `failing`) a quadruple failing centred P3 may still be
+//! planned, and no condition here is necessary for that: the filter is off.
+
+use super::pipeline::{PlanError, PlanOptions, TiltMode};
+use crate::grasp::friction::inscribed_pyramid;
+use crate::grasp::Object;
+use crate::linalg::Vec3;
+use num_bigint::BigInt;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+use rayon::prelude::*;
+
+/// Below this many quadruples a plan visits every quadruple and keeps a record of each
+/// (with the largest mu' of those that fail P3, which takes a bisection per quadruple);
+/// from it on the filter skips the quadruples that fail P3 without records, and the
+/// summary counts them (`p3_filtered`). Corpus objects (up to 20 faces, 4,845 quadruples)
+/// stay below.
+pub const FILTER_FROM_QUADRUPLES: u128 = 100_000;
+
+/// Coordinates below this bound (in absolute value) take the `i128` determinant.
+const SMALL: i64 = 1 << 40;
+
+/// The directions of every face (pyramid edges or the normal) as primitive integer vectors.
+#[derive(Clone, Debug)]
+pub struct Directions {
+    big: Vec<Vec<[BigInt; 3]>>,
+    /// The same vectors in `i64` when every coordinate is below [`SMALL`].
+    small: Option<Vec<Vec<[i64; 3]>>>,
+}
+
+/// What the filter tests, for a plan's options.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FilterKind {
+    /// P3 of the centred pyramids at mu.
+    Pyramids,
+    /// The face normals positively span R^3 (`--shrink-cone`).
+    Normals,
+}
+
+/// The filter that is sound for `options` on `object` (its tilt mode resolved), or `None`
+/// when tilted sub-pyramids may plan quadruples that fail centred P3.
+pub fn filter_kind(options: &PlanOptions) -> Option<FilterKind> {
+    filter_kind_of(options.tilt, options.shrink_cone)
+}
+
+/// [`filter_kind`] from the tilt mode (resolved) and `--shrink-cone`.
+pub fn filter_kind_of(tilt: TiltMode, shrink_cone: bool) -> Option<FilterKind> {
+    match tilt {
+        TiltMode::Failing | TiltMode::Always | TiltMode::Auto => None,
+        TiltMode::Never if shrink_cone => Some(FilterKind::Normals),
+        TiltMode::Never => Some(FilterKind::Pyramids),
+    }
+}
+
+/// The number of quadruples of a full run (or of a merge of its shards) that the filter
+/// rejects: none below [`FILTER_FROM_QUADRUPLES`] or without a sound filter, else all but
+/// the candidates.
+pub fn filtered_count(
+    object: &Object,
+    mu: &crate::num::Q,
+    cone: usize,
+    kind: Option<FilterKind>,
+) -> Result<u64, PlanError> {
+    let total = crate::plan::quadruples::quadruple_count(object.faces.len()).unwrap_or(0);
+    let Some(kind) = kind.filter(|_| total >= FILTER_FROM_QUADRUPLES) else {
+        return Ok(0);
+    };
+    let directions = Directions::new(object, mu, cone, kind)?;
+    Ok((total - all_candidates(&directions).len() as u128) as u64)
+}
+
+/// The positive multiple of `v` with integer coordinates (times the lcm of denominators).
+fn integer_vector(v: &Vec3) -> [BigInt; 3] {
+    let scale =
+        v.0.iter()
+            .fold(BigInt::one(), |acc, c| crate::num::lcm(&acc, c.denom()));
+    let ints: [BigInt; 3] = std::array::from_fn(|k| v.0[k].numer() * (&scale / v.0[k].denom()));
+    let g = ints
+        .iter()
+        .fold(BigInt::zero(), |acc, c| crate::num::gcd(&acc, c));
+    if g.is_zero() {
+        return ints;
+    }
+    let g = g.abs();
+    ints.map(|c| c / &g)
+}
+
+impl Directions {
+    /// The directions `kind` tests, for every face of `object` at the options' mu and m.
+    pub fn new(
+        object: &Object,
+        mu: &crate::num::Q,
+        cone: usize,
+        kind: FilterKind,
+    ) -> Result<Directions, PlanError> {
+        let mut vectors = Vec::with_capacity(object.faces.len());
+        for (face, f) in object.faces.iter().enumerate() {
+            let dirs = match kind {
+                FilterKind::Normals => vec![f.normal.clone()],
+                FilterKind::Pyramids => {
+                    inscribed_pyramid(f, mu, cone)
+                        .map_err(|error| PlanError::Friction { face, error })?
+                        .edges
+                }
+            };
+            vectors.push(dirs);
+        }
+        Ok(Directions::from_vectors(&vectors))
+    }
+
+    /// The directions of faces given as lists of rational vectors.
+    pub fn from_vectors(vectors: &[Vec<Vec3>]) -> Directions {
+        let big: Vec<Vec<[BigInt; 3]>> = vectors
+            .iter()
+            .map(|dirs| dirs.iter().map(integer_vector).collect())
+            .collect();
+        let small = big
+            .iter()
+            .map(|dirs| {
+                dirs.iter()
+                    .map(|v| {
+                        let c: Option<Vec<i64>> = v
+                            .iter()
+                            .map(|x| x.to_i64().filter(|x| x.abs() < SMALL))
+                            .collect();
+                        c.map(|c| [c[0], c[1], c[2]])
+                    })
+                    .collect::<Option<Vec<[i64; 3]>>>()
+            })
+            .collect::<Option<Vec<_>>>();
+        Directions { big, small }
+    }
+
+    /// The same directions with the `i128` path switched off (to test the `BigInt` one).
+    pub fn big_only(mut self) -> Directions {
+        self.small = None;
+        self
+    }
+
+    /// The number of faces.
+    pub fn faces(&self) -> usize {
+        self.big.len()
+    }
+
+    /// The sign of `det(x, y, z)` when it is one non-zero sign for every choice of a
+    /// direction of face `x`, `y` and `z`: 1 or -1; 0 otherwise (some zero or both signs).
+    pub fn triple_sign(&self, x: usize, y: usize, z: usize) -> i8 {
+        match &self.small {
+            Some(small) => small_sign(&small[x], &small[y], &small[z]),
+            None => big_sign(&self.big[x], &self.big[y], &self.big[z]),
+        }
+    }
+
+    /// Whether P3 holds for faces `q` (distinct, any order): the four triple signs, as in
+    /// the module comment.
+    pub fn p3(&self, q: [usize; 4]) -> bool {
+        let [a, b, c, d] = q;
+        let sigma = self.triple_sign(a, b, c);
+        sigma != 0
+            && self.triple_sign(a, b, d) == -sigma
+            && self.triple_sign(a, c, d) == sigma
+            && self.triple_sign(b, c, d) == -sigma
+    }
+}
+
+fn small_sign(x: &[[i64; 3]], y: &[[i64; 3]], z: &[[i64; 3]]) -> i8 {
+    let mut common = 0i8;
+    for b in y {
+        for c in z {
+            let b = b.map(i128::from);
+            let c = c.map(i128::from);
+            let cross = [
+                b[1] * c[2] - b[2] * c[1],
+                b[2] * c[0] - b[0] * c[2],
+                b[0] * c[1] - b[1] * c[0],
+            ];
+            for a in x {
+                let d = i128::from(a[0]) * cross[0]
+                    + i128::from(a[1]) * cross[1]
+                    + i128::from(a[2]) * cross[2];
+                let s = d.signum() as i8;
+                if s == 0 || (common != 0 && s != common) {
+                    return 0;
+                }
+                common = s;
+            }
+        }
+    }
+    common
+}
+
+fn big_sign(x: &[[BigInt; 3]], y: &[[BigInt; 3]], z: &[[BigInt; 3]]) -> i8 {
+    let mut common = 0i8;
+    for b in y {
+        for c in z {
+            let cross = [
+                &b[1] * &c[2] - &b[2] * &c[1],
+                &b[2] * &c[0] - &b[0] * &c[2],
+                &b[0] * &c[1] - &b[1] * &c[0],
+            ];
+            for a in x {
+                let d = &a[0] * &cross[0] + &a[1] * &cross[1] + &a[2] * &cross[2];
+                let s: i8 = if d.is_positive() {
+                    1
+                } else if d.is_negative() {
+                    -1
+                } else {
+                    0
+                };
+                if s == 0 || (common != 0 && s != common) {
+                    return 0;
+                }
+                common = s;
+            }
+        }
+    }
+    common
+}
+
+/// The triple signs of the faces added so far, in the order they were added (positions),
+/// as bitsets per pair of positions: for `x < y`, bit `z` of `plus[pair(x, y)]` is set iff
+/// `s(x, y, z) = 1`, of `minus[...]` iff it is -1.
+#[derive(Debug)]
+pub struct TripleTable<'a> {
+    directions: &'a Directions,
+    /// The face at each position.
+    order: Vec<usize>,
+    plus: Vec<Vec<u64>>,
+    minus: Vec<Vec<u64>>,
+}
+
+fn pair(x: usize, y: usize) -> usize {
+    y * (y - 1) / 2 + x
+}
+
+fn set_bit(set: &mut Vec<u64>, bit: usize) {
+    let word = bit / 64;
+    if set.len() <= word {
+        set.resize(word + 1, 0);
+    }
+    set[word] |= 1 << (bit % 64);
+}
+
+fn word(set: &[u64], w: usize) -> u64 {
+    set.get(w).copied().unwrap_or(0)
+}
+
+impl<'a> TripleTable<'a> {
+    pub fn new(directions: &'a Directions) -> TripleTable<'a> {
+        TripleTable {
+            directions,
+            order: Vec::new(),
+            plus: Vec::new(),
+            minus: Vec::new(),
+        }
+    }
+
+    /// The faces added so far, by position.
+    pub fn order(&self) -> &[usize] {
+        &self.order
+    }
+
+    fn set(&mut self, x: usize, y: usize, z: usize, sign: i8) {
+        let p = pair(x, y);
+        match sign {
+            1 => set_bit(&mut self.plus[p], z),
+            -1 => set_bit(&mut self.minus[p], z),
+            _ => {}
+        }
+    }
+
+    fn sets(&self, x: usize, y: usize, sign: i8) -> &[u64] {
+        if sign > 0 {
+            &self.plus[pair(x, y)]
+        } else {
+            &self.minus[pair(x, y)]
+        }
+    }
+
+    /// Adds `face` as the next position `d` and returns the quadruples whose last position
+    /// is `d` and that pass P3, as faces (increasing).
+    pub fn add(&mut self, face: usize) -> Vec<[usize; 4]> {
+        let d = self.order.len();
+        self.order.push(face);
+        for _ in 0..d {
+            self.plus.push(Vec::new());
+            self.minus.push(Vec::new());
+        }
+        // s(a, b, d) for all a < b < d, in parallel over a.
+        let directions = self.directions;
+        let order = self.order.clone();
+        let signs: Vec<Vec<i8>> = (0..d)
+            .into_par_iter()
+            .map(|a| {
+                (a + 1..d)
+                    .map(|b| directions.triple_sign(order[a], order[b], order[d]))
+                    .collect()
+            })
+            .collect();
+        for (a, row) in signs.iter().enumerate() {
+            for (offset, &s) in row.iter().enumerate() {
+                let b = a + 1 + offset;
+                // det(a, b, d) = s, det(a, d, b) = -s, det(b, d, a) = s.
+                self.set(a, b, d, s);
+                self.set(a, d, b, -s);
+                self.set(b, d, a, s);
+            }
+        }
+        let mut found = Vec::new();
+        for (a, row) in signs.iter().enumerate() {
+            for (offset, &tau) in row.iter().enumerate() {
+                if tau == 0 {
+                    continue;
+                }
+                let b = a + 1 + offset;
+                let sigma = -tau;
+                let (ab, ad, bd) = (
+                    self.sets(a, b, sigma),
+                    self.sets(a, d, -sigma),
+                    self.sets(b, d, sigma),
+                );
+                // Third positions c with b < c < d.
+                for w in (b + 1) / 64..d.div_ceil(64) {
+                    let mut bits = word(ab, w) & word(ad, w) & word(bd, w);
+                    while bits != 0 {
+                        let c = w * 64 + bits.trailing_zeros() as usize;
+                        bits &= bits - 1;
+                        if c > b && c < d {
+                            let mut q = [order[a], order[b], order[c], order[d]];
+                            q.sort_unstable();
+                            found.push(q);
+                        }
+                    }
+                }
+            }
+        }
+        found
+    }
+}
+
+/// Every quadruple of `directions`' faces that passes P3, in lexicographic order.
+pub fn all_candidates(directions: &Directions) -> Vec<[usize; 4]> {
+    let mut table = TripleTable::new(directions);
+    let mut found = Vec::new();
+    for face in 0..directions.faces() {
+        found.extend(table.add(face));
+    }
+    found.sort_unstable();
+    found
+}
+
+/// A deterministic sample of `count` quadruples (four distinct faces, sorted) of `faces`
+/// faces (a fixed linear congruential generator), for estimates.
+pub fn sample_quadruples(faces: usize, count: usize) -> Vec<[usize; 4]> {
+    if faces < 4 {
+        return Vec::new();
+    }
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = move || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        ((state >> 33) % faces as u64) as usize
+    };
+    let mut out = Vec::with_capacity(count);
+    while out.len() < count {
+        let mut q = [next(), next(), next(), next()];
+        q.sort_unstable();
+        if q.windows(2).all(|w| w[0] < w[1]) {
+            out.push(q);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::num::Q;
+
+    fn v(x: i64, y: i64, z: i64) -> Vec3 {
+        Vec3::from_ints(x, y, z)
+    }
+
+    /// The six axis directions and the four tetrahedron normals, as single directions.
+    fn axes_and_tetrahedron() -> Vec<Vec<Vec3>> {
+        vec![
+            vec![v(1, 0, 0)],
+            vec![v(-1, 0, 0)],
+            vec![v(0, 1, 0)],
+            vec![v(0, -1, 0)],
+            vec![v(0, 0, 1)],
+            vec![v(0, 0, -1)],
+            vec![v(1, 1, 1)],
+            vec![v(1, -1, -1)],
+            vec![v(-1, 1, -1)],
+            vec![v(-1, -1, 1)],
+        ]
+    }
+
+    /// Four vectors positively span R^3 iff some positive combination is zero and they
+    /// span: decided here by brute force over small positive integer multipliers (enough
+    /// for these unit-ish vectors) and the rank, independently of cofactors.
+    fn spans_by_brute_force(vectors: [&Vec3; 4]) -> bool {
+        let rank_three = (0..4).any(|skip| {
+            let rest: Vec<&Vec3> = (0..4).filter(|&i| i != skip).map(|i| vectors[i]).collect();
+            !Vec3::triple(rest[0], rest[1], rest[2]).is_zero()
+        });
+        if !rank_three {
+            return false;
+        }
+        for a in 1..=4 {
+            for b in 1..=4 {
+                for c in 1..=4 {
+                    for d in 1..=4 {
+                        let sum = vectors[0]
+                            .scale(&Q::from_int(a))
+                            .add(&vectors[1].scale(&Q::from_int(b)))
+                            .add(&vectors[2].scale(&Q::from_int(c)))
+                            .add(&vectors[3].scale(&Q::from_int(d)));
+                        if sum.is_zero() {
+                            return true;
+                        }
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    #[test]
+    fn single_directions_match_brute_force_positive_spanning() {
+        let vectors = axes_and_tetrahedron();
+        let directions = Directions::from_vectors(&vectors);
+        let expected: Vec<[usize; 4]> = crate::plan::quadruples(vectors.len())
+            .filter(|q| spans_by_brute_force(q.map(|i| &vectors[i][0])))
+            .collect();
+        // +x, -x, +y... never span with only one of +-z; the tetrahedron's four do.
+        assert!(expected.contains(&[6, 7, 8, 9]));
+        assert!(!expected.contains(&[0, 1, 2, 3]));
+        assert_eq!(all_candidates(&directions), expected);
+        assert_eq!(all_candidates(&directions.clone().big_only()), expected);
+    }
+
+    #[test]
+    fn bitset_words_beyond_64_faces_are_searched() {
+        // 70 faces: tetrahedron normals at positions 0, 65, 66, 69, filler directions
+        // (all along +x, never spanning) elsewhere, so the only candidate needs words 0
+        // and 1 of the bitsets.
+        let mut vectors: Vec<Vec<Vec3>> = (0..70).map(|i| vec![v(1, i, 0)]).collect();
+        vectors[0] = vec![v(1, 1, 1)];
+        vectors[65] = vec![v(1, -1, -1)];
+        vectors[66] = vec![v(-1, 1, -1)];
+        vectors[69] = vec![v(-1, -1, 1)];
+        let directions = Directions::from_vectors(&vectors);
+        let found = all_candidates(&directions);
+        let brute: Vec<[usize; 4]> = crate::plan::quadruples(70)
+            .filter(|&q| directions.p3(q))
+            .collect();
+        assert!(found.contains(&[0, 65, 66, 69]), "{found:?}");
+        assert_eq!(found, brute);
+    }
+
+    #[test]
+    fn samples_are_sorted_distinct_and_deterministic() {
+        let a = sample_quadruples(9, 50);
+        assert_eq!(a, sample_quadruples(9, 50));
+        assert!(a
+            .iter()
+            .all(|q| q.windows(2).all(|w| w[0] < w[1]) && q[3] < 9));
+        assert!(sample_quadruples(3, 5).is_empty());
+    }
+}
