@@ -265,7 +265,7 @@ fn world_length_check(object: &str, mu: &Q) -> bool {
     );
     let (mut regions, mut agreeing, mut worst_share) = (0, 0, f64::INFINITY);
     let mut glpk_missing = false;
-    for (index, faces) in quadruples(loaded.faces.len()).into_iter().enumerate() {
+    for (index, faces) in quadruples(loaded.faces.len()).enumerate() {
         if !matches!(p3_at(&loaded, &faces, mu, 4), Ok((p3, _)) if p3.holds()) {
             continue;
         }

@@ -162,7 +162,7 @@ fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, Test
     let object = load_object(path).map_err(|e| fail(e.to_string()))?;
     let mu = Q::new(1, 2).unwrap();
     let options = options(mu.clone());
-    for (index, faces) in quadruples(object.faces.len()).into_iter().enumerate() {
+    for (index, faces) in quadruples(object.faces.len()).enumerate() {
         let planned = plan_quadruple_p3(&object, index as u64, faces, &options)
             .map_err(|e| fail(e.to_string()))?;
         let Ok((p3, pyramids)) = planned else {

@@ -159,16 +159,18 @@ where
             let index = quadruple_index(&q, n).unwrap_or(0) as u64;
             batch.push((index, q));
         }
-        if batch.len() < BATCH && t + 1 < n {
-            continue;
+        // Plan the pending quadruples when there are enough of them, at the last level,
+        // or where the bound drops (only there can the search stop).
+        let drops = t + 1 < n && level_bound(t + 1) != level_bound(t);
+        if batch.len() >= BATCH || t + 1 == n || (drops && !batch.is_empty()) {
+            let todo = std::mem::take(&mut batch);
+            let count = todo.len() as u64;
+            let part = run_list(todo.into_iter(), count, settings, &plan_one)?;
+            output.records.extend(part.records);
+            output.stats.extend(part.stats);
+            output.resumed += part.resumed;
         }
-        let todo = std::mem::take(&mut batch);
-        let count = todo.len() as u64;
-        let part = run_list(todo.into_iter(), count, settings, &plan_one)?;
-        output.records.extend(part.records);
-        output.stats.extend(part.stats);
-        output.resumed += part.resumed;
-        if t + 1 < n {
+        if batch.is_empty() && t + 1 < n {
             if let (Some(kth), Some(bound)) =
                 (kth_value(&output.records, selection, k), level_bound(t + 1))
             {
