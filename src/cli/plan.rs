@@ -96,7 +96,8 @@ pub struct PlanArgs {
     /// Sides of each friction pyramid (3 to 64).
     #[arg(long, default_value_t = 4)]
     pub cone: usize,
-    /// Keep only the best K regions.
+    /// Keep only the best K regions; without --shard, found best first (quadruples in
+    /// decreasing order of a bound of their value, stopping when no other can rank higher).
     #[arg(long)]
     pub top: Option<usize>,
     /// Drop regions whose shortest side is below LEN, in object units (a finger's
@@ -307,14 +308,16 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
         }
         (None, Some(directions)) if total >= candidates::FILTER_FROM_QUADRUPLES => {
             let n = object.faces.len();
-            let found = candidates::all_candidates(directions);
-            coverage.filtered = (total - found.len() as u128) as u64;
-            let todo: Vec<(u64, [usize; 4])> = found
+            let todo: Vec<(u64, [usize; 4])> = candidates::all_candidates(directions)
                 .into_iter()
                 .map(|q| (quadruple_index(&q, n).unwrap_or(0) as u64, q))
                 .filter(|(i, _)| shard.contains(*i))
                 .collect();
             let count = todo.len() as u64;
+            // This shard's quadruples (indices i mod count), less its candidates.
+            let (i, m) = (u128::from(shard.index), u128::from(shard.count));
+            let in_shard = (total + m - 1 - i) / m;
+            coverage.filtered = (in_shard - u128::from(count)) as u64;
             run_list(todo.into_iter(), count, &settings, plan_one)?
         }
         _ => run_quadruples(object.faces.len(), &settings, plan_one)?,
@@ -340,13 +343,14 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
     Ok(result)
 }
 
-/// CPU seconds a P3 quadruple takes to plan (16 patterns, projections, region LPs), measured
-/// on the corpus (perturbed icosahedron at mu = 1/8: 146 quadruples, 79 s CPU); for the
-/// estimate only.
-const SECONDS_PER_P3_QUADRUPLE: f64 = 0.55;
+/// Hundredths of a CPU second a P3 quadruple takes to plan (16 patterns, projections,
+/// region LPs), measured on the corpus (perturbed icosahedron at mu = 1/8: 146 quadruples,
+/// 79 s CPU); for the estimate only.
+const CENTISECONDS_PER_P3_QUADRUPLE: u128 = 55;
 
-/// Above this estimated CPU time a full run is called too large and `--top` is suggested.
-const FULL_RUN_SECONDS: f64 = 3600.0;
+/// Above this estimated CPU time (seconds) a full run is called too large and `--top` is
+/// suggested.
+const FULL_RUN_SECONDS: u128 = 3600;
 
 /// Quadruples sampled for the estimate.
 const SAMPLE: usize = 4096;
@@ -367,22 +371,22 @@ fn up_front(
         return out;
     };
     let sample = candidates::sample_quadruples(faces, SAMPLE.min(total as usize));
-    let passing = sample.iter().filter(|&&q| directions.p3(q)).count();
-    let share = passing as f64 / sample.len().max(1) as f64;
-    let estimate = share * total as f64;
-    let seconds = estimate * SECONDS_PER_P3_QUADRUPLE;
+    let passing = sample.iter().filter(|&&q| directions.p3(q)).count() as u128;
+    let estimate = passing * total / (sample.len().max(1) as u128);
+    let seconds = estimate * CENTISECONDS_PER_P3_QUADRUPLE / 100;
     let _ = writeln!(
         out,
-        "; about {estimate:.0} pass P3 at mu = {} ({passing} of a sample of {}), about {:.0} s of CPU to plan them",
+        "; about {estimate} pass P3 at mu = {} ({passing} of a sample of {}), about {seconds} s \
+         of CPU to plan them",
         options.mu,
         sample.len(),
-        seconds
     );
     if top.is_none() && seconds > FULL_RUN_SECONDS {
         let _ = writeln!(
             out,
-            "this is too large for a full run (about {:.1} h of CPU): try --top 10, which plans the quadruples best first and stops when no other can rank higher",
-            seconds / 3600.0
+            "this is too large for a full run (about {} h of CPU): try --top 10, which plans \
+             the quadruples best first and stops when no other can rank higher",
+            seconds / 3600
         );
     }
     out

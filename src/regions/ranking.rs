@@ -320,7 +320,7 @@ pub fn why_empty(summary: &Summary, mu: &Q) -> Option<String> {
         return None;
     }
     let mut parts = Vec::new();
-    if summary.quadruples == 0 {
+    if summary.quadruples == 0 && summary.p3_filtered == 0 {
         parts.push("the object has fewer than four faces".to_string());
     }
     if summary.p3_filtered > 0 {
@@ -467,6 +467,22 @@ mod tests {
         );
         assert!(text.contains("mu' = 2/5"), "{text}");
         assert!(text.contains("1 give an empty box"), "{text}");
+    }
+
+    #[test]
+    fn filtered_quadruples_are_counted_as_failing_p3() {
+        // A large run whose quadruples the candidate filter all rejected: no records, but
+        // the object has four faces and the answer must say that P3 fails, not that.
+        let summary = Summary {
+            p3_filtered: 1_578_481,
+            ..Summary::default()
+        };
+        let text = why_empty(&summary, &Q::new(1, 4).unwrap()).unwrap();
+        assert!(!text.contains("fewer than four faces"), "{text}");
+        assert!(
+            text.contains("1578481 of 1578481 quadruples fail P3 at mu = 1/4"),
+            "{text}"
+        );
     }
 
     #[test]
