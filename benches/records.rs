@@ -51,7 +51,6 @@ fn records(n: usize) -> Vec<QuadrupleRecord> {
         patterns: Vec::new(),
     };
     quadruples(FACES)
-        .into_iter()
         .take(n)
         .enumerate()
         .map(|(i, faces)| {
@@ -116,7 +115,7 @@ fn read_files(dir: &Path, manifest: &Manifest) -> usize {
 }
 
 fn manifest() -> Manifest {
-    let count = quadruples(FACES).len() as u64;
+    let count = certify_grasp::plan::quadruples::quadruple_count(FACES).unwrap_or(0) as u64;
     Manifest {
         format: store::MANIFEST_FORMAT.to_string(),
         version: store::MANIFEST_VERSION,

@@ -5,11 +5,13 @@ use super::{CliError, CliResult, Outcome};
 use crate::float::pipeline::plan_quadruple_float;
 use crate::float::plan::DEFAULT_TOLERANCE;
 use crate::num::Q;
-use crate::plan::driver::{run_quadruples, thread_pool, RunOutput, RunSettings};
+use crate::plan::best_first::run_best_first;
+use crate::plan::candidates;
+use crate::plan::driver::{run_list, run_quadruples, thread_pool, RunOutput, RunSettings};
 use crate::plan::interrupt::{shell_words, signal_name, Interrupt};
-use crate::plan::output::{finish, finish_interrupted, print_result, ObjectFile};
+use crate::plan::output::{finish, finish_interrupted, print_result, Coverage, ObjectFile};
 use crate::plan::pipeline::{plan_quadruple, PlanOptions, TiltMode};
-use crate::plan::quadruples::{quadruples, Shard};
+use crate::plan::quadruples::{quadruple_count, quadruple_index, Shard};
 use crate::plan::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
 use crate::polytope::projection::Method;
 use crate::regions::box_lp::{VertexRows, Weights};
@@ -95,7 +97,8 @@ pub struct PlanArgs {
     /// Sides of each friction pyramid (3 to 64).
     #[arg(long, default_value_t = 4)]
     pub cone: usize,
-    /// Keep only the best K regions.
+    /// Keep only the best K regions; without --shard, found best first (quadruples in
+    /// decreasing order of a bound of their value, stopping when no other can rank higher).
     #[arg(long)]
     pub top: Option<usize>,
     /// Drop regions whose shortest side is below LEN, in object units (a finger's
@@ -260,7 +263,7 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
         object: args.object.to_string_lossy().into_owned(),
         object_sha256: crate::plan::stages::sha256_hex(&bytes),
         faces: object.faces.len(),
-        quadruples: quadruples(object.faces.len()).len() as u64,
+        quadruples: quadruple_count(object.faces.len()).unwrap_or(0) as u64,
         mu: mu.clone(),
         cone: args.cone,
         method: args.method.name().to_string(),
@@ -296,12 +299,6 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
             }
         }
     }
-    if !args.quiet {
-        eprintln!(
-            "{}",
-            announcement(&object, &options, &manifest, shard, args.threads)
-        );
-    }
     let settings = RunSettings {
         dir: args.out.as_deref(),
         resume: args.resume,
@@ -311,14 +308,64 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
         progress: !args.quiet,
         interrupt,
     };
-    let output = if args.float {
-        run_quadruples(object.faces.len(), &settings, |index, faces| {
+    let plan_one = |index: u64, faces: [usize; 4]| {
+        if args.float {
             plan_quadruple_float(&object, index, faces, &options, DEFAULT_TOLERANCE)
-        })?
-    } else {
-        run_quadruples(object.faces.len(), &settings, |index, faces| {
+        } else {
             plan_quadruple(&object, index, faces, &options)
-        })?
+        }
+    };
+    let kind = candidates::filter_kind(&options);
+    let total = quadruple_count(object.faces.len()).unwrap_or(0);
+    let directions = kind
+        .map(|kind| candidates::Directions::new(&object, &options.mu, options.cone, kind))
+        .transpose()
+        .map_err(|e| -> CliError { e.to_string().into() })?;
+    let best_first = args.top.filter(|_| args.shard.is_none());
+    if !args.quiet {
+        // With the candidate filter the estimate counts P3 quadruples on a sample; without
+        // it (tilted sub-pyramids) every quadruple's P3 stage is timed on a few.
+        match &directions {
+            Some(directions) => eprint!(
+                "{}",
+                up_front(object.faces.len(), total, directions, best_first, &options)
+            ),
+            None => eprintln!(
+                "{}",
+                announcement(&object, &options, &manifest, shard, args.threads)
+            ),
+        }
+    }
+    let mut coverage = Coverage::default();
+    let output = match (best_first, &directions) {
+        (Some(k), _) => {
+            let (output, summary) = run_best_first(
+                &object,
+                &options.weights.wu,
+                directions.as_ref(),
+                &selection,
+                k,
+                &settings,
+                plan_one,
+            )?;
+            coverage.best_first = Some(summary);
+            output
+        }
+        (None, Some(directions)) if total >= candidates::FILTER_FROM_QUADRUPLES => {
+            let n = object.faces.len();
+            let todo: Vec<(u64, [usize; 4])> = candidates::all_candidates(directions)
+                .into_iter()
+                .map(|q| (quadruple_index(&q, n).unwrap_or(0) as u64, q))
+                .filter(|(i, _)| shard.contains(*i))
+                .collect();
+            let count = todo.len() as u64;
+            // This shard's quadruples (indices i mod count), less its candidates.
+            let (i, m) = (u128::from(shard.index), u128::from(shard.count));
+            let in_shard = (total + m - 1 - i) / m;
+            coverage.filtered = (in_shard - u128::from(count)) as u64;
+            run_list(todo.into_iter(), count, &settings, plan_one)?
+        }
+        _ => run_quadruples(object.faces.len(), &settings, plan_one)?,
     };
     if args.timings {
         eprint!("{}", timings(&output));
@@ -344,6 +391,7 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
             &output.records,
             &file,
             &selection,
+            &coverage,
             args.out.as_deref(),
         )
     })?;
@@ -396,6 +444,51 @@ fn announcement(
         );
     }
     text
+}
+
+/// Hundredths of a CPU second a P3 quadruple takes to plan (16 patterns, projections,
+/// region LPs), measured on the corpus (perturbed icosahedron at mu = 1/8: 146 quadruples,
+/// 79 s CPU); for the estimate only.
+const CENTISECONDS_PER_P3_QUADRUPLE: u128 = 55;
+
+/// Above this estimated CPU time (seconds) a full run is called too large and `--top` is
+/// suggested.
+const FULL_RUN_SECONDS: u128 = 3600;
+
+/// Quadruples sampled for the estimate.
+const SAMPLE: usize = 4096;
+
+/// What is printed before a run: the number of quadruples and an estimate of the P3 ones
+/// (the filter's exact P3 on a fixed sample), and for a full run too large, the advice to
+/// use `--top`. Nothing in it is proportional to the number of quadruples.
+fn up_front(
+    faces: usize,
+    total: u128,
+    directions: &candidates::Directions,
+    top: Option<usize>,
+    options: &PlanOptions,
+) -> String {
+    let mut out = format!("plan: {faces} faces, {total} quadruples");
+    let sample = candidates::sample_quadruples(faces, SAMPLE.min(total as usize));
+    let passing = sample.iter().filter(|&&q| directions.p3(q)).count() as u128;
+    let estimate = passing * total / (sample.len().max(1) as u128);
+    let seconds = estimate * CENTISECONDS_PER_P3_QUADRUPLE / 100;
+    let _ = writeln!(
+        out,
+        "; about {estimate} pass P3 at mu = {} ({passing} of a sample of {}), about {seconds} s \
+         of CPU to plan them",
+        options.mu,
+        sample.len(),
+    );
+    if top.is_none() && seconds > FULL_RUN_SECONDS {
+        let _ = writeln!(
+            out,
+            "this is too large for a full run (about {} h of CPU): try --top 10, which plans \
+             the quadruples best first and stops when no other can rank higher",
+            seconds / 3600
+        );
+    }
+    out
 }
 
 /// The paper's Table 3 for this run: per planned sign pattern, rows of P_s, facets of Q_s,

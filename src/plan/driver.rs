@@ -96,7 +96,7 @@ pub fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, RunError
         .map_err(|e| RunError::Threads(e.to_string()))
 }
 
-/// Plans every quadruple of the shard among `face_count` faces with `plan_one`.
+/// Plans every quadruple of the shard among `face_count` faces with `plan_one`, streamed.
 pub fn run_quadruples<F>(
     face_count: usize,
     settings: &RunSettings<'_>,
@@ -105,18 +105,38 @@ pub fn run_quadruples<F>(
 where
     F: Fn(u64, [usize; 4]) -> Result<QuadrupleOutput, PlanError> + Sync,
 {
+    let total = super::quadruples::quadruple_count(face_count).unwrap_or(0);
+    let (index, count) = (
+        u128::from(settings.shard.index),
+        u128::from(settings.shard.count),
+    );
+    let share = (total + count - 1).saturating_sub(index) / count;
+    let todo = quadruples(face_count)
+        .enumerate()
+        .map(|(i, q)| (i as u64, q))
+        .filter(|(i, _)| settings.shard.contains(*i));
+    run_list(todo, share as u64, settings, plan_one)
+}
+
+/// Plans the quadruples `todo` (index and faces, `total` of them, for the progress line)
+/// with `plan_one`, streamed: only the records are kept. With `resume`, the records already
+/// in the directory's database (of the shard) are kept and their quadruples skipped.
+pub fn run_list<I, F>(
+    todo: I,
+    total: u64,
+    settings: &RunSettings<'_>,
+    plan_one: F,
+) -> Result<RunOutput, RunError>
+where
+    I: Iterator<Item = (u64, [usize; 4])> + Send,
+    F: Fn(u64, [usize; 4]) -> Result<QuadrupleOutput, PlanError> + Sync,
+{
     let started = Instant::now();
     let mut existing = match (settings.resume, settings.dir, settings.manifest) {
         (true, Some(dir), Some(manifest)) => store::resumable_records(dir, manifest)?,
         _ => BTreeMap::new(),
     };
     existing.retain(|index, _| settings.shard.contains(*index));
-    let todo: Vec<(u64, [usize; 4])> = quadruples(face_count)
-        .into_iter()
-        .enumerate()
-        .map(|(i, q)| (i as u64, q))
-        .filter(|(i, _)| settings.shard.contains(*i) && !existing.contains_key(i))
-        .collect();
     let writer = settings
         .dir
         .map(RecordWriter::open)
@@ -126,33 +146,42 @@ where
     let progress = Progress::start(
         Counts {
             done: resumed,
-            total: resumed + todo.len() as u64,
+            total: total.max(resumed),
             resumed,
             regions: existing.values().map(region_count).sum(),
         },
         settings.progress,
     );
     let stopped = || settings.interrupt.is_some_and(Interrupt::requested);
+    // The existing records of quadruples in `todo` (a list may be a part of the shard).
+    let reused = Mutex::new(Vec::new());
     let pool = thread_pool(settings.threads)?;
     type Done = Option<(u64, QuadrupleOutput)>;
     let results: Vec<Result<Done, RunError>> = pool.install(|| {
-        todo.par_iter()
-            .map(|&(index, faces)| {
-                if stopped() {
-                    return Ok(None);
-                }
-                let output = plan_one(index, faces).map_err(|error| RunError::Plan {
-                    quadruple: index,
-                    error,
-                })?;
-                if let Some(writer) = &writer {
-                    let mut writer = writer.lock().unwrap_or_else(|e| e.into_inner());
-                    writer.push(&output.record)?;
-                }
-                progress.record(region_count(&output.record));
-                Ok(Some((index, output)))
-            })
-            .collect()
+        todo.filter(|(i, _)| {
+            let known = existing.contains_key(i);
+            if known {
+                reused.lock().unwrap_or_else(|e| e.into_inner()).push(*i);
+            }
+            !known
+        })
+        .par_bridge()
+        .map(|(index, faces)| {
+            if stopped() {
+                return Ok(None);
+            }
+            let output = plan_one(index, faces).map_err(|error| RunError::Plan {
+                quadruple: index,
+                error,
+            })?;
+            if let Some(writer) = &writer {
+                let mut writer = writer.lock().unwrap_or_else(|e| e.into_inner());
+                writer.push(&output.record)?;
+            }
+            progress.record(region_count(&output.record));
+            Ok(Some((index, output)))
+        })
+        .collect()
     });
     progress.finish();
     // Whatever happened to other quadruples, the finished ones are kept.
@@ -162,10 +191,16 @@ where
             .unwrap_or_else(|e| e.into_inner())
             .commit()?;
     }
+    let reused: std::collections::BTreeSet<u64> = reused
+        .into_inner()
+        .unwrap_or_else(|e| e.into_inner())
+        .into_iter()
+        .collect();
+    existing.retain(|index, _| reused.contains(index));
     let mut output = RunOutput {
+        resumed: existing.len() as u64,
         records: existing,
         stats: BTreeMap::new(),
-        resumed,
         elapsed: Duration::ZERO,
         interrupted: None,
     };

@@ -5,6 +5,8 @@
 //! records (`store`, `record`), and the end of a run (`output`: ranking, proofs,
 //! `result.json`).
 
+pub mod best_first;
+pub mod candidates;
 pub mod driver;
 pub mod interrupt;
 pub mod output;

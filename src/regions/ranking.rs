@@ -84,6 +84,14 @@ pub struct Summary {
     pub empty_polytopes: u64,
     pub empty_boxes: u64,
     pub regions: u64,
+    /// Quadruples that fail P3, rejected by the exact candidate filter without a record
+    /// (`plan::candidates`; large objects only).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub p3_filtered: u64,
+}
+
+fn is_zero(n: &u64) -> bool {
+    *n == 0
 }
 
 /// Significant digits of the sides written in results.
@@ -116,6 +124,9 @@ pub struct PlanResult {
     /// Regions dropped because their shortest side is below `min_side`.
     #[serde(default)]
     pub dropped_below_min_side: u64,
+    /// What the best-first `--top` search searched and skipped (when it ran).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub best_first: Option<crate::plan::best_first::BestFirstSummary>,
     pub regions: Vec<RankedRegion>,
 }
 
@@ -244,6 +255,7 @@ pub fn rank(
         summary: summarise(records.values()),
         min_side: selection.min_side.clone(),
         dropped_below_min_side,
+        best_first: None,
         regions,
     }
 }
@@ -313,8 +325,15 @@ pub fn why_empty(summary: &Summary, mu: &Q) -> Option<String> {
         return None;
     }
     let mut parts = Vec::new();
-    if summary.quadruples == 0 {
+    if summary.quadruples == 0 && summary.p3_filtered == 0 {
         parts.push("the object has fewer than four faces".to_string());
+    }
+    if summary.p3_filtered > 0 {
+        parts.push(format!(
+            "{} of {} quadruples fail P3 at mu = {mu} (rejected by the exact candidate filter)",
+            summary.p3_filtered,
+            summary.quadruples + summary.p3_filtered
+        ));
     }
     if summary.p3_fails > 0 {
         // Tilted sub-pyramids were not tried (`--tilt auto` tries them only on objects
@@ -468,6 +487,22 @@ mod tests {
         };
         let text = why_empty(&tilted, &Q::new(1, 2).unwrap()).unwrap();
         assert!(!text.contains("--tilt"), "tilting was tried: {text}");
+    }
+
+    #[test]
+    fn filtered_quadruples_are_counted_as_failing_p3() {
+        // A large run whose quadruples the candidate filter all rejected: no records, but
+        // the object has four faces and the answer must say that P3 fails, not that.
+        let summary = Summary {
+            p3_filtered: 1_578_481,
+            ..Summary::default()
+        };
+        let text = why_empty(&summary, &Q::new(1, 4).unwrap()).unwrap();
+        assert!(!text.contains("fewer than four faces"), "{text}");
+        assert!(
+            text.contains("1578481 of 1578481 quadruples fail P3 at mu = 1/4"),
+            "{text}"
+        );
     }
 
     #[test]
