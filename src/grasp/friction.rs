@@ -14,7 +14,7 @@
 use super::faces::primitive_direction;
 use super::object::Face;
 use crate::linalg::Vec3;
-use crate::num::{sqrt_strictly_below, Sign, Q};
+use crate::num::{sqrt_below, sqrt_strictly_below, Sign, Q};
 use num_traits::ToPrimitive;
 use std::cmp::Ordering;
 use std::collections::BTreeMap;
@@ -243,10 +243,29 @@ fn pyramid_of_edges_in_cone(
     })
 }
 
+/// The relative precision of [`tangent_units`].
+pub const UNIT_PRECISION: u64 = 64;
+
+/// The units of a direction's `u` and `v` coefficients when its coefficient of
+/// [`Face::frame_normal`] (of length `|u| |v|`) is 1: `[|v|, |u|]`, rounded down by less
+/// than 1/[`UNIT_PRECISION`] (exact when rational, as for boxes, also rotated ones). With
+/// them `N + x l_u u + y l_v v` has `x` and `y` near the tangent of its angle to the
+/// normal along `u` and `v`: numbers that do not change when the object is rotated,
+/// translated, or scaled by a rational with small prime factors (`crate::num::sqrt_below`
+/// commutes with those). Both are positive when `u` and `v` are non-zero.
+pub fn tangent_units(face: &Face) -> [Q; 2] {
+    [
+        sqrt_below(&face.v.norm_squared(), UNIT_PRECISION),
+        sqrt_below(&face.u.norm_squared(), UNIT_PRECISION),
+    ]
+}
+
 /// A tilted sub-pyramid of the cone of `mu` at `face`: the inscribed pyramid's shape, scaled
 /// by `scale` (in `(0, 1]`) and moved so that its axis is `axis` (any direction strictly
 /// inside the cone; it is first scaled to the normal component of [`Face::frame_normal`]):
-/// edges `axis + scale (x_j u + y_j v)`. Its sides stay on the face axes (two edges with the
+/// edges `axis + scale (x_j u + y_j v)`, each offset then shrunk simply in
+/// [`tangent_units`] (`l shrunk_simply(scale x_j / l)`), so that the pyramid moves with the
+/// object under rotations, translations and scalings. Its sides stay on the face axes (two edges with the
 /// same `y_j` span a facet orthogonal to `u`), so the region LP stays small. Every edge is
 /// checked strictly inside the true cone; facets are oriented towards the axis.
 pub fn tilted_pyramid(
@@ -272,11 +291,13 @@ pub fn tilted_pyramid(
         return Err(FrictionError::EdgeNotInHalfSpace { edge: 0 });
     }
     let axis = axis.scale(&(&a2 / &along));
+    let [unit_u, unit_v] = tangent_units(face);
+    let shrunk = |t: &Q, unit: &Q| unit * &shrunk_simply(&(&(t * scale) / unit));
     let edges: Vec<Vec3> = tangential_offsets(&a2, &face.u, &face.v, mu, m)
         .iter()
         .map(|(x, y)| {
-            axis.add(&face.u.scale(&shrunk_simply(&(x * scale))))
-                .add(&face.v.scale(&shrunk_simply(&(y * scale))))
+            axis.add(&face.u.scale(&shrunk(x, &unit_u)))
+                .add(&face.v.scale(&shrunk(y, &unit_v)))
         })
         .collect();
     pyramid_of_edges_in_cone(edges, &axis, &face.normal, mu)

@@ -39,7 +39,7 @@
 //! `friction::tilted_pyramid`): a sub-pyramid of the one tested, with numbers of a few
 //! digits instead of about ten, which halves the cube's plan time for 0.5% of box size.
 
-use super::friction::{inscribed_pyramid, tilted_pyramid, FrictionError, Pyramid};
+use super::friction::{inscribed_pyramid, tangent_units, tilted_pyramid, FrictionError, Pyramid};
 use super::object::Face;
 use super::p3::{p3_sign, positively_span};
 use crate::linalg::Vec3;
@@ -73,23 +73,27 @@ pub enum Tilt {
 
 /// Tilted sub-pyramids of the Coulomb cones of `mu` at four faces (see the module docs).
 pub fn tilt(faces: [&Face; 4], mu: &Q, m: usize) -> Result<Tilt, FrictionError> {
+    let frames: [Frame; 4] = faces.map(Frame::of);
+    if frames.iter().any(|f| f.norms2.iter().any(Q::is_zero)) {
+        return Err(FrictionError::DegenerateFrame);
+    }
     let inscribed: Vec<Pyramid> = faces
         .iter()
         .map(|f| inscribed_pyramid(f, mu, m))
         .collect::<Result<_, _>>()?;
-    let Some(directions) = central_directions(&inscribed) else {
+    let Some(directions) = central_directions(&frames, &inscribed) else {
         let circumscribed: Vec<Pyramid> = faces
             .iter()
             .map(|f| circumscribed_pyramid(f, mu))
             .collect::<Result<_, _>>()?;
-        return Ok(match central_directions(&circumscribed) {
+        return Ok(match central_directions(&frames, &circumscribed) {
             None => Tilt::Impossible,
             Some(_) => Tilt::NotInInscribed,
         });
     };
     let mut best: Option<([Vec3; 4], Q, Vec<Pyramid>)> = None;
-    for axes in candidate_axes(directions, &inscribed) {
-        let axes = simplified_axes(axes, &inscribed);
+    for axes in candidate_axes(directions, &inscribed, &frames[0]) {
+        let axes = simplified_axes(axes, &inscribed, &frames);
         if let Some((scale, pyramids)) = largest_scale(faces, &axes, mu, m)? {
             if best.as_ref().is_none_or(|b| scale > b.1) {
                 best = Some((axes, scale, pyramids));
@@ -106,20 +110,23 @@ pub fn tilt(faces: [&Face; 4], mu: &Q, m: usize) -> Result<Tilt, FrictionError> 
     })
 }
 
-/// The axes with simple coordinates: each scaled to largest coordinate 1, its coordinates
-/// moved to the simplest rationals within 1/1000 (the LP's vertex has denominators of many
-/// digits, which every pyramid, P_s and proof would carry), kept only if the rounded axes
-/// still lie strictly inside their pyramids and positively span R^3.
-fn simplified_axes(axes: [Vec3; 4], pyramids: &[Pyramid]) -> [Vec3; 4] {
+/// The axes with simple coordinates: each written `t (1, x, y)` in its face's [`Frame`]
+/// (`x`, `y` the tangents of its angles to the normal along `u` and `v`), `x` and `y` moved to the simplest rationals within 1/1000 (the LP's vertex has
+/// denominators of many digits, which every pyramid, P_s and proof would carry), kept only
+/// if the rounded axes still lie strictly inside their pyramids and positively span R^3.
+/// The rounding acts on frame coordinates, so it commutes with rotations and scalings.
+fn simplified_axes(axes: [Vec3; 4], pyramids: &[Pyramid], frames: &[Frame; 4]) -> [Vec3; 4] {
     let slack = Q::one() / Q::from_int(1000);
-    let simple: [Vec3; 4] = std::array::from_fn(|i| {
-        let axis = unit_max(&axes[i]);
-        let c = |k: usize| {
-            let x = &axis.0[k];
-            Q::simplest_between(&(x - &slack), &(x + &slack)).unwrap_or_else(|| x.clone())
+    let simplest =
+        |x: Q| Q::simplest_between(&(&x - &slack), &(&x + &slack)).unwrap_or_else(|| x.clone());
+    let mut simple: [Vec3; 4] = axes.clone();
+    for (i, frame) in frames.iter().enumerate() {
+        let [t, x, y] = frame.local(&axes[i]);
+        let Some(r) = t.recip().filter(|_| t.is_positive()) else {
+            return axes;
         };
-        Vec3::new(c(0), c(1), c(2))
-    });
+        simple[i] = frame.world(&[Q::one(), simplest(&x * &r), simplest(&y * &r)]);
+    }
     let inside = simple
         .iter()
         .zip(pyramids)
@@ -210,7 +217,7 @@ fn largest_scale(
 /// keeps every direction inside its pyramid: a move large enough to leave room between the
 /// tilted pairs, small enough to leave room around each axis. Other degenerate cases fall
 /// back to [`spanning`].
-fn candidate_axes(directions: [Vec3; 4], pyramids: &[Pyramid]) -> Vec<[Vec3; 4]> {
+fn candidate_axes(directions: [Vec3; 4], pyramids: &[Pyramid], frame: &Frame) -> Vec<[Vec3; 4]> {
     if positively_span([
         &directions[0],
         &directions[1],
@@ -223,8 +230,8 @@ fn candidate_axes(directions: [Vec3; 4], pyramids: &[Pyramid]) -> Vec<[Vec3; 4]>
     }
     let mut out = Vec::new();
     if rank(&directions) == 2 {
-        if let Some(nu) = orthogonal_to_span(&directions) {
-            let nu = unit_max(&nu);
+        if let Some(nu) = orthogonal_to_span(&directions, frame) {
+            let nu = frame.unit_max(&nu);
             for pattern in [[1, 1, -1, -1], [1, -1, 1, -1], [1, -1, -1, 1]] {
                 let Some(limit) = largest_move(&directions, &nu, &pattern, pyramids) else {
                     continue;
@@ -242,7 +249,7 @@ fn candidate_axes(directions: [Vec3; 4], pyramids: &[Pyramid]) -> Vec<[Vec3; 4]>
         }
     }
     if out.is_empty() {
-        out.extend(spanning(directions, pyramids));
+        out.extend(spanning(directions, pyramids, frame));
     }
     out
 }
@@ -268,55 +275,105 @@ fn largest_move(d: &[Vec3; 4], nu: &Vec3, pattern: &[i64; 4], pyramids: &[Pyrami
 }
 
 /// `v` scaled by the inverse of its largest absolute coordinate (`v` itself if zero).
-fn unit_max(v: &Vec3) -> Vec3 {
-    let largest = v.0.iter().map(Q::abs).max().unwrap_or_else(Q::zero);
+fn unit_max<const N: usize>(v: [Q; N]) -> [Q; N] {
+    let largest = v.iter().map(Q::abs).max().unwrap_or_else(Q::zero);
     match largest.recip() {
-        Some(r) => v.scale(&r),
-        None => v.clone(),
+        Some(r) => v.map(|x| &x * &r),
+        None => v,
     }
 }
 
-/// The most central directions `f_i` strictly inside the four pyramids with `sum f_i = 0`:
-/// maximise `t` subject to `n . f_i >= t` for every facet `n` of pyramid `i` (scaled to
-/// largest coefficient 1), `a_i . f_i <= 1` with `a_i` the sum of pyramid i's edges (so the
-/// `f_i` are bounded), `sum f_i = 0`. `Some(f)` when the optimum `t` is positive.
-pub fn central_directions(pyramids: &[Pyramid]) -> Option<[Vec3; 4]> {
+/// A face's frame, nearly orthonormal: `N / (|u| |v|)`, `u / |u|`, `v / |v|` with `N` the
+/// [`Face::frame_normal`] and the lengths those of
+/// [`friction::tangent_units`](super::friction::tangent_units) (below the true ones by less
+/// than 1/64, exact for boxes). The vectors are pairwise orthogonal and move with the
+/// object, so a vector's coordinates in the frame do not change
+/// when the object is rotated or translated, nor (the units commute with such scalings) when
+/// it is scaled by a rational with small prime factors. Everything the tilt chooses is
+/// computed from such coordinates, never from world coordinates.
+pub struct Frame {
+    basis: [Vec3; 3],
+    norms2: [Q; 3],
+}
+
+impl Frame {
+    /// The frame of `face` (with a zero vector, and a zero squared norm, if it is degenerate).
+    pub fn of(face: &Face) -> Frame {
+        // unit_u is |v| and unit_v is |u|.
+        let [unit_u, unit_v] = tangent_units(face);
+        let inverse = |x: &Q| x.recip().unwrap_or_else(Q::zero);
+        let basis = [
+            face.frame_normal().scale(&inverse(&(&unit_u * &unit_v))),
+            face.u.scale(&inverse(&unit_v)),
+            face.v.scale(&inverse(&unit_u)),
+        ];
+        let norms2 = basis.each_ref().map(Vec3::norm_squared);
+        Frame { basis, norms2 }
+    }
+
+    /// The coordinates `z` of `w = z_0 N / (|u| |v|) + z_1 u / |u| + z_2 v / |v|`.
+    pub fn local(&self, w: &Vec3) -> [Q; 3] {
+        std::array::from_fn(|k| {
+            self.norms2[k]
+                .recip()
+                .map_or_else(Q::zero, |r| w.dot(&self.basis[k]) * r)
+        })
+    }
+
+    /// The vector of coordinates `z`.
+    pub fn world(&self, z: &[Q; 3]) -> Vec3 {
+        self.basis[0]
+            .scale(&z[0])
+            .add(&self.basis[1].scale(&z[1]))
+            .add(&self.basis[2].scale(&z[2]))
+    }
+
+    /// `w` scaled to largest frame coordinate 1 (`w` itself if zero).
+    fn unit_max(&self, w: &Vec3) -> Vec3 {
+        self.world(&unit_max(self.local(w)))
+    }
+}
+
+/// The most central directions `f_i` strictly inside the four pyramids with `sum f_i = 0`,
+/// in the faces' [`Frame`]s (`z_i` the coordinates of `f_i`): maximise `t`
+/// subject to `c . z_i >= t` for every facet of pyramid `i` (`c` its normal in frame
+/// coordinates, scaled to largest coefficient 1), `z_i0 <= 1` (the normal component, so the
+/// `f_i` are bounded), and `sum f_i = 0` as its three components along face 0's frame
+/// (divided by their squared lengths). Every coefficient is a frame coordinate or a ratio
+/// of dot products of frame vectors, so a rotated, translated or scaled object gives the
+/// same LP, hence the same solution. `Some(f)` when the optimum `t` is positive.
+fn central_directions(frames: &[Frame; 4], pyramids: &[Pyramid]) -> Option<[Vec3; 4]> {
     if pyramids.len() != 4 {
         return None;
     }
     const T: usize = 12;
     let mut rows: Vec<(Vec<Q>, Q)> = Vec::new();
-    for (i, pyramid) in pyramids.iter().enumerate() {
+    for (i, (pyramid, frame)) in pyramids.iter().zip(frames).enumerate() {
         for n in &pyramid.facet_normals {
-            // t - n . f_i <= 0
-            let n = unit_max(n);
+            // t - c . z_i <= 0, with n . f_i = c . z_i.
+            let c = unit_max(frame.basis.each_ref().map(|b| n.dot(b)));
             let mut coeffs = vec![Q::zero(); 13];
             for k in 0..3 {
-                coeffs[3 * i + k] = -n.0[k].clone();
+                coeffs[3 * i + k] = -c[k].clone();
             }
             coeffs[T] = Q::one();
             rows.push((coeffs, Q::zero()));
         }
-        let axis = unit_max(
-            &pyramid
-                .edges
-                .iter()
-                .fold(Vec3::zero(), |acc, e| acc.add(&unit_max(e))),
-        );
         let mut coeffs = vec![Q::zero(); 13];
-        for k in 0..3 {
-            coeffs[3 * i + k] = axis.0[k].clone();
-        }
+        coeffs[3 * i] = Q::one();
         rows.push((coeffs, Q::one()));
     }
-    for k in 0..3 {
-        for sign in [Q::one(), -Q::one()] {
-            let mut coeffs = vec![Q::zero(); 13];
-            for i in 0..4 {
-                coeffs[3 * i + k] = sign.clone();
-            }
-            rows.push((coeffs, Q::zero()));
-        }
+    let reference = &frames[0];
+    for (b, b2) in reference.basis.iter().zip(&reference.norms2) {
+        let r = b2.recip()?;
+        let sum: Vec<Q> = (0..13)
+            .map(|j| match j {
+                T => Q::zero(),
+                _ => frames[j / 3].basis[j % 3].dot(b) * &r,
+            })
+            .collect();
+        rows.push((sum.clone(), Q::zero()));
+        rows.push((sum.iter().map(|x| -x).collect(), Q::zero()));
     }
     let mut objective = vec![Q::zero(); 13];
     objective[T] = Q::one();
@@ -328,15 +385,16 @@ pub fn central_directions(pyramids: &[Pyramid]) -> Option<[Vec3; 4]> {
     }
     let x = &optimum.x;
     Some(std::array::from_fn(|i| {
-        Vec3::new(x[3 * i].clone(), x[3 * i + 1].clone(), x[3 * i + 2].clone())
+        frames[i].world(&[x[3 * i].clone(), x[3 * i + 1].clone(), x[3 * i + 2].clone()])
     }))
 }
 
 /// Directions strictly inside the pyramids, summing to 0, that positively span R^3: the
 /// given ones, or, while they span less, moved by `+-eps nu` with `nu` orthogonal to their
 /// span and signs summing to zero (`+ + - -`, `+ - + -`, `+ - - +`), `eps` halved until
-/// every direction stays strictly inside its pyramid. `None` if that fails.
-pub fn spanning(mut d: [Vec3; 4], pyramids: &[Pyramid]) -> Option<[Vec3; 4]> {
+/// every direction stays strictly inside its pyramid (`nu` scaled to largest coordinate 1
+/// in `frame`, so the steps move with the object). `None` if that fails.
+fn spanning(mut d: [Vec3; 4], pyramids: &[Pyramid], frame: &Frame) -> Option<[Vec3; 4]> {
     let inside = |d: &[Vec3; 4]| {
         d.iter()
             .zip(pyramids)
@@ -346,7 +404,7 @@ pub fn spanning(mut d: [Vec3; 4], pyramids: &[Pyramid]) -> Option<[Vec3; 4]> {
         if positively_span([&d[0], &d[1], &d[2], &d[3]]).is_ok() {
             return Some(d);
         }
-        let nu = unit_max(&orthogonal_to_span(&d)?);
+        let nu = frame.unit_max(&orthogonal_to_span(&d, frame)?);
         let patterns = [[1, 1, -1, -1], [1, -1, 1, -1], [1, -1, -1, 1]];
         let mut moved = None;
         'search: for pattern in patterns {
@@ -392,8 +450,10 @@ fn rank(d: &[Vec3; 4]) -> usize {
     }
 }
 
-/// A non-zero vector orthogonal to the span of four vectors of rank 1 or 2.
-fn orthogonal_to_span(d: &[Vec3; 4]) -> Option<Vec3> {
+/// A non-zero vector orthogonal to the span of four vectors of rank 1 or 2: the first
+/// non-zero cross product of two of them, or for rank 1 of the line with a vector of
+/// `frame` (so it moves with the object).
+fn orthogonal_to_span(d: &[Vec3; 4], frame: &Frame) -> Option<Vec3> {
     let nonzero: Vec<&Vec3> = d.iter().filter(|v| !v.is_zero()).collect();
     for a in &nonzero {
         for b in &nonzero {
@@ -404,14 +464,11 @@ fn orthogonal_to_span(d: &[Vec3; 4]) -> Option<Vec3> {
         }
     }
     let a = nonzero.first()?;
-    [
-        Vec3::from_ints(1, 0, 0),
-        Vec3::from_ints(0, 1, 0),
-        Vec3::from_ints(0, 0, 1),
-    ]
-    .iter()
-    .map(|e| a.cross(e))
-    .find(|c| !c.is_zero())
+    frame
+        .basis
+        .iter()
+        .map(|e| a.cross(e))
+        .find(|c| !c.is_zero())
 }
 
 /// A square pyramid circumscribed about the Coulomb cone of `mu` at `face`: edges
@@ -542,14 +599,15 @@ mod tests {
             .iter()
             .map(|f| inscribed_pyramid(f, &q(1, 10), 4).unwrap())
             .collect();
-        let d = central_directions(&pyramids).expect("sum-zero directions exist");
+        let frames = side.map(Frame::of);
+        let d = central_directions(&frames, &pyramids).expect("sum-zero directions exist");
         let sum = d.iter().fold(Vec3::zero(), |acc, v| acc.add(v));
         assert!(sum.is_zero());
         let same: Vec<Pyramid> = (0..4).map(|_| pyramids[0].clone()).collect();
-        assert_eq!(central_directions(&same), None);
+        assert_eq!(central_directions(&frames, &same), None);
         // The central solution of the symmetric case is the normals (rank 2); spanning
         // moves it out of the plane, inside the pyramids.
-        let spanned = spanning(d, &pyramids).expect("a spanning perturbation");
+        let spanned = spanning(d, &pyramids, &frames[0]).expect("a spanning perturbation");
         assert!(positively_span([&spanned[0], &spanned[1], &spanned[2], &spanned[3]]).is_ok());
         assert!(spanned.iter().fold(Vec3::zero(), |a, v| a.add(v)).is_zero());
     }
