@@ -11,6 +11,9 @@
 //! general rotation changes it: that run maximises the shortest side alone (`--wu 1 --wv 0`).
 //! A quarter turn about an axis permutes coordinates, which keeps it: that run, like the
 //! others, uses the default weights.
+//!
+//! A box has no centred regions (its normals never positively span R^3): the tilted
+//! sub-pyramids, their axes and scales, must move with it too.
 
 mod cli_support;
 
@@ -251,4 +254,145 @@ fn the_cayley_transform_is_a_rotation() {
         - &r[0][1] * &(&r[1][0] * &r[2][2] - &r[1][2] * &r[2][0])
         + &r[0][2] * &(&r[1][0] * &r[2][1] - &r[1][1] * &r[2][0]);
     assert_eq!(det, Q::one());
+}
+
+/// A tilted region of a plan: faces, signs, the tilt's axes and scale, the region LP's
+/// optimum and the certified shortest side.
+type TiltedRegion = (Value, Value, Vec<Vertex>, Q, Q, Q);
+
+/// The plan's regions at mu = 1/2, maximising the shortest side alone (the centring term is
+/// an L-infinity distance in world coordinates, which a rotation changes).
+fn tilted_plan(object: &Path) -> Vec<TiltedRegion> {
+    let o = run(&[
+        "plan",
+        object.to_str().unwrap(),
+        "--mu",
+        "1/2",
+        "--wu",
+        "1",
+        "--wv",
+        "0",
+        "--quiet",
+        "--json",
+    ]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let result: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let exact = |v: &Value| Q::parse(v.as_str().unwrap()).unwrap();
+    result["regions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            let tilt = &r["tilt"];
+            let axes = tilt["axes"]
+                .as_array()
+                .expect("tilted axes")
+                .iter()
+                .map(|a| std::array::from_fn(|k| exact(&a[k])))
+                .collect();
+            (
+                r["faces"].clone(),
+                r["signs"].clone(),
+                axes,
+                exact(&tilt["scale"]),
+                exact(&r["lp_optimum"]),
+                exact(&r["u"]),
+            )
+        })
+        .collect()
+}
+
+/// Whether `b` is a positive multiple of `a`.
+fn positively_parallel(a: &Vertex, b: &Vertex) -> bool {
+    let cross = [
+        &a[1] * &b[2] - &a[2] * &b[1],
+        &a[2] * &b[0] - &a[0] * &b[2],
+        &a[0] * &b[1] - &a[1] * &b[0],
+    ];
+    let dot: Q = (0..3).map(|k| &a[k] * &b[k]).sum();
+    cross.iter().all(Q::is_zero) && dot.is_positive()
+}
+
+#[test]
+fn tilted_pyramids_do_not_change_with_the_frame() {
+    // The box [0, 2] x [0, 3] x [0, 5] with the unit cube's vertex order and polygons. Its
+    // normals never positively span R^3, so every region comes from tilted sub-pyramids.
+    // Moved (rotated by the Cayley transform of (1, 2, 3) or scaled by 3/2, and translated),
+    // every region must have the same tilt scale, axes that are the moved ones (up to a
+    // positive factor), and the same region LP optimum (times 3/2 under the scaling). The
+    // certified box's side is the optimum rounded to a simple rational (at most 1/1024 of
+    // it lost), a rounding that does not commute with the scaling, so ties among regions of
+    // equal optimum may be ranked differently: regions are matched by faces and signs.
+    let dir = scratch("plan_invariance", "tilted");
+    let (cube, polygons) = read_off(&repo("corpus/objects/cube.off"));
+    let sides = [q(2, 1), q(3, 1), q(5, 1)];
+    let vertices: Vec<Vertex> = cube
+        .iter()
+        .map(|v| std::array::from_fn(|k| &v[k] * &sides[k]))
+        .collect();
+    let original = dir.join("box.off");
+    write_off(&original, &vertices, &polygons);
+    let base = tilted_plan(&original);
+    assert!(!base.is_empty(), "the box has regions at mu = 1/2");
+
+    let rotation = cayley(1, 2, 3);
+    let shift = [q(1, 3), q(-2, 1), q(7, 1)];
+    let identity = [
+        [Q::one(), Q::zero(), Q::zero()],
+        [Q::zero(), Q::one(), Q::zero()],
+        [Q::zero(), Q::zero(), Q::one()],
+    ];
+    let k = q(3, 2);
+    let cases = [
+        ("rotated and translated", rotation, Q::one()),
+        ("scaled and translated", identity, k),
+    ];
+    for (name, turn, factor) in cases {
+        let moved: Vec<Vertex> = vertices
+            .iter()
+            .map(|v| {
+                let r = apply(&turn, v);
+                std::array::from_fn(|i| &(&r[i] * &factor) + &shift[i])
+            })
+            .collect();
+        let path = dir.join(format!("{}.off", name.replace(' ', "-")));
+        write_off(&path, &moved, &polygons);
+        let other = tilted_plan(&path);
+        let key = |r: &TiltedRegion| (r.0.clone(), r.1.clone());
+        let mut keys: Vec<(Value, Value)> = base.iter().map(key).collect();
+        let mut moved_keys: Vec<(Value, Value)> = other.iter().map(key).collect();
+        assert_eq!(keys[0], moved_keys[0], "{name}: the best region differs");
+        let text = |k: &(Value, Value)| format!("{k:?}");
+        keys.sort_by_key(text);
+        moved_keys.sort_by_key(text);
+        assert_eq!(keys, moved_keys, "{name}: the regions differ");
+        for b in &base {
+            let m = other.iter().find(|m| key(m) == key(b)).unwrap();
+            assert_eq!(b.3, m.3, "{name}: tilt scale of {:?} {:?}", b.0, b.1);
+            for (axis, moved_axis) in b.2.iter().zip(&m.2) {
+                assert!(
+                    positively_parallel(&apply(&turn, axis), moved_axis),
+                    "{name}: {:?} {:?}: axis {axis:?} moved to {moved_axis:?}",
+                    b.0,
+                    b.1
+                );
+            }
+            assert_eq!(
+                m.4,
+                &factor * &b.4,
+                "{name}: region LP optimum of {:?} {:?}",
+                b.0,
+                b.1
+            );
+            for (optimum, u) in [(&b.4, &b.5), (&m.4, &m.5)] {
+                let loss = q(1, 1024) * optimum;
+                assert!(
+                    u <= optimum && u >= &(optimum - &loss),
+                    "{name}: {:?} {:?}: side {u} against the optimum {optimum}",
+                    b.0,
+                    b.1
+                );
+            }
+        }
+    }
 }
