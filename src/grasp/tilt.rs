@@ -27,16 +27,26 @@
 //! chosen are inside them) and, when it has no solution, for pyramids *circumscribed* about
 //! the cones: no solution there proves that no pyramid inside the Coulomb cones satisfies P3.
 //!
+//! **Frames.** Every quantity the choice depends on is computed in the faces' nearly
+//! orthonormal [`Frame`]s (`N / (|u| |v|)`, `u / |u|`, `v / |v|`, the lengths rounded below
+//! by `sqrt_below`), never in world coordinates: the LP's variables are the directions'
+//! frame coordinates, its sum condition is taken along face 0's frame, the move out of a
+//! plane and the axis rounding act on frame coordinates, and `tilted_pyramid` rounds offsets
+//! relative to the same lengths. A rotated or translated object, or one scaled by a rational
+//! with prime factors below `SMOOTH_BOUND`, therefore gets literally the same LPs and
+//! roundings: the same scale and the moved axes and pyramids (`tests/plan_invariance.rs`).
+//! What follows the tilt (the region LP, the ranking's centring term) is not part of this.
+//!
 //! **Choice.** The axes are the LP's most central solution (the smallest facet slack, rows
-//! scaled to largest coefficient 1, as large as possible), and the sub-pyramids the
+//! scaled to largest frame coefficient 1, as large as possible), and the sub-pyramids the
 //! inscribed pyramid's shape moved to each axis and scaled by one common factor `s`, the
 //! largest (by exact bisection, to within 1/[`SCALE_PRECISION`]) for which every edge is
 //! strictly inside its true cone and P3 holds. A larger `s` gives larger friction margins,
 //! hence a larger P_s and larger regions; one common factor keeps the search
 //! one-dimensional. Both conditions are monotone in `s` (the sub-pyramids for a smaller `s`
 //! lie inside those for a larger one), so bisection is exact. Each edge's tangential
-//! offsets are then shrunk to the simplest rationals within 1/64 of them (towards zero,
-//! `friction::tilted_pyramid`): a sub-pyramid of the one tested, with numbers of a few
+//! offsets are then shrunk to the simplest rationals within 1/64 of them (towards zero, in
+//! units of the face's side lengths, `friction::tilted_pyramid`): a sub-pyramid of the one tested, with numbers of a few
 //! digits instead of about ten, which halves the cube's plan time for 0.5% of box size.
 
 use super::friction::{inscribed_pyramid, tangent_units, tilted_pyramid, FrictionError, Pyramid};
@@ -504,11 +514,16 @@ mod tests {
 
     /// The box [0, a] x [0, b] x [0, c] with outward quads.
     fn cuboid(a: i64, b: i64, c: i64) -> Object {
+        moved_cuboid(a, b, c, |p| p)
+    }
+
+    /// The box [0, a] x [0, b] x [0, c], its vertices moved by `motion`.
+    fn moved_cuboid(a: i64, b: i64, c: i64, motion: impl Fn(Vec3) -> Vec3) -> Object {
         let mut v = Vec::new();
         for x in [0, a] {
             for y in [0, b] {
                 for z in [0, c] {
-                    v.push(Vec3::from_ints(x, y, z));
+                    v.push(motion(Vec3::from_ints(x, y, z)));
                 }
             }
         }
@@ -610,5 +625,55 @@ mod tests {
         let spanned = spanning(d, &pyramids, &frames[0]).expect("a spanning perturbation");
         assert!(positively_span([&spanned[0], &spanned[1], &spanned[2], &spanned[3]]).is_ok());
         assert!(spanned.iter().fold(Vec3::zero(), |a, v| a.add(v)).is_zero());
+    }
+
+    #[test]
+    fn the_tilt_moves_with_the_box() {
+        // The 2 x 3 x 5 box rotated by the Cayley transform of (1, 2, 3), R = ((1 - 14) I +
+        // 2 k k^T + 2 K) / 15, and translated; then scaled by 3/2. Faces keep their order
+        // (they follow the polygons), so faces 0 1 2 3 (x = 0, x = 2, y = 0, y = 3) must get
+        // the same scale and the moved axes, up to a positive factor each.
+        let k = [1, 2, 3];
+        let skew = [[0, -3, 2], [3, 0, -1], [-2, 1, 0]];
+        let rotate = |p: &Vec3| {
+            let row = |i: usize| {
+                Vec3::new(
+                    q(
+                        (if i == 0 { -13 } else { 0 }) + 2 * k[i] * k[0] + 2 * skew[i][0],
+                        15,
+                    ),
+                    q(
+                        (if i == 1 { -13 } else { 0 }) + 2 * k[i] * k[1] + 2 * skew[i][1],
+                        15,
+                    ),
+                    q(
+                        (if i == 2 { -13 } else { 0 }) + 2 * k[i] * k[2] + 2 * skew[i][2],
+                        15,
+                    ),
+                )
+            };
+            Vec3::new(row(0).dot(p), row(1).dot(p), row(2).dot(p))
+        };
+        let shift = Vec3::new(q(1, 3), q(-2, 1), q(7, 1));
+        let plain = cuboid(2, 3, 5);
+        let turned = moved_cuboid(2, 3, 5, |p| rotate(&p).add(&shift));
+        let scaled = moved_cuboid(2, 3, 5, |p| p.scale(&q(3, 2)).add(&shift));
+        let found =
+            |object: &Object| match tilt([0, 1, 2, 3].map(|i| &object.faces[i]), &q(1, 2), 4) {
+                Ok(Tilt::Found { axes, scale, .. }) => (axes, scale),
+                other => panic!("expected tilted pyramids, got {other:?}"),
+            };
+        let parallel = |a: &Vec3, b: &Vec3| a.cross(b).is_zero() && a.dot(b).is_positive();
+        let (axes, scale) = found(&plain);
+        for (object, motion) in [
+            (&turned, &rotate as &dyn Fn(&Vec3) -> Vec3),
+            (&scaled, &|p: &Vec3| p.clone()),
+        ] {
+            let (moved_axes, moved_scale) = found(object);
+            assert_eq!(moved_scale, scale);
+            for (a, b) in axes.iter().zip(moved_axes.iter()) {
+                assert!(parallel(&motion(a), b), "{a:?} moved to {b:?}");
+            }
+        }
     }
 }
