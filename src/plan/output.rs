@@ -32,6 +32,9 @@ pub struct Coverage {
     pub best_first: Option<super::best_first::BestFirstSummary>,
 }
 
+/// Region proofs built in memory at once before they are written.
+const PROOF_BATCH: usize = 64;
+
 /// Ranks the records and, with `out`, writes the manifest, the records, one proof per
 /// ranked region (`regions/region-0001.json`, ...) and `result.json`.
 pub fn finish(
@@ -57,24 +60,27 @@ pub fn finish(
         error,
     })?;
     let object_path = relative_to(object.path, &regions_dir);
-    // Proofs are independent: build them in parallel, write them in rank order.
-    let proofs: Vec<Result<crate::proof::RegionsProof, String>> = result
-        .regions
-        .par_iter()
-        .map(|region| build_proof(manifest, region, object, &object_path))
-        .collect();
-    for (region, built) in result.regions.iter_mut().zip(proofs) {
-        let name = format!("region-{:04}.json", region.rank);
-        match built {
-            Ok(proof) => {
-                let claim = proof.regions.first().map(|r| r.claim.clone());
-                let path = regions_dir.join(&name);
-                write_proof(&path, &Proof::Regions(Box::new(proof)))
-                    .map_err(|error| StoreError::Io { path, error })?;
-                region.proof = Some(format!("regions/{name}"));
-                region.claim = claim;
+    // Proofs are independent: build them in parallel, write them in rank order, a batch at
+    // a time (a proof in memory, its rationals as big integers, is about 20 times its file:
+    // all 3,099 of the 80-face icosphere at once took 1.5 GB).
+    for batch in result.regions.chunks_mut(PROOF_BATCH) {
+        let proofs: Vec<Result<crate::proof::RegionsProof, String>> = batch
+            .par_iter()
+            .map(|region| build_proof(manifest, region, object, &object_path))
+            .collect();
+        for (region, built) in batch.iter_mut().zip(proofs) {
+            let name = format!("region-{:04}.json", region.rank);
+            match built {
+                Ok(proof) => {
+                    let claim = proof.regions.first().map(|r| r.claim.clone());
+                    let path = regions_dir.join(&name);
+                    write_proof(&path, &Proof::Regions(Box::new(proof)))
+                        .map_err(|error| StoreError::Io { path, error })?;
+                    region.proof = Some(format!("regions/{name}"));
+                    region.claim = claim;
+                }
+                Err(error) => region.proof_error = Some(error),
             }
-            Err(error) => region.proof_error = Some(error),
         }
     }
     let path = dir.join("result.json");
