@@ -341,13 +341,14 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
         (Some(k), _) => {
             let (output, summary) = run_best_first(
                 &object,
-                &options.weights.wu,
+                &options.weights,
                 directions.as_ref(),
                 &selection,
                 k,
                 &settings,
                 plan_one,
             )?;
+            coverage.filtered = summary.filtered;
             coverage.best_first = Some(summary);
             output
         }

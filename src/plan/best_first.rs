@@ -1,80 +1,63 @@
-//! `--top K` as a best-first search: quadruples taken in decreasing order of an upper bound
-//! of their best objective, stopping once the K-th best certified value exceeds every bound
+//! `--top K` as a best-first search: quadruples planned in decreasing order of an upper
+//! bound of their value, stopping once the K-th best certified value exceeds every bound
 //! left, so the result is the first K of a full run.
 //!
-//! The bound. A region's value is `w_u u - w_v v` with `v >= 0` (an L-infinity distance) and
-//! `u` at most every side of the four contact rectangles in object lengths (the LP's side
-//! rows use axis lengths below the true ones, and the reported box is a sub-box of the LP's).
-//! Each rectangle lies in its convex face (its corners satisfy the face's constraints), so it
-//! holds a square of side `u`, hence a disk of radius `u / 2`, and `u / 2` is at most the
-//! face's inradius `r`. A convex polygon is the union of the triangles from its incentre to
-//! its edges, of heights at least `r`, so its area `A >= r P / 2` (`P` the perimeter). So
-//! `u <= 2 r <= 4 A / P`, and the value is at most `w_u 4 A / P` (`w_u >= 0`) for each of the
-//! four faces. The bound of a face is computed in exact arithmetic from above: `A` from
-//! `sqrt(A^2)` rounded up (`x / sqrt_below(x) >= sqrt(x)`), `P` from the edge lengths rounded
-//! down. It depends on the faces only, so it holds for centred, shrunk and tilted pyramids.
+//! The bounds (`value_bound`, claim and proof there). A quadruple's value is at most
+//! `w_u umax(f)` for each of its faces `f` (`umax` the largest square the face holds along
+//! its axes), and at most its own bound, which adds what the rectangles' centres, confined
+//! to the faces eroded by the shortest side, leave of the centring distance. On meshes of
+//! nearly equal faces (spheres) the face sizes cannot separate quadruples, but the centring
+//! term can: it is the value's main variation there.
 //!
-//! The order. Faces are sorted by bound (largest first, then index); level `t` holds the
-//! quadruples whose weakest face is the `t`-th, all bounded by `w_u bound(t)`. Levels are
-//! planned in order (with the candidate filter when it is sound), and the search stops after
-//! a level when the K-th best kept value is strictly above `w_u bound(t + 1)`: every
-//! quadruple not planned has value at most that, so it ranks after the K-th (ties cannot
-//! reorder, as the inequality is strict).
+//! The order. Faces are sorted by `umax` (largest first, then index); level `t` holds the
+//! quadruples whose weakest face is the `t`-th, all bounded by its cap `w_u umax(t)`. A level
+//! is generated (through the candidate filter when it is sound) only when no pending
+//! quadruple's bound reaches the cap of the level; its candidates go to a queue ordered by
+//! their bounds, and batches are planned from the top of the queue. The search stops when
+//! the K-th best kept value is strictly above both the best pending bound and the next cap:
+//! every quadruple not planned has value at most that, so it ranks after the K-th (ties
+//! cannot reorder, as the inequality is strict). Pending quadruples whose bound is below the
+//! K-th best value are dropped.
 
 use super::candidates::{Directions, TripleTable};
 use super::driver::{run_list, RunError, RunOutput, RunSettings};
 use super::pipeline::{PlanError, QuadrupleOutput};
 use super::quadruples::{quadruple_count, quadruple_index};
 use super::record::PatternOutcome;
-use crate::grasp::{Face, Object};
-use crate::num::{sqrt_below, Q};
+use super::value_bound::ValueBounds;
+use crate::grasp::Object;
+use crate::num::Q;
+use crate::regions::box_lp::Weights;
 use crate::regions::ranking::Selection;
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
-use std::time::Instant;
+use std::cmp::Reverse;
+use std::collections::{BTreeMap, BinaryHeap};
+use std::time::{Duration, Instant};
 
-/// Relative precision of the square roots in the face bounds.
-const BOUND_PRECISION: u64 = 1 << 20;
-
-/// At least this many quadruples are planned between two checks of the stopping rule.
+/// At least this many quadruples (or 8 per worker thread) are planned between two checks of
+/// the stopping rule.
 const BATCH: usize = 32;
+
+/// Seconds between two progress lines of the search.
+const PROGRESS_EVERY: Duration = Duration::from_secs(5);
 
 /// What the best-first search did, for the result.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct BestFirstSummary {
     pub top: usize,
-    /// Quadruples in the levels searched (the filter's rejections included).
+    /// Quadruples planned or rejected by the candidate filter (`planned + filtered`).
     pub searched: u64,
-    /// Quadruples never visited because their bound is below the K-th best value.
+    /// Quadruples planned exactly.
+    pub planned: u64,
+    /// Quadruples of the generated levels that the candidate filter rejected.
+    pub filtered: u64,
+    /// Quadruples never planned because their bound (their level's cap or their own) is
+    /// below the K-th best value (`searched + skipped_by_bound` is every quadruple).
     pub skipped_by_bound: u64,
-    /// The bound of the first level not searched, in object lengths times w_u (none when
-    /// every level was searched).
+    /// The largest bound of a quadruple not planned, as a value (none when every quadruple
+    /// was planned or filtered).
     #[serde(with = "super::record::q_option")]
     pub next_bound: Option<Q>,
-}
-
-/// An upper bound of the side `u` of any square in convex face `face`, in object lengths:
-/// `4 A / P` from above (module comment); `None` for a degenerate face.
-pub fn face_bound(face: &Face) -> Option<Q> {
-    let n = face.corners.len();
-    if n < 3 {
-        return None;
-    }
-    let mut cross = crate::linalg::Vec3::zero();
-    let mut perimeter = Q::zero();
-    for i in 0..n {
-        let (p, q) = (&face.corners[i], &face.corners[(i + 1) % n]);
-        cross = cross.add(&p.cross(q));
-        perimeter = &perimeter + &sqrt_below(&q.sub(p).norm_squared(), BOUND_PRECISION);
-    }
-    // 2 A = |sum p_i x p_(i+1)|, so A^2 = |cross|^2 / 4.
-    let area_squared = &cross.norm_squared() / &Q::from_int(4);
-    let root = sqrt_below(&area_squared, BOUND_PRECISION);
-    if !root.is_positive() || !perimeter.is_positive() {
-        return None;
-    }
-    let area_above = &area_squared / &root;
-    Some(&(&Q::from_int(4) * &area_above) / &perimeter)
 }
 
 /// The K-th best value among the regions of `records` that `selection` keeps (its
@@ -106,12 +89,16 @@ fn kth_value(
     Some(values[k - 1].clone())
 }
 
-/// Plans the best `k` regions of `object` best first: levels of decreasing bound, each
-/// through `filter` when given (the candidate filter, sound for the plan's options), until
-/// the stopping rule of the module comment holds.
+/// One quadruple waiting in the queue: its bound (in `ValueBounds` units) first, then the
+/// smaller index, so the queue's order is deterministic.
+type Pending = (i128, Reverse<u64>, [usize; 4]);
+
+/// Plans the best `k` regions of `object` best first: levels of decreasing cap, each
+/// through `filter` when given (the candidate filter, sound for the plan's options), their
+/// quadruples by decreasing bound, until the stopping rule of the module comment holds.
 pub fn run_best_first<F>(
     object: &Object,
-    wu: &Q,
+    weights: &Weights,
     filter: Option<&Directions>,
     selection: &Selection,
     k: usize,
@@ -123,16 +110,10 @@ where
 {
     let started = Instant::now();
     let n = object.faces.len();
-    let bounds: Vec<Option<Q>> = object.faces.iter().map(face_bound).collect();
+    let bounds = ValueBounds::new(object, &weights.wu, &weights.wv);
     let mut order: Vec<usize> = (0..n).collect();
-    // Largest bound first; an unbounded face (None) before all.
-    order.sort_by(|&x, &y| match (&bounds[x], &bounds[y]) {
-        (None, None) => x.cmp(&y),
-        (None, Some(_)) => std::cmp::Ordering::Less,
-        (Some(_), None) => std::cmp::Ordering::Greater,
-        (Some(a), Some(b)) => b.cmp(a).then(x.cmp(&y)),
-    });
-    let level_bound = |t: usize| bounds[order[t]].as_ref().map(|b| wu * b);
+    order.sort_by(|&x, &y| bounds.face_cap(y).cmp(&bounds.face_cap(x)).then(x.cmp(&y)));
+    let cap = |t: usize| (t < n).then(|| bounds.face_cap(order[t]));
     let mut table = filter.map(TripleTable::new);
     let mut output = RunOutput {
         records: BTreeMap::new(),
@@ -141,62 +122,130 @@ where
         elapsed: Default::default(),
         interrupted: None,
     };
-    let mut batch: Vec<(u64, [usize; 4])> = Vec::new();
-    let mut searched: u64 = 0;
-    let mut next_bound = None;
-    for t in 0..n {
-        let level: Vec<[usize; 4]> = match table.as_mut() {
-            Some(table) => table.add(order[t]),
-            None => level_quadruples(&order, t),
+    let quiet = RunSettings {
+        progress: false,
+        ..settings.clone()
+    };
+    let batch_size = BATCH.max(8 * rayon_threads(settings.threads));
+    let mut queue: BinaryHeap<Pending> = BinaryHeap::new();
+    let (mut generated, mut candidates, mut planned) = (0u64, 0u64, 0u64);
+    // The K-th best value as a threshold in bound units (none until K regions are kept).
+    let mut kth: Option<i128> = None;
+    let mut t = 0;
+    let mut last_report = Instant::now();
+    let next_bound = loop {
+        let frontier = match (queue.peek().map(|p| p.0), cap(t)) {
+            (Some(a), Some(b)) => Some(a.max(b)),
+            (a, b) => a.or(b),
         };
-        // C(t, 3): the quadruples whose weakest face is position t.
-        let t3 = t as u64;
-        searched += if t < 3 {
-            0
-        } else {
-            t3 * (t3 - 1) * (t3 - 2) / 6
+        let Some(frontier) = frontier else {
+            break None;
         };
-        for q in level {
-            let index = quadruple_index(&q, n).unwrap_or(0) as u64;
-            batch.push((index, q));
+        if kth.is_some_and(|kth| frontier < kth) {
+            break Some(bounds.value(frontier));
         }
-        // Plan the pending quadruples when there are enough of them, at the last level,
-        // or where the bound drops (only there can the search stop).
-        let drops = t + 1 < n && level_bound(t + 1) != level_bound(t);
-        if batch.len() >= BATCH || t + 1 == n || (drops && !batch.is_empty()) {
-            let todo = std::mem::take(&mut batch);
-            let count = todo.len() as u64;
-            let part = run_list(todo.into_iter(), count, settings, &plan_one)?;
-            output.records.extend(part.records);
-            output.stats.extend(part.stats);
-            output.resumed += part.resumed;
-            if part.interrupted.is_some() {
-                output.interrupted = part.interrupted;
-                break;
-            }
-        }
-        if batch.is_empty() && t + 1 < n {
-            if let (Some(kth), Some(bound)) =
-                (kth_value(&output.records, selection, k), level_bound(t + 1))
-            {
-                if kth > bound {
-                    next_bound = Some(bound);
-                    break;
+        let level_first = match (queue.peek(), cap(t)) {
+            (Some(p), Some(c)) => p.0 < c,
+            (None, Some(_)) => true,
+            _ => false,
+        };
+        if level_first {
+            let level = match table.as_mut() {
+                Some(table) => table.add(order[t]),
+                None => level_quadruples(&order, t),
+            };
+            generated += level_size(t);
+            candidates += level.len() as u64;
+            for q in level {
+                let bound = bounds.quadruple_bound(&q);
+                if kth.is_none_or(|kth| bound >= kth) {
+                    let index = quadruple_index(&q, n).unwrap_or(0) as u64;
+                    queue.push((bound, Reverse(index), q));
                 }
             }
+            t += 1;
+            continue;
         }
-    }
+        let mut batch = Vec::with_capacity(batch_size);
+        while batch.len() < batch_size {
+            match queue.pop() {
+                Some((bound, _, _)) if kth.is_some_and(|kth| bound < kth) => {
+                    queue.clear(); // everything left is below the K-th best too
+                }
+                Some((_, Reverse(index), q)) => batch.push((index, q)),
+                None => break,
+            }
+        }
+        if batch.is_empty() {
+            continue;
+        }
+        planned += batch.len() as u64;
+        let count = batch.len() as u64;
+        let part = run_list(batch.into_iter(), count, &quiet, &plan_one)?;
+        output.records.extend(part.records);
+        output.stats.extend(part.stats);
+        output.resumed += part.resumed;
+        kth = kth_value(&output.records, selection, k).map(|v| bounds.threshold(&v));
+        if part.interrupted.is_some() {
+            output.interrupted = part.interrupted;
+            break None;
+        }
+        if settings.progress && last_report.elapsed() >= PROGRESS_EVERY {
+            last_report = Instant::now();
+            eprintln!(
+                "plan --top {k}: {planned} quadruples planned, {} regions, level {t} of {n} \
+                 faces, {} pending, best bound left {}, {k}-th best {} ({:.0} s)",
+                output.records.values().map(region_count).sum::<usize>(),
+                queue.len(),
+                queue
+                    .peek()
+                    .map_or("-".to_string(), |p| bounds.value(p.0).to_decimal(6)),
+                kth_value(&output.records, selection, k)
+                    .map_or("-".to_string(), |v| v.to_decimal(6)),
+                started.elapsed().as_secs_f64()
+            );
+        }
+    };
     let total = quadruple_count(n).unwrap_or(0) as u64;
+    let filtered = generated - candidates;
     output.elapsed = started.elapsed();
     Ok((
         output,
         BestFirstSummary {
             top: k,
-            searched,
-            skipped_by_bound: total - searched,
+            searched: planned + filtered,
+            planned,
+            filtered,
+            skipped_by_bound: total - planned - filtered,
             next_bound,
         },
     ))
+}
+
+/// Regions in a record.
+fn region_count(record: &super::record::QuadrupleRecord) -> usize {
+    record
+        .patterns
+        .iter()
+        .filter(|p| matches!(p.outcome, PatternOutcome::Region(_)))
+        .count()
+}
+
+/// The number of worker threads `threads` stands for.
+fn rayon_threads(threads: Option<usize>) -> usize {
+    threads.unwrap_or_else(|| {
+        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+    })
+}
+
+/// `C(t, 3)`: the quadruples whose weakest face is at position `t`.
+fn level_size(t: usize) -> u64 {
+    let t = t as u64;
+    if t < 3 {
+        0
+    } else {
+        t * (t - 1) * (t - 2) / 6
+    }
 }
 
 /// The quadruples whose last position in `order` is `t`, as faces (increasing).
@@ -217,23 +266,6 @@ fn level_quadruples(order: &[usize], t: usize) -> Vec<[usize; 4]> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn the_bound_of_a_unit_square_is_at_least_its_side() {
-        // A unit square: 4 A / P = 4 / 4 = 1, and the largest square in it has side 1.
-        let cube = crate::grasp::faces::load_object(std::path::Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/corpus/objects/cube.off"
-        )))
-        .unwrap();
-        for face in &cube.faces {
-            let bound = face_bound(face).unwrap();
-            let side_squared = face.corners[1].sub(&face.corners[0]).norm_squared();
-            // bound >= side (compare squares) and within 1e-5 of it.
-            assert!(&bound * &bound >= side_squared, "{bound}");
-            assert!(&bound * &bound <= &side_squared * &Q::new(100_001, 100_000).unwrap());
-        }
-    }
 
     #[test]
     fn levels_cover_every_quadruple_once() {

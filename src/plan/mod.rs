@@ -16,6 +16,7 @@ pub mod quadruples;
 pub mod record;
 pub mod stages;
 pub mod store;
+pub mod value_bound;
 
 pub use quadruples::{quadruples, Shard};
 pub use record::{P3Record, PatternOutcome, PatternRecord, QuadrupleRecord, RegionRecord, Signs};
