@@ -12,11 +12,12 @@ fn plan_json(object: &str, extra: &[&str]) -> serde_json::Value {
     let mut args = vec![
         "plan".to_string(),
         path.to_string_lossy().into_owned(),
-        "--mu".into(),
-        "1/4".into(),
         "--quiet".into(),
         "--json".into(),
     ];
+    if !extra.contains(&"--mu") {
+        args.extend(["--mu".to_string(), "1/4".to_string()]);
+    }
     args.extend(extra.iter().map(|s| s.to_string()));
     let output = Command::new(env!("CARGO_BIN_EXE_certify-grasp"))
         .args(&args)
@@ -33,26 +34,44 @@ fn plan_json(object: &str, extra: &[&str]) -> serde_json::Value {
 
 #[test]
 fn top_k_is_the_first_k_of_the_full_run() {
-    for (object, k) in [
-        ("tetrahedron.off", 3),
-        ("octahedron.off", 4),
-        ("chamfered-cube.off", 3),
-        ("irregular.off", 2),
+    // Centred pyramids with the candidate filter, other weights (the centring term of the
+    // bound weighs more or nothing), tilted pyramids (the cube), the shrunk cones.
+    for (object, k, extra) in [
+        ("tetrahedron.off", 3, &[][..]),
+        ("octahedron.off", 4, &[]),
+        ("chamfered-cube.off", 3, &[]),
+        ("irregular.off", 2, &[]),
+        ("perturbed-icosahedron.off", 6, &["--wu", "1", "--wv", "3"]),
+        ("octahedron.off", 5, &["--wu", "1", "--wv", "0"]),
+        ("cube.off", 9, &["--mu", "1/2"]),
+        ("chamfered-cube.off", 20, &["--shrink-cone"]),
     ] {
-        let full = plan_json(object, &[]);
-        let top = plan_json(object, &["--top", &k.to_string()]);
+        let full = plan_json(object, extra);
+        let mut with_top = extra.to_vec();
+        let k_text = k.to_string();
+        with_top.extend(["--top", &k_text]);
+        let top = plan_json(object, &with_top);
         let full_regions = full["regions"].as_array().unwrap();
         let top_regions = top["regions"].as_array().unwrap();
         assert!(full_regions.len() >= k, "{object}: {}", full_regions.len());
-        assert_eq!(top_regions.as_slice(), &full_regions[..k], "{object}");
+        assert_eq!(
+            top_regions.as_slice(),
+            &full_regions[..k],
+            "{object} {extra:?}"
+        );
         let best_first = &top["best_first"];
         assert_eq!(best_first["top"], k, "{object}");
-        let searched = best_first["searched"].as_u64().unwrap();
-        let skipped = best_first["skipped_by_bound"].as_u64().unwrap();
+        let count = |key: &str| best_first[key].as_u64().unwrap();
         assert_eq!(
-            searched + skipped,
+            count("searched") + count("skipped_by_bound"),
             full["manifest"]["quadruples"].as_u64().unwrap(),
             "{object}"
+        );
+        assert_eq!(count("planned") + count("filtered"), count("searched"));
+        assert_eq!(
+            count("planned"),
+            top["summary"]["quadruples"].as_u64().unwrap(),
+            "{object}: planned quadruples are the summary's"
         );
         // The full run has no best-first section.
         assert!(full.get("best_first").is_none(), "{object}");

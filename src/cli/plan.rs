@@ -481,7 +481,13 @@ fn up_front(
         options.mu,
         sample.len(),
     );
-    if top.is_none() && seconds > FULL_RUN_SECONDS {
+    if let Some(k) = top {
+        let _ = writeln!(
+            out,
+            "--top {k}: quadruples are planned in decreasing order of a bound of their value, \
+             stopping when no quadruple left can rank among the best {k}"
+        );
+    } else if seconds > FULL_RUN_SECONDS {
         let _ = writeln!(
             out,
             "this is too large for a full run (about {} h of CPU): try --top 10, which plans \

@@ -338,3 +338,108 @@ fn world_box(points: &[crate::linalg::Vec3], unit: &Q) -> IntBox {
         }
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cube() -> Object {
+        crate::grasp::faces::load_object(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/corpus/objects/cube.off"
+        )))
+        .unwrap()
+    }
+
+    /// The face of the unit cube whose inward normal is `normal`.
+    fn face(cube: &Object, normal: [i64; 3]) -> usize {
+        let n = crate::linalg::Vec3(normal.map(Q::from_int));
+        cube.faces.iter().position(|f| f.normal == n).unwrap()
+    }
+
+    fn q(s: &str) -> Q {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn a_unit_square_holds_a_unit_square() {
+        let cube = cube();
+        let bounds = ValueBounds::new(&cube, &q("1/2"), &q("1/2"));
+        for f in 0..6 {
+            let cap = bounds.value(bounds.face_cap(f));
+            assert!(cap >= q("1/2"), "{cap}");
+            assert!(cap <= q("1/2") * q("1000001/1000000"), "{cap}");
+        }
+    }
+
+    #[test]
+    fn opposite_pairs_of_faces_centre_exactly() {
+        // Faces z = 0, z = 1, x = 0, x = 1: unit squares centred on the faces have the mean
+        // (1/2, 1/2, 1/2), the centre of mass, so the bound is w_u * 1 (plus rounding).
+        let cube = cube();
+        let bounds = ValueBounds::new(&cube, &q("1/2"), &q("1/2"));
+        let mut faces = [[0, 0, 1], [0, 0, -1], [1, 0, 0], [-1, 0, 0]].map(|n| face(&cube, n));
+        faces.sort_unstable();
+        let bound = bounds.value(bounds.quadruple_bound(&faces));
+        assert!(
+            bound >= q("1/2") && bound <= q("1/2") * q("1000001/1000000"),
+            "{bound}"
+        );
+    }
+
+    #[test]
+    fn a_lopsided_quadruple_is_bounded_by_its_centring() {
+        // Faces z = 0, y = 0, x = 0, z = 1 (inward normals +z, +y, +x, -z). A square of side
+        // u on a face has its centre in [u/2, 1 - u/2] along the face's two axes, so the mean
+        // x of the four centres is at most 3 (1 - u/2) / 4 (face x = 0 contributes 0), the
+        // same for y, while z can be 1/2: v >= max(0, 3u/8 - 1/4). The value
+        // u/2 - v/2 is largest at u = 1: 1/2 - 1/16 = 7/16. The grid adds at most
+        // w_u / 64 = 1/128.
+        let cube = cube();
+        let bounds = ValueBounds::new(&cube, &q("1/2"), &q("1/2"));
+        let mut faces = [[0, 0, 1], [0, 1, 0], [1, 0, 0], [0, 0, -1]].map(|n| face(&cube, n));
+        faces.sort_unstable();
+        let bound = bounds.value(bounds.quadruple_bound(&faces));
+        assert!(bound >= q("7/16"), "{bound}");
+        assert!(
+            bound <= &q("7/16") + &q("1/128") + q("1/1000000"),
+            "{bound}"
+        );
+        // With w_v = 4 the centring weighs more: u/2 - 4 max(0, 3u/8 - 1/4) is largest at
+        // u = 2/3 (value 1/3), where the grid point 42/64 lies within 1/64 below.
+        let heavy = ValueBounds::new(&cube, &q("1/2"), &q("4"));
+        let bound = heavy.value(heavy.quadruple_bound(&faces));
+        assert!(bound >= q("1/3"), "{bound}");
+        assert!(bound <= &q("1/3") + &q("1/128") + q("1/1000000"), "{bound}");
+    }
+
+    #[test]
+    fn thresholds_and_values_agree() {
+        let cube = cube();
+        let bounds = ValueBounds::new(&cube, &q("1/3"), &q("2/7"));
+        for x in ["7/16", "-3/5", "0", "123456789/1000"] {
+            let x = q(x);
+            let t = bounds.threshold(&x);
+            // t is the least unit count whose value is not below x.
+            assert!(bounds.value(t) >= x);
+            assert!(bounds.value(t - 1) < x);
+        }
+    }
+
+    #[test]
+    fn large_weights_are_rounded_the_safe_way() {
+        // Weights too large for exact small integers: the bound may only grow.
+        let cube = cube();
+        let faces = {
+            let mut f = [[0, 0, 1], [0, 1, 0], [1, 0, 0], [0, 0, -1]].map(|n| face(&cube, n));
+            f.sort_unstable();
+            f
+        };
+        let big = q("1000000000000000000000000000");
+        let scaled = ValueBounds::new(&cube, &(&big / &q("2")), &(&big / &q("2")));
+        let s = scaled.value(scaled.quadruple_bound(&faces));
+        // The lopsided quadruple above: the largest value is 7/16 times the scale.
+        assert!(s <= &(&q("7/16") + &q("1/100")) * &big, "{s}");
+        assert!(s >= &q("7/16") * &big, "{s}");
+    }
+}
