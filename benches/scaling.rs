@@ -92,12 +92,11 @@ fn count(run: &Run, path: &[&str]) -> u64 {
 fn row(name: &str, mode: &str, run: &Run) {
     let s = |k: &str| count(run, &["summary", k]);
     // Candidates: the quadruples not rejected by the filter (a full run's P3 quadruples);
-    // for best-first runs, among the searched levels.
-    let searched = match run.json.get("best_first") {
-        Some(b) => b["searched"].as_u64().unwrap_or(0),
-        None => count(run, &["manifest", "quadruples"]),
+    // for best-first runs, those of the searched levels (planned or skipped by their bound).
+    let candidates = match run.json.get("best_first") {
+        Some(b) => b["candidates"].as_u64().unwrap_or(0),
+        None => count(run, &["manifest", "quadruples"]) - s("p3_filtered") - s("p3_fails"),
     };
-    let candidates = searched - s("p3_filtered") - s("p3_fails");
     println!(
         "| {name} | {mode} | {} | {} | {} | {} | {} | {} | {:.1} | {:.0} |",
         count(run, &["manifest", "faces"]),

@@ -68,6 +68,7 @@ fn top_k_is_the_first_k_of_the_full_run() {
             "{object}"
         );
         assert_eq!(count("planned") + count("filtered"), count("searched"));
+        assert!(count("candidates") >= count("planned"), "{object}");
         assert_eq!(
             count("planned"),
             top["summary"]["quadruples"].as_u64().unwrap(),

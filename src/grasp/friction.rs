@@ -173,6 +173,17 @@ fn pyramid_in_frame(
     built
 }
 
+/// `mu > 0` and at least three sides.
+fn check_cone_parameters(mu: &Q, m: usize) -> Result<(), FrictionError> {
+    if !mu.is_positive() {
+        return Err(FrictionError::NonPositiveMu(mu.clone()));
+    }
+    if m < 3 {
+        return Err(FrictionError::TooFewSides(m));
+    }
+    Ok(())
+}
+
 /// The construction behind [`pyramid_in_frame`].
 fn build_pyramid_in_frame(
     axis: &Vec3,
@@ -181,12 +192,7 @@ fn build_pyramid_in_frame(
     mu: &Q,
     m: usize,
 ) -> Result<Pyramid, FrictionError> {
-    if !mu.is_positive() {
-        return Err(FrictionError::NonPositiveMu(mu.clone()));
-    }
-    if m < 3 {
-        return Err(FrictionError::TooFewSides(m));
-    }
+    check_cone_parameters(mu, m)?;
     let a2 = axis.norm_squared();
     if a2.is_zero() {
         return Err(FrictionError::ZeroNormal);
@@ -275,12 +281,7 @@ pub fn tilted_pyramid(
     mu: &Q,
     m: usize,
 ) -> Result<Pyramid, FrictionError> {
-    if !mu.is_positive() {
-        return Err(FrictionError::NonPositiveMu(mu.clone()));
-    }
-    if m < 3 {
-        return Err(FrictionError::TooFewSides(m));
-    }
+    check_cone_parameters(mu, m)?;
     let centre = face.frame_normal();
     let a2 = centre.norm_squared();
     let along = axis.dot(&centre);

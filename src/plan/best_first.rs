@@ -51,6 +51,9 @@ pub struct BestFirstSummary {
     pub planned: u64,
     /// Quadruples of the generated levels that the candidate filter rejected.
     pub filtered: u64,
+    /// Quadruples of the generated levels that the filter kept (planned or skipped by
+    /// their own bound).
+    pub candidates: u64,
     /// Quadruples never planned because their bound (their level's cap or their own) is
     /// below the K-th best value (`searched + skipped_by_bound` is every quadruple).
     pub skipped_by_bound: u64,
@@ -216,6 +219,7 @@ where
             searched: planned + filtered,
             planned,
             filtered,
+            candidates,
             skipped_by_bound: total - planned - filtered,
             next_bound,
         },

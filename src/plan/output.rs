@@ -225,10 +225,12 @@ pub fn table(result: &PlanResult) -> String {
     if let Some(b) = &result.best_first {
         let _ = writeln!(
             out,
-            "best-first --top {}: {} quadruples searched, {} skipped by the bound{} (the regions \
-             are the first {} of a full run; the counts below are of the searched quadruples)",
+            "best-first --top {}: {} quadruples planned, {} rejected by the candidate filter, {} \
+             skipped by the bound{} (the regions are the first {} of a full run; the counts below \
+             are of the planned quadruples)",
             b.top,
-            b.searched,
+            b.planned,
+            b.filtered,
             b.skipped_by_bound,
             match &b.next_bound {
                 Some(bound) => format!(
