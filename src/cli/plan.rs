@@ -448,9 +448,9 @@ fn announcement(
 }
 
 /// Hundredths of a CPU second a P3 quadruple takes to plan (16 patterns, projections,
-/// region LPs), measured on the corpus (perturbed icosahedron at mu = 1/8: 146 quadruples,
-/// 79 s CPU); for the estimate only.
-const CENTISECONDS_PER_P3_QUADRUPLE: u128 = 55;
+/// region LPs), measured on an idle machine: 0.13 s on the 80-face icosphere at mu = 1/4,
+/// 0.29 s on the perturbed icosahedron at mu = 1/8; for the estimate only.
+const CENTISECONDS_PER_P3_QUADRUPLE: u128 = 25;
 
 /// Above this estimated CPU time (seconds) a full run is called too large and `--top` is
 /// suggested.
