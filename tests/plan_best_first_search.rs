@@ -3,7 +3,8 @@
 //! exact ties (within a quadruple and across quadruples of a symmetric object), so the
 //! search may skip nothing it should not. The first K regions of the search must be the
 //! first K of all quadruples' regions, ranked independently here by (value, quadruple index,
-//! pattern), for every K, with and without `--min-side` and the candidate filter.
+//! pattern), for every K, with and without `--min-side` and the candidate filter; and the
+//! reported `next_bound` must bound every quadruple the search left out.
 
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::grasp::Object;
@@ -167,6 +168,28 @@ fn check(path: &str, weights: Weights, filtered: bool, threads: usize) {
                 "{path} {weights:?} filtered {filtered} min_side {min_side:?} K = {k}"
             );
             assert!(summary.planned <= list.len() as u64);
+            // `next_bound` bounds every quadruple left out, and is there exactly when one is.
+            let left_out = list
+                .iter()
+                .filter(|q| {
+                    !output
+                        .records
+                        .contains_key(&(quadruple_index(q, n).unwrap() as u64))
+                })
+                .map(|q| bounds.quadruple_bound(q))
+                .max();
+            match (&summary.next_bound, left_out) {
+                (None, None) => {}
+                (Some(next), Some(left)) => assert!(
+                    &bounds.value(left) <= next,
+                    "{path} K = {k}: a quadruple left out has bound {} above next_bound {next}",
+                    bounds.value(left)
+                ),
+                (next, left) => panic!(
+                    "{path} K = {k}: next_bound {next:?} but the largest bound left out is {:?}",
+                    left.map(|b| bounds.value(b))
+                ),
+            }
         }
     }
 }

@@ -54,8 +54,9 @@ pub struct BestFirstSummary {
     /// Quadruples never planned because their bound (their level's cap or their own) is
     /// below the K-th best value (`searched + skipped_by_bound` is every quadruple).
     pub skipped_by_bound: u64,
-    /// The largest bound of a quadruple not planned, as a value (none when every quadruple
-    /// was planned or filtered).
+    /// A bound, as a value, of every quadruple not planned (the largest of the bounds of
+    /// those dropped below the K-th best, the pending ones' and the next level's cap), below
+    /// the K-th best value; none when every quadruple was planned or filtered.
     #[serde(with = "super::record::q_option")]
     pub next_bound: Option<Q>,
 }
@@ -131,6 +132,8 @@ where
     let (mut generated, mut candidates, mut planned) = (0u64, 0u64, 0u64);
     // The K-th best value as a threshold in bound units (none until K regions are kept).
     let mut kth: Option<i128> = None;
+    // The largest bound of a quadruple dropped for being below the K-th best value.
+    let mut dropped: Option<i128> = None;
     let mut t = 0;
     let mut last_report = Instant::now();
     let next_bound = loop {
@@ -139,10 +142,10 @@ where
             (a, b) => a.or(b),
         };
         let Some(frontier) = frontier else {
-            break None;
+            break dropped.map(|b| bounds.value(b));
         };
         if kth.is_some_and(|kth| frontier < kth) {
-            break Some(bounds.value(frontier));
+            break Some(bounds.value(frontier.max(dropped.unwrap_or(frontier))));
         }
         let level_first = match (queue.peek(), cap(t)) {
             (Some(p), Some(c)) => p.0 < c,
@@ -161,6 +164,8 @@ where
                 if kth.is_none_or(|kth| bound >= kth) {
                     let index = quadruple_index(&q, n).unwrap_or(0) as u64;
                     queue.push((bound, Reverse(index), q));
+                } else {
+                    dropped = dropped.max(Some(bound));
                 }
             }
             t += 1;
@@ -170,6 +175,7 @@ where
         while batch.len() < batch_size {
             match queue.pop() {
                 Some((bound, _, _)) if kth.is_some_and(|kth| bound < kth) => {
+                    dropped = dropped.max(Some(bound));
                     queue.clear(); // everything left is below the K-th best too
                 }
                 Some((_, Reverse(index), q)) => batch.push((index, q)),
