@@ -236,3 +236,36 @@ fn search_is_exact_against_regions_at_their_bounds() {
         2,
     );
 }
+
+#[test]
+fn top_zero_plans_nothing() {
+    let object = object("corpus/scale/icosphere-20.off");
+    let weights = Weights {
+        wu: Q::one(),
+        wv: Q::one(),
+    };
+    let bounds = ValueBounds::new(&object, &weights.wu, &weights.wv);
+    let settings = RunSettings {
+        dir: None,
+        resume: false,
+        manifest: None,
+        shard: Shard::all(),
+        threads: Some(1),
+        progress: false,
+        interrupt: None,
+    };
+    let selection = Selection {
+        top: Some(0),
+        min_side: None,
+    };
+    let plan_one = |index: u64, faces: [usize; 4]| -> Result<QuadrupleOutput, PlanError> {
+        Ok(QuadrupleOutput {
+            record: adversary(&bounds, index, faces),
+            stats: Vec::new(),
+        })
+    };
+    let (output, summary) =
+        run_best_first(&object, &weights, None, &selection, 0, &settings, plan_one).unwrap();
+    assert!(output.records.is_empty());
+    assert_eq!((summary.planned, summary.skipped_by_bound), (0, 4845));
+}

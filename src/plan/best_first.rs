@@ -130,8 +130,9 @@ where
     let batch_size = BATCH.max(8 * rayon_threads(settings.threads));
     let mut queue: BinaryHeap<Pending> = BinaryHeap::new();
     let (mut generated, mut candidates, mut planned) = (0u64, 0u64, 0u64);
-    // The K-th best value as a threshold in bound units (none until K regions are kept).
-    let mut kth: Option<i128> = None;
+    // The K-th best value as a threshold in bound units (none until K regions are kept;
+    // above every bound for K = 0, which needs no region).
+    let mut kth: Option<i128> = (k == 0).then_some(i128::MAX);
     // The largest bound of a quadruple dropped for being below the K-th best value.
     let mut dropped: Option<i128> = None;
     let mut t = 0;
