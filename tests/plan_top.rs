@@ -58,3 +58,16 @@ fn top_k_is_the_first_k_of_the_full_run() {
         assert!(full.get("best_first").is_none(), "{object}");
     }
 }
+
+#[test]
+fn top_zero_is_a_bad_argument() {
+    // An empty answer is no plan: the run would print a reason for it that is not true.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/objects/octahedron.off");
+    let output = Command::new(env!("CARGO_BIN_EXE_certify-grasp"))
+        .args(["plan", &path.to_string_lossy(), "--top", "0", "--quiet"])
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains("--top 0"), "{stderr}");
+}

@@ -178,6 +178,9 @@ fn parse_q(name: &str, text: &str) -> Result<Q, CliError> {
 
 /// The regions `--top` and `--min-side` keep (shared with `merge`).
 pub fn selection(top: Option<usize>, min_side: Option<&str>) -> Result<Selection, CliError> {
+    if top == Some(0) {
+        return Err("--top 0 keeps no region: give K >= 1".into());
+    }
     let min_side = min_side.map(|text| parse_q("min-side", text)).transpose()?;
     if let Some(len) = &min_side {
         if len.is_negative() {
