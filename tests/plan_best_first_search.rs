@@ -12,6 +12,7 @@ use certify_grasp::num::Q;
 use certify_grasp::plan::best_first::run_best_first;
 use certify_grasp::plan::candidates::{all_candidates, Directions, FilterKind};
 use certify_grasp::plan::driver::RunSettings;
+use certify_grasp::plan::interrupt::Interrupt;
 use certify_grasp::plan::pipeline::{PlanError, QuadrupleOutput};
 use certify_grasp::plan::quadruples::quadruple_index;
 use certify_grasp::plan::record::sign_patterns;
@@ -268,4 +269,47 @@ fn top_zero_plans_nothing() {
         run_best_first(&object, &weights, None, &selection, 0, &settings, plan_one).unwrap();
     assert!(output.records.is_empty());
     assert_eq!((summary.planned, summary.skipped_by_bound), (0, 4845));
+}
+
+#[test]
+fn a_stop_is_seen_while_the_filter_rejects_every_quadruple() {
+    // No four of the cube's normals positively span R^3: the filter rejects every
+    // quadruple, the search plans none, and must still stop when asked to.
+    let object = object("corpus/objects/cube.off");
+    let weights = Weights {
+        wu: Q::one(),
+        wv: Q::one(),
+    };
+    let directions =
+        Directions::new(&object, &Q::new(1, 2).unwrap(), 4, FilterKind::Pyramids).unwrap();
+    let interrupt = Interrupt::new();
+    interrupt.request(2);
+    let settings = RunSettings {
+        dir: None,
+        resume: false,
+        manifest: None,
+        shard: Shard::all(),
+        threads: Some(1),
+        progress: false,
+        interrupt: Some(&interrupt),
+    };
+    let selection = Selection {
+        top: Some(3),
+        min_side: None,
+    };
+    let plan_one = |_: u64, _: [usize; 4]| -> Result<QuadrupleOutput, PlanError> {
+        panic!("the filter rejects every quadruple of the cube")
+    };
+    let (output, summary) = run_best_first(
+        &object,
+        &weights,
+        Some(&directions),
+        &selection,
+        3,
+        &settings,
+        plan_one,
+    )
+    .unwrap();
+    assert_eq!(output.interrupted, Some(2));
+    assert_eq!(summary.searched, 0);
 }

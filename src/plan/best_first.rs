@@ -21,6 +21,7 @@
 
 use super::candidates::{Directions, TripleTable};
 use super::driver::{run_list, RunError, RunOutput, RunSettings};
+use super::interrupt::Interrupt;
 use super::pipeline::{PlanError, QuadrupleOutput};
 use super::quadruples::{quadruple_count, quadruple_index};
 use super::record::PatternOutcome;
@@ -148,6 +149,27 @@ where
         if kth.is_some_and(|kth| frontier < kth) {
             break Some(bounds.value(frontier.max(dropped.unwrap_or(frontier))));
         }
+        // Levels of quadruples the filter rejects plan nothing, so `run_list` would never
+        // see the stop.
+        if let Some(signal) = settings.interrupt.and_then(Interrupt::signal) {
+            output.interrupted = Some(signal);
+            break None;
+        }
+        if settings.progress && last_report.elapsed() >= PROGRESS_EVERY {
+            last_report = Instant::now();
+            eprintln!(
+                "plan --top {k}: {planned} quadruples planned, {} regions, level {t} of {n} \
+                 faces, {} pending, best bound left {}, {k}-th best {} ({:.0} s)",
+                output.records.values().map(region_count).sum::<usize>(),
+                queue.len(),
+                queue
+                    .peek()
+                    .map_or("-".to_string(), |p| bounds.value(p.0).to_decimal(6)),
+                kth_value(&output.records, selection, k)
+                    .map_or("-".to_string(), |v| v.to_decimal(6)),
+                started.elapsed().as_secs_f64()
+            );
+        }
         let level_first = match (queue.peek(), cap(t)) {
             (Some(p), Some(c)) => p.0 < c,
             (None, Some(_)) => true,
@@ -196,21 +218,6 @@ where
         if part.interrupted.is_some() {
             output.interrupted = part.interrupted;
             break None;
-        }
-        if settings.progress && last_report.elapsed() >= PROGRESS_EVERY {
-            last_report = Instant::now();
-            eprintln!(
-                "plan --top {k}: {planned} quadruples planned, {} regions, level {t} of {n} \
-                 faces, {} pending, best bound left {}, {k}-th best {} ({:.0} s)",
-                output.records.values().map(region_count).sum::<usize>(),
-                queue.len(),
-                queue
-                    .peek()
-                    .map_or("-".to_string(), |p| bounds.value(p.0).to_decimal(6)),
-                kth_value(&output.records, selection, k)
-                    .map_or("-".to_string(), |v| v.to_decimal(6)),
-                started.elapsed().as_secs_f64()
-            );
         }
     };
     let total = quadruple_count(n).unwrap_or(0) as u64;
