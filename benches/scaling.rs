@@ -35,13 +35,18 @@ fn plan(object: &Path, extra: &[&str], limit: Duration) -> Option<Run> {
     } else {
         Command::new(binary)
     };
+    // Output goes to files, not pipes: a full run's JSON is megabytes, and a pipe nobody
+    // reads until the run ends would block it.
+    let dir = std::env::temp_dir().join(format!("certify-grasp-scaling-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).ok()?;
+    let (out_path, err_path) = (dir.join("stdout.json"), dir.join("stderr.txt"));
     command
         .arg("plan")
         .arg(object)
         .args(["--mu", "1/4", "--json", "--quiet"])
         .args(extra)
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped());
+        .stdout(std::fs::File::create(&out_path).ok()?)
+        .stderr(std::fs::File::create(&err_path).ok()?);
     let started = Instant::now();
     let mut child = command.spawn().ok()?;
     loop {
@@ -51,21 +56,21 @@ fn plan(object: &Path, extra: &[&str], limit: Duration) -> Option<Run> {
         if started.elapsed() > limit {
             let _ = child.kill();
             let _ = child.wait();
+            let _ = std::fs::remove_dir_all(&dir);
             return None;
         }
         std::thread::sleep(Duration::from_millis(200));
     }
     let wall = started.elapsed();
-    let output = child.wait_with_output().ok()?;
-    if !output.status.success() {
-        eprintln!(
-            "{}: {}",
-            object.display(),
-            String::from_utf8_lossy(&output.stderr)
-        );
+    let status = child.wait().ok()?;
+    let stdout = std::fs::read(&out_path).ok()?;
+    let stderr = std::fs::read(&err_path).ok()?;
+    let _ = std::fs::remove_dir_all(&dir);
+    if !status.success() {
+        eprintln!("{}: {}", object.display(), String::from_utf8_lossy(&stderr));
         return None;
     }
-    let peak_kb = String::from_utf8_lossy(&output.stderr)
+    let peak_kb = String::from_utf8_lossy(&stderr)
         .lines()
         .find_map(|l| {
             l.trim()
@@ -73,7 +78,7 @@ fn plan(object: &Path, extra: &[&str], limit: Duration) -> Option<Run> {
         })
         .and_then(|v| v.trim().parse().ok())
         .unwrap_or(0);
-    let json = serde_json::from_slice(&output.stdout).ok()?;
+    let json = serde_json::from_slice(&stdout).ok()?;
     Some(Run {
         wall,
         peak_kb,

@@ -91,3 +91,19 @@ fn top_zero_is_a_bad_argument() {
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(stderr.contains("--top 0"), "{stderr}");
 }
+
+#[test]
+fn float_top_plans_every_quadruple() {
+    // The float planner's boxes meet the faces only to its tolerance, so the exact value
+    // bound does not hold for them: --float --top ranks a full float run.
+    let full = plan_json("perturbed-icosahedron.off", &["--float"]);
+    let top = plan_json("perturbed-icosahedron.off", &["--float", "--top", "3"]);
+    assert!(top.get("best_first").is_none());
+    let full_regions = full["regions"].as_array().unwrap();
+    assert!(full_regions.len() >= 3);
+    assert_eq!(
+        top["regions"].as_array().unwrap().as_slice(),
+        &full_regions[..3]
+    );
+    assert_eq!(top["summary"]["quadruples"], full["summary"]["quadruples"]);
+}

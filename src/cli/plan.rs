@@ -97,8 +97,9 @@ pub struct PlanArgs {
     /// Sides of each friction pyramid (3 to 64).
     #[arg(long, default_value_t = 4)]
     pub cone: usize,
-    /// Keep only the best K regions; without --shard, found best first (quadruples in
-    /// decreasing order of a bound of their value, stopping when no other can rank higher).
+    /// Keep only the best K regions; without --shard or --float, found best first
+    /// (quadruples in decreasing order of a bound of their value, stopping when no other can
+    /// rank higher).
     #[arg(long)]
     pub top: Option<usize>,
     /// Drop regions whose shortest side is below LEN, in object units (a finger's
@@ -324,7 +325,9 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
         .map(|kind| candidates::Directions::new(&object, &options.mu, options.cone, kind))
         .transpose()
         .map_err(|e| -> CliError { e.to_string().into() })?;
-    let best_first = args.top.filter(|_| args.shard.is_none());
+    // The float planner's boxes meet the faces only to its tolerance, so the value bound
+    // (proved for exact regions) is not used for it: --float --top plans every quadruple.
+    let best_first = args.top.filter(|_| args.shard.is_none() && !args.float);
     if !args.quiet {
         // With the candidate filter the estimate counts P3 quadruples on a sample; without
         // it (tilted sub-pyramids) every quadruple's P3 stage is timed on a few.
