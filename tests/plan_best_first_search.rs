@@ -29,6 +29,19 @@ fn object(path: &str) -> Object {
     load_object(&Path::new(env!("CARGO_MANIFEST_DIR")).join(path)).unwrap()
 }
 
+/// Settings of a run without a directory or progress.
+fn in_memory(threads: Option<usize>, interrupt: Option<&Interrupt>) -> RunSettings<'_> {
+    RunSettings {
+        dir: None,
+        resume: false,
+        manifest: None,
+        shard: Shard::all(),
+        threads,
+        progress: false,
+        interrupt,
+    }
+}
+
 /// A deterministic hash of a quadruple index (splitmix64).
 fn mix(mut x: u64) -> u64 {
     x = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
@@ -134,15 +147,7 @@ fn check(path: &str, weights: Weights, filtered: bool, threads: usize) {
             stats: Vec::new(),
         })
     };
-    let settings = RunSettings {
-        dir: None,
-        resume: false,
-        manifest: None,
-        shard: Shard::all(),
-        threads: Some(threads),
-        progress: false,
-        interrupt: None,
-    };
+    let settings = in_memory(Some(threads), None);
     for min_side in [None, Some(Q::new(1, 2).unwrap())] {
         let full = ranked(&all, min_side.as_ref());
         assert!(full.len() > 40, "{path}: only {} regions", full.len());
@@ -246,15 +251,7 @@ fn top_zero_plans_nothing() {
         wv: Q::one(),
     };
     let bounds = ValueBounds::new(&object, &weights.wu, &weights.wv);
-    let settings = RunSettings {
-        dir: None,
-        resume: false,
-        manifest: None,
-        shard: Shard::all(),
-        threads: Some(1),
-        progress: false,
-        interrupt: None,
-    };
+    let settings = in_memory(Some(1), None);
     let selection = Selection {
         top: Some(0),
         min_side: None,
@@ -284,15 +281,7 @@ fn a_stop_is_seen_while_the_filter_rejects_every_quadruple() {
         Directions::new(&object, &Q::new(1, 2).unwrap(), 4, FilterKind::Pyramids).unwrap();
     let interrupt = Interrupt::new();
     interrupt.request(2);
-    let settings = RunSettings {
-        dir: None,
-        resume: false,
-        manifest: None,
-        shard: Shard::all(),
-        threads: Some(1),
-        progress: false,
-        interrupt: Some(&interrupt),
-    };
+    let settings = in_memory(Some(1), Some(&interrupt));
     let selection = Selection {
         top: Some(3),
         min_side: None,
