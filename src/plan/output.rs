@@ -234,7 +234,7 @@ pub fn table(result: &PlanResult) -> String {
             b.skipped_by_bound,
             match &b.next_bound {
                 Some(bound) => format!(
-                    " (their values are at most {}, below the {}-th best)",
+                    " (their values are at most {}, below the value ranked {})",
                     bound.to_decimal(6),
                     b.top
                 ),
