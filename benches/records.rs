@@ -10,7 +10,8 @@
 //!
 //! `cargo bench --bench records` (`-- N` for N records, default 20,000).
 
-use certify_grasp::plan::pipeline::{plan_quadruple, PlanOptions, TiltMode};
+use certify_grasp::plan::pipeline::{plan_quadruple, PlanOptions};
+use certify_grasp::plan::pyramids::PyramidMode;
 use certify_grasp::plan::quadruples::quadruples;
 use certify_grasp::plan::record::{P3Record, QuadrupleRecord};
 use certify_grasp::plan::store::{self, Manifest, RecordWriter};
@@ -31,10 +32,9 @@ fn records(n: usize) -> Vec<QuadrupleRecord> {
         cone: 4,
         weights: certify_grasp::regions::box_lp::Weights::default(),
         method: certify_grasp::polytope::projection::Method::Tuple,
-        shrink_cone: false,
+        pyramids: PyramidMode::Full,
         rows: certify_grasp::regions::box_lp::VertexRows::All,
         hint: certify_grasp::regions::solve::Hint::Float,
-        tilt: TiltMode::Never,
     };
     let planned = plan_quadruple(&object, 0, [0, 1, 2, 3], &options)
         .expect("the tetrahedron plans")
@@ -128,8 +128,7 @@ fn manifest() -> Manifest {
         method: "tuple".to_string(),
         wu: certify_grasp::num::Q::new(1, 2).unwrap(),
         wv: certify_grasp::num::Q::new(1, 2).unwrap(),
-        shrink_cone: false,
-        tilt: "never".to_string(),
+        pyramids: "full".to_string(),
         float: false,
     }
 }

@@ -12,8 +12,8 @@ use certify_grasp::grasp::faces::load_object;
 use certify_grasp::num::Q;
 use certify_grasp::plan::pipeline::{
     is_feasible, p3_at, pattern_polytope, plan_quadruple, project_pattern, pyramids, PlanOptions,
-    TiltMode,
 };
+use certify_grasp::plan::pyramids::PyramidMode;
 use certify_grasp::plan::quadruples::quadruples;
 use certify_grasp::plan::record::PatternOutcome;
 use certify_grasp::plan::record::{sign_patterns, signs_text};
@@ -250,10 +250,9 @@ fn world_length_check(object: &str, mu: &Q) -> bool {
         cone: 4,
         weights: widest.clone(),
         method: Method::Tuple,
-        shrink_cone: false,
+        pyramids: PyramidMode::Full,
         rows: VertexRows::All,
         hint: Hint::Float,
-        tilt: TiltMode::Never,
     };
     println!();
     println!(

@@ -13,7 +13,8 @@ use certify_grasp::grasp::faces::{build_object, load_object};
 use certify_grasp::grasp::mesh::{parse_mesh, Format};
 use certify_grasp::grasp::Object;
 use certify_grasp::num::Q;
-use certify_grasp::plan::pipeline::{plan_quadruple, PlanOptions, TiltMode};
+use certify_grasp::plan::pipeline::{plan_quadruple, PlanOptions};
+use certify_grasp::plan::pyramids::PyramidMode;
 use certify_grasp::plan::record::QuadrupleRecord;
 use certify_grasp::plan::store::{check_manifest, check_record, Manifest, MANIFEST_VERSION};
 use certify_grasp::polytope::cdd::{read_ext, read_ine};
@@ -380,10 +381,9 @@ fn plan() -> &'static Plan {
                 wv: Q::new(1, 2).unwrap(),
             },
             method: certify_grasp::polytope::projection::Method::Tuple,
-            shrink_cone: false,
+            pyramids: PyramidMode::Full,
             rows: VertexRows::All,
             hint: Hint::None,
-            tilt: TiltMode::Never,
         };
         let record = plan_quadruple(&object, 0, [0, 1, 2, 3], &options)
             .unwrap()
@@ -400,8 +400,7 @@ fn plan() -> &'static Plan {
             method: "tuple".into(),
             wu: Q::new(1, 2).unwrap(),
             wv: Q::new(1, 2).unwrap(),
-            shrink_cone: false,
-            tilt: "never".into(),
+            pyramids: "full".into(),
             float: false,
         };
         check_manifest(&manifest).unwrap();

@@ -87,7 +87,11 @@ fn adversary(bounds: &ValueBounds, index: u64, faces: [usize; 4]) -> QuadrupleRe
                     3 => region(&bound - &Q::from_int(1 + (h % 3) as i64), u),
                     _ => PatternOutcome::EmptyPolytope,
                 };
-                PatternRecord { signs, outcome }
+                PatternRecord {
+                    signs,
+                    tilted: false,
+                    outcome,
+                }
             })
             .collect()
     };

@@ -15,7 +15,8 @@ use certify_grasp::grasp::friction::{inscribed_pyramid, Pyramid};
 use certify_grasp::grasp::Object;
 use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
-use certify_grasp::plan::pipeline::{plan_quadruple, PlanOptions, TiltMode};
+use certify_grasp::plan::pipeline::{plan_quadruple, PlanOptions};
+use certify_grasp::plan::pyramids::PyramidMode;
 use certify_grasp::plan::{PatternOutcome, QuadrupleRecord, RegionRecord};
 use certify_grasp::polytope::projection::Method;
 use certify_grasp::regions::solve::Hint;
@@ -36,10 +37,9 @@ fn options() -> PlanOptions {
         cone: 4,
         weights: Weights::default(),
         method: Method::Contour,
-        shrink_cone: false,
+        pyramids: PyramidMode::Full,
         rows: VertexRows::All,
         hint: Hint::Float,
-        tilt: TiltMode::Never,
     }
 }
 
@@ -121,7 +121,11 @@ fn float_planner_box_of_the_tetrahedron_has_vertices_without_equilibrium() {
         "every vertex of the float box has a focus point"
     );
     // The comparison module (LP in the focus point) finds exactly the same vertices.
-    let by_lp = vertices_without_focus(&object, &FACES, &SIGNS, &options.mu, 4, &region).unwrap();
+    let pyramids: Vec<Pyramid> = FACES
+        .iter()
+        .map(|&f| inscribed_pyramid(&object.faces[f], &options.mu, 4).unwrap())
+        .collect();
+    let by_lp = vertices_without_focus(&object, &FACES, &SIGNS, &pyramids, &region).unwrap();
     assert_eq!(bad, by_lp);
 }
 

@@ -8,10 +8,11 @@ use certify_grasp::grasp::faces::{load_object, object_from_polygons};
 use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
 use certify_grasp::plan::pipeline::{
-    fix_grasp, is_feasible, pattern_polytope, plan_quadruple_p3, PlanOptions, TiltMode,
+    fix_grasp, is_feasible, pattern_polytope, plan_quadruple_p3, PlanOptions,
 };
 use certify_grasp::plan::quadruples;
-use certify_grasp::plan::record::{planned_mu, QuadrupleRecord};
+use certify_grasp::plan::pyramids::PyramidMode;
+use certify_grasp::plan::record::P3Record;
 use certify_grasp::polytope::projection::lifted_facets::projection_is_full_dimensional;
 use certify_grasp::polytope::projection::{project, Method};
 use certify_grasp::proof::types::MeshFormat;
@@ -133,10 +134,9 @@ fn options(mu: Q) -> PlanOptions {
         cone: 4,
         weights: Weights::default(),
         method: Method::Tuple,
-        shrink_cone: true,
+        pyramids: PyramidMode::Best,
         rows: VertexRows::Worst,
         hint: Hint::Float,
-        tilt: TiltMode::Failing,
     }
 }
 
@@ -165,21 +165,15 @@ fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, Test
     for (index, faces) in quadruples(object.faces.len()).enumerate() {
         let planned = plan_quadruple_p3(&object, index as u64, faces, &options)
             .map_err(|e| fail(e.to_string()))?;
-        let Ok((p3, pyramids)) = planned else {
+        let Ok((p3, sets)) = planned else {
             continue;
         };
-        planned_mu(
-            &QuadrupleRecord {
-                index: 0,
-                faces,
-                p3,
-                patterns: Vec::new(),
-            },
-            &mu,
-        )
-        .ok_or_else(|| fail("no planned mu".to_string()))?;
+        let planned_p3 = !matches!(p3, P3Record::Fails { .. });
+        prop_assert!(planned_p3, "a planned quadruple with a failing P3 record");
+        // Every set chosen (centred or tilted) must give checkable regions: take the last.
+        let pyramids = &sets[sets.len() - 1].pyramids;
         let signs = [1, 1, 1, 1];
-        let polytope = pattern_polytope(&object, &faces, &signs, &pyramids)
+        let polytope = pattern_polytope(&object, &faces, &signs, pyramids)
             .map_err(|e| fail(e.to_string()))?;
         // As the planner does: an empty P_s or a flat Q_s (no box with positive sides) has
         // no region; contour tracking would report the flat one as an error.

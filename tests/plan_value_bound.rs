@@ -8,7 +8,8 @@ use certify_grasp::grasp::faces::load_object;
 use certify_grasp::grasp::Object;
 use certify_grasp::num::Q;
 use certify_grasp::plan::candidates::{all_candidates, Directions, FilterKind};
-use certify_grasp::plan::pipeline::{plan_quadruple, PlanOptions, TiltMode};
+use certify_grasp::plan::pipeline::{plan_quadruple, PlanOptions};
+use certify_grasp::plan::pyramids::PyramidMode;
 use certify_grasp::plan::quadruples;
 use certify_grasp::plan::record::PatternOutcome;
 use certify_grasp::plan::value_bound::ValueBounds;
@@ -21,16 +22,15 @@ fn object(path: &str) -> Object {
     load_object(&Path::new(env!("CARGO_MANIFEST_DIR")).join(path)).unwrap()
 }
 
-fn options(mu: Q, weights: Weights, tilt: TiltMode) -> PlanOptions {
+fn options(mu: Q, weights: Weights, pyramids: PyramidMode) -> PlanOptions {
     PlanOptions {
         mu,
         cone: 4,
         weights,
         method: Method::Tuple,
-        shrink_cone: false,
+        pyramids,
         rows: VertexRows::Worst,
         hint: Hint::Float,
-        tilt,
     }
 }
 
@@ -109,7 +109,7 @@ fn every_region_is_within_its_bound() {
         for w in &weights {
             let (regions, _, _) = check(
                 &object,
-                &options(mu.clone(), w.clone(), TiltMode::Never),
+                &options(mu.clone(), w.clone(), PyramidMode::Full),
                 &list,
             );
             assert!(regions > 0, "{path}: no region to check");
@@ -124,7 +124,7 @@ fn tilted_regions_are_within_their_bound() {
     let list: Vec<[usize; 4]> = quadruples(object.faces.len()).collect();
     let (regions, _, _) = check(
         &object,
-        &options(q("1/2"), Weights::default(), TiltMode::Failing),
+        &options(q("1/2"), Weights::default(), PyramidMode::Best),
         &list,
     );
     assert!(regions > 0);
@@ -140,7 +140,7 @@ fn the_bound_is_close_on_face_limited_regions() {
     let mu = q("1/4");
     let all = candidates(&object, &mu);
     let list: Vec<[usize; 4]> = all.iter().step_by(all.len() / 24 + 1).copied().collect();
-    let options = options(mu, Weights::default(), TiltMode::Never);
+    let options = options(mu, Weights::default(), PyramidMode::Full);
     let (regions, widest, closest) = check(&object, &options, &list);
     assert!(regions > 0);
     let bounds = ValueBounds::new(&object, &options.weights.wu, &options.weights.wv);

@@ -134,7 +134,8 @@ def plan(object_path, mu, m, top=None, out=None, **options) -> Dict[str, Any]:
     ``top``: keep the best ``top`` regions; ``out``: a directory for the records and one
     proof file per region (``certify-grasp check`` or ``check`` verifies them). Every other
     option of ``certify-grasp plan --help`` is a keyword: ``method="fm"``,
-    ``shrink_cone=True``, ``threads=1`` (``--shrink-cone``, ``--threads 1``).
+    ``pyramids="shrunk"``, ``threads=1`` (``--pyramids shrunk``, ``--threads 1``); the
+    default pyramids are ``"best"``, as on the command line.
 
     Returns the plan's result (``result.json``) as a dict, exact numbers as ``Fraction``:
     ``manifest``, ``complete``, ``summary`` and ``regions``, best first.

@@ -62,11 +62,8 @@ pub fn run(args: MergeArgs) -> CliResult {
     };
     // A run above the filter's threshold has records of its candidates only: count the
     // rest again (the filter is deterministic in the manifest's settings).
-    let tilt = match manifest.tilt.as_str() {
-        "never" => crate::plan::pipeline::TiltMode::Never,
-        _ => crate::plan::pipeline::TiltMode::Failing,
-    };
-    let kind = crate::plan::candidates::filter_kind_of(tilt, manifest.shrink_cone);
+    let mode = crate::plan::pyramids::PyramidMode::parse(&manifest.pyramids).unwrap_or_default();
+    let kind = crate::plan::candidates::filter_kind_of(mode);
     let filtered =
         crate::plan::candidates::filtered_count(&object, &manifest.mu, manifest.cone, kind)
             .map_err(|e| -> CliError { e.to_string().into() })?;

@@ -10,7 +10,8 @@ use crate::plan::candidates;
 use crate::plan::driver::{run_list, run_quadruples, thread_pool, RunOutput, RunSettings};
 use crate::plan::interrupt::{shell_words, signal_name, Interrupt};
 use crate::plan::output::{finish, finish_interrupted, print_result, Coverage, ObjectFile};
-use crate::plan::pipeline::{plan_quadruple, PlanOptions, TiltMode};
+use crate::plan::pipeline::{plan_quadruple, PlanOptions};
+use crate::plan::pyramids::PyramidMode;
 use crate::plan::quadruples::{quadruple_count, quadruple_index, Shard};
 use crate::plan::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
 use crate::polytope::projection::Method;
@@ -54,28 +55,43 @@ impl MethodArg {
     }
 }
 
-/// Which quadruples get tilted sub-pyramids (`--tilt`).
+/// The friction pyramids of `--pyramids` (`plan::pyramids`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum TiltArg {
-    /// Where centred pyramids can never satisfy P3 (no four normals positively span R^3).
-    Auto,
-    /// Centred pyramids only (the paper's method).
-    Never,
-    /// Where the centred pyramids fail P3.
-    Failing,
-    /// Wherever tilted sub-pyramids are found (to compare them with centred ones).
-    Always,
+pub enum PyramidsArg {
+    /// Per quadruple, what certifies the most: centred pyramids at the largest friction
+    /// mu' <= mu that passes P3 (mu itself where it does), and tilted sub-pyramids where
+    /// centred ones never pass (boxes, cylinders) or only at mu' <= mu/8.
+    Best,
+    /// The centred pyramids of mu only (the paper's method).
+    Full,
+    /// Centred pyramids at the largest mu' <= mu that passes P3.
+    Shrunk,
+    /// Tilted sub-pyramids of the cones of mu, for every quadruple where they are found.
+    Tilted,
 }
 
-impl TiltArg {
-    fn mode(self) -> TiltMode {
+impl PyramidsArg {
+    fn mode(self) -> PyramidMode {
         match self {
-            TiltArg::Auto => TiltMode::Auto,
-            TiltArg::Never => TiltMode::Never,
-            TiltArg::Failing => TiltMode::Failing,
-            TiltArg::Always => TiltMode::Always,
+            PyramidsArg::Best => PyramidMode::Best,
+            PyramidsArg::Full => PyramidMode::Full,
+            PyramidsArg::Shrunk => PyramidMode::Shrunk,
+            PyramidsArg::Tilted => PyramidMode::Tilted,
         }
     }
+}
+
+/// The older `--tilt` values, kept as aliases of `--pyramids`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TiltArg {
+    /// `--pyramids best`.
+    Auto,
+    /// `--pyramids full`.
+    Never,
+    /// `--pyramids best`.
+    Failing,
+    /// `--pyramids tilted`.
+    Always,
 }
 
 /// Which box-vertex rows the region LP carries.
@@ -116,15 +132,17 @@ pub struct PlanArgs {
     /// faster than contour tracking on the corpus).
     #[arg(long, value_enum, default_value_t = MethodArg::Tuple)]
     pub method: MethodArg,
-    /// Where P3 fails at mu but holds for a smaller mu', plan with the largest such mu'.
-    #[arg(long)]
+    /// Which friction pyramids the regions may use; all lie inside the Coulomb cones of mu,
+    /// so every region holds for mu (`best`: the most per quadruple; more friction never
+    /// gives fewer grasps).
+    #[arg(long, value_enum, default_value_t = PyramidsArg::Best)]
+    pub pyramids: PyramidsArg,
+    /// The same as `--pyramids shrunk` (an older name).
+    #[arg(long, hide = true, conflicts_with_all = ["pyramids", "tilt"])]
     pub shrink_cone: bool,
-    /// Tilted sub-pyramids (axes off the normals, strictly inside the cones): `auto` tilts
-    /// the quadruples that fail P3 when no four face normals positively span R^3 (boxes,
-    /// prisms, frusta); `failing` tilts every quadruple that fails P3 (slower); `never`;
-    /// `always` (also where centred pyramids pass, for comparison).
-    #[arg(long, value_enum, default_value_t = TiltArg::Auto)]
-    pub tilt: TiltArg,
+    /// Older names of `--pyramids`: never = full, always = tilted, auto and failing = best.
+    #[arg(long, value_enum, hide = true, conflicts_with = "pyramids")]
+    pub tilt: Option<TiltArg>,
     /// Plan only the quadruples whose index is i modulo n.
     #[arg(long)]
     pub shard: Option<String>,
@@ -189,6 +207,19 @@ pub fn selection(top: Option<usize>, min_side: Option<&str>) -> Result<Selection
         }
     }
     Ok(Selection { top, min_side })
+}
+
+/// The pyramid mode of `--pyramids`, or of its older names `--shrink-cone` and `--tilt`.
+fn pyramid_mode(args: &PlanArgs) -> PyramidMode {
+    if args.shrink_cone {
+        return PyramidMode::Shrunk;
+    }
+    match args.tilt {
+        Some(TiltArg::Never) => PyramidMode::Full,
+        Some(TiltArg::Always) => PyramidMode::Tilted,
+        Some(TiltArg::Auto | TiltArg::Failing) => PyramidMode::Best,
+        None => args.pyramids.mode(),
+    }
 }
 
 pub fn run(args: PlanArgs) -> CliResult {
@@ -260,7 +291,7 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
         return Err("--resume needs --out DIR".into());
     }
     let (object, bytes) = crate::plan::stages::load_object_and_bytes(&args.object)?;
-    let tilt = args.tilt.mode().resolved(&object);
+    let pyramids = pyramid_mode(args);
     let manifest = Manifest {
         format: MANIFEST_FORMAT.to_string(),
         version: MANIFEST_VERSION,
@@ -273,8 +304,7 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
         method: args.method.name().to_string(),
         wu: wu.clone(),
         wv: wv.clone(),
-        shrink_cone: args.shrink_cone,
-        tilt: tilt.name().to_string(),
+        pyramids: pyramids.name().to_string(),
         float: args.float,
     };
     let options = PlanOptions {
@@ -282,7 +312,7 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
         cone: args.cone,
         weights: Weights { wu, wv },
         method: args.method.method()?,
-        shrink_cone: args.shrink_cone,
+        pyramids,
         rows: match args.rows {
             RowsArg::All => VertexRows::All,
             RowsArg::Worst => VertexRows::Worst,
@@ -292,7 +322,6 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
         } else {
             Hint::Float
         },
-        tilt,
     };
     if let Some(dir) = &args.out {
         store::prepare(dir, &manifest)?;

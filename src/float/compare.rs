@@ -4,8 +4,10 @@
 
 use crate::grasp::Object;
 use crate::num::Q;
-use crate::plan::pipeline::{fix_grasp, is_feasible, pattern_polytope, pyramids, PlanError};
-use crate::plan::record::{planned_mu, PatternOutcome, QuadrupleRecord, RegionRecord, Signs};
+use crate::plan::pipeline::{fix_grasp, is_feasible, pattern_polytope, PlanError};
+use crate::grasp::friction::Pyramid;
+use crate::plan::pyramids::{rebuild, PyramidsUsed};
+use crate::plan::record::{PatternOutcome, QuadrupleRecord, RegionRecord, Signs};
 use std::fmt;
 
 /// How the float planner's answer for one pattern relates to the exact one.
@@ -88,12 +90,10 @@ pub fn vertices_without_focus(
     object: &Object,
     faces: &[usize; 4],
     signs: &Signs,
-    mu: &Q,
-    cone: usize,
+    pyramids: &[Pyramid],
     region: &RegionRecord,
 ) -> Result<Vec<usize>, PlanError> {
-    let pyramids = pyramids(object, faces, mu, cone)?;
-    let polytope = pattern_polytope(object, faces, signs, &pyramids)?;
+    let polytope = pattern_polytope(object, faces, signs, pyramids)?;
     let Some(grasp_box) = region.grasp_box() else {
         return Ok((0..256).collect());
     };
@@ -110,11 +110,15 @@ pub fn compare_records(
     mu: &Q,
     cone: usize,
 ) -> Result<Vec<Comparison>, PlanError> {
-    let Some(mu_used) = planned_mu(exact, mu) else {
-        return Ok(Vec::new());
-    };
     let mut comparisons = Vec::new();
     for (e, f) in exact.patterns.iter().zip(&float.patterns) {
+        // The float planner plans the first (centred) set; compare with what it used.
+        let Some(used) = PyramidsUsed::of(&float.p3, f.tilted, mu) else {
+            continue;
+        };
+        let Some(pyramids) = rebuild(object, &exact.faces, &used, mu, cone)? else {
+            continue;
+        };
         let exact_region = match &e.outcome {
             PatternOutcome::Region(er) => Some(er),
             _ => None,
@@ -122,7 +126,7 @@ pub fn compare_records(
         let difference = match (&f.outcome, exact_region) {
             (PatternOutcome::Region(fr), _) => {
                 let bad =
-                    vertices_without_focus(object, &exact.faces, &f.signs, &mu_used, cone, fr)?;
+                    vertices_without_focus(object, &exact.faces, &f.signs, &pyramids, fr)?;
                 match (bad.first(), exact_region) {
                     (Some(&first), _) => Difference::Wrong {
                         bad: bad.len(),

@@ -11,6 +11,7 @@ use crate::plan::pipeline::{
     PlanOptions, QuadrupleOutput,
 };
 use crate::plan::record::{
+    P3Record,
     sign_patterns, PatternOutcome, PatternRecord, QuadrupleRecord, RegionRecord,
 };
 use crate::regions::box_lp::GraspBox;
@@ -61,10 +62,19 @@ pub fn plan_quadruple_float(
     options: &PlanOptions,
     tolerance: f64,
 ) -> Result<QuadrupleOutput, PlanError> {
-    let (p3_record, pyramids) = match plan_quadruple_p3(object, index, faces, options)? {
+    let (p3_record, sets) = match plan_quadruple_p3(object, index, faces, options)? {
         Ok(planned) => planned,
         Err(output) => return Ok(output),
     };
+    // The float planner plans one set: the first (centred where there are two).
+    let p3_record = match p3_record {
+        P3Record::Both { mu_used, .. } => P3Record::Shrunk { mu_used },
+        other => other,
+    };
+    let Some(first) = sets.first() else {
+        return Err(PlanError::NoPyramids { faces });
+    };
+    let pyramids = &first.pyramids;
     let face_refs: [&Face; 4] = std::array::from_fn(|i| &object.faces[faces[i]]);
     let frame = FloatFrame::new(face_refs, &object.centre_of_mass);
     let wu = options.weights.wu.to_f64();
@@ -72,7 +82,7 @@ pub fn plan_quadruple_float(
     let mut patterns = Vec::new();
     let mut stats = Vec::new();
     for signs in sign_patterns() {
-        let polytope = pattern_polytope(object, &faces, &signs, &pyramids)?;
+        let polytope = pattern_polytope(object, &faces, &signs, pyramids)?;
         let float = FloatPolytope::from_exact(&polytope);
         let mut pattern_stats = PatternStats {
             signs,
@@ -122,7 +132,11 @@ pub fn plan_quadruple_float(
                 },
             }
         };
-        patterns.push(PatternRecord { signs, outcome });
+        patterns.push(PatternRecord {
+            signs,
+            tilted: false,
+            outcome,
+        });
         stats.push(pattern_stats);
     }
     Ok(QuadrupleOutput {

@@ -212,10 +212,21 @@ fn build_pyramid_in_frame(
 /// [`CircleDirection`]): `x_j^2 |t1|^2 + y_j^2 |t2|^2 < mu^2 axis2`, within
 /// [`RADIUS_PRECISION`].
 fn tangential_offsets(axis2: &Q, t1: &Vec3, t2: &Vec3, mu: &Q, m: usize) -> Vec<(Q, Q)> {
-    // Squared bounds of the two tangential components: mu^2 |axis|^2 / |t_k|^2.
-    let mu2 = mu * mu;
-    let bound1 = &mu2 * axis2 / t1.norm_squared();
-    let bound2 = &mu2 * axis2 / t2.norm_squared();
+    unit_offsets(axis2, t1, t2, m)
+        .iter()
+        .map(|(x, y)| (x * mu, y * mu))
+        .collect()
+}
+
+/// The offsets of [`tangential_offsets`] at `mu = 1`: `x_j^2 |t1|^2 + y_j^2 |t2|^2` strictly
+/// below `axis2`, within [`RADIUS_PRECISION`]. The pyramid of coefficient `mu` takes them
+/// times `mu`, so the pyramids of one face form a nested family: the one of `mu` lies
+/// inside the one of any `mu' > mu` (its edges are positive combinations of the axis and
+/// the larger pyramid's edges), and each lies strictly inside the cone of its own `mu`.
+fn unit_offsets(axis2: &Q, t1: &Vec3, t2: &Vec3, m: usize) -> Vec<(Q, Q)> {
+    // Squared bounds of the two tangential components: |axis|^2 / |t_k|^2.
+    let bound1 = axis2 / &t1.norm_squared();
+    let bound2 = axis2 / &t2.norm_squared();
     (0..m)
         .map(|j| {
             let direction = circle_direction(j, m);

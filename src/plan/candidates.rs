@@ -26,7 +26,8 @@
 //! on an object where it resolves to `failing`) a quadruple failing centred P3 may still be
 //! planned, and no condition here is necessary for that: the filter is off.
 
-use super::pipeline::{PlanError, PlanOptions, TiltMode};
+use super::pipeline::{PlanError, PlanOptions};
+use super::pyramids::PyramidMode;
 use crate::grasp::friction::inscribed_pyramid;
 use crate::grasp::Object;
 use crate::linalg::Vec3;
@@ -61,18 +62,18 @@ pub enum FilterKind {
     Normals,
 }
 
-/// The filter that is sound for `options` on `object` (its tilt mode resolved), or `None`
-/// when tilted sub-pyramids may plan quadruples that fail centred P3.
+/// The filter that is sound for a plan's pyramid mode, or `None` when tilted sub-pyramids
+/// may plan quadruples that fail centred P3.
 pub fn filter_kind(options: &PlanOptions) -> Option<FilterKind> {
-    filter_kind_of(options.tilt, options.shrink_cone)
+    filter_kind_of(options.pyramids)
 }
 
-/// [`filter_kind`] from the tilt mode (resolved) and `--shrink-cone`.
-pub fn filter_kind_of(tilt: TiltMode, shrink_cone: bool) -> Option<FilterKind> {
-    match tilt {
-        TiltMode::Failing | TiltMode::Always | TiltMode::Auto => None,
-        TiltMode::Never if shrink_cone => Some(FilterKind::Normals),
-        TiltMode::Never => Some(FilterKind::Pyramids),
+/// [`filter_kind`] from the pyramid mode.
+pub fn filter_kind_of(mode: PyramidMode) -> Option<FilterKind> {
+    match mode {
+        PyramidMode::Full => Some(FilterKind::Pyramids),
+        PyramidMode::Shrunk => Some(FilterKind::Normals),
+        PyramidMode::Best | PyramidMode::Tilted => None,
     }
 }
 

@@ -12,6 +12,7 @@ pub mod interrupt;
 pub mod output;
 pub mod pipeline;
 pub mod progress;
+pub mod pyramids;
 pub mod quadruples;
 pub mod record;
 pub mod stages;

@@ -2,8 +2,7 @@
 //! the proof writer (per-vertex equilibrium certificates, checked), write `result.json`,
 //! and the readable table. The same records give the same bytes.
 
-use super::pipeline::planned_pyramids;
-use super::record::P3Record;
+use super::pyramids::{rebuild, PyramidsUsed};
 use super::record::{signs_text, QuadrupleRecord};
 use super::store::{self, Manifest, StoreError};
 use crate::grasp::Object;
@@ -127,16 +126,14 @@ fn build_proof(
     object: &ObjectFile<'_>,
     object_path: &str,
 ) -> Result<crate::proof::RegionsProof, String> {
-    let p3 = match &region.tilt {
-        Some(tilt) => P3Record::Tilted(tilt.clone()),
-        None => P3Record::Shrunk {
-            mu_used: region.mu_used.clone(),
-        },
+    let used = PyramidsUsed {
+        mu: region.mu_used.clone(),
+        tilt: region.tilt.clone(),
     };
-    let pyramids = planned_pyramids(
+    let pyramids = rebuild(
         object.object,
         &region.faces,
-        &p3,
+        &used,
         &manifest.mu,
         manifest.cone,
     )
@@ -251,8 +248,8 @@ pub fn table(result: &PlanResult) -> String {
     }
     let _ = writeln!(
         out,
-        "P3: {} hold, {} tilted, {} shrunk, {} fail; sign patterns: {} tested, {} empty polytopes, {} empty boxes, {} regions",
-        s.p3_holds, s.p3_tilted, s.p3_shrunk, s.p3_fails, s.patterns, s.empty_polytopes, s.empty_boxes, s.regions
+        "P3: {} hold, {} shrunk, {} tilted, {} both shrunk and tilted, {} fail; sign patterns: {} tested, {} empty polytopes, {} empty boxes, {} regions",
+        s.p3_holds, s.p3_shrunk, s.p3_tilted, s.p3_both, s.p3_fails, s.patterns, s.empty_polytopes, s.empty_boxes, s.regions
     );
     if s.p3_filtered > 0 {
         let _ = writeln!(
@@ -296,12 +293,14 @@ pub fn table(result: &PlanResult) -> String {
     let _ = writeln!(
         out,
         "sides in object units; value = wu u - wv v with u the shortest side and v the \
-         L-infinity distance of the contacts' centroid from the centre of mass"
+         distance of the contacts' centroid from the centre of mass (largest along the four \
+         faces' normals and axes); pyramids: full (centred, of mu), shrunk (centred, of mu') \
+         or tilted"
     );
     let _ = writeln!(
         out,
-        "{:>4}  {:<15} {:<5} {:>10} {:>10} {:>10} {:>10} {:>6} {:>6}  {:<8} proof",
-        "rank", "faces", "signs", "value", "shortest", "longest", "v", "facets", "rows", "mu'"
+        "{:>4}  {:<15} {:<5} {:>10} {:>10} {:>10} {:>10} {:>6} {:>6}  {:<7} {:<10} proof",
+        "rank", "faces", "signs", "value", "shortest", "longest", "v", "facets", "rows", "pyramid", "mu'"
     );
     for r in &result.regions {
         let faces = format!(
@@ -315,7 +314,7 @@ pub fn table(result: &PlanResult) -> String {
         };
         let _ = writeln!(
             out,
-            "{:>4}  {:<15} {:<5} {:>10} {:>10} {:>10} {:>10} {:>6} {:>6}  {:<8} {}",
+            "{:>4}  {:<15} {:<5} {:>10} {:>10} {:>10} {:>10} {:>6} {:>6}  {:<7} {:<10} {}",
             r.rank,
             faces,
             signs_text(&r.signs),
@@ -325,7 +324,8 @@ pub fn table(result: &PlanResult) -> String {
             r.region.v.to_decimal(6),
             r.region.facets,
             r.region.vertex_rows,
-            r.mu_used.to_string(),
+            r.pyramids,
+            short_number(&r.mu_used),
             proof
         );
         let rectangles: Vec<String> = r
@@ -380,6 +380,16 @@ fn longest_side(region: &RankedRegion) -> String {
         .max()
         .map(|q| q.to_decimal(6))
         .unwrap_or_else(|| "-".to_string())
+}
+
+/// A number as written in the table: exact when short (`1/4`), else 6 significant digits.
+fn short_number(x: &Q) -> String {
+    let exact = x.to_string();
+    if exact.len() <= 10 {
+        exact
+    } else {
+        x.to_decimal(6)
+    }
 }
 
 /// A side written with 4 significant digits.

@@ -4,12 +4,12 @@
 
 use super::record::{
     sign_patterns, P3Record, PatternOutcome, PatternRecord, Point, QuadrupleRecord, RegionRecord,
-    Signs, TiltFailure, TiltRecord,
+    Signs,
 };
 use crate::grasp::concurrent::{concurrent_grasp_polytope, ConcurrentError};
-use crate::grasp::friction::{inscribed_pyramid, tilted_pyramid, FrictionError, Pyramid};
+use super::pyramids::{choose, Choice, PyramidMode, PyramidSet};
+use crate::grasp::friction::{inscribed_pyramid, FrictionError, Pyramid};
 use crate::grasp::p3::{p3_holds_with_normals, P3Result};
-use crate::grasp::tilt::{tilt, Tilt};
 use crate::grasp::Object;
 use crate::linalg::Vec3;
 use crate::lp::{maximize_inequalities, LpOutcome};
@@ -19,9 +19,10 @@ use crate::polytope::projection::lifted_facets::projection_is_full_dimensional;
 use crate::polytope::projection::{project, Method, ProjectionError};
 use crate::polytope::{HPolytope, Inequality};
 use crate::regions::box_lp::{
-    axis_lengths, build_region_lp, GraspBox, RegionLpError, VertexRows, Weights, GRASP_DIM,
+    build_region_lp, GraspBox, RegionLpError, VertexRows, Weights, GRASP_DIM,
 };
 use crate::regions::focus_bound::bound_focus_point;
+use crate::regions::reported::{measure, reported_box, ReportedBox};
 use crate::regions::solve::{solve_region_lp, Hint, RegionSolution, RegionSolveError};
 use rayon::prelude::*;
 use std::fmt;
@@ -35,56 +36,11 @@ pub struct PlanOptions {
     pub cone: usize,
     pub weights: Weights,
     pub method: Method,
-    /// Plan quadruples that fail P3 at mu with the largest mu' < mu at which P3 holds.
-    pub shrink_cone: bool,
+    /// Which friction pyramids a quadruple may be planned with (`plan::pyramids`).
+    pub pyramids: PyramidMode,
     pub rows: VertexRows,
     /// Let the float LP propose the region LP's starting basis.
     pub hint: Hint,
-    /// Which quadruples get tilted sub-pyramids.
-    pub tilt: TiltMode,
-}
-
-/// Which quadruples are planned with tilted sub-pyramids (`grasp::tilt`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum TiltMode {
-    /// Tilted sub-pyramids for the quadruples that fail P3 when no four face normals of the
-    /// object positively span R^3 (boxes, prisms, frusta: centred pyramids never work),
-    /// centred pyramids only otherwise. Resolved per object by [`TiltMode::resolved`], the
-    /// same for every shard.
-    #[default]
-    Auto,
-    /// Never: centred pyramids only (the paper's method).
-    Never,
-    /// The quadruples whose centred pyramids fail P3.
-    Failing,
-    /// Every quadruple for which tilted sub-pyramids are found (to compare with centred).
-    Always,
-}
-
-impl TiltMode {
-    /// The name the CLI and the manifest use.
-    pub fn name(self) -> &'static str {
-        match self {
-            TiltMode::Auto => "auto",
-            TiltMode::Never => "never",
-            TiltMode::Failing => "failing",
-            TiltMode::Always => "always",
-        }
-    }
-
-    /// `Auto` decided for `object`: `Failing` when no four of its face normals positively
-    /// span R^3, else `Never`. Tilting every failing quadruple of a general object (most of
-    /// them fail P3 and many admit tilted sub-pyramids) multiplies the planning time, while
-    /// such objects have centred P3 quadruples already; `--tilt failing` asks for it.
-    pub fn resolved(self, object: &Object) -> TiltMode {
-        match self {
-            TiltMode::Auto if crate::grasp::tilt::some_normals_positively_span(&object.faces) => {
-                TiltMode::Never
-            }
-            TiltMode::Auto => TiltMode::Failing,
-            other => other,
-        }
-    }
 }
 
 /// Why a quadruple could not be planned (an internal failure, not an empty answer).
@@ -102,9 +58,14 @@ pub enum PlanError {
         faces: [usize; 4],
         error: ConcurrentError,
     },
+    /// Choosing the quadruple's pyramids failed (`plan::pyramids`).
     Tilt {
         faces: [usize; 4],
         error: FrictionError,
+    },
+    /// The pyramid choice gave no set to plan with (an internal error).
+    NoPyramids {
+        faces: [usize; 4],
     },
     Projection {
         faces: [usize; 4],
@@ -149,7 +110,12 @@ impl fmt::Display for PlanError {
             ),
             PlanError::Tilt { faces, error } => write!(
                 f,
-                "faces {} {} {} {}: tilted sub-pyramids: {error}",
+                "faces {} {} {} {}: friction pyramids: {error}",
+                faces[0], faces[1], faces[2], faces[3]
+            ),
+            PlanError::NoPyramids { faces } => write!(
+                f,
+                "faces {} {} {} {}: no pyramid set to plan with",
                 faces[0], faces[1], faces[2], faces[3]
             ),
             PlanError::Projection {
@@ -192,7 +158,7 @@ pub struct QuadrupleOutput {
     pub stats: Vec<PatternStats>,
 }
 
-/// The four pyramids of a quadruple at `mu`.
+/// The four centred pyramids of a quadruple at `mu`.
 pub fn pyramids(
     object: &Object,
     faces: &[usize; 4],
@@ -208,7 +174,7 @@ pub fn pyramids(
         .collect()
 }
 
-/// P3 for the quadruple's pyramids at `mu`.
+/// P3 for the quadruple's centred pyramids at `mu`.
 pub fn p3_at(
     object: &Object,
     faces: &[usize; 4],
@@ -221,146 +187,30 @@ pub fn p3_at(
     Ok((p3_holds_with_normals(normals, edges), pyramids))
 }
 
-/// The relative precision of the largest mu' found for quadruples that fail P3: within
-/// `mu / P3_PRECISION` of the threshold.
-pub const P3_PRECISION: i64 = 4096;
-
-/// The largest mu' < mu at which P3 holds (exact bisection, to within `mu / P3_PRECISION`),
-/// or `None` when the face normals do not positively span R^3.
-pub fn largest_p3_mu(
-    object: &Object,
-    faces: &[usize; 4],
-    mu: &Q,
-    m: usize,
-) -> Result<Option<Q>, PlanError> {
-    let precision = mu / &Q::from_int(P3_PRECISION);
-    crate::grasp::p3::largest_p3_mu(object, *faces, mu, m, &precision).map_err(|error| {
-        PlanError::P3 {
-            faces: *faces,
-            error,
-        }
-    })
-}
-
-/// The pyramids a quadruple was planned with, from its P3 record at the requested `mu`:
-/// centred at `mu` (or at the shrunk `mu_used`), or the recorded tilted sub-pyramids; `None`
-/// when P3 failed.
-pub fn planned_pyramids(
-    object: &Object,
-    faces: &[usize; 4],
-    p3: &P3Record,
-    mu: &Q,
-    m: usize,
-) -> Result<Option<Vec<Pyramid>>, PlanError> {
-    match p3 {
-        P3Record::Holds => pyramids(object, faces, mu, m).map(Some),
-        P3Record::Shrunk { mu_used } => pyramids(object, faces, mu_used, m).map(Some),
-        P3Record::Tilted(record) => {
-            if record.axes.len() != 4 {
-                return Ok(None);
-            }
-            let mut out = Vec::with_capacity(4);
-            for (&face, axis) in faces.iter().zip(&record.axes) {
-                let Some(f) = object.faces.get(face) else {
-                    return Ok(None);
-                };
-                let axis = match axis.0.as_slice() {
-                    [x, y, z] => Vec3::new(x.clone(), y.clone(), z.clone()),
-                    _ => return Ok(None),
-                };
-                out.push(
-                    tilted_pyramid(f, &axis, &record.scale, mu, m)
-                        .map_err(|error| PlanError::Friction { face, error })?,
-                );
-            }
-            Ok(Some(out))
-        }
-        P3Record::Fails { .. } => Ok(None),
-    }
-}
-
-/// Tilted sub-pyramids of the quadruple's cones of `mu` (`grasp::tilt`): the record and the
-/// pyramids, or why none were found.
-fn tilted(
-    object: &Object,
-    faces: &[usize; 4],
-    mu: &Q,
-    m: usize,
-) -> Result<Result<(P3Record, Vec<Pyramid>), TiltFailure>, PlanError> {
-    let face_refs: [&crate::grasp::Face; 4] = std::array::from_fn(|i| &object.faces[faces[i]]);
-    let found = tilt(face_refs, mu, m).map_err(|error| PlanError::Tilt {
-        faces: *faces,
-        error,
-    })?;
-    Ok(match found {
-        Tilt::Found {
-            axes,
-            scale,
-            pyramids,
-        } => Ok((
-            P3Record::Tilted(TiltRecord {
-                axes: axes.iter().map(Point::of).collect(),
-                scale,
-            }),
-            pyramids,
-        )),
-        Tilt::Impossible => Err(TiltFailure::Impossible),
-        Tilt::NotInInscribed => Err(TiltFailure::NotInInscribed),
-        Tilt::NotFound => Err(TiltFailure::NotFound),
-    })
-}
-
-/// The P3 stage of a quadruple: `Ok((record, pyramids))` to plan with, or `Err(output)`,
-/// the finished output of a quadruple that fails P3 (and is not shrunk). Centred pyramids
-/// that pass P3 are kept (unless `--tilt always`); where they fail, tilted sub-pyramids are
-/// tried (unless `--tilt never`), then, with `--shrink-cone`, smaller centred ones.
+/// The P3 stage of a quadruple (`plan::pyramids::choose` under the options' mode):
+/// `Ok((record, sets))` to plan with, or `Err(output)`, the finished output of a quadruple
+/// that no pyramids of the mode let pass P3.
 #[allow(clippy::type_complexity)]
 pub fn plan_quadruple_p3(
     object: &Object,
     index: u64,
     faces: [usize; 4],
     options: &PlanOptions,
-) -> Result<Result<(P3Record, Vec<Pyramid>), QuadrupleOutput>, PlanError> {
-    let (p3, pyramids) = p3_at(object, &faces, &options.mu, options.cone)?;
-    let failure = match p3 {
-        P3Result::Holds { .. } => {
-            if options.tilt == TiltMode::Always {
-                if let Ok(planned) = tilted(object, &faces, &options.mu, options.cone)? {
-                    return Ok(Ok(planned));
-                }
-            }
-            return Ok(Ok((P3Record::Holds, pyramids)));
-        }
-        P3Result::Fails(failure) => failure,
-    };
-    let tilt_failure = if matches!(options.tilt, TiltMode::Never | TiltMode::Auto) {
-        None
-    } else {
-        match tilted(object, &faces, &options.mu, options.cone)? {
-            Ok(planned) => return Ok(Ok(planned)),
-            Err(why) => Some(why),
-        }
-    };
-    let largest = largest_p3_mu(object, &faces, &options.mu, options.cone)?;
-    match (options.shrink_cone, largest) {
-        (true, Some(mu_used)) => {
-            let pyramids = self::pyramids(object, &faces, &mu_used, options.cone)?;
-            Ok(Ok((P3Record::Shrunk { mu_used }, pyramids)))
-        }
-        (_, largest_mu) => Ok(Err(QuadrupleOutput {
-            record: QuadrupleRecord {
-                index,
-                faces,
-                p3: P3Record::Fails {
-                    largest_mu,
-                    reason: failure.to_string(),
-                    tilt: tilt_failure,
+) -> Result<Result<(P3Record, Vec<PyramidSet>), QuadrupleOutput>, PlanError> {
+    Ok(
+        match choose(object, &faces, options.pyramids, &options.mu, options.cone)? {
+            Choice::Plan { record, sets } => Ok((record, sets)),
+            Choice::Fails(record) => Err(QuadrupleOutput {
+                record: QuadrupleRecord {
+                    index,
+                    faces,
+                    p3: record,
+                    patterns: Vec::new(),
                 },
-                patterns: Vec::new(),
-            },
-            stats: Vec::new(),
-        })),
-    }
+                stats: Vec::new(),
+            }),
+        },
+    )
 }
 
 /// Plans quadruple `index` (faces `faces`, increasing) exactly.
@@ -370,14 +220,41 @@ pub fn plan_quadruple(
     faces: [usize; 4],
     options: &PlanOptions,
 ) -> Result<QuadrupleOutput, PlanError> {
-    let (p3_record, pyramids) = match plan_quadruple_p3(object, index, faces, options)? {
+    let (p3_record, sets) = match plan_quadruple_p3(object, index, faces, options)? {
         Ok(planned) => planned,
         Err(output) => return Ok(output),
     };
+    let mut best: Option<QuadrupleOutput> = None;
+    for set in &sets {
+        let output = plan_with_pyramids(
+            object,
+            index,
+            faces,
+            p3_record.clone(),
+            &set.pyramids,
+            options,
+        )?;
+        best = Some(match best {
+            None => mark_tilted(output, set.tilted && sets.len() > 1),
+            Some(previous) => better_patterns(previous, mark_tilted(output, set.tilted)),
+        });
+    }
+    best.ok_or_else(|| PlanError::NoPyramids { faces })
+}
+
+/// Plans quadruple `index` with the given pyramids (which satisfy P3), recorded as `p3_record`.
+pub fn plan_with_pyramids(
+    object: &Object,
+    index: u64,
+    faces: [usize; 4],
+    p3_record: P3Record,
+    pyramids: &[Pyramid],
+    options: &PlanOptions,
+) -> Result<QuadrupleOutput, PlanError> {
     // The 16 patterns are independent: plan them in parallel, keep their order.
     let planned: Vec<Result<(PatternRecord, PatternStats), PlanError>> = sign_patterns()
         .into_par_iter()
-        .map(|signs| plan_pattern(object, &faces, signs, &pyramids, options))
+        .map(|signs| plan_pattern(object, &faces, signs, pyramids, options))
         .collect();
     let mut patterns = Vec::new();
     let mut stats = Vec::new();
@@ -395,6 +272,42 @@ pub fn plan_quadruple(
         },
         stats,
     })
+}
+
+/// `output` with every pattern marked as planned with tilted sub-pyramids (if `tilted`).
+fn mark_tilted(mut output: QuadrupleOutput, tilted: bool) -> QuadrupleOutput {
+    for pattern in &mut output.record.patterns {
+        pattern.tilted = tilted;
+    }
+    output
+}
+
+/// Per sign pattern, the better outcome of two plans of one quadruple with different
+/// pyramids: a region of larger value (the first on ties), a region over none.
+fn better_patterns(first: QuadrupleOutput, second: QuadrupleOutput) -> QuadrupleOutput {
+    let value = |p: &PatternRecord| match &p.outcome {
+        PatternOutcome::Region(r) => Some(r.optimum.clone()),
+        _ => None,
+    };
+    let mut out = first;
+    for ((pattern, stats), (other, other_stats)) in out
+        .record
+        .patterns
+        .iter_mut()
+        .zip(out.stats.iter_mut())
+        .zip(second.record.patterns.into_iter().zip(second.stats))
+    {
+        let better = match (value(pattern), value(&other)) {
+            (None, Some(_)) => true,
+            (Some(a), Some(b)) => b > a,
+            _ => false,
+        };
+        if better {
+            *pattern = other;
+            *stats = other_stats;
+        }
+    }
+    out
 }
 
 /// The exact signs of a pattern.
@@ -477,7 +390,11 @@ fn plan_pattern(
         Some(true) => None,
     };
     if let Some(outcome) = flat_outcome {
-        return Ok((PatternRecord { signs, outcome }, stats));
+        return Ok((PatternRecord {
+            signs,
+            tilted: false,
+            outcome,
+        }, stats));
     }
     let started = Instant::now();
     let projected = project_pattern(&polytope, options.method).map_err(projection_error)?;
@@ -519,10 +436,15 @@ fn plan_pattern(
         };
         let widest_solution = solve(&region_lp(&widest)?)?;
         if widest_solution.u.is_positive() {
-            let v = centre_offset(object, faces, &widest_solution.grasp_box);
+            let measured = measure(
+                widest_solution.grasp_box.clone(),
+                face_refs,
+                &object.centre_of_mass,
+                &options.weights,
+            );
             solution = RegionSolution {
-                optimum: &options.weights.wu * &widest_solution.u - &options.weights.wv * &v,
-                v,
+                optimum: measured.value,
+                v: measured.v,
                 ..widest_solution
             };
         }
@@ -531,6 +453,7 @@ fn plan_pattern(
     if !solution.u.is_positive() {
         let record = PatternRecord {
             signs,
+            tilted: false,
             outcome: PatternOutcome::EmptyBox {
                 facets: lp.facets,
                 vertex_rows: lp.vertex_rows,
@@ -538,10 +461,19 @@ fn plan_pattern(
         };
         return Ok((record, stats));
     }
-    let grasp_box = solution.grasp_box.simplified(&box_rounding());
-    let u = grasp_box.shortest_side(&axis_lengths(face_refs));
-    let v = centre_offset(object, faces, &grasp_box);
-    let optimum = &options.weights.wu * &u - &options.weights.wv * &v;
+    let ReportedBox {
+        grasp_box,
+        u,
+        v,
+        value: optimum,
+    } = reported_box(
+        &solution.grasp_box,
+        &solution.optimum,
+        face_refs,
+        &object.centre_of_mass,
+        &options.weights,
+        &box_rounding(),
+    );
     let centre = grasp_box.centre();
     let (focus, forces) = representative_forces(object, faces, &signs, &polytope, &centre);
     let region = RegionRecord {
@@ -558,27 +490,16 @@ fn plan_pattern(
     };
     let record = PatternRecord {
         signs,
+        tilted: false,
         outcome: PatternOutcome::Region(Box::new(region)),
     };
     Ok((record, stats))
 }
 
-/// `v = max_k |x_c,k - g_p,k|` of a box: `x_c` the mean of the four rectangle centres.
 /// How far the reported box's centre may move from the LP optimal box's centre, as a
 /// fraction of each side (`GraspBox::simplified`): `1/4096`.
 pub fn box_rounding() -> Q {
     Q::one() / Q::from_int(4096)
-}
-
-fn centre_offset(object: &Object, faces: &[usize; 4], grasp_box: &GraspBox) -> Q {
-    let centre = grasp_box.centre();
-    let mut sum = Vec3::zero();
-    for (i, &face) in faces.iter().enumerate() {
-        sum = sum.add(&object.faces[face].point(&centre[2 * i], &centre[2 * i + 1]));
-    }
-    let mean = sum.scale(&(Q::one() / Q::from_int(4)));
-    let offset = mean.sub(&object.centre_of_mass);
-    offset.0.iter().map(Q::abs).max().unwrap_or_else(Q::zero)
 }
 
 /// The rows of an H-polytope as `<=` rows (each equality as two).

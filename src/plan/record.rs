@@ -93,9 +93,15 @@ pub enum P3Record {
         #[serde(with = "q_text")]
         mu_used: Q,
     },
-    /// P3 fails for the centred pyramids at mu and holds for tilted sub-pyramids of the
-    /// cones of mu (`--tilt`).
+    /// Tilted sub-pyramids of the cones of mu satisfy P3 (`plan::pyramids`).
     Tilted(TiltRecord),
+    /// Both were planned: the centred pyramids of scale `mu_used` (at most mu) and tilted
+    /// sub-pyramids; each sign pattern says which one its region used.
+    Both {
+        #[serde(with = "q_text")]
+        mu_used: Q,
+        tilt: TiltRecord,
+    },
     /// P3 fails; `largest_mu` is the largest mu' at which it holds (none when the face
     /// normals do not positively span R^3, so no mu' > 0 works).
     Fails {
@@ -148,6 +154,10 @@ pub enum PatternOutcome {
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct PatternRecord {
     pub signs: Signs,
+    /// Under [`P3Record::Both`]: the outcome is that of the tilted sub-pyramids (else of the
+    /// centred ones). Absent (false) otherwise.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub tilted: bool,
     #[serde(flatten)]
     pub outcome: PatternOutcome,
 }
@@ -223,15 +233,6 @@ pub struct QuadrupleRecord {
     pub patterns: Vec<PatternRecord>,
 }
 
-/// The friction coefficient a quadruple was planned with, if it was planned.
-pub fn planned_mu(record: &QuadrupleRecord, mu: &Q) -> Option<Q> {
-    match &record.p3 {
-        P3Record::Holds | P3Record::Tilted(_) => Some(mu.clone()),
-        P3Record::Shrunk { mu_used } => Some(mu_used.clone()),
-        P3Record::Fails { .. } => None,
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -255,16 +256,22 @@ mod tests {
         let record = QuadrupleRecord {
             index: 7,
             faces: [0, 1, 2, 5],
-            p3: P3Record::Shrunk {
+            p3: P3Record::Both {
                 mu_used: Q::new(3, 8).unwrap(),
+                tilt: TiltRecord {
+                    axes: vec![Point(vec![Q::one(); 3]); 4],
+                    scale: Q::new(1, 2).unwrap(),
+                },
             },
             patterns: vec![
                 PatternRecord {
                     signs: [1, 1, -1, 1],
+                    tilted: false,
                     outcome: PatternOutcome::EmptyPolytope,
                 },
                 PatternRecord {
                     signs: [1, 1, 1, 1],
+                    tilted: true,
                     outcome: PatternOutcome::Region(Box::new(RegionRecord {
                         facets: 3,
                         vertex_rows: 9,
@@ -282,6 +289,8 @@ mod tests {
         };
         let text = serde_json::to_string(&record).unwrap();
         assert!(text.contains("\"mu_used\":\"3/8\""), "{text}");
+        assert!(text.contains("\"p3\":\"both\""), "{text}");
+        assert_eq!(text.matches("\"tilted\":true").count(), 1, "{text}");
         assert!(text.contains("\"outcome\":\"empty-polytope\""), "{text}");
         let back: QuadrupleRecord = serde_json::from_str(&text).unwrap();
         assert_eq!(back, record);

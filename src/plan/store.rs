@@ -14,6 +14,7 @@
 //! ([`check_record`]) before it is used.
 
 use super::quadruples::{quadruple_count, quadruple_index};
+use super::pyramids::PyramidMode;
 use super::record::{
     q_text, sign_patterns, P3Record, PatternOutcome, QuadrupleRecord, RegionRecord,
 };
@@ -30,8 +31,9 @@ use std::time::{Duration, Instant};
 /// The format tag of a plan directory's manifest.
 pub const MANIFEST_FORMAT: &str = "certify-grasp-plan";
 /// The version of the plan directory layout (1: one JSON file per record; 2: the records
-/// in `records.sqlite`).
-pub const MANIFEST_VERSION: u64 = 2;
+/// in `records.sqlite`; 3: the pyramid mode of `plan::pyramids`, centring along the faces'
+/// own directions).
+pub const MANIFEST_VERSION: u64 = 3;
 /// The records database of a plan directory.
 pub const RECORDS_FILE: &str = "records.sqlite";
 /// `PRAGMA application_id` of a records database ("CGRP").
@@ -67,17 +69,11 @@ pub struct Manifest {
     pub wu: Q,
     #[serde(with = "q_text")]
     pub wv: Q,
-    pub shrink_cone: bool,
-    /// Which quadruples got tilted sub-pyramids: `never`, `failing` or `always` (`never`
-    /// for plans made before tilting existed).
-    #[serde(default = "tilt_never")]
-    pub tilt: String,
+    /// Which friction pyramids the quadruples may use: `best`, `full`, `shrunk` or `tilted`
+    /// (`plan::pyramids::PyramidMode`).
+    pub pyramids: String,
     /// Whether the float planner made the records.
     pub float: bool,
-}
-
-fn tilt_never() -> String {
-    "never".to_string()
 }
 
 /// Why a plan directory could not be read or written.
@@ -201,11 +197,13 @@ pub fn check_manifest(m: &Manifest) -> Result<(), String> {
     if m.format != MANIFEST_FORMAT {
         return Err(format!("format is '{}', not '{MANIFEST_FORMAT}'", m.format));
     }
-    if m.version == 1 {
+    if m.version == 1 || m.version == 2 {
         return Err(format!(
-            "version 1 of the plan directory layout (one file per record in quadruples/); \
-             this program reads version {MANIFEST_VERSION} (records in {RECORDS_FILE}): plan \
-             again into a new directory"
+            "version {} of the plan directory layout; this program reads version \
+             {MANIFEST_VERSION} (friction pyramids chosen per quadruple, centring along the \
+             faces' own directions, records in {RECORDS_FILE}): plan again into a new \
+             directory",
+            m.version
         ));
     }
     if m.version != MANIFEST_VERSION {
@@ -224,8 +222,11 @@ pub fn check_manifest(m: &Manifest) -> Result<(), String> {
     if !["tuple", "fm", "contour"].contains(&m.method.as_str()) {
         return Err(format!("unknown method '{}'", m.method));
     }
-    if !["never", "failing", "always"].contains(&m.tilt.as_str()) {
-        return Err(format!("unknown tilt mode '{}'", m.tilt));
+    if PyramidMode::parse(&m.pyramids).is_none() {
+        return Err(format!(
+            "unknown pyramid mode '{}' (best, full, shrunk or tilted)",
+            m.pyramids
+        ));
     }
     if m.wu.is_negative() || m.wv.is_negative() || (m.wu.is_zero() && m.wv.is_zero()) {
         return Err(format!(
@@ -246,7 +247,7 @@ pub fn check_manifest(m: &Manifest) -> Result<(), String> {
 
 /// What a record of the run of `manifest` must be: its quadruple (four distinct faces,
 /// increasing, below the face count, at its index), a P3 status that fits the manifest
-/// (`shrunk` only with `shrink_cone`, mu' in (0, mu)), the 16 sign patterns in order when the
+/// (of a kind the pyramid mode allows, mu' in (0, mu]), the 16 sign patterns in order when the
 /// quadruple was planned and none when it failed P3, and regions with 8 box ends on each
 /// side (lower <= upper), a focus point and zero or four forces of three coordinates.
 pub fn check_record(record: &QuadrupleRecord, manifest: &Manifest) -> Result<(), String> {
@@ -262,30 +263,45 @@ pub fn check_record(record: &QuadrupleRecord, manifest: &Manifest) -> Result<(),
             record.faces, record.index
         ));
     }
+    let mode = PyramidMode::parse(&manifest.pyramids).unwrap_or_default();
+    if !mode.allows(&record.p3) {
+        return Err(format!(
+            "a P3 record '{}' in a run with --pyramids {}",
+            p3_kind(&record.p3),
+            manifest.pyramids
+        ));
+    }
+    let check_tilt = |tilt: &crate::plan::record::TiltRecord| {
+        if tilt.axes.len() != 4 || tilt.axes.iter().any(|a| a.0.len() != 3) {
+            return Err("tilted pyramids need four axes of three coordinates".to_string());
+        }
+        if !tilt.scale.is_positive() || tilt.scale > Q::one() {
+            return Err(format!("tilt scale {} is not in (0, 1]", tilt.scale));
+        }
+        Ok(())
+    };
+    let check_shrunk = |mu_used: &Q| {
+        if !mu_used.is_positive() || mu_used > &manifest.mu {
+            return Err(format!(
+                "mu_used = {mu_used} is not in (0, mu = {}]",
+                manifest.mu
+            ));
+        }
+        Ok(())
+    };
     let planned = match &record.p3 {
         P3Record::Holds => true,
         P3Record::Shrunk { mu_used } => {
-            if !manifest.shrink_cone {
-                return Err("a shrunk cone in a run without shrink_cone".into());
-            }
-            if !mu_used.is_positive() || mu_used >= &manifest.mu {
-                return Err(format!(
-                    "mu_used = {mu_used} is not between 0 and mu = {}",
-                    manifest.mu
-                ));
-            }
+            check_shrunk(mu_used)?;
             true
         }
         P3Record::Tilted(tilt) => {
-            if manifest.tilt == "never" {
-                return Err("tilted pyramids in a run without --tilt".into());
-            }
-            if tilt.axes.len() != 4 || tilt.axes.iter().any(|a| a.0.len() != 3) {
-                return Err("tilted pyramids need four axes of three coordinates".into());
-            }
-            if !tilt.scale.is_positive() || tilt.scale > Q::one() {
-                return Err(format!("tilt scale {} is not in (0, 1]", tilt.scale));
-            }
+            check_tilt(tilt)?;
+            true
+        }
+        P3Record::Both { mu_used, tilt } => {
+            check_shrunk(mu_used)?;
+            check_tilt(tilt)?;
             true
         }
         P3Record::Fails { largest_mu, .. } => {
@@ -295,6 +311,13 @@ pub fn check_record(record: &QuadrupleRecord, manifest: &Manifest) -> Result<(),
             false
         }
     };
+    let both = matches!(record.p3, P3Record::Both { .. });
+    if let Some(pattern) = record.patterns.iter().find(|p| p.tilted && !both) {
+        return Err(format!(
+            "signs {}: a pattern marked tilted outside a 'both' record",
+            super::record::signs_text(&pattern.signs)
+        ));
+    }
     if !planned {
         if !record.patterns.is_empty() {
             return Err("P3 fails but the record has sign patterns".into());
@@ -321,6 +344,17 @@ pub fn check_record(record: &QuadrupleRecord, manifest: &Manifest) -> Result<(),
         }
     }
     Ok(())
+}
+
+/// The `p3` tag of a record.
+fn p3_kind(p3: &P3Record) -> &'static str {
+    match p3 {
+        P3Record::Holds => "holds",
+        P3Record::Shrunk { .. } => "shrunk",
+        P3Record::Tilted(_) => "tilted",
+        P3Record::Both { .. } => "both",
+        P3Record::Fails { .. } => "fails",
+    }
 }
 
 /// A region's box, focus point and forces have their sizes.
@@ -366,7 +400,7 @@ pub fn first_difference(a: &Manifest, b: &Manifest) -> Option<&'static str> {
         ("method", a.method == b.method),
         ("wu", a.wu == b.wu),
         ("wv", a.wv == b.wv),
-        ("shrink_cone", a.shrink_cone == b.shrink_cone),
+        ("pyramids", a.pyramids == b.pyramids),
         ("float", a.float == b.float),
     ];
     fields.iter().find(|(_, same)| !same).map(|(name, _)| *name)
@@ -727,8 +761,7 @@ pub mod tests_support {
             method: "tuple".to_string(),
             wu: Q::new(1, 2).unwrap(),
             wv: Q::new(1, 2).unwrap(),
-            shrink_cone: false,
-            tilt: "failing".to_string(),
+            pyramids: "full".to_string(),
             float: false,
         }
     }
@@ -940,12 +973,11 @@ mod tests {
     fn manifests_and_records_plan_cannot_write_are_refused() {
         assert_eq!(check_manifest(&manifest()), Ok(()));
         type Edit<T> = (fn(&mut T), &'static str);
-        let edits: [Edit<Manifest>; 7] = [
-            (
-                |m| m.version = 1,
-                "version 1 of the plan directory layout (one file per",
-            ),
-            (|m| m.version = 3, "version 3"),
+        let edits: [Edit<Manifest>; 9] = [
+            (|m| m.version = 1, "version 1 of the plan directory layout;"),
+            (|m| m.version = 2, "version 2 of the plan directory layout;"),
+            (|m| m.version = 4, "version 4"),
+            (|m| m.pyramids = "auto".into(), "unknown pyramid mode 'auto'"),
             (|m| m.faces = 1_000_000, "15 quadruples, but 1000000 faces"),
             (
                 |m| m.quadruples = 1_000_000_000_000,
@@ -981,6 +1013,7 @@ mod tests {
                 .into_iter()
                 .map(|signs| crate::plan::record::PatternRecord {
                     signs,
+                    tilted: false,
                     outcome: PatternOutcome::Region(Box::new(region())),
                 })
                 .collect(),
@@ -994,7 +1027,7 @@ mod tests {
             (|r| r.patterns.swap(0, 1), "where [1, 1, 1, 1] was expected"),
             (
                 |r| r.p3 = P3Record::Shrunk { mu_used: Q::one() },
-                "without shrink_cone",
+                "in a run with --pyramids full",
             ),
             (
                 |r| {

@@ -98,7 +98,8 @@ impl std::error::Error for RegionLpError {}
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct RegionLp {
     pub objective: Vec<Q>,
-    /// Box-vertex rows first, then the 8 side rows, `-u <= 0`, and the 6 centring rows.
+    /// Box-vertex rows first, then the 8 side rows, `-u <= 0`, and two centring rows per
+    /// centring direction.
     pub rows: Vec<Inequality>,
     /// Indices of the rows of an equivalent smaller LP: each facet's worst-vertex row and
     /// all non-vertex rows. Every other vertex row is implied by these (the side rows
@@ -268,19 +269,70 @@ fn side_rows(lengths: &[Q; GRASP_DIM]) -> Vec<Inequality> {
         .collect()
 }
 
-/// `v >= x_c - g_p` and `v >= g_p - x_c` per coordinate, written as `<=` rows.
+/// The directions the centring distance `v` is measured along: each face's inward normal
+/// `u x v` and its axes `u`, `v`, divided by their lengths rounded below (so each has
+/// length at least 1, within the lengths' 1e-9), one of each pair equal up to sign. They
+/// are the quadruple's own directions, so `v` does not change when the object is rotated,
+/// translated or renumbered (the world axes would: SPEC 5). Each face's three are
+/// orthogonal, so for any offset `w`, `max_d |w . d| >= |w| / sqrt(3)`.
+pub fn centring_directions(faces: [&Face; 4]) -> Vec<Vec3> {
+    let mut out: Vec<Vec3> = Vec::with_capacity(12);
+    for face in faces {
+        let [lu, lv] = face.axis_lengths();
+        let (Some(iu), Some(iv)) = (lu.recip(), lv.recip()) else {
+            continue;
+        };
+        for d in [
+            face.frame_normal().scale(&(&iu * &iv)),
+            face.u.scale(&iu),
+            face.v.scale(&iv),
+        ] {
+            if !d.is_zero() && !out.iter().any(|e| *e == d || *e == d.neg()) {
+                out.push(d);
+            }
+        }
+    }
+    out
+}
+
+/// The centring distance of a point `p` (the mean of the four contacts) from the centre of
+/// mass `g`: `max_d |(p - g) . d|` over [`centring_directions`].
+pub fn centring_distance(directions: &[Vec3], p: &Vec3, g: &Vec3) -> Q {
+    let w = p.sub(g);
+    directions
+        .iter()
+        .map(|d| w.dot(d).abs())
+        .max()
+        .unwrap_or_else(Q::zero)
+}
+
+/// `v >= (x_c - g_p) . d` and `v >= -(x_c - g_p) . d` for each centring direction `d`,
+/// written as `<=` rows.
 fn centring_rows(faces: [&Face; 4], centre_of_mass: &Vec3) -> Vec<Inequality> {
-    let mut rows = Vec::with_capacity(6);
-    for axis in 0..3 {
-        let (linear, constant) = centroid_coordinate(faces, axis);
-        let g = &centre_of_mass.0[axis];
+    let directions = centring_directions(faces);
+    let axes: Vec<(Vec<Q>, Q)> = (0..3).map(|axis| centroid_coordinate(faces, axis)).collect();
+    let mut rows = Vec::with_capacity(2 * directions.len());
+    for d in &directions {
+        // (x_c - g) . d = linear . x + constant.
+        let mut linear = vec![Q::zero(); NUM_VARS];
+        let mut constant = -centre_of_mass.dot(d);
+        for (axis, (coeffs, c)) in axes.iter().enumerate() {
+            let k = &d.0[axis];
+            if k.is_zero() {
+                continue;
+            }
+            for (l, x) in linear.iter_mut().zip(coeffs) {
+                *l += x * k;
+            }
+            constant += c * k;
+        }
         for sign in [Q::one(), -Q::one()] {
-            // sign * (linear . x + constant - g) - v <= 0
+            // sign * (linear . x + constant) - v <= 0
             let mut coeffs: Vec<Q> = linear.iter().map(|c| c * &sign).collect();
             coeffs[V] = -Q::one();
             rows.push(Inequality {
                 coeffs,
-                rhs: &sign * &(g - &constant),
+                rhs: -(&sign * &constant),
             });
         }
     }

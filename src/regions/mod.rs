@@ -6,6 +6,7 @@ pub mod box_lp;
 pub mod claim;
 pub mod focus_bound;
 pub mod ranking;
+pub mod reported;
 pub mod solve;
 
 pub use box_lp::{build_region_lp, GraspBox, RegionLp, RegionLpError, VertexRows, Weights};

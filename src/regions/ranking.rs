@@ -6,9 +6,10 @@ use super::box_lp::{axis_lengths, GraspBox, GRASP_DIM};
 use crate::grasp::{Face, Object};
 use crate::num::Q;
 use crate::plan::record::{
-    planned_mu, q_list, q_option, q_text, sign_patterns, P3Record, PatternOutcome, Point,
+q_list, q_option, q_text, sign_patterns, P3Record, PatternOutcome, Point,
     QuadrupleRecord, RegionRecord, Signs, TiltFailure, TiltRecord,
 };
+use crate::plan::pyramids::PyramidsUsed;
 use crate::plan::store::Manifest;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -21,8 +22,12 @@ pub struct RankedRegion {
     pub quadruple: u64,
     pub faces: [usize; 4],
     pub signs: Signs,
+    /// Which pyramids the region used: `full` (centred, of mu), `shrunk` (centred, of
+    /// `mu_used < mu`) or `tilted` (`tilt`, inside the cones of mu); see `plan::pyramids`.
+    #[serde(default)]
+    pub pyramids: String,
     /// The friction coefficient the pyramids were built for (below the requested one when
-    /// the cone was shrunk).
+    /// the cone was shrunk; mu itself for tilted sub-pyramids).
     #[serde(with = "q_text")]
     pub mu_used: Q,
     /// The tilted sub-pyramids the region was planned with (their axes, one per face, and
@@ -66,6 +71,10 @@ pub struct Summary {
     /// Quadruples planned with tilted sub-pyramids because the centred ones fail P3.
     #[serde(default)]
     pub p3_tilted: u64,
+    /// Quadruples planned both with shrunk centred pyramids and with tilted sub-pyramids
+    /// (each sign pattern keeps the better region).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub p3_both: u64,
     /// Quadruples not planned because P3 fails.
     pub p3_fails: u64,
     /// Among them, those for which no pyramids inside the cones, tilted or not, can satisfy
@@ -139,6 +148,7 @@ pub fn summarise<'a>(records: impl IntoIterator<Item = &'a QuadrupleRecord>) -> 
             P3Record::Holds => summary.p3_holds += 1,
             P3Record::Shrunk { .. } => summary.p3_shrunk += 1,
             P3Record::Tilted(_) => summary.p3_tilted += 1,
+            P3Record::Both { .. } => summary.p3_both += 1,
             P3Record::Fails {
                 largest_mu, tilt, ..
             } => {
@@ -189,12 +199,12 @@ pub fn rank(
 ) -> PlanResult {
     let mut found = Vec::new();
     for record in records.values() {
-        let Some(mu_used) = planned_mu(record, &manifest.mu) else {
-            continue;
-        };
         for pattern in &record.patterns {
+            let Some(used) = PyramidsUsed::of(&record.p3, pattern.tilted, &manifest.mu) else {
+                continue;
+            };
             if let PatternOutcome::Region(region) = &pattern.outcome {
-                found.push((record, pattern.signs, mu_used.clone(), region));
+                found.push((record, pattern.signs, used, region));
             }
         }
     }
@@ -214,7 +224,7 @@ pub fn rank(
         .into_iter()
         .take(limit)
         .enumerate()
-        .map(|(position, (record, signs, mu_used, region))| {
+        .map(|(position, (record, signs, used, region))| {
             let grasp_box = region.grasp_box();
             let grasp = grasp_box
                 .as_ref()
@@ -232,11 +242,9 @@ pub fn rank(
                 quadruple: record.index,
                 faces: record.faces,
                 signs,
-                mu_used,
-                tilt: match &record.p3 {
-                    P3Record::Tilted(t) => Some(t.clone()),
-                    _ => None,
-                },
+                pyramids: used.kind(&manifest.mu).to_string(),
+                mu_used: used.mu,
+                tilt: used.tilt,
                 region: region.as_ref().clone(),
                 contacts: contact_points(object, &record.faces, &grasp),
                 sides,
@@ -416,7 +424,11 @@ mod tests {
             p3,
             patterns: outcomes
                 .into_iter()
-                .map(|(signs, outcome)| PatternRecord { signs, outcome })
+                .map(|(signs, outcome)| PatternRecord {
+                    signs,
+                    tilted: false,
+                    outcome,
+                })
                 .collect(),
         }
     }
