@@ -6,7 +6,8 @@
 //! `j` with `u` in `[j h, (j + 1) h]`,
 //! `w_u u - w_v v <= w_u min((j + 1) h, U) - w_v V_j`, where `U = min_i umax(f_i)` and
 //! `V_j` is the L-infinity distance of `4 c` (c the centre of mass) from the sum of the
-//! boxes `B_i(j)` below, divided by 4; so the value is at most the largest of these over `j`.
+//! boxes `B_i(j)` below, divided by 4 and by `sqrt(3)` (rounded: times 577/1000); so the
+//! value is at most the largest of these over `j`.
 //!
 //! Proof. (1) Every side of the region's rectangle on face `f` is at least `u` in object
 //! lengths: the planner's `u` is measured with axis lengths at or below the true ones. So the
@@ -22,9 +23,12 @@
 //! `max s : ca a + cb b + s w <= rhs` (the largest `s` with `E_f(s)` non-empty, with the
 //! enlarged sets), so `u <= umax(f)` for each face and `u <= U`; `B_f(j)` is the bounding
 //! box, in object coordinates, of the vertices of `E_f(j h)`, which contains `E_f(u)` for
-//! `u >= j h`. (4) The planner's `v` is the L-infinity distance of the mean of the four
-//! centres from `c`; each coordinate of `sum c_f` lies in the sum of the boxes' ranges, so
-//! `4 v >= 4 V_j`. With `w_u, w_v >= 0` the claim follows. Where `E_f(j h)` is empty no
+//! `u >= j h`. (4) The planner's `v` is `max_d |(x_c - c) . d|` over the centring directions
+//! (`regions::box_lp::centring_directions`), which include one face's normal and axes:
+//! three orthogonal vectors of length at least 1, so `v >= |x_c - c| / sqrt(3) >=
+//! |x_c - c|_inf / sqrt(3)`, with `x_c` the mean of the four centres; each coordinate of
+//! `sum c_f` lies in the sum of the boxes' ranges, so `4 v >= 4 V_j`. With `w_u, w_v >= 0`
+//! the claim follows. Where `E_f(j h)` is empty no
 //! region of the face has `u >= j h`, so the grid stops there.
 //!
 //! Arithmetic. The boxes, `c` and `U` are rounded outward to integers in units of `1 / D`
@@ -38,6 +42,9 @@ use crate::num::{sqrt_below, Q};
 use crate::polytope::Inequality;
 use num_bigint::BigInt;
 use num_traits::ToPrimitive;
+
+/// A rational below `1 / sqrt(3)`, as numerator and denominator.
+const SQRT3_INVERSE_BELOW: (i128, i128) = (577, 1000);
 
 /// Grid points in `[0, max umax]`: a bound is at most `w_u max umax / GRID` above the value
 /// the boxes allow.
@@ -144,7 +151,10 @@ impl ValueBounds {
                 let (c_lo, c_hi) = self.centre4[k];
                 distance = distance.max(lo - c_hi).max(c_lo - hi);
             }
-            best = best.max(gain - self.wv * distance);
+            // The planner's v is at least the Euclidean offset over sqrt(3), which is at
+            // least the L-infinity one over sqrt(3) (step (4)); 577/1000 < 1/sqrt(3).
+            let centring = distance * SQRT3_INVERSE_BELOW.0 / SQRT3_INVERSE_BELOW.1;
+            best = best.max(gain - self.wv * centring);
         }
         best
     }
@@ -392,21 +402,22 @@ mod tests {
         // Faces z = 0, y = 0, x = 0, z = 1 (inward normals +z, +y, +x, -z). A square of side
         // u on a face has its centre in [u/2, 1 - u/2] along the face's two axes, so the mean
         // x of the four centres is at most 3 (1 - u/2) / 4 (face x = 0 contributes 0), the
-        // same for y, while z can be 1/2: v >= max(0, 3u/8 - 1/4). The value
-        // u/2 - v/2 is largest at u = 1: 1/2 - 1/16 = 7/16. The grid adds at most
-        // w_u / 64 = 1/128.
+        // same for y, while z can be 1/2: the offset's largest coordinate is at least
+        // max(0, 3u/8 - 1/4), and the bound takes v >= 577/1000 of it (step (4)). The value
+        // u/2 - v/2 is then largest at u = 1: 1/2 - 577/16000 = 7423/16000. The grid adds at
+        // most w_u / 64 = 1/128.
         let cube = cube();
         let bounds = ValueBounds::new(&cube, &q("1/2"), &q("1/2"));
         let mut faces = [[0, 0, 1], [0, 1, 0], [1, 0, 0], [0, 0, -1]].map(|n| face(&cube, n));
         faces.sort_unstable();
         let bound = bounds.value(bounds.quadruple_bound(&faces));
-        assert!(bound >= q("7/16"), "{bound}");
+        assert!(bound >= q("7423/16000"), "{bound}");
         assert!(
-            bound <= &q("7/16") + &q("1/128") + q("1/1000000"),
+            bound <= &q("7423/16000") + &q("1/128") + q("1/1000000"),
             "{bound}"
         );
-        // With w_v = 4 the centring weighs more: u/2 - 4 max(0, 3u/8 - 1/4) is largest at
-        // u = 2/3 (value 1/3), where the grid point 42/64 lies within 1/64 below.
+        // With w_v = 4 the centring weighs more: u/2 - 4 (577/1000) max(0, 3u/8 - 1/4) is
+        // largest at u = 2/3 (value 1/3), where the grid point 42/64 lies within 1/64 below.
         let heavy = ValueBounds::new(&cube, &q("1/2"), &q("4"));
         let bound = heavy.value(heavy.quadruple_bound(&faces));
         assert!(bound >= q("1/3"), "{bound}");
@@ -438,8 +449,8 @@ mod tests {
         let big = q("1000000000000000000000000000");
         let scaled = ValueBounds::new(&cube, &(&big / &q("2")), &(&big / &q("2")));
         let s = scaled.value(scaled.quadruple_bound(&faces));
-        // The lopsided quadruple above: the largest value is 7/16 times the scale.
-        assert!(s <= &(&q("7/16") + &q("1/100")) * &big, "{s}");
-        assert!(s >= &q("7/16") * &big, "{s}");
+        // The lopsided quadruple above: the largest value is 7423/16000 times the scale.
+        assert!(s <= &(&q("7423/16000") + &q("1/100")) * &big, "{s}");
+        assert!(s >= &q("7423/16000") * &big, "{s}");
     }
 }
