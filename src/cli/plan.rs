@@ -506,7 +506,7 @@ fn up_front(
 ) -> String {
     let mut out = format!("plan: {faces} faces, {total} quadruples");
     let sample = candidates::sample_quadruples(faces, SAMPLE.min(total as usize));
-    let passing = sample.iter().filter(|&&q| directions.p3(q)).count() as u128;
+    let passing = sample.iter().filter(|&&q| directions.passes(q)).count() as u128;
     let estimate = passing * total / (sample.len().max(1) as u128);
     let seconds = estimate * CENTISECONDS_PER_P3_QUADRUPLE / 100;
     let _ = writeln!(

@@ -120,6 +120,21 @@ pub fn tilt(faces: [&Face; 4], mu: &Q, m: usize) -> Result<Tilt, FrictionError> 
     })
 }
 
+/// Whether some directions strictly inside the inscribed pyramids of `mu` at the four
+/// faces sum to zero (the LP of [`tilt`]; by the module's claim, necessary and, with
+/// spanning, sufficient for tilted sub-pyramids inside those pyramids to exist).
+pub fn directions_can_balance(faces: [&Face; 4], mu: &Q, m: usize) -> Result<bool, FrictionError> {
+    let frames: [Frame; 4] = faces.map(Frame::of);
+    if frames.iter().any(|f| f.norms2.iter().any(Q::is_zero)) {
+        return Err(FrictionError::DegenerateFrame);
+    }
+    let inscribed: Vec<Pyramid> = faces
+        .iter()
+        .map(|f| inscribed_pyramid(f, mu, m))
+        .collect::<Result<_, _>>()?;
+    Ok(central_directions(&frames, &inscribed).is_some())
+}
+
 /// The axes with simple coordinates: each written `t (1, x, y)` in its face's [`Frame`]
 /// (`x`, `y` the tangents of its angles to the normal along `u` and `v`), `x` and `y` moved to the simplest rationals within 1/1000 (the LP's vertex has
 /// denominators of many digits, which every pyramid, P_s and proof would carry), kept only
@@ -485,7 +500,7 @@ fn orthogonal_to_span(d: &[Vec3; 4], frame: &Frame) -> Option<Vec3> {
 /// `N' +- X u +- Y v` with `X |u|, Y |v| >= mu |N'|` (`N'` the frame normal), so its cross
 /// section contains the cone's disc. It is a superset of the cone, used only to prove that
 /// no pyramid inside the cone can work.
-fn circumscribed_pyramid(face: &Face, mu: &Q) -> Result<Pyramid, FrictionError> {
+pub fn circumscribed_pyramid(face: &Face, mu: &Q) -> Result<Pyramid, FrictionError> {
     let axis = face.frame_normal();
     let a2 = axis.norm_squared();
     if a2.is_zero() || face.u.is_zero() || face.v.is_zero() {

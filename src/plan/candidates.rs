@@ -20,15 +20,24 @@
 //! with a third vector is below 3 * 2 * 2^120 < 2^123, so `i128` is exact without
 //! overflow checks; otherwise every determinant is a `BigInt` one.
 //!
-//! Which directions: the centred pyramids at mu, or with `--shrink-cone` the face normals
-//! (a quadruple is planned at some mu' iff its normals positively span R^3, the m = 1
-//! case of the same test). With tilted sub-pyramids (`--tilt failing`, `always`, or `auto`
-//! on an object where it resolves to `failing`) a quadruple failing centred P3 may still be
-//! planned, and no condition here is necessary for that: the filter is off.
+//! Which directions: the centred pyramids at mu (`--pyramids full`), the face normals
+//! (`shrunk`: a quadruple is planned at some mu' iff its normals positively span R^3, the
+//! m = 1 case of the same test), or, where tilted sub-pyramids may be planned (`best`,
+//! `tilted`), the square pyramids circumscribed about the Coulomb cones of `mu / divisor`
+//! read as *cones*: a triple then allows every sign that some choice of its directions gives
+//! (the determinant is multilinear, so the signs it takes over the cones are those at
+//! their edges), and a quadruple passes if for some sign `sigma` each of its four triples
+//! allows the sign P3 needs. That is necessary for some directions in the cones to
+//! positively span R^3 (the cofactors of spanning directions have one sign), hence for any
+//! pyramids inside them to satisfy P3: centred ones (the normals are in the cones) and the
+//! tilted ones of `plan::pyramids` (`best` tilts a quadruple only when directions inside the
+//! cones of `mu / TILT_BELOW` balance, and balancing directions in open cones can be chosen
+//! spanning, `grasp::tilt`). So the filter drops no quadruple the planner would plan.
 
 use super::pipeline::{PlanError, PlanOptions};
 use super::pyramids::PyramidMode;
 use crate::grasp::friction::inscribed_pyramid;
+use crate::grasp::tilt::circumscribed_pyramid;
 use crate::grasp::Object;
 use crate::linalg::Vec3;
 use num_bigint::BigInt;
@@ -51,15 +60,23 @@ pub struct Directions {
     big: Vec<Vec<[BigInt; 3]>>,
     /// The same vectors in `i64` when every coordinate is below [`SMALL`].
     small: Option<Vec<Vec<[i64; 3]>>>,
+    /// Whether a triple allows a sign that some choice of directions gives (cones), rather
+    /// than the one sign every choice gives (P3 of pyramids).
+    possible: bool,
 }
 
 /// What the filter tests, for a plan's options.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FilterKind {
-    /// P3 of the centred pyramids at mu.
+    /// P3 of the centred pyramids at mu (`--pyramids full`).
     Pyramids,
-    /// The face normals positively span R^3 (`--shrink-cone`).
+    /// The face normals positively span R^3 (`--pyramids shrunk`).
     Normals,
+    /// Some directions in the square pyramids circumscribed about the Coulomb cones of
+    /// `mu / divisor` can positively span R^3: for some common sign, each triple's
+    /// determinant can take it (`--pyramids best` with divisor `TILT_BELOW`, `tilted`
+    /// with 1; see the module comment).
+    Cones { divisor: i64 },
 }
 
 /// The filter that is sound for a plan's pyramid mode, or `None` when tilted sub-pyramids
@@ -70,11 +87,14 @@ pub fn filter_kind(options: &PlanOptions) -> Option<FilterKind> {
 
 /// [`filter_kind`] from the pyramid mode.
 pub fn filter_kind_of(mode: PyramidMode) -> Option<FilterKind> {
-    match mode {
-        PyramidMode::Full => Some(FilterKind::Pyramids),
-        PyramidMode::Shrunk => Some(FilterKind::Normals),
-        PyramidMode::Best | PyramidMode::Tilted => None,
-    }
+    Some(match mode {
+        PyramidMode::Full => FilterKind::Pyramids,
+        PyramidMode::Shrunk => FilterKind::Normals,
+        PyramidMode::Best => FilterKind::Cones {
+            divisor: super::pyramids::TILT_BELOW,
+        },
+        PyramidMode::Tilted => FilterKind::Cones { divisor: 1 },
+    })
 }
 
 /// The number of quadruples of a full run (or of a merge of its shards) that the filter
@@ -120,17 +140,22 @@ impl Directions {
     ) -> Result<Directions, PlanError> {
         let mut vectors = Vec::with_capacity(object.faces.len());
         for (face, f) in object.faces.iter().enumerate() {
+            let friction = |error| PlanError::Friction { face, error };
             let dirs = match kind {
                 FilterKind::Normals => vec![f.normal.clone()],
-                FilterKind::Pyramids => {
-                    inscribed_pyramid(f, mu, cone)
-                        .map_err(|error| PlanError::Friction { face, error })?
-                        .edges
+                FilterKind::Pyramids => inscribed_pyramid(f, mu, cone).map_err(friction)?.edges,
+                FilterKind::Cones { divisor } => {
+                    let small = mu / &crate::num::Q::from_int(divisor.max(1));
+                    circumscribed_pyramid(f, &small).map_err(friction)?.edges
                 }
             };
             vectors.push(dirs);
         }
-        Ok(Directions::from_vectors(&vectors))
+        let directions = Directions::from_vectors(&vectors);
+        Ok(match kind {
+            FilterKind::Cones { .. } => directions.possible_signs(),
+            _ => directions,
+        })
     }
 
     /// The directions of faces given as lists of rational vectors.
@@ -153,7 +178,18 @@ impl Directions {
                     .collect::<Option<Vec<[i64; 3]>>>()
             })
             .collect::<Option<Vec<_>>>();
-        Directions { big, small }
+        Directions {
+            big,
+            small,
+            possible: false,
+        }
+    }
+
+    /// The same directions read as cones: a triple allows every sign some choice of its
+    /// directions gives.
+    pub fn possible_signs(mut self) -> Directions {
+        self.possible = true;
+        self
     }
 
     /// The same directions with the `i128` path switched off (to test the `BigInt` one).
@@ -176,16 +212,85 @@ impl Directions {
         }
     }
 
-    /// Whether P3 holds for faces `q` (distinct, any order): the four triple signs, as in
-    /// the module comment.
-    pub fn p3(&self, q: [usize; 4]) -> bool {
-        let [a, b, c, d] = q;
-        let sigma = self.triple_sign(a, b, c);
-        sigma != 0
-            && self.triple_sign(a, b, d) == -sigma
-            && self.triple_sign(a, c, d) == sigma
-            && self.triple_sign(b, c, d) == -sigma
+    /// The signs triple `(x, y, z)` allows, as `(positive, negative)`: the one constant
+    /// sign of [`triple_sign`](Self::triple_sign), or for cones every sign some choice of
+    /// directions gives (the determinant is multilinear, so its extremes over the cones are
+    /// at their edges).
+    pub fn allowed_signs(&self, x: usize, y: usize, z: usize) -> (bool, bool) {
+        if !self.possible {
+            let s = self.triple_sign(x, y, z);
+            return (s > 0, s < 0);
+        }
+        match &self.small {
+            Some(small) => small_possible(&small[x], &small[y], &small[z]),
+            None => big_possible(&self.big[x], &self.big[y], &self.big[z]),
+        }
     }
+
+    /// Whether faces `q` (distinct, increasing) pass the filter: for some sign `sigma`,
+    /// `s(a, b, c) = sigma`, `s(a, b, d) = -sigma`, `s(a, c, d) = sigma`, `s(b, c, d) =
+    /// -sigma` are allowed (the module comment). For pyramids this is P3.
+    pub fn passes(&self, q: [usize; 4]) -> bool {
+        let [a, b, c, d] = q;
+        let allows = |x, y, z, sign: i8| {
+            let (p, n) = self.allowed_signs(x, y, z);
+            if sign > 0 {
+                p
+            } else {
+                n
+            }
+        };
+        [1i8, -1].iter().any(|&sigma| {
+            allows(a, b, c, sigma)
+                && allows(a, b, d, -sigma)
+                && allows(a, c, d, sigma)
+                && allows(b, c, d, -sigma)
+        })
+    }
+}
+
+/// Which signs `det(a, b, c)` takes over every choice of one vector from each set.
+fn small_possible(x: &[[i64; 3]], y: &[[i64; 3]], z: &[[i64; 3]]) -> (bool, bool) {
+    let (mut positive, mut negative) = (false, false);
+    for b in y {
+        for c in z {
+            let b = b.map(i128::from);
+            let c = c.map(i128::from);
+            let cross = [
+                b[1] * c[2] - b[2] * c[1],
+                b[2] * c[0] - b[0] * c[2],
+                b[0] * c[1] - b[1] * c[0],
+            ];
+            for a in x {
+                let d = i128::from(a[0]) * cross[0]
+                    + i128::from(a[1]) * cross[1]
+                    + i128::from(a[2]) * cross[2];
+                positive |= d > 0;
+                negative |= d < 0;
+            }
+        }
+    }
+    (positive, negative)
+}
+
+/// [`small_possible`] in `BigInt`.
+fn big_possible(x: &[[BigInt; 3]], y: &[[BigInt; 3]], z: &[[BigInt; 3]]) -> (bool, bool) {
+    let (mut positive, mut negative) = (false, false);
+    for b in y {
+        for c in z {
+            let cross = [
+                &b[1] * &c[2] - &b[2] * &c[1],
+                &b[2] * &c[0] - &b[0] * &c[2],
+                &b[0] * &c[1] - &b[1] * &c[0],
+            ];
+            for a in x {
+                let d = &a[0] * &cross[0] + &a[1] * &cross[1] + &a[2] * &cross[2];
+                positive |= d.is_positive();
+                negative |= d.is_negative();
+            }
+        }
+    }
+    (positive, negative)
 }
 
 fn small_sign(x: &[[i64; 3]], y: &[[i64; 3]], z: &[[i64; 3]]) -> i8 {
@@ -314,50 +419,62 @@ impl<'a> TripleTable<'a> {
         // s(a, b, d) for all a < b < d, in parallel over a.
         let directions = self.directions;
         let order = self.order.clone();
-        let signs: Vec<Vec<i8>> = (0..d)
+        let signs: Vec<Vec<(bool, bool)>> = (0..d)
             .into_par_iter()
             .map(|a| {
                 (a + 1..d)
-                    .map(|b| directions.triple_sign(order[a], order[b], order[d]))
+                    .map(|b| directions.allowed_signs(order[a], order[b], order[d]))
                     .collect()
             })
             .collect();
         for (a, row) in signs.iter().enumerate() {
-            for (offset, &s) in row.iter().enumerate() {
+            for (offset, &(positive, negative)) in row.iter().enumerate() {
                 let b = a + 1 + offset;
-                // det(a, b, d) = s, det(a, d, b) = -s, det(b, d, a) = s.
-                self.set(a, b, d, s);
-                self.set(a, d, b, -s);
-                self.set(b, d, a, s);
+                for (allowed, s) in [(positive, 1i8), (negative, -1)] {
+                    if allowed {
+                        // det(a, b, d) = s, det(a, d, b) = -s, det(b, d, a) = s.
+                        self.set(a, b, d, s);
+                        self.set(a, d, b, -s);
+                        self.set(b, d, a, s);
+                    }
+                }
             }
         }
         let mut found = Vec::new();
         for (a, row) in signs.iter().enumerate() {
-            for (offset, &tau) in row.iter().enumerate() {
-                if tau == 0 {
-                    continue;
-                }
+            for (offset, &(positive, negative)) in row.iter().enumerate() {
                 let b = a + 1 + offset;
-                let sigma = -tau;
-                let (ab, ad, bd) = (
-                    self.sets(a, b, sigma),
-                    self.sets(a, d, -sigma),
-                    self.sets(b, d, sigma),
-                );
-                // Third positions c with b < c < d.
-                for w in (b + 1) / 64..d.div_ceil(64) {
-                    let mut bits = word(ab, w) & word(ad, w) & word(bd, w);
-                    while bits != 0 {
-                        let c = w * 64 + bits.trailing_zeros() as usize;
-                        bits &= bits - 1;
-                        if c > b && c < d {
-                            let mut q = [order[a], order[b], order[c], order[d]];
-                            q.sort_unstable();
-                            found.push(q);
+                // s(a, b, d) = tau = -sigma.
+                for (allowed, tau) in [(positive, 1i8), (negative, -1)] {
+                    if !allowed {
+                        continue;
+                    }
+                    let sigma = -tau;
+                    let (ab, ad, bd) = (
+                        self.sets(a, b, sigma),
+                        self.sets(a, d, -sigma),
+                        self.sets(b, d, sigma),
+                    );
+                    // Third positions c with b < c < d.
+                    for w in (b + 1) / 64..d.div_ceil(64) {
+                        let mut bits = word(ab, w) & word(ad, w) & word(bd, w);
+                        while bits != 0 {
+                            let c = w * 64 + bits.trailing_zeros() as usize;
+                            bits &= bits - 1;
+                            if c > b && c < d {
+                                let mut q = [order[a], order[b], order[c], order[d]];
+                                q.sort_unstable();
+                                found.push(q);
+                            }
                         }
                     }
                 }
             }
+        }
+        if self.directions.possible {
+            // A quadruple may pass with both signs.
+            found.sort_unstable();
+            found.dedup();
         }
         found
     }
@@ -480,10 +597,64 @@ mod tests {
         let directions = Directions::from_vectors(&vectors);
         let found = all_candidates(&directions);
         let brute: Vec<[usize; 4]> = crate::plan::quadruples(70)
-            .filter(|&q| directions.p3(q))
+            .filter(|&q| directions.passes(q))
             .collect();
         assert!(found.contains(&[0, 65, 66, 69]), "{found:?}");
         assert_eq!(found, brute);
+    }
+
+    #[test]
+    fn cones_pass_every_quadruple_some_choice_spans_and_enumerate_what_they_pass() {
+        // Random cones given by 1 to 3 integer directions each, around random axes: the
+        // filter must pass every quadruple for which one direction per cone positively
+        // spans R^3 (the relaxation is necessary), and the bitset enumeration must return
+        // exactly the quadruples `passes` accepts.
+        let mut state = 7u64;
+        let mut next = |range: i64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 33) as i64).rem_euclid(2 * range + 1) - range
+        };
+        let (mut spanning, mut rejected) = (0, 0);
+        for trial in 0..6 {
+            let faces = 9 + trial;
+            let vectors: Vec<Vec<Vec3>> = (0..faces)
+                .map(|_| {
+                    let axis = v(next(5), next(5), next(5));
+                    (0..1 + (next(1) + 1) as usize)
+                        .map(|_| axis.scale(&Q::from_int(3)).add(&v(next(2), next(2), next(2))))
+                        .collect()
+                })
+                .collect();
+            let directions = Directions::from_vectors(&vectors).possible_signs();
+            let quadruples: Vec<[usize; 4]> = crate::plan::quadruples(faces).collect();
+            for q in &quadruples {
+                let some_choice = vectors[q[0]].iter().any(|a| {
+                    vectors[q[1]].iter().any(|b| {
+                        vectors[q[2]].iter().any(|c| {
+                            vectors[q[3]]
+                                .iter()
+                                .any(|d| crate::grasp::p3::positively_span([a, b, c, d]).is_ok())
+                        })
+                    })
+                });
+                if some_choice {
+                    spanning += 1;
+                    assert!(directions.passes(*q), "trial {trial}: {q:?}");
+                } else if !directions.passes(*q) {
+                    rejected += 1;
+                }
+            }
+            let expected: Vec<[usize; 4]> = quadruples
+                .iter()
+                .copied()
+                .filter(|&q| directions.passes(q))
+                .collect();
+            assert_eq!(all_candidates(&directions), expected, "trial {trial}");
+            assert_eq!(all_candidates(&directions.clone().big_only()), expected);
+        }
+        assert!(spanning > 20 && rejected > 20, "{spanning} spanning, {rejected} rejected");
     }
 
     #[test]

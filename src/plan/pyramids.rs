@@ -11,8 +11,9 @@
 //!   barely do.
 //!
 //! The default, [`PyramidMode::Best`], plans the centred pyramids at their largest scale
-//! (the full ones where P3 holds at mu), and also tilted sub-pyramids where no centred
-//! scale works or the centred scale is below `mu / TILT_BELOW`; where both are planned,
+//! (the full ones where P3 holds at mu), and also tilted sub-pyramids where the centred
+//! scale is below `mu / TILT_BELOW` (or there is none) and the quadruple is near-degenerate
+//! (see [`TILT_BELOW`]); where both are planned,
 //! each sign pattern keeps the region of larger value. The centred pyramids of scale `t`
 //! are nested in `t` and the scale is the largest grid point `<= mu` that passes, a
 //! non-decreasing function of mu, so with centred pyramids more friction never certifies
@@ -23,7 +24,7 @@ use super::pipeline::PlanError;
 use super::record::{P3Record, Point, TiltFailure, TiltRecord};
 use crate::grasp::friction::{inscribed_pyramid, tilted_pyramid, FrictionError, Pyramid};
 use crate::grasp::p3::{p3_holds_with_normals, p3_sign, positively_span, P3Result};
-use crate::grasp::tilt::{tilt, Tilt};
+use crate::grasp::tilt::{directions_can_balance, tilt, Tilt};
 use crate::grasp::{Face, Object};
 use crate::linalg::Vec3;
 use crate::num::{largest_grid_point, Q};
@@ -43,11 +44,16 @@ pub enum PyramidMode {
     Tilted,
 }
 
-/// Tilted sub-pyramids are also planned (in [`PyramidMode::Best`]) when the centred scale
-/// is at most `mu / TILT_BELOW`: near-degenerate quadruples (the side faces of a mesh's
-/// cylinder, whose normals are coplanar up to rounding) pass centred P3 only at scales of
-/// 10^-6, while tilting gives useful regions. The rule is monotone in mu (the centred scale
-/// stops growing at its threshold), so a quadruple tilted at mu stays tilted above.
+/// Tilted sub-pyramids are planned (in [`PyramidMode::Best`]) for the quadruples whose
+/// centred scale is at most `mu / TILT_BELOW` (or which have none) and whose normals are
+/// near-degenerate: some directions inside the cones of `mu / TILT_BELOW` already sum to
+/// zero. These are the quadruples of boxes, prisms and cylinders (normals coplanar, or
+/// coplanar up to a mesh's rounding, where centred P3 passes only at scales of 10^-6),
+/// where tilting gives useful regions. Quadruples whose normals lie well inside a
+/// hemisphere (four faces on one side of a sphere) need forces far off their normals and
+/// are not tilted: on a mesh of many faces they are most quadruples, and their regions are
+/// small. Both conditions are monotone in mu, so a quadruple tilted at mu stays tilted
+/// above.
 pub const TILT_BELOW: i64 = 8;
 
 impl PyramidMode {
@@ -199,10 +205,10 @@ pub fn choose(
         Some(t) => Some(centred(false, centred_pyramids(four, t, m).map_err(friction)?)),
         None => None,
     };
+    let small = mu / &Q::from_int(TILT_BELOW);
     let wants_tilt = mode == PyramidMode::Best
-        && scale
-            .as_ref()
-            .is_none_or(|t| t * &Q::from_int(TILT_BELOW) <= *mu);
+        && scale.as_ref().is_none_or(|t| t <= &small)
+        && directions_can_balance(four, &small, m).map_err(friction)?;
     let tilt_found = if wants_tilt {
         Some(tilted(four, mu, m).map_err(friction)?)
     } else {
