@@ -13,7 +13,16 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 
 /// The plan the tests interrupt: 4,845 quadruples on one thread, several seconds.
-const PLAN: [&str; 6] = ["plan", "object.off", "--mu", "1/4", "--threads", "1"];
+const PLAN: [&str; 8] = [
+    "plan",
+    "object.off",
+    "--mu",
+    "1/4",
+    "--threads",
+    "1",
+    "--pyramids",
+    "full",
+];
 
 /// Runs `command` (stderr a pipe, so progress comes as lines, one a second), sends `signal`
 /// once a progress line shows some quadruples done, and returns the exit code and stderr.

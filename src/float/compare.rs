@@ -2,10 +2,10 @@
 //! float planner's region is right (every box vertex has an exact focus point, hence an
 //! exact equilibrium), wrong, missing, or extra.
 
+use crate::grasp::friction::Pyramid;
 use crate::grasp::Object;
 use crate::num::Q;
 use crate::plan::pipeline::{fix_grasp, is_feasible, pattern_polytope, PlanError};
-use crate::grasp::friction::Pyramid;
 use crate::plan::pyramids::{rebuild, PyramidsUsed};
 use crate::plan::record::{PatternOutcome, QuadrupleRecord, RegionRecord, Signs};
 use std::fmt;
@@ -125,8 +125,7 @@ pub fn compare_records(
         };
         let difference = match (&f.outcome, exact_region) {
             (PatternOutcome::Region(fr), _) => {
-                let bad =
-                    vertices_without_focus(object, &exact.faces, &f.signs, &pyramids, fr)?;
+                let bad = vertices_without_focus(object, &exact.faces, &f.signs, &pyramids, fr)?;
                 match (bad.first(), exact_region) {
                     (Some(&first), _) => Difference::Wrong {
                         bad: bad.len(),

@@ -11,8 +11,7 @@ use crate::plan::pipeline::{
     PlanOptions, QuadrupleOutput,
 };
 use crate::plan::record::{
-    P3Record,
-    sign_patterns, PatternOutcome, PatternRecord, QuadrupleRecord, RegionRecord,
+    sign_patterns, P3Record, PatternOutcome, PatternRecord, QuadrupleRecord, RegionRecord,
 };
 use crate::regions::box_lp::GraspBox;
 use std::time::Instant;

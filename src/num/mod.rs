@@ -7,13 +7,13 @@
 mod gcd;
 mod parse;
 mod rational;
-mod sign;
 mod scale_grid;
+mod sign;
 mod sqrt;
 
 pub use gcd::{gcd, lcm};
 pub use parse::ParseError;
 pub use rational::Q;
-pub use sign::Sign;
 pub use scale_grid::{grid_floor, largest_grid_point, on_grid};
+pub use sign::Sign;
 pub use sqrt::{sqrt_below, sqrt_strictly_below, SMOOTH_BOUND};

@@ -294,7 +294,15 @@ mod tests {
 
     #[test]
     fn simple_values_are_grid_points_and_floors_are_exact() {
-        for x in [q(1, 4), q(1, 2), q(1, 3), q(7, 20), Q::one(), q(1, 5), q(3, 2)] {
+        for x in [
+            q(1, 4),
+            q(1, 2),
+            q(1, 3),
+            q(7, 20),
+            Q::one(),
+            q(1, 5),
+            q(3, 2),
+        ] {
             assert!(on_grid(&x), "{x}");
             assert_eq!(grid_floor(&x), Some(x.clone()));
         }
@@ -340,7 +348,10 @@ mod tests {
     fn the_search_respects_its_lower_end_and_is_monotone_in_the_top() {
         let t = q(3661, 10000);
         let holds = |x: &Q| -> Result<bool, ()> { Ok(x < &t) };
-        assert_eq!(largest_grid_point(&q(1, 2), &Q::one(), holds).unwrap(), None);
+        assert_eq!(
+            largest_grid_point(&q(1, 2), &Q::one(), holds).unwrap(),
+            None
+        );
         let mut previous = Q::zero();
         for n in 1..200 {
             let top = q(n, 100);

@@ -623,7 +623,10 @@ mod tests {
                 .map(|_| {
                     let axis = v(next(5), next(5), next(5));
                     (0..1 + (next(1) + 1) as usize)
-                        .map(|_| axis.scale(&Q::from_int(3)).add(&v(next(2), next(2), next(2))))
+                        .map(|_| {
+                            axis.scale(&Q::from_int(3))
+                                .add(&v(next(2), next(2), next(2)))
+                        })
                         .collect()
                 })
                 .collect();
@@ -654,7 +657,10 @@ mod tests {
             assert_eq!(all_candidates(&directions), expected, "trial {trial}");
             assert_eq!(all_candidates(&directions.clone().big_only()), expected);
         }
-        assert!(spanning > 20 && rejected > 20, "{spanning} spanning, {rejected} rejected");
+        assert!(
+            spanning > 20 && rejected > 20,
+            "{spanning} spanning, {rejected} rejected"
+        );
     }
 
     #[test]

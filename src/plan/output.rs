@@ -300,7 +300,17 @@ pub fn table(result: &PlanResult) -> String {
     let _ = writeln!(
         out,
         "{:>4}  {:<15} {:<5} {:>10} {:>10} {:>10} {:>10} {:>6} {:>6}  {:<7} {:<10} proof",
-        "rank", "faces", "signs", "value", "shortest", "longest", "v", "facets", "rows", "pyramid", "mu'"
+        "rank",
+        "faces",
+        "signs",
+        "value",
+        "shortest",
+        "longest",
+        "v",
+        "facets",
+        "rows",
+        "pyramid",
+        "mu'"
     );
     for r in &result.regions {
         let faces = format!(

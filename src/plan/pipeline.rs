@@ -2,12 +2,12 @@
 //! sign patterns, P_s, exact emptiness, projection to 8-D, the region LP, and the
 //! representative grasp's focus point and forces.
 
+use super::pyramids::{choose, Choice, PyramidMode, PyramidSet};
 use super::record::{
     sign_patterns, P3Record, PatternOutcome, PatternRecord, Point, QuadrupleRecord, RegionRecord,
     Signs,
 };
 use crate::grasp::concurrent::{concurrent_grasp_polytope, ConcurrentError};
-use super::pyramids::{choose, Choice, PyramidMode, PyramidSet};
 use crate::grasp::friction::{inscribed_pyramid, FrictionError, Pyramid};
 use crate::grasp::p3::{p3_holds_with_normals, P3Result};
 use crate::grasp::Object;
@@ -22,8 +22,8 @@ use crate::regions::box_lp::{
     build_region_lp, GraspBox, RegionLpError, VertexRows, Weights, GRASP_DIM,
 };
 use crate::regions::focus_bound::bound_focus_point;
-use crate::regions::reported::{measure, reported_box, ReportedBox};
-use crate::regions::solve::{solve_region_lp, Hint, RegionSolution, RegionSolveError};
+use crate::regions::reported::{reported_box, value_below, ReportedBox};
+use crate::regions::solve::{solve_region_lp, Hint, RegionSolveError};
 use rayon::prelude::*;
 use std::fmt;
 use std::time::{Duration, Instant};
@@ -390,11 +390,14 @@ fn plan_pattern(
         Some(true) => None,
     };
     if let Some(outcome) = flat_outcome {
-        return Ok((PatternRecord {
-            signs,
-            tilted: false,
-            outcome,
-        }, stats));
+        return Ok((
+            PatternRecord {
+                signs,
+                tilted: false,
+                outcome,
+            },
+            stats,
+        ));
     }
     let started = Instant::now();
     let projected = project_pattern(&polytope, options.method).map_err(projection_error)?;
@@ -425,32 +428,20 @@ fn plan_pattern(
             error,
         })
     };
-    let mut solution = solve(&lp)?;
-    if !solution.u.is_positive() && options.weights.wv.is_positive() {
-        // The weighted optimum may sit at u = 0 (a centring penalty larger than any box's
-        // gain) although boxes with u > 0 exist: maximise u alone to decide, and report that
-        // box with its value under the requested weights.
-        let widest = Weights {
-            wu: Q::one(),
-            wv: Q::zero(),
-        };
-        let widest_solution = solve(&region_lp(&widest)?)?;
-        if widest_solution.u.is_positive() {
-            let measured = measure(
-                widest_solution.grasp_box.clone(),
-                face_refs,
-                &object.centre_of_mass,
-                &options.weights,
-            );
-            solution = RegionSolution {
-                optimum: measured.value,
-                v: measured.v,
-                ..widest_solution
-            };
-        }
-    }
+    let solution = solve(&lp)?;
+    // The reported value (regions::reported): strictly below the LP optimum, so that the
+    // optimal box, or the widest box of at least that value, reaches it with u > 0.
+    let target = value_below(&solution.optimum);
+    let start = if solution.u.is_positive() {
+        Some(solution.grasp_box.clone())
+    } else if options.weights.wv.is_positive() {
+        let widest = solve(&lp.widest_at_least(&options.weights, &target))?;
+        widest.u.is_positive().then_some(widest.grasp_box)
+    } else {
+        None
+    };
     stats.region_lp = started.elapsed();
-    if !solution.u.is_positive() {
+    let Some(start) = start else {
         let record = PatternRecord {
             signs,
             tilted: false,
@@ -460,15 +451,15 @@ fn plan_pattern(
             },
         };
         return Ok((record, stats));
-    }
+    };
     let ReportedBox {
         grasp_box,
         u,
         v,
         value: optimum,
     } = reported_box(
-        &solution.grasp_box,
-        &solution.optimum,
+        &start,
+        &target,
         face_refs,
         &object.centre_of_mass,
         &options.weights,

@@ -202,7 +202,10 @@ pub fn choose(
     }
     let scale = largest_centred_scale(four, mu, m).map_err(friction)?;
     let centred_set = match &scale {
-        Some(t) => Some(centred(false, centred_pyramids(four, t, m).map_err(friction)?)),
+        Some(t) => Some(centred(
+            false,
+            centred_pyramids(four, t, m).map_err(friction)?,
+        )),
         None => None,
     };
     let small = mu / &Q::from_int(TILT_BELOW);
@@ -218,9 +221,7 @@ pub fn choose(
         if t == mu {
             P3Record::Holds
         } else {
-            P3Record::Shrunk {
-                mu_used: t.clone(),
-            }
+            P3Record::Shrunk { mu_used: t.clone() }
         }
     };
     Ok(match (scale, centred_set, tilt_found) {
@@ -340,7 +341,10 @@ impl PyramidsUsed {
             P3Record::Holds => Some(centred(mu)),
             P3Record::Shrunk { mu_used } => Some(centred(mu_used)),
             P3Record::Tilted(record) => Some(tilt(record)),
-            P3Record::Both { mu_used, tilt: record } => Some(if tilted {
+            P3Record::Both {
+                mu_used,
+                tilt: record,
+            } => Some(if tilted {
                 tilt(record)
             } else {
                 centred(mu_used)

@@ -13,8 +13,8 @@
 //! application id and schema, and every record is checked against the manifest
 //! ([`check_record`]) before it is used.
 
-use super::quadruples::{quadruple_count, quadruple_index};
 use super::pyramids::PyramidMode;
+use super::quadruples::{quadruple_count, quadruple_index};
 use super::record::{
     q_text, sign_patterns, P3Record, PatternOutcome, QuadrupleRecord, RegionRecord,
 };
@@ -977,7 +977,10 @@ mod tests {
             (|m| m.version = 1, "version 1 of the plan directory layout;"),
             (|m| m.version = 2, "version 2 of the plan directory layout;"),
             (|m| m.version = 4, "version 4"),
-            (|m| m.pyramids = "auto".into(), "unknown pyramid mode 'auto'"),
+            (
+                |m| m.pyramids = "auto".into(),
+                "unknown pyramid mode 'auto'",
+            ),
             (|m| m.faces = 1_000_000, "15 quadruples, but 1000000 faces"),
             (
                 |m| m.quadruples = 1_000_000_000_000,

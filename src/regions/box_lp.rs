@@ -112,6 +112,32 @@ pub struct RegionLp {
 }
 
 impl RegionLp {
+    /// The LP that maximises `u` over the boxes whose value `w_u u - w_v v` (under
+    /// `weights`) is at least `target`: the same rows and one more.
+    pub fn widest_at_least(&self, weights: &Weights, target: &Q) -> RegionLp {
+        let mut objective = vec![Q::zero(); NUM_VARS];
+        objective[U] = Q::one();
+        let mut coeffs = vec![Q::zero(); NUM_VARS];
+        coeffs[U] = -weights.wu.clone();
+        coeffs[V] = weights.wv.clone();
+        let mut rows = self.rows.clone();
+        rows.push(Inequality {
+            coeffs,
+            rhs: -target.clone(),
+        });
+        let mut core = self.core.clone();
+        if !core.is_empty() {
+            core.push(rows.len() - 1);
+        }
+        RegionLp {
+            objective,
+            rows,
+            core,
+            facets: self.facets,
+            vertex_rows: self.vertex_rows,
+        }
+    }
+
     /// The same LP as a general [`LinearProgram`] (for export to other solvers).
     pub fn to_linear_program(&self) -> LinearProgram {
         let mut program = LinearProgram::new(NUM_VARS);
@@ -310,7 +336,9 @@ pub fn centring_distance(directions: &[Vec3], p: &Vec3, g: &Vec3) -> Q {
 /// written as `<=` rows.
 fn centring_rows(faces: [&Face; 4], centre_of_mass: &Vec3) -> Vec<Inequality> {
     let directions = centring_directions(faces);
-    let axes: Vec<(Vec<Q>, Q)> = (0..3).map(|axis| centroid_coordinate(faces, axis)).collect();
+    let axes: Vec<(Vec<Q>, Q)> = (0..3)
+        .map(|axis| centroid_coordinate(faces, axis))
+        .collect();
     let mut rows = Vec::with_capacity(2 * directions.len());
     for d in &directions {
         // (x_c - g) . d = linear . x + constant.

@@ -5,11 +5,11 @@
 use super::box_lp::{axis_lengths, GraspBox, GRASP_DIM};
 use crate::grasp::{Face, Object};
 use crate::num::Q;
-use crate::plan::record::{
-q_list, q_option, q_text, sign_patterns, P3Record, PatternOutcome, Point,
-    QuadrupleRecord, RegionRecord, Signs, TiltFailure, TiltRecord,
-};
 use crate::plan::pyramids::PyramidsUsed;
+use crate::plan::record::{
+    q_list, q_option, q_text, sign_patterns, P3Record, PatternOutcome, Point, QuadrupleRecord,
+    RegionRecord, Signs, TiltFailure, TiltRecord,
+};
 use crate::plan::store::Manifest;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;

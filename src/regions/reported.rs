@@ -4,12 +4,16 @@
 //! The region LP's optimum `V` is a function of Q_s alone, so it can only grow when the
 //! pyramids grow (a larger P_s projects to a larger Q_s). The LP's optimal box is not (the
 //! simplex may end at any optimal vertex), nor is the box shrunk to simple ends
-//! ([`GraspBox::simplified`]). So the reported box is shrunk further until its value is
-//! exactly `floor(V)`, `V` rounded down to 20 significant bits ([`value_floor`]): the
-//! shortest side is narrowed about its own centre (so the centring distance does not move),
-//! to `(floor(V) + w_v v) / w_u`. Then every reported value is a non-decreasing function of
-//! `V`, exactly: with the pyramids nested in mu, more friction never reports less.
-//! (With `w_u = 0` nothing can be narrowed, and the shrunk box's own value is reported.)
+//! ([`GraspBox::simplified`]). So the reported value is `below(V)`, the largest number of 20
+//! significant bits strictly below `V` ([`value_below`]), and the reported box is shrunk
+//! until its value is exactly that: the shortest side is narrowed about its own centre (so
+//! the centring distance does not move), to `(below(V) + w_v v) / w_u`. Then every reported
+//! value is a non-decreasing function of `V`, exactly: with the pyramids nested in mu, more
+//! friction never reports less. The box starts from the LP's optimal box, or, where that
+//! has `u = 0` (a centring penalty larger than any box's gain), from the widest box of value
+//! at least `below(V)` (a second LP; boxes near the optimum on the segment towards any box
+//! with `u > 0` have values near `V`, the value being concave, so one exists). (With
+//! `w_u = 0` nothing can be narrowed, and the shrunk box's own value is reported.)
 
 use super::box_lp::{axis_lengths, centring_directions, centring_distance, GraspBox, Weights};
 use crate::grasp::Face;
@@ -66,6 +70,16 @@ pub fn value_floor(x: &Q) -> Q {
     }
 }
 
+/// The reported value of a region whose LP optimum is `x`: the largest number of
+/// `VALUE_BITS` significant bits strictly below `x` (`value_floor` of `x` lowered by
+/// `max(|x|, 2^-64) / 2^21`, an increasing function), so non-decreasing in `x`, and below it
+/// so that a box with `u > 0` always reaches it (module docs).
+pub fn value_below(x: &Q) -> Q {
+    let tiny = Q::one() / Q::from_bigint(BigInt::one() << 64);
+    let step = x.abs().max(tiny) / Q::from_bigint(BigInt::one() << 21);
+    value_floor(&(x - &step))
+}
+
 fn ceil(x: &Q) -> BigInt {
     -(-x).floor()
 }
@@ -106,19 +120,18 @@ fn contact_centroid(faces: [&Face; 4], grasp_box: &GraspBox) -> Vec3 {
     super::box_lp::contact_centroid(faces, &grasp_box.centre())
 }
 
-/// The reported box of an optimal box `lp_box` of value `lp_value` (see the module docs):
-/// a sub-box of it, so certified whenever it is, with value `value_floor(lp_value)` when
-/// `w_u > 0` and that is reachable (it is whenever `lp_value`'s box has `u > 0` and the
-/// floor is above `-w_v v`).
+/// The reported box of a box `lp_box` of value at least `target` with `u > 0` (see the
+/// module docs): a sub-box of it, so certified whenever it is, with value exactly `target`
+/// when `w_u > 0` and `target > -w_v v` (else its own value).
 pub fn reported_box(
     lp_box: &GraspBox,
-    lp_value: &Q,
+    target: &Q,
     faces: [&Face; 4],
     centre_of_mass: &Vec3,
     weights: &Weights,
     fraction: &Q,
 ) -> ReportedBox {
-    let target = value_floor(lp_value);
+    let target = target.clone();
     // Simple ends first; if that loses more than the rounding allows, finer ends, and at
     // worst the optimal box itself (whose value is lp_value >= target).
     let tries = [fraction.clone(), fraction * fraction, Q::zero()];
@@ -185,6 +198,27 @@ mod tests {
 
     fn q(n: i64, d: i64) -> Q {
         Q::new(n, d).unwrap()
+    }
+
+    #[test]
+    fn values_below_are_strictly_below_monotone_and_close() {
+        let mut previous: Option<Q> = None;
+        for n in -40i64..40 {
+            let x = q(n, 7);
+            let b = value_below(&x);
+            assert!(b < x, "{x} -> {b}");
+            assert!(
+                &x - &b <= x.abs().max(q(1, 1 << 40)) / Q::from_int(1 << 18),
+                "{x} -> {b}"
+            );
+            if let Some(p) = &previous {
+                assert!(&b >= p, "{x}: {b} < {p}");
+            }
+            previous = Some(b);
+        }
+        // Grid values themselves go one step down.
+        assert!(value_below(&q(1, 2)) < q(1, 2));
+        assert!(value_below(&Q::zero()).is_negative());
     }
 
     #[test]
