@@ -135,6 +135,29 @@ pub fn directions_can_balance(faces: [&Face; 4], mu: &Q, m: usize) -> Result<boo
     Ok(central_directions(&frames, &inscribed).is_some())
 }
 
+/// About the smallest friction coefficient in `[from, up_to]` at which some directions
+/// inside the inscribed pyramids balance ([`directions_can_balance`]), for messages: the
+/// reciprocal of the largest grid point `t` (`num::largest_grid_point`) in
+/// `[1 / up_to, 1 / from]` at which they balance with mu = 1/t (more friction only helps,
+/// so the search is exact on that grid). `None` if they do not balance even at `up_to`.
+pub fn least_balancing_mu(
+    faces: [&Face; 4],
+    m: usize,
+    from: &Q,
+    up_to: &Q,
+) -> Result<Option<Q>, FrictionError> {
+    let (Some(lowest), Some(highest)) = (up_to.recip(), from.recip()) else {
+        return Ok(None);
+    };
+    let found = crate::num::largest_grid_point(&lowest, &highest, |t| {
+        match t.recip() {
+            Some(mu) => directions_can_balance(faces, &mu, m),
+            None => Ok(false),
+        }
+    })?;
+    Ok(found.and_then(|t| t.recip()))
+}
+
 /// The axes with simple coordinates: each written `t (1, x, y)` in its face's [`Frame`]
 /// (`x`, `y` the tangents of its angles to the normal along `u` and `v`), `x` and `y` moved to the simplest rationals within 1/1000 (the LP's vertex has
 /// denominators of many digits, which every pyramid, P_s and proof would carry), kept only

@@ -3,8 +3,9 @@
 //! and the readable table. The same records give the same bytes.
 
 use super::pyramids::{rebuild, PyramidsUsed};
-use super::record::{signs_text, QuadrupleRecord};
+use super::record::{signs_text, P3Record, QuadrupleRecord};
 use super::store::{self, Manifest, StoreError};
+use crate::grasp::tilt::least_balancing_mu;
 use crate::grasp::Object;
 use crate::num::Q;
 use crate::proof::writer::{region_proof, write_proof, RegionInput};
@@ -46,6 +47,9 @@ pub fn finish(
 ) -> Result<PlanResult, StoreError> {
     let mut result = rank(manifest, records, object.object, selection);
     result.summary.p3_filtered = coverage.filtered;
+    if result.summary.regions == 0 {
+        nearest_to_balance(&mut result.summary, records, object.object, manifest);
+    }
     result.complete = records.len() as u64 + coverage.filtered == manifest.quadruples;
     result.best_first = coverage.best_first.clone();
     let Some(dir) = out else {
@@ -85,6 +89,59 @@ pub fn finish(
     let path = dir.join("result.json");
     store::write_atomic(&path, &store::to_json_bytes(&result))?;
     Ok(result)
+}
+
+/// Failing quadruples examined for [`nearest_to_balance`].
+const NEAREST_SAMPLE: usize = 64;
+
+/// The highest friction coefficient [`nearest_to_balance`] tries.
+const NEAREST_UP_TO: i64 = 16;
+
+/// For an answer without regions: among up to 64 quadruples that failed (evenly spread over
+/// the records, or a fixed sample of all quadruples when the filter kept no records), the
+/// one whose forces inside the cones balance at the smallest mu above the plan's, and that
+/// mu (`grasp::tilt::least_balancing_mu`), so the message can say what would change it.
+fn nearest_to_balance(
+    summary: &mut crate::regions::ranking::Summary,
+    records: &BTreeMap<u64, QuadrupleRecord>,
+    object: &Object,
+    manifest: &Manifest,
+) {
+    let failing: Vec<[usize; 4]> = records
+        .values()
+        .filter(|r| matches!(r.p3, P3Record::Fails { .. }))
+        .map(|r| r.faces)
+        .collect();
+    let chosen: Vec<[usize; 4]> = if failing.is_empty() {
+        crate::plan::candidates::sample_quadruples(object.faces.len(), NEAREST_SAMPLE)
+    } else {
+        let step = failing.len().div_ceil(NEAREST_SAMPLE).max(1);
+        failing.into_iter().step_by(step).collect()
+    };
+    let up_to = Q::from_int(NEAREST_UP_TO);
+    let mut best: Option<([usize; 4], Option<Q>)> = None;
+    for faces in chosen {
+        if faces.iter().any(|&f| f >= object.faces.len()) {
+            continue;
+        }
+        let four: [&crate::grasp::Face; 4] = std::array::from_fn(|i| &object.faces[faces[i]]);
+        let Ok(need) = least_balancing_mu(four, manifest.cone, &manifest.mu, &up_to) else {
+            continue;
+        };
+        let better = match (&best, &need) {
+            (None, _) => true,
+            (Some((_, None)), Some(_)) => true,
+            (Some((_, Some(old))), Some(new)) => new < old,
+            _ => false,
+        };
+        if better {
+            best = Some((faces, need));
+        }
+    }
+    if let Some((faces, need)) = best {
+        summary.nearest_faces = Some(faces);
+        summary.nearest_mu = need;
+    }
 }
 
 /// The end of a run stopped by `signal`: the records done so far ranked, and `result.json`
@@ -276,7 +333,8 @@ pub fn table(result: &PlanResult) -> String {
             s.p3_shrunk, m.mu, m.mu
         );
     }
-    if let Some(why) = why_empty(s, &m.mu) {
+    let mode = crate::plan::pyramids::PyramidMode::parse(&m.pyramids).unwrap_or_default();
+    if let Some(why) = why_empty(s, &m.mu, mode) {
         let _ = writeln!(out, "{why}");
         return out;
     }

@@ -5,7 +5,7 @@
 use super::box_lp::{axis_lengths, GraspBox, GRASP_DIM};
 use crate::grasp::{Face, Object};
 use crate::num::Q;
-use crate::plan::pyramids::PyramidsUsed;
+use crate::plan::pyramids::{PyramidMode, PyramidsUsed};
 use crate::plan::record::{
     q_list, q_option, q_text, sign_patterns, P3Record, PatternOutcome, Point, QuadrupleRecord,
     RegionRecord, Signs, TiltFailure, TiltRecord,
@@ -97,6 +97,12 @@ pub struct Summary {
     /// (`plan::candidates`; large objects only).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub p3_filtered: u64,
+    /// When no quadruple could be planned: of (up to 64) failing quadruples, the one whose
+    /// friction forces balance at the smallest mu (`nearest_mu`, about; none below 16).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nearest_faces: Option<[usize; 4]>,
+    #[serde(default, with = "q_option", skip_serializing_if = "Option::is_none")]
+    pub nearest_mu: Option<Q>,
 }
 
 fn is_zero(n: &u64) -> bool {
@@ -327,54 +333,49 @@ pub fn region_box(region: &RankedRegion) -> Option<GraspBox> {
     region.region.grasp_box()
 }
 
-/// The sentence that explains an empty answer (or `None` when there are regions).
-pub fn why_empty(summary: &Summary, mu: &Q) -> Option<String> {
+/// The sentences that explain an empty answer in the user's terms: which condition failed,
+/// the quadruple that came nearest, and what would change the answer (or `None` when
+/// there are regions). `mode` is the run's `--pyramids`.
+pub fn why_empty(summary: &Summary, mu: &Q, mode: PyramidMode) -> Option<String> {
     if summary.regions > 0 {
         return None;
     }
+    let faces_text = |f: &[usize; 4]| format!("{} {} {} {}", f[0], f[1], f[2], f[3]);
     let mut parts = Vec::new();
-    if summary.quadruples == 0 && summary.p3_filtered == 0 {
-        parts.push("the object has fewer than four faces".to_string());
+    let total = summary.quadruples + summary.p3_filtered;
+    if total == 0 {
+        return Some("no region: the object has fewer than four faces.".to_string());
     }
-    if summary.p3_filtered > 0 {
-        parts.push(format!(
-            "{} of {} quadruples fail P3 at mu = {mu} (rejected by the exact candidate filter)",
-            summary.p3_filtered,
-            summary.quadruples + summary.p3_filtered
-        ));
-    }
-    if summary.p3_fails > 0 {
-        // Tilted sub-pyramids were not tried (`--tilt auto` tries them only on objects
-        // without four face normals that positively span R^3): they may work at mu itself.
-        let untilted = summary.p3_tilted + summary.tilt_impossible + summary.tilt_not_found == 0;
-        let or_tilt = if untilted {
-            ", or --tilt failing (tilted sub-pyramids inside the cones of mu itself)"
-        } else {
-            ""
-        };
-        let best = match (&summary.p3_best_mu, &summary.p3_best_faces) {
-            (Some(best), Some(faces)) => format!(
-                "; the best of them, faces {} {} {} {}, would pass at mu' = {} (about {:.4}): \
-                 try --shrink-cone{or_tilt}",
-                faces[0],
-                faces[1],
-                faces[2],
-                faces[3],
-                best,
-                best.to_f64()
+    let planned = summary.quadruples - summary.p3_fails;
+    let failing = summary.p3_fails + summary.p3_filtered;
+    if failing > 0 {
+        let what = match mode {
+            PyramidMode::Full => format!(
+                "the centred friction pyramids of mu = {mu} fail P3 for {failing} of {total} \
+                 quadruples (some choice of force directions, one per face, lies in a \
+                 half-space, so the four forces cannot balance every way)"
             ),
-            _ => {
-                "; their face normals never positively span R^3, so no smaller mu helps".to_string()
-            }
+            PyramidMode::Tilted => format!(
+                "no tilted sub-pyramids satisfying P3 were found for {failing} of {total} \
+                 quadruples"
+            ),
+            PyramidMode::Best | PyramidMode::Shrunk => format!(
+                "for {failing} of {total} quadruples no friction pyramids inside the cones of \
+                 mu = {mu} satisfy P3: their four face normals do not positively span R^3 \
+                 (four faces on one side of the object), so centred pyramids fail at every mu'"
+            ),
         };
-        parts.push(format!(
-            "{} of {} quadruples fail P3 at mu = {mu}{best}",
-            summary.p3_fails, summary.quadruples
-        ));
+        parts.push(what);
+        if summary.p3_filtered > 0 {
+            parts.push(format!(
+                "{} of them were rejected by the exact candidate filter without a record",
+                summary.p3_filtered
+            ));
+        }
         if summary.tilt_impossible > 0 {
             parts.push(format!(
-                "for {} of them no pyramids inside the friction cones, tilted or not, can \
-                 satisfy P3 (no forces in the cones sum to zero)",
+                "for {} of them no forces inside the friction cones can balance at all (an LP \
+                 proves no directions in the cones sum to zero)",
                 summary.tilt_impossible
             ));
         }
@@ -385,16 +386,62 @@ pub fn why_empty(summary: &Summary, mu: &Q) -> Option<String> {
             ));
         }
     }
-    if summary.empty_polytopes > 0 {
+    if planned > 0 {
         parts.push(format!(
-            "{} of {} sign patterns have an empty polytope P_s",
-            summary.empty_polytopes, summary.patterns
+            "{planned} quadruples have pyramids that pass P3, but for every sign pattern the \
+             concurrent-grasp polytope is empty ({} patterns) or holds no box with positive \
+             sides ({} patterns): no four independent contact regions exist there",
+            summary.empty_polytopes, summary.empty_boxes
         ));
     }
-    if summary.empty_boxes > 0 {
-        parts.push(format!("{} give an empty box (u = 0)", summary.empty_boxes));
+    let mut advice = Vec::new();
+    match (&summary.p3_best_mu, &summary.p3_best_faces, mode) {
+        (Some(best), Some(faces), PyramidMode::Full) => advice.push(format!(
+            "faces {} would pass with the centred pyramids of mu' = {} (about {}): \
+             --pyramids best (the default) plans it so",
+            faces_text(faces),
+            best,
+            best.to_decimal(4)
+        )),
+        (_, _, PyramidMode::Full | PyramidMode::Shrunk)
+            if failing > 0 && summary.nearest_faces.is_none() =>
+        {
+            advice.push("--pyramids best also tries tilted sub-pyramids".to_string())
+        }
+        _ => {}
     }
-    Some(format!("no region: {}.", parts.join("; ")))
+    match (&summary.nearest_faces, &summary.nearest_mu) {
+        (Some(faces), Some(need)) if need <= mu => advice.push(format!(
+            "forces inside the cones of faces {} can already balance at mu = {mu}: {}",
+            faces_text(faces),
+            match mode {
+                PyramidMode::Best => {
+                    "--pyramids tilted tries tilted sub-pyramids for every quadruple (the \
+                     default tilts only those whose forces balance within mu/8)"
+                }
+                PyramidMode::Tilted => "a pyramid with more sides (--cone 8) may find them",
+                _ => "tilted sub-pyramids (--pyramids best, the default) may give regions",
+            }
+        )),
+        (Some(faces), Some(need)) => advice.push(format!(
+            "the nearest quadruple, faces {}, has forces inside its cones that balance from \
+             mu = {} on: a higher friction coefficient (rubber fingertips have 0.5 to 1) \
+             would give it pyramids",
+            faces_text(faces),
+            need.to_decimal(4)
+        )),
+        (Some(faces), None) => advice.push(format!(
+            "even the nearest quadruple, faces {}, has no balancing forces below mu = 16: \
+             this object has no four faces a four-finger grasp with friction can use",
+            faces_text(faces)
+        )),
+        _ => {}
+    }
+    let mut text = format!("no region: {}.", parts.join("; "));
+    if !advice.is_empty() {
+        text.push_str(&format!(" What would change it: {}.", advice.join("; ")));
+    }
+    Some(text)
 }
 
 #[cfg(test)]
@@ -485,20 +532,25 @@ mod tests {
         assert_eq!(summary.p3_best_faces, Some([0, 1, 2, 4]));
         assert_eq!(summary.empty_polytopes, 1);
         assert_eq!(summary.empty_boxes, 1);
-        let text = why_empty(&summary, &Q::new(1, 2).unwrap()).unwrap();
+        let text = why_empty(&summary, &Q::new(1, 2).unwrap(), PyramidMode::Full).unwrap();
         assert!(
-            text.contains("3 of 4 quadruples fail P3 at mu = 1/2"),
+            text.contains("fail P3 for 3 of 4 quadruples"),
             "{text}"
         );
         assert!(text.contains("mu' = 2/5"), "{text}");
-        assert!(text.contains("1 give an empty box"), "{text}");
-        assert!(text.contains("or --tilt failing"), "{text}");
+        assert!(text.contains("--pyramids best"), "{text}");
+        assert!(text.contains("holds no box with positive sides (1 patterns)"), "{text}");
         let tilted = Summary {
             tilt_not_found: 1,
+            nearest_faces: Some([0, 1, 2, 4]),
+            nearest_mu: Some(Q::new(5, 8).unwrap()),
             ..summary
         };
-        let text = why_empty(&tilted, &Q::new(1, 2).unwrap()).unwrap();
-        assert!(!text.contains("--tilt"), "tilting was tried: {text}");
+        let text = why_empty(&tilted, &Q::new(1, 2).unwrap(), PyramidMode::Best).unwrap();
+        assert!(text.contains("tilted sub-pyramids may exist"), "{text}");
+        assert!(text.contains("faces 0 1 2 4, has forces"), "{text}");
+        assert!(text.contains("mu = 0.625 on"), "{text}");
+        assert!(!text.contains("--pyramids best"), "{text}");
     }
 
     #[test]
@@ -509,12 +561,13 @@ mod tests {
             p3_filtered: 1_578_481,
             ..Summary::default()
         };
-        let text = why_empty(&summary, &Q::new(1, 4).unwrap()).unwrap();
+        let text = why_empty(&summary, &Q::new(1, 4).unwrap(), PyramidMode::Best).unwrap();
         assert!(!text.contains("fewer than four faces"), "{text}");
         assert!(
-            text.contains("1578481 of 1578481 quadruples fail P3 at mu = 1/4"),
+            text.contains("for 1578481 of 1578481 quadruples no friction pyramids"),
             "{text}"
         );
+        assert!(text.contains("rejected by the exact candidate filter"), "{text}");
     }
 
     #[test]
@@ -561,6 +614,9 @@ mod tests {
             min_side: None,
         };
         assert_eq!(rank(&manifest, &records, &object, &top2).regions.len(), 2);
-        assert_eq!(why_empty(&result.summary, &manifest.mu), None);
+        assert_eq!(
+            why_empty(&result.summary, &manifest.mu, PyramidMode::Best),
+            None
+        );
     }
 }
