@@ -3,7 +3,7 @@
 //! each face is parametrised `x = p + a u + b v` with its edge constraints, and the
 //! solid's centre of mass and convexity are computed, all exactly.
 
-use super::mesh::planar::{self, in_closed_triangle, orient, Projection};
+use super::mesh::planar::{self, orient, triangulate, Projection};
 use super::mesh::topology::{self, CheckedMesh};
 use super::mesh::{
     parse_mesh, read_mesh, read_mesh_bytes, Format, MeshError, MeshErrorKind, Origin, RawMesh,
@@ -344,35 +344,6 @@ fn turns_left_or_straight(a: &[Q; 2], b: &[Q; 2], c: &[Q; 2]) -> bool {
             forward.is_positive()
         }
     }
-}
-
-/// Ear-clipping triangulation of a simple counter-clockwise polygon; `None` if no ear is
-/// found (the polygon is not simple).
-fn triangulate(vertices: &[Vec3], polygon: &[usize], proj: &Projection) -> Option<Vec<[usize; 3]>> {
-    let mut rest: Vec<usize> = polygon.to_vec();
-    let mut triangles = Vec::with_capacity(polygon.len().saturating_sub(2));
-    let point = |i: usize| proj.apply(&vertices[i]);
-    while rest.len() > 3 {
-        let n = rest.len();
-        let ear = (0..n).find(|&i| {
-            let (p, c, q) = (rest[(i + n - 1) % n], rest[i], rest[(i + 1) % n]);
-            let (pp, cc, qq) = (point(p), point(c), point(q));
-            orient(&pp, &cc, &qq) == Sign::Positive
-                && rest
-                    .iter()
-                    .filter(|&&w| w != p && w != c && w != q)
-                    .all(|&w| !in_closed_triangle(&point(w), &pp, &cc, &qq))
-        })?;
-        let n = rest.len();
-        triangles.push([rest[(ear + n - 1) % n], rest[ear], rest[(ear + 1) % n]]);
-        rest.remove(ear);
-    }
-    let [a, b, c] = [rest[0], rest[1], rest[2]];
-    if orient(&point(a), &point(b), &point(c)) != Sign::Positive {
-        return None;
-    }
-    triangles.push([a, b, c]);
-    Some(triangles)
 }
 
 /// Merges edge-adjacent pieces while their union is convex, in a fixed order, until no
