@@ -4,9 +4,11 @@
 //!
 //! Readers only parse, strictly: content they do not know, or after the data a file
 //! declares, is an error, so that one file cannot mean two solids. The topological and
-//! geometric checks (welding, closedness, winding, connectedness, planarity, degeneracy)
-//! live in [`topology`] and run on every mesh, whatever its format.
+//! geometric checks (welding, closedness, winding, connectedness, planarity, degeneracy,
+//! embeddedness) live in [`topology`] and [`embedded`] and run on every mesh, whatever its
+//! format.
 
+pub mod embedded;
 pub mod obj;
 pub mod off;
 pub mod planar;
@@ -162,6 +164,11 @@ pub enum MeshErrorKind {
     Components {
         count: usize,
     },
+    /// Two polygons meet elsewhere than at the vertices and along the edges they share.
+    SelfIntersecting {
+        faces: (PolygonRef, PolygonRef),
+        contact: embedded::Contact,
+    },
     /// More convex faces than an object may have.
     TooManyFaces {
         limit: usize,
@@ -281,6 +288,11 @@ impl fmt::Display for MeshErrorKind {
                 f,
                 "the mesh has {count} connected components (surfaces not joined by any edge); \
                  an object must be one connected closed surface"
+            ),
+            SelfIntersecting { faces, contact } => write!(
+                f,
+                "{} and {} {contact}: the mesh is self-intersecting, so its inside is not defined",
+                faces.0, faces.1
             ),
         }
     }

@@ -1,6 +1,7 @@
 //! Checks every mesh goes through before it becomes an object: exact welding of equal
 //! vertices, valid indices, non-degenerate simple planar polygons, a closed edge-manifold
-//! surface with consistent winding, one connected surface, and outward orientation by the
+//! surface with consistent winding, one connected surface, no two polygons meeting except
+//! in shared vertices and edges ([`super::embedded`]), and outward orientation by the
 //! signed volume.
 //!
 //! One surface, because the winding sign is taken from the total signed volume: with two
@@ -8,6 +9,7 @@
 //! inverted solid beside a large one still gives a positive total). A mesh of several
 //! components is rejected.
 
+use super::embedded;
 use super::planar::{is_simple, Projection};
 use super::{MeshError, MeshErrorKind, Origin, PolygonRef, RawMesh};
 use crate::linalg::Vec3;
@@ -58,9 +60,16 @@ pub fn check(mesh: RawMesh) -> Result<CheckedMesh, MeshError> {
         return Err(MeshError::new(MeshErrorKind::Components { count }));
     }
     let volume6 = signed_volume6(&mesh.vertices, &mesh.polygons);
-    let (polygons, normals, volume6) = if volume6.is_zero() {
+    if volume6.is_zero() {
         return Err(MeshError::new(MeshErrorKind::ZeroVolume));
-    } else if volume6.is_negative() {
+    }
+    embedded::check(&mesh.vertices, &mesh.polygons).map_err(|e| {
+        MeshError::new(MeshErrorKind::SelfIntersecting {
+            faces: (mesh.polygon_ref(e.first), mesh.polygon_ref(e.second)),
+            contact: e.contact,
+        })
+    })?;
+    let (polygons, normals, volume6) = if volume6.is_negative() {
         let flipped = mesh
             .polygons
             .iter()
