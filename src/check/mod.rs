@@ -185,16 +185,19 @@ fn check_claim_shape(proof: &RegionsProof) -> Result<(), Failure> {
 }
 
 /// Items 1 and 2: the object file's hash, the mesh (read in the declared format), its
-/// connectedness and orientation, the centre of mass, mu, m, every face and every pyramid.
+/// polygons, closedness, connectedness, orientation and embeddedness, the centre of mass,
+/// mu, m, every face and every pyramid.
 pub fn check_object_and_faces(proof: &RegionsProof, bytes: &[u8]) -> Result<Verified, Failure> {
     check_claim_shape(proof)?;
     let object = Item::Object;
     check_hash(&proof.object, bytes)?;
     let in_object = |e: String| Failure::at(object.clone(), e);
     let mesh = mesh::parse(proof.object.format, bytes).map_err(in_object)?;
+    mesh.check_polygons().map_err(in_object)?;
     mesh.closed_and_oriented().map_err(in_object)?;
     mesh.connected().map_err(in_object)?;
     let sigma = mesh.orientation().map_err(in_object)?;
+    mesh.embedded().map_err(in_object)?;
     let centre = mesh.centre_of_mass();
     let claimed = vector::of(&proof.object.centre_of_mass);
     failure::ensure(centre.as_ref() == Some(&claimed), &object, || {

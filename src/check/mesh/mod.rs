@@ -1,13 +1,17 @@
 //! The checker's own small, strict mesh readers (OFF, OBJ, ASCII and binary STL, ASCII and
 //! binary PLY), independent of the planner's, and the whole-mesh facts the checker needs:
-//! closed, consistently oriented and connected, the orientation sign, the centre of mass,
-//! convexity. The format is the one the proof declares, never guessed from the file name;
+//! every polygon proper (distinct vertices, planar, non-zero area, simple), closed,
+//! consistently oriented and connected, embedded (no two polygons meeting except in
+//! shared vertices and edges, [`embedded`]), the orientation sign, the centre of mass,
+//! convexity. Equal points are one vertex, as in the planner's reader. The format is the one the proof declares, never guessed from the file name;
 //! each reader refuses content it does not understand (trailing data, unknown statements),
 //! so that the same bytes cannot be read as two different solids.
 
+mod embedded;
 mod obj;
 mod off;
 mod ply;
+mod polygon;
 mod stl;
 
 use super::vector::{self, V};
@@ -27,7 +31,15 @@ pub fn parse(format: MeshFormat, bytes: &[u8]) -> Result<Mesh, String> {
     let mesh = match format {
         MeshFormat::Off => off::parse(text(bytes)?)?,
         MeshFormat::Obj => obj::parse(text(bytes)?)?,
-        MeshFormat::Stl => weld(stl::parse(bytes)?),
+        MeshFormat::Stl => {
+            let triangles = stl::parse(bytes)?;
+            Mesh {
+                polygons: (0..triangles.len())
+                    .map(|t| vec![3 * t, 3 * t + 1, 3 * t + 2])
+                    .collect(),
+                vertices: triangles.into_iter().flatten().collect(),
+            }
+        }
         MeshFormat::Ply => ply::parse(bytes)?,
     };
     if mesh.polygons.is_empty() {
@@ -40,7 +52,7 @@ pub fn parse(format: MeshFormat, bytes: &[u8]) -> Result<Mesh, String> {
             ));
         }
     }
-    Ok(mesh)
+    Ok(weld(mesh))
 }
 
 fn text(bytes: &[u8]) -> Result<&str, String> {
@@ -84,23 +96,28 @@ fn tokens(line: &str) -> Vec<&str> {
         .collect()
 }
 
-/// Triangles given by their corners (STL), with equal points made one vertex.
-fn weld(triangles: Vec<[V; 3]>) -> Mesh {
-    let mut index: BTreeMap<V, usize> = BTreeMap::new();
+/// Equal points made one vertex (the first used), and vertices no polygon uses dropped, as
+/// the planner's reader does: both then see the same edges, corners and convexity.
+fn weld(mesh: Mesh) -> Mesh {
+    let mut index: BTreeMap<&V, usize> = BTreeMap::new();
     let mut vertices = Vec::new();
-    let mut polygons = Vec::new();
-    for triangle in triangles {
-        let mut polygon = Vec::new();
-        for p in triangle {
-            let next = vertices.len();
-            let i = *index.entry(p.clone()).or_insert(next);
-            if i == next {
-                vertices.push(p);
-            }
-            polygon.push(i);
-        }
-        polygons.push(polygon);
-    }
+    let polygons = mesh
+        .polygons
+        .iter()
+        .map(|polygon| {
+            polygon
+                .iter()
+                .map(|&i| {
+                    let next = vertices.len();
+                    let id = *index.entry(&mesh.vertices[i]).or_insert(next);
+                    if id == next {
+                        vertices.push(mesh.vertices[i].clone());
+                    }
+                    id
+                })
+                .collect()
+        })
+        .collect();
     Mesh { vertices, polygons }
 }
 
