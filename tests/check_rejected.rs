@@ -83,11 +83,138 @@ fn polyglot() -> String {
     text
 }
 
+/// The self-intersecting adversary of issue 22, written by hand (the comments in the file
+/// say how it is built): closed, consistently wound, one component, positive volume, and a
+/// plate turned inside out by the tube that joins it through its own near face.
+const INSIDE_OUT_PLATE_TUBE: &str = r"OFF
+# Adversarial (issue 22): a self-intersecting mesh that passes every other check.
+# The regular tetrahedron (6,6,6), (6,-6,-6), (-6,6,-6), (-6,-6,6), and beyond its fourth
+# face, -x + y + z = 6, a thin triangular plate parallel to it, wound inside out, joined to
+# the tetrahedron by a tube of six triangles from a hole in that face. The tube passes through
+# the plate's near face (vertices 10 11 12) and joins its far side from within, which is
+# what turns the plate inside out: every edge is used once in each direction, the mesh is
+# one component and its volume is positive, so the near face's outward normal (pointing
+# into the plate, away from the tetrahedron) is taken as outward and its inward normal
+# (1, -1, -1) points at the tetrahedron, like that of the face it covers.
+13 22 0
+6 6 6
+6 -6 -6
+-6 6 -6
+-6 -6 6
+# the hole in the fourth face: its corners shrunk by 1/4 towards the face's centre (-2, 2, 2)
+-3 0 3
+0 3 3
+-3 3 0
+# the plate's far side: the face's corners shrunk by 1/2, moved by 11/10 (-1, 1, 1)
+-51/10 -9/10 51/10
+9/10 51/10 51/10
+-51/10 51/10 -9/10
+# the plate's near side: the same moved by (-1, 1, 1)
+-5 -1 5
+1 5 5
+-5 5 -1
+# three faces of the tetrahedron, and the plate's near face
+3 1 0 3
+3 2 0 1
+3 2 1 3
+3 10 11 12
+# the fourth face around the hole
+3 3 0 5
+3 3 5 4
+3 0 2 6
+3 0 6 5
+3 2 3 4
+3 2 4 6
+# the tube, from the hole to the plate's far side (through the near face)
+3 4 5 8
+3 4 8 7
+3 5 6 9
+3 5 9 8
+3 6 4 7
+3 6 7 9
+# the plate's rim
+3 7 8 11
+3 7 11 10
+3 8 9 12
+3 8 12 11
+3 9 7 10
+3 9 10 12
+";
+
+/// The same tetrahedron and plate (polygons 0 to 3 as in the tube file), joined by two
+/// zero-area polygons that visit a vertex twice.
+const INSIDE_OUT_PLATE_BRIDGES: &str = r"OFF
+# Adversarial (issue 22): the tetrahedron and inside-out plate of
+# inside-out-plate-tube.off (polygons 0 to 3 the same), the plate closed and whole, joined
+# to the tetrahedron by two bridge polygons of zero area instead of a tube. The edge
+# (-6,-6,6)-(6,6,6) of the tetrahedron and the edge (-5,-1,5)-(1,5,5) of the plate each get
+# a straight corner (3,3,6), (-2,2,5); the bridges (polygons 12 and 13) visit the point
+# (-1,7,4) twice, their vector areas cancel, and they take the place of the edges' second
+# uses, so every edge is used once in each direction and the mesh is one component.
+13 14 0
+6 6 6
+6 -6 -6
+-6 6 -6
+-6 -6 6
+-51/10 -9/10 51/10
+9/10 51/10 51/10
+-51/10 51/10 -9/10
+-5 -1 5
+1 5 5
+-5 5 -1
+3 3 6
+-1 7 4
+-2 2 5
+3 1 0 3
+3 2 0 1
+3 2 1 3
+3 7 8 9
+4 3 10 0 2
+3 4 6 5
+3 4 5 8
+4 4 8 12 7
+3 5 6 9
+3 5 9 8
+3 6 4 7
+3 6 7 9
+7 3 0 11 8 7 11 10
+7 0 10 11 7 12 8 11
+";
+
+/// The proof `certify-grasp plan inside-out-plate-tube.off --mu 1/4 --top 1` wrote as
+/// region 1 before meshes were checked to be embedded (commit a1fb101), its object path
+/// made relative to its folder: recorded, since no planner writes it any more. Its claim,
+/// force closure with contact 3 on the plate's near face, was VERIFIED.
+const PLANNED_TUBE: &str = "proofs/rejected/objects/inside-out-plate-tube.planned.json";
+
+/// The centre of mass as the fan tetrahedra from each polygon's first corner give it (the
+/// formula of SPEC section 1, for any closed polygon list), from the planner's OFF parser.
+fn centre_by_fans(text: &str) -> [String; 3] {
+    use certify_grasp::grasp::mesh::{parse_mesh, Format};
+    let mesh = parse_mesh(Format::Off, text.as_bytes()).unwrap();
+    let (mut volume, mut moment) = (Q::zero(), Vec3::zero());
+    for polygon in &mesh.polygons {
+        let c: Vec<&Vec3> = polygon.iter().map(|&i| &mesh.vertices[i]).collect();
+        for k in 1..c.len() - 1 {
+            let d = Vec3::triple(c[0], c[k], c[k + 1]);
+            moment = moment.add(&c[0].add(c[k]).add(c[k + 1]).scale(&d));
+            volume += d;
+        }
+    }
+    let g = moment.scale(&(Q::one() / (volume * Q::from_int(4))));
+    g.0.map(|x| x.to_string())
+}
+
 /// The hostile object files (name, bytes), in `proofs/rejected/objects/`.
 fn objects() -> Vec<(&'static str, Vec<u8>)> {
     vec![
         ("two-tetrahedra.off", two_tetrahedra().into_bytes()),
         ("polyglot.off", polyglot().into_bytes()),
+        ("inside-out-plate-tube.off", INSIDE_OUT_PLATE_TUBE.into()),
+        (
+            "inside-out-plate-bridges.off",
+            INSIDE_OUT_PLATE_BRIDGES.into(),
+        ),
     ]
 }
 
@@ -296,6 +423,40 @@ fn cases() -> Vec<Case> {
         r,
         "object: the mesh has 2 connected components",
         on_object("two-tetrahedra.off", "off", ["-10/7", "0", "0"]),
+    ));
+    // The inside-out plate of issue 22, joined to the tetrahedron by a tube through the
+    // plate's near face: the planner's own proof, force closure with contact 3 on that face,
+    // whose inward normal (1, -1, -1) points at the tetrahedron (was VERIFIED). The tube's
+    // wall 10 crosses the near face (polygon 3) at 10/11 of its way from the hole.
+    let planned: Value =
+        serde_json::from_slice(&std::fs::read(repo(PLANNED_TUBE)).unwrap()).unwrap();
+    assert_eq!(
+        planned["object"]["sha256"],
+        json!(sha256_hex(INSIDE_OUT_PLATE_TUBE.as_bytes())),
+        "{PLANNED_TUBE} names another object: re-plan it with a planner that does not check embeddedness"
+    );
+    out.push(case(
+        "inside-out-plate-tube",
+        r,
+        "object: polygons 3 and 10 intersect along the segment (6/11, 51/11, 54/11)-(9/11, \
+         54/11, 54/11), which is not an edge they share: the mesh is self-intersecting, so its \
+         inside is not defined",
+        mutate_from(&planned, &|v| {
+            v["object"]["path"] = json!("objects/inside-out-plate-tube.off")
+        }),
+    ));
+    // The same claim on the plate joined by zero-area bridge polygons with a repeated
+    // vertex, which the planner's reader refuses ("appears twice"): the checker's accepted
+    // them (was VERIFIED); the centre of mass is the fan formula's.
+    out.push(case(
+        "inside-out-plate-bridges",
+        r,
+        "object: polygon 12: vertex (-1, 7, 4) appears twice",
+        mutate_from(&planned, &|v| {
+            v["object"]["path"] = json!("objects/inside-out-plate-bridges.off");
+            v["object"]["sha256"] = json!(sha256_hex(INSIDE_OUT_PLATE_BRIDGES.as_bytes()));
+            v["object"]["centre_of_mass"] = json!(centre_by_fans(INSIDE_OUT_PLATE_BRIDGES));
+        }),
     ));
     // The golden proof on the OFF/OBJ polyglot, read as OFF (was VERIFIED: the OFF reader
     // ignored the cube after the faces) and as OBJ (unknown lines were skipped).
@@ -777,7 +938,7 @@ fn failure(path: &std::path::Path) -> (Kind, String) {
     }
 }
 
-const CASES: usize = 47;
+const CASES: usize = 49;
 
 #[test]
 fn adversarial_proofs_are_reproduced_and_fail_with_their_message() {
