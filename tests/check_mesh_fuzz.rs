@@ -1,7 +1,7 @@
 //! The checker's own mesh readers against mutated files: corpus meshes (OFF, OBJ, ASCII and
 //! binary STL) and PLY files built here (ASCII, binary little- and big-endian) with random
 //! bytes changed, inserted or cut, and each read in every format. A reader returns a mesh or
-//! an error message, and never panics. The valid files must read as the same solid in their
+//! an error message, and never panics, nor do the whole-mesh checks after it. The valid files must read as the same solid in their
 //! own format (the cube), which is what the mutations start from.
 
 use certify_grasp::check::mesh::parse;
@@ -102,6 +102,8 @@ const FORMATS: [MeshFormat; 4] = [
 fn the_unmutated_files_are_closed_connected_solids() {
     for (bytes, format) in files() {
         let mesh = parse(format, &bytes).unwrap_or_else(|e| panic!("{format}: {e}"));
+        mesh.check_polygons().unwrap();
+        mesh.embedded().unwrap();
         mesh.closed_and_oriented().unwrap();
         mesh.connected().unwrap();
         assert!(mesh.orientation().is_ok(), "{format}");
@@ -165,10 +167,14 @@ proptest! {
         for format in FORMATS {
             if let Ok(mesh) = parse(format, &bytes) {
                 // The whole-mesh facts must not panic either.
+                let proper = mesh.check_polygons().is_ok();
                 let _ = mesh.closed_and_oriented();
                 let _ = mesh.connected();
                 if mesh.orientation().is_ok() {
                     let _ = mesh.centre_of_mass();
+                }
+                if proper {
+                    let _ = mesh.embedded();
                 }
             }
         }
