@@ -5,7 +5,8 @@
 //! normals would be taken as inward).
 //!
 //! The polygons are cut into triangles ([`super::polygon::triangles`]); two triangles of
-//! different polygons whose exact bounding boxes meet (a sweep along x) may meet only in
+//! different polygons whose exact bounding boxes meet (a sweep along the axis of largest
+//! extent) may meet only in
 //! the vertices and edges their polygons share. When one meets the other's plane only in
 //! some of its corners (the others strictly on one side), a corner outside the other, a
 //! corner of both, or an edge of both that is an edge of both polygons is allowed at once
@@ -159,17 +160,27 @@ fn cut(polygons: &[Vec<usize>], points: &[V]) -> Vec<Triangle> {
 }
 
 /// Calls `visit` on every two triangles of different polygons whose closed bounding boxes
-/// meet: sorted by the low end of their x range, each against those still open.
+/// meet: sorted by the low end of their range along the axis of largest extent, each
+/// against those still open.
 fn sweep(triangles: &[Triangle], visit: &mut dyn FnMut(usize, usize)) {
+    let extent = |k: usize| {
+        let lo = triangles.iter().map(|t| &t.lo[k]).min();
+        let hi = triangles.iter().map(|t| &t.hi[k]).max();
+        lo.zip(hi).map(|(lo, hi)| hi - lo)
+    };
+    let axis = (0..3).max_by_key(|&k| extent(k)).unwrap_or(0);
     let mut order: Vec<usize> = (0..triangles.len()).collect();
-    order.sort_by(|&i, &j| triangles[i].lo[0].cmp(&triangles[j].lo[0]).then(i.cmp(&j)));
+    order.sort_by(|&i, &j| {
+        let (a, b) = (&triangles[i].lo[axis], &triangles[j].lo[axis]);
+        a.cmp(b).then(i.cmp(&j))
+    });
     let mut active: Vec<usize> = Vec::new();
     for &i in &order {
         let s = &triangles[i];
-        active.retain(|&j| triangles[j].hi[0] >= s.lo[0]);
+        active.retain(|&j| triangles[j].hi[axis] >= s.lo[axis]);
         for &j in &active {
             let t = &triangles[j];
-            let boxes_meet = (1..3).all(|k| s.lo[k] <= t.hi[k] && t.lo[k] <= s.hi[k]);
+            let boxes_meet = (0..3).all(|k| s.lo[k] <= t.hi[k] && t.lo[k] <= s.hi[k]);
             if boxes_meet && s.polygon != t.polygon {
                 visit(i, j);
             }
