@@ -5,6 +5,7 @@
 //!
 //! - a bumpy box: an N x N grid of random integer heights over a flat N x N floor (every
 //!   floor triangle coplanar with its neighbours: the in-plane predicates), with walls;
+//!   and the same scaled by 10^20 / 3 (the planner's `BigInt` path);
 //! - an icosphere: the icosahedron subdivided and pushed onto the sphere of radius 10^6,
 //!   rounded to integers (no two triangles coplanar);
 //! - a convex prism over 10,000 points (i, i^2): two caps of 10,000 corners, cut into
@@ -260,6 +261,11 @@ fn main() {
     );
     row("bumpy box, N = 12", &bumpy_box(12), true);
     row("bumpy box, N = 50", &bumpy_box(50), false);
+    let (vertices, polygons) = bumpy_box(50);
+    let k = certify_grasp::num::Q::from_bigint(num_bigint::BigInt::from(10).pow(20))
+        / certify_grasp::num::Q::from_int(3);
+    let huge = (vertices.iter().map(|v| v.scale(&k)).collect(), polygons);
+    row("the same times 10^20 / 3", &huge, false);
     row("icosphere, 4 subdivisions", &icosphere(4), false);
     row("icosphere, 5 subdivisions", &icosphere(5), false);
     row("convex prism, n = 10000", &prism(10_000), false);
@@ -270,5 +276,8 @@ fn main() {
         false,
     );
     row("star prism, n = 1000", &star_prism(1_000), false);
-    println!("(seconds; planner: i128 sweep; checker: its own test on rationals)");
+    println!(
+        "(seconds; triangles: corners - 2 per polygon, straight corners' degenerate ones \
+         included; planner: i128 sweep, BigInt for the scaled box; checker: its own test)"
+    );
 }
