@@ -923,8 +923,9 @@ mod tests {
         );
     }
 
-    /// The hull of the corners two triangles share, as a `Meet`.
-    fn hull_of_shared(vertices: &[Vec3], t1: [usize; 3], t2: [usize; 3]) -> Meet {
+    /// The hull of the corners two different triangles share, as a `Meet` (`None` for the
+    /// same triangle twice, which overlaps itself).
+    fn hull_of_shared(vertices: &[Vec3], t1: [usize; 3], t2: [usize; 3]) -> Option<Meet> {
         let mut shared: Vec<Vec3> = t1
             .iter()
             .filter(|v| t2.contains(v))
@@ -932,10 +933,10 @@ mod tests {
             .collect();
         shared.sort();
         match &shared[..] {
-            [] => Meet::Empty,
-            [x] => Meet::Point(x.clone()),
-            [x, y] => Meet::Segment(x.clone(), y.clone()),
-            _ => Meet::Area(Vec3::zero()),
+            [] => Some(Meet::Empty),
+            [x] => Some(Meet::Point(x.clone())),
+            [x, y] => Some(Meet::Segment(x.clone(), y.clone())),
+            _ => None,
         }
     }
 
@@ -945,11 +946,12 @@ mod tests {
         /// The predicates say "only in the shared corners' hull" exactly when the exact
         /// construction of the intersection gives that hull, on triangles over the points
         /// of a 3 x 3 x 3 grid (shared corners, coplanar and collinear contacts at every
-        /// turn), in i128 and in BigInt.
+        /// turn), in i128 and in BigInt; scaled by 2^40 - 1, the largest coordinates the
+        /// i128 path takes (the tests check for overflow).
         #[test]
         fn predicates_agree_with_the_constructed_intersection(
-            corners in proptest::collection::vec((0i64..3, 0i64..3, 0i64..3), 6),
-            scale in prop_oneof![Just(1i64), Just(7)],
+            corners in proptest::collection::vec((-1i64..2, -1i64..2, -1i64..2), 6),
+            scale in prop_oneof![Just(1i64), Just(7), Just((1i64 << 40) - 1)],
         ) {
             let mut vertices: Vec<Vec3> = Vec::new();
             let ids: Vec<usize> = corners
@@ -1005,7 +1007,7 @@ mod tests {
                 prop_assert!(inside(x, t1, strictly) && inside(x, t2, strictly), "{:?}", constructed);
             }
             let hull = hull_of_shared(&vertices, t1, t2);
-            prop_assert_eq!(fast, constructed == hull, "{:?} {:?}: {:?}", t1, t2, constructed);
+            prop_assert_eq!(fast, Some(&constructed) == hull.as_ref(), "{:?} {:?}: {:?}", t1, t2, constructed);
         }
     }
 }
