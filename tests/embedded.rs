@@ -389,3 +389,118 @@ proptest! {
         }
     }
 }
+
+/// Attacks on the test itself, each decided alike by the swept and all-pairs searches and
+/// by the checker: degenerate contacts that a test with a tolerance, or one that looked at
+/// edges only, would miss or invent.
+#[test]
+fn degenerate_contacts_are_decided_exactly_by_both_readers() {
+    let v = |x: i64, y: i64, z: i64| Vec3::from_ints(x, y, z);
+    let big = Q::from_int(3).pow(80);
+    // (what, vertices, polygons, whether they intersect)
+    type Case = (&'static str, Vec<Vec3>, Vec<Vec<usize>>, bool);
+    let cases: Vec<Case> = vec![
+        // An edge through a corner of the other triangle (not shared): a point contact.
+        (
+            "edge through a corner",
+            vec![
+                v(0, 0, 0),
+                v(4, 0, 0),
+                v(0, 4, 0),
+                v(-1, -1, -1),
+                v(1, 1, 1),
+                v(-3, 5, 2),
+            ],
+            vec![vec![0, 1, 2], vec![3, 4, 5]],
+            true,
+        ),
+        // The same edge moved off by 1/3^80 in z at the corner: apart.
+        (
+            "edge just beside a corner",
+            vec![
+                v(0, 0, 0),
+                v(4, 0, 0),
+                v(0, 4, 0),
+                v(-1, -1, -1),
+                Vec3::new(Q::one(), Q::one(), Q::one() + Q::one() / big.clone()),
+                v(-3, 5, 2),
+            ],
+            vec![vec![0, 1, 2], vec![3, 4, 5]],
+            false,
+        ),
+        // Two quads sharing two opposite corners and crossing along their diagonals (each
+        // quad's edges touch the other only at those corners).
+        (
+            "diagonals crossing",
+            vec![
+                v(0, 0, 0),
+                v(2, 2, 0),
+                v(2, 0, 1),
+                v(0, 2, -1),
+                v(0, 2, 1),
+                v(2, 0, -1),
+            ],
+            vec![vec![0, 2, 1, 3], vec![0, 5, 1, 4]],
+            true,
+        ),
+        // Touching along a segment that is no edge of either: a wall standing on a floor.
+        (
+            "wall on a floor",
+            vec![
+                v(0, 0, 0),
+                v(4, 0, 0),
+                v(4, 4, 0),
+                v(0, 4, 0),
+                v(1, 1, 0),
+                v(3, 3, 0),
+                v(2, 2, 3),
+            ],
+            vec![vec![0, 1, 2, 3], vec![4, 5, 6]],
+            true,
+        ),
+        // Sharing a vertex, on opposite sides of a ray from it, along which they touch:
+        // (0,0,0)-(1,1,0) is an edge of the second, part of an edge of the first.
+        (
+            "wedges along a ray",
+            vec![v(0, 0, 0), v(4, 0, 0), v(2, 2, 0), v(1, 1, 0), v(-3, 1, 0)],
+            vec![vec![0, 1, 2], vec![0, 3, 4]],
+            true,
+        ),
+        // The same across a shared edge: allowed.
+        (
+            "across a shared edge",
+            vec![v(0, 0, 0), v(4, 0, 0), v(2, 2, 0), v(-3, 1, 0)],
+            vec![vec![0, 1, 2], vec![0, 2, 3]],
+            false,
+        ),
+        // Huge and tiny coordinates in one mesh: a needle 3^80 long through a triangle
+        // 3^-80 wide.
+        (
+            "huge needle through a tiny triangle",
+            vec![
+                Vec3::new(Q::zero(), Q::zero(), Q::zero()),
+                Vec3::new(Q::one() / big.clone(), Q::zero(), Q::zero()),
+                Vec3::new(Q::zero(), Q::one() / big.clone(), Q::zero()),
+                Vec3::new(
+                    Q::one() / (big.clone() * Q::from_int(4)),
+                    Q::one() / (big.clone() * Q::from_int(4)),
+                    -big.clone(),
+                ),
+                Vec3::new(
+                    Q::one() / (big.clone() * Q::from_int(4)),
+                    Q::one() / (big.clone() * Q::from_int(4)),
+                    big.clone(),
+                ),
+                Vec3::new(big.clone(), big.clone(), Q::zero()),
+            ],
+            vec![vec![0, 1, 2], vec![3, 4, 5]],
+            true,
+        ),
+    ];
+    for (name, vertices, polygons, intersecting) in cases {
+        let swept = check(&vertices, &polygons);
+        assert_eq!(swept.is_err(), intersecting, "{name}: {swept:?}");
+        assert_eq!(swept, check_all_pairs(&vertices, &polygons), "{name}");
+        same_verdict_in_checker(&vertices, &polygons).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+}
