@@ -38,10 +38,6 @@ const ALLOWED: &[(&str, &str)] = &[
         "hint: the float LP's starting basis of the region LP (answer and certificate exact)",
     ),
     (
-        "src/regions/ranking.rs",
-        "display: an approximate mu' in the message of an empty plan",
-    ),
-    (
         "src/formats/claims.rs",
         "a float tool's quality value, passed through to the report (display)",
     ),

@@ -271,14 +271,19 @@ fn merge_and_resume_check_plan_directories_alike() {
     }
     let manifest_cases: &[(&str, &str, &str)] = &[
         (
-            "\"version\": 2",
             "\"version\": 3",
-            "version 3 of the plan directory layout",
+            "\"version\": 4",
+            "version 4 of the plan directory layout",
         ),
         (
-            "\"version\": 2",
+            "\"version\": 3",
             "\"version\": 1",
-            "version 1 of the plan directory layout (one file per record",
+            "version 1 of the plan directory layout; this program reads version 3",
+        ),
+        (
+            "\"pyramids\": \"best\"",
+            "\"pyramids\": \"auto\"",
+            "unknown pyramid mode 'auto'",
         ),
         (
             "\"faces\": 4",

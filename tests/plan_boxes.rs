@@ -206,8 +206,8 @@ fn faces_on_one_side_cannot_balance_and_the_answer_says_so() {
         "1/10",
         "--quiet",
         "--json",
-        "--tilt",
-        "failing",
+        "--pyramids",
+        "tilted",
     ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let result: Value = serde_json::from_str(&stdout(&o)).unwrap();

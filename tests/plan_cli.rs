@@ -131,14 +131,19 @@ fn threads_shards_merge_and_resume_give_the_same_bytes() {
 fn a_cube_with_centred_pyramids_has_no_region_and_says_why() {
     let dir = scratch("cube");
     object_in(&dir, "cube.off");
-    let out = run(&["plan", "object.off", "--quiet", "--tilt", "never"], &dir);
+    let out = run(&["plan", "object.off", "--quiet", "--pyramids", "full"], &dir);
     assert_eq!(out.status.code(), Some(0));
     let text = stdout(&out);
     assert!(text.contains("no region"), "{text}");
-    assert!(text.contains("15 of 15 quadruples fail P3"), "{text}");
-    assert!(text.contains("never positively span"), "{text}");
+    assert!(text.contains("fail P3 for 15 of 15 quadruples"), "{text}");
+    // What would change it: the box's forces balance once tilted (the default pyramids).
+    assert!(text.contains("can already balance at mu = 1/2"), "{text}");
+    assert!(text.contains("--pyramids best, the default"), "{text}");
+    // The older spelling of the same option.
+    let old = run(&["plan", "object.off", "--quiet", "--tilt", "never"], &dir);
+    assert_eq!(stdout(&old), text);
     let json = run(
-        &["plan", "object.off", "--quiet", "--json", "--tilt", "never"],
+        &["plan", "object.off", "--quiet", "--json", "--pyramids", "full"],
         &dir,
     );
     let value: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
@@ -148,17 +153,31 @@ fn a_cube_with_centred_pyramids_has_no_region_and_says_why() {
 }
 
 #[test]
-fn tetrahedron_at_half_fails_p3_and_says_how_far() {
+fn tetrahedron_at_half_uses_the_largest_pyramids_that_pass_and_full_ones_say_how_far() {
     let dir = scratch("half");
     object_in(&dir, "tetrahedron.off");
-    let out = run(&["plan", "object.off", "--mu", "1/2", "--quiet"], &dir);
+    // The default: the centred pyramids of the largest mu' <= 1/2 that passes P3 (the
+    // threshold is about 0.3661), all five of the paper's regions.
+    let out = run(&["plan", "object.off", "--mu", "1/2", "--quiet", "--json"], &dir);
+    assert_eq!(out.status.code(), Some(0));
+    let value: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let regions = value["regions"].as_array().unwrap();
+    assert_eq!(regions.len(), 5, "{value}");
+    for region in regions {
+        assert_eq!(region["pyramids"], "shrunk");
+        let mu: certify_grasp::num::Q = region["mu_used"].as_str().unwrap().parse().unwrap();
+        assert!(mu > "0.365".parse().unwrap() && mu < "0.3662".parse().unwrap(), "{mu}");
+    }
+    // The paper's full pyramids of mu = 1/2 fail P3, and the answer says at which mu' the
+    // quadruple would pass.
+    let out = run(
+        &["plan", "object.off", "--mu", "1/2", "--quiet", "--pyramids", "full"],
+        &dir,
+    );
     assert_eq!(out.status.code(), Some(0));
     let text = stdout(&out);
-    assert!(
-        text.contains("1 of 1 quadruples fail P3 at mu = 1/2"),
-        "{text}"
-    );
-    assert!(text.contains("would pass at mu'"), "{text}");
+    assert!(text.contains("fail P3 for 1 of 1 quadruples"), "{text}");
+    assert!(text.contains("would pass with the centred pyramids of mu'"), "{text}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
