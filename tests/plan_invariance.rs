@@ -7,10 +7,9 @@
 //! rotations, translations and such scalings), and the certified box's shortest side within
 //! the box simplification's loss (at most 1/1024) of that optimum.
 //!
-//! The paper's centring term is an L-infinity distance in the object's coordinates, so a
-//! general rotation changes it: that run maximises the shortest side alone (`--wu 1 --wv 0`).
-//! A quarter turn about an axis permutes coordinates, which keeps it: that run, like the
-//! others, uses the default weights.
+//! These runs use the full pyramids (`--pyramids full`). The centring term is measured along
+//! the faces' own directions, so a general rotation (the Cayley transform) keeps it too. The
+//! default (best) pyramids, shrunk where P3 fails, are moved on the tetrahedron.
 //!
 //! A box has no centred regions (its normals never positively span R^3): the tilted
 //! sub-pyramids, their axes and scales, must move with it too.
@@ -99,11 +98,18 @@ fn plan(object: &Path, weights: &[&str]) -> Vec<(Value, Value, Q, Q)> {
         object.to_str().unwrap(),
         "--mu",
         "1/4",
+        "--pyramids",
+        "full",
         "--quiet",
         "--json",
     ];
     args.extend_from_slice(weights);
-    let o = run(&args);
+    planned_regions(&args)
+}
+
+/// Faces, signs, LP optimum and certified shortest side of every region of a plan run.
+fn planned_regions(args: &[&str]) -> Vec<(Value, Value, Q, Q)> {
+    let o = run(args);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let result: Value = serde_json::from_str(&stdout(&o)).unwrap();
     let exact = |v: &Value| Q::parse(v.as_str().unwrap()).unwrap();
@@ -228,17 +234,64 @@ fn regions_do_not_change_with_the_frame() {
         assert_same(name, &base, &plan(&path, &[]), &factor);
     }
 
-    // A general rotation, maximising the shortest side alone.
+    // A general rotation: the centring is measured along the faces' own directions, which
+    // turn with the object, so the default weights must give the same answer too.
     let rotation = cayley(1, 2, 3);
     let rotated = dir.join("rotated.off");
     let rotated_vertices: Vec<Vertex> = vertices.iter().map(|v| apply(&rotation, v)).collect();
     write_off(&rotated, &rotated_vertices, &polygons);
-    let size_only = ["--wu", "1", "--wv", "0"];
-    let base = plan(&original, &size_only);
-    let moved = plan(&rotated, &size_only);
-    assert_same("rotation", &base, &moved, &one);
-    assert_sides_near_optimum("original", &base);
-    assert_sides_near_optimum("rotation", &moved);
+    assert_same("rotation", &base, &plan(&rotated, &[]), &one);
+    let size_only = plan(&original, &["--wu", "1", "--wv", "0"]);
+    assert_sides_near_optimum("original", &size_only);
+}
+
+#[test]
+fn best_pyramids_do_not_change_with_the_frame() {
+    // The tetrahedron at the default mu = 1/2 under the default (best) pyramids: P3 fails
+    // for the full pyramids, so every region uses pyramids shrunk to a scale found from
+    // exact P3 decisions, which must not depend on the frame. Rotated (Cayley transform of
+    // (1, 2, 3)) and translated, or scaled by 3/2, the regions and their optima must be the
+    // same (times 3/2).
+    let dir = scratch("plan_invariance", "best");
+    let (vertices, polygons) = read_off(&repo("corpus/objects/tetrahedron.off"));
+    let best = |path: &Path| {
+        planned_regions(&["plan", path.to_str().unwrap(), "--quiet", "--json"])
+    };
+    let original = dir.join("original.off");
+    write_off(&original, &vertices, &polygons);
+    let base = best(&original);
+    assert!(!base.is_empty(), "the tetrahedron has regions at mu = 1/2");
+    let rotation = cayley(1, 2, 3);
+    let shift = [q(-2, 7), q(3, 1), q(5, 13)];
+    let k = q(3, 2);
+    let cases: Vec<Moved> = vec![
+        (
+            "rotation and translation",
+            vertices
+                .iter()
+                .map(|v| {
+                    let r = apply(&rotation, v);
+                    std::array::from_fn(|i| &r[i] + &shift[i])
+                })
+                .collect(),
+            polygons.clone(),
+            Q::one(),
+        ),
+        (
+            "scaling",
+            vertices
+                .iter()
+                .map(|v| std::array::from_fn(|i| &v[i] * &k))
+                .collect(),
+            polygons.clone(),
+            k.clone(),
+        ),
+    ];
+    for (name, moved_vertices, moved_polygons, factor) in cases {
+        let path = dir.join(format!("{}.off", name.replace(' ', "-")));
+        write_off(&path, &moved_vertices, &moved_polygons);
+        assert_same(name, &base, &best(&path), &factor);
+    }
 }
 
 #[test]

@@ -34,17 +34,28 @@ fn plan_json(object: &str, extra: &[&str]) -> serde_json::Value {
 
 #[test]
 fn top_k_is_the_first_k_of_the_full_run() {
-    // Centred pyramids with the candidate filter, other weights (the centring term of the
-    // bound weighs more or nothing), tilted pyramids (the cube), the shrunk cones.
+    // The default (best) pyramids at mu = 1/4, 1/2 and 1 (full, shrunk), on the cube
+    // (tilted); the full pyramids with the candidate filter and other weights (the centring
+    // term of the bound weighs more or nothing); the shrunk pyramids forced.
     for (object, k, extra) in [
         ("tetrahedron.off", 3, &[][..]),
-        ("octahedron.off", 4, &[]),
-        ("chamfered-cube.off", 3, &[]),
-        ("irregular.off", 2, &[]),
-        ("perturbed-icosahedron.off", 6, &["--wu", "1", "--wv", "3"]),
-        ("octahedron.off", 5, &["--wu", "1", "--wv", "0"]),
+        ("tetrahedron.off", 3, &["--mu", "1/2"]),
+        ("tetrahedron.off", 2, &["--mu", "1"]),
         ("cube.off", 9, &["--mu", "1/2"]),
-        ("chamfered-cube.off", 20, &["--shrink-cone"]),
+        ("octahedron.off", 4, &["--pyramids", "full"]),
+        ("chamfered-cube.off", 3, &["--pyramids", "full"]),
+        ("irregular.off", 2, &["--pyramids", "full"]),
+        (
+            "perturbed-icosahedron.off",
+            6,
+            &["--pyramids", "full", "--wu", "1", "--wv", "3"],
+        ),
+        (
+            "octahedron.off",
+            5,
+            &["--pyramids", "full", "--wu", "1", "--wv", "0"],
+        ),
+        ("tetrahedron.off", 4, &["--mu", "1", "--shrink-cone"]),
     ] {
         let full = plan_json(object, extra);
         let mut with_top = extra.to_vec();
@@ -95,9 +106,13 @@ fn top_zero_is_a_bad_argument() {
 #[test]
 fn float_top_plans_every_quadruple() {
     // The float planner's boxes meet the faces only to its tolerance, so the exact value
-    // bound does not hold for them: --float --top ranks a full float run.
-    let full = plan_json("perturbed-icosahedron.off", &["--float"]);
-    let top = plan_json("perturbed-icosahedron.off", &["--float", "--top", "3"]);
+    // bound does not hold for them: --float --top ranks a full float run (on the full
+    // pyramids: the float planner's tilted pyramids take minutes on this object).
+    let full = plan_json("perturbed-icosahedron.off", &["--float", "--pyramids", "full"]);
+    let top = plan_json(
+        "perturbed-icosahedron.off",
+        &["--float", "--pyramids", "full", "--top", "3"],
+    );
     assert!(top.get("best_first").is_none());
     let full_regions = full["regions"].as_array().unwrap();
     assert!(full_regions.len() >= 3);
