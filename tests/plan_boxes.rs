@@ -158,14 +158,12 @@ fn the_cube_is_held_on_four_side_faces_with_tilted_pyramids() {
         "--mu",
         "1/2",
         "--quiet",
-        "--tilt",
-        "never",
+        "--pyramids",
+        "full",
     ]);
-    assert!(
-        stdout(&never).contains("never positively span"),
-        "{}",
-        stdout(&never)
-    );
+    let answer = stdout(&never);
+    assert!(answer.contains("fail P3 for 15 of 15 quadruples"), "{answer}");
+    assert!(answer.contains("tilted sub-pyramids (--pyramids best"), "{answer}");
 }
 
 #[test]

@@ -179,8 +179,10 @@ fn tetrahedron_at_mu_one_half_with_shrink_cone_finds_the_five_grasps_for_mu_one_
 
 #[test]
 fn tetrahedron_at_mu_one_half_fails_p3_and_says_what_would_pass() {
+    // The full pyramids of mu = 1/2 fail P3; the answer names the largest scale that passes
+    // and the default pyramids that plan with it.
     let output = binary()
-        .args(["plan", TETRAHEDRON, "--quiet", "--mu", "1/2"])
+        .args(["plan", TETRAHEDRON, "--quiet", "--mu", "1/2", "--pyramids", "full"])
         .output()
         .expect("the binary runs");
     assert_eq!(
@@ -189,8 +191,10 @@ fn tetrahedron_at_mu_one_half_fails_p3_and_says_what_would_pass() {
         "an empty result is an answer"
     );
     let text = String::from_utf8_lossy(&output.stdout);
-    assert!(text.contains("fail P3 at mu = 1/2"), "{text}");
-    assert!(text.contains("--shrink-cone"), "{text}");
+    assert!(text.contains("0 regions"), "{text}");
+    assert!(text.contains("fail P3 for 1 of 1 quadruples"), "{text}");
+    assert!(text.contains("mu' = 1499/4096"), "{text}");
+    assert!(text.contains("--pyramids best (the default)"), "{text}");
 }
 
 /// The pipeline with contour tracking (the paper's method) and with tuple elimination (the

@@ -133,9 +133,13 @@ fn tilted_regions_are_within_their_bound() {
 #[test]
 fn the_bound_is_close_on_face_limited_regions() {
     // The 80-face icosphere's regions fill the largest squares of their faces, so their
-    // values are close to w_u umax - w_v (the centring distance's lower bound): the bound must
-    // be within 4% of the largest face cap above each value (the grid step is 1/64 of the largest
-    // cap), while the face caps alone are far above most values (the centring term matters).
+    // values are close to w_u umax - w_v (the centring distance's lower bound), while the face
+    // caps alone are far above most values (the centring term matters). The grid step is 1/64
+    // of the largest cap. With the centring distance measured along the faces' own directions
+    // the bound only knows v >= |x_c - c|_inf / sqrt(3) (the module's proof, step 4), so it
+    // is looser than when v was measured along the object's axes: bound - value was within
+    // 4% of the largest face cap then, and is up to 25% now (measured); the test holds it
+    // to a third.
     let object = object("corpus/scale/icosphere-80.off");
     let mu = q("1/4");
     let all = candidates(&object, &mu);
@@ -149,7 +153,7 @@ fn the_bound_is_close_on_face_limited_regions() {
         .max()
         .unwrap();
     assert!(
-        widest <= &largest / &Q::from_int(25),
+        widest <= &largest / &Q::from_int(3),
         "bound - value up to {widest}, largest face cap {largest}"
     );
     assert!(!closest.is_negative());
