@@ -157,7 +157,7 @@ fn main() {
     let files_read = start.elapsed();
 
     let start = Instant::now();
-    let mut writer = RecordWriter::open(&db_dir).unwrap();
+    let mut writer = RecordWriter::open(&db_dir, &manifest()).unwrap();
     for r in &records {
         writer.push(r).unwrap();
     }

@@ -7,8 +7,15 @@
 //! opened non-blocking (a FIFO swapped in after the check cannot hang the open) and its
 //! handle checked again; at most `cap + 1` bytes are read, so a file that grows past the cap
 //! while it is read is refused too. The caps are listed in docs/FORMATS.md.
+//!
+//! It also holds how names are printed ([`printable`]): a path or a string a user gave, or
+//! that a file holds, reaches a terminal or a report only with its control and other
+//! non-printing characters escaped, so that it cannot forge a line (a newline in an object
+//! path followed by `mu = 2`) or send an escape sequence.
 
+use std::borrow::Cow;
 use std::fmt;
+use std::fmt::Write as _;
 use std::fs::{File, Metadata};
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -69,8 +76,76 @@ impl fmt::Display for ReadErrorKind {
 
 impl fmt::Display for ReadError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.path.display(), self.kind)
+        write!(f, "{}: {}", shown(&self.path), self.kind)
     }
+}
+
+/// Whether `c` is escaped when printed: a control character (C0, DEL, C1), a line or
+/// paragraph separator, or an invisible format character (soft hyphen, zero-width
+/// characters, bidirectional embeddings, overrides and isolates, the byte-order mark,
+/// interlinear annotations, tags).
+pub fn non_printing(c: char) -> bool {
+    c.is_control()
+        || matches!(
+            c,
+            '\u{ad}'
+                | '\u{600}'..='\u{605}'
+                | '\u{61c}'
+                | '\u{6dd}'
+                | '\u{70f}'
+                | '\u{180e}'
+                | '\u{200b}'..='\u{200f}'
+                | '\u{2028}'..='\u{202e}'
+                | '\u{2060}'..='\u{206f}'
+                | '\u{feff}'
+                | '\u{fff9}'..='\u{fffb}'
+                | '\u{110bd}'
+                | '\u{1d173}'..='\u{1d17a}'
+                | '\u{e0001}'
+                | '\u{e0020}'..='\u{e007f}'
+        )
+}
+
+/// `text` as it is printed: every [`non_printing`] character escaped, `\n`, `\r`, `\t`,
+/// `\xNN` for the other ASCII ones (`\x1b` for ESC), `\u{NNNN}` above. Every path, name and
+/// string that comes from a user or a file goes through this function before it is printed
+/// (in a message, a table, a report or an error), so it stays on its line and sends no
+/// escape sequence. Backslashes are kept as they are, so escaping twice changes nothing.
+pub fn printable(text: &str) -> Cow<'_, str> {
+    if !text.chars().any(non_printing) {
+        return Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len() + 8);
+    for c in text.chars() {
+        match c {
+            c if !non_printing(c) => out.push(c),
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            '\t' => out.push_str("\\t"),
+            c if c.is_ascii() => {
+                let _ = write!(out, "\\x{:02x}", u32::from(c));
+            }
+            c => {
+                let _ = write!(out, "\\u{{{:x}}}", u32::from(c));
+            }
+        }
+    }
+    Cow::Owned(out)
+}
+
+/// A path as it is printed: [`printable`] of its text (bytes that are not UTF-8 shown as
+/// U+FFFD).
+pub fn shown(path: &Path) -> String {
+    printable(&path.to_string_lossy()).into_owned()
+}
+
+/// Several lines as they are printed: each line [`printable`], the line breaks kept (for
+/// output assembled from lines whose names are already escaped, as a last guard).
+pub fn printable_lines(text: &str) -> String {
+    text.split('\n')
+        .map(printable)
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 impl std::error::Error for ReadError {}
@@ -174,6 +249,27 @@ pub fn read_text(path: &Path, cap: u64) -> Result<String, ReadError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn control_and_invisible_characters_are_escaped_once() {
+        assert_eq!(printable("plain/path.off"), "plain/path.off");
+        assert!(matches!(printable("plain"), Cow::Borrowed(_)));
+        assert_eq!(
+            printable("a\nmu = 2\x1b[31m\r\t\x7f\u{9b}\u{202e}\u{feff}é"),
+            "a\\nmu = 2\\x1b[31m\\r\\t\\x7f\\u{9b}\\u{202e}\\u{feff}é"
+        );
+        let once = printable("x\u{0}y\u{2028}").into_owned();
+        assert_eq!(once, "x\\x00y\\u{2028}");
+        assert_eq!(printable(&once), once, "escaping twice changes nothing");
+        assert_eq!(printable_lines("a\x1b\nb\rc\n"), "a\\x1b\nb\\rc\n");
+        assert_eq!(shown(Path::new("dir\n/x\x1b.off")), "dir\\n/x\\x1b.off");
+        for c in ['\u{0}', '\u{1f}', '\u{7f}', '\u{85}', '\u{9f}', '\u{200b}', '\u{2066}'] {
+            assert!(non_printing(c), "{c:?}");
+        }
+        for c in [' ', 'a', '~', 'é', '\u{3b1}', '\u{fffd}', '\u{1f600}'] {
+            assert!(!non_printing(c), "{c:?}");
+        }
+    }
 
     fn scratch(name: &str) -> PathBuf {
         let dir = std::env::temp_dir().join(format!("certify-grasp-io-{}", std::process::id()));

@@ -33,7 +33,7 @@ fn object(path: &str) -> Object {
 fn in_memory(threads: Option<usize>, interrupt: Option<&Interrupt>) -> RunSettings<'_> {
     RunSettings {
         dir: None,
-        resume: false,
+        existing: None,
         manifest: None,
         shard: Shard::all(),
         threads,

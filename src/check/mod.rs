@@ -46,7 +46,7 @@ impl fmt::Display for CheckError {
                 write!(
                     f,
                     "{}: not a proof this checker reads: {error}",
-                    path.display()
+                    crate::io::shown(path)
                 )
             }
             CheckError::Rejected(failure) => write!(f, "{failure}"),

@@ -31,14 +31,20 @@ pub fn run(args: CheckArgs) -> CliResult {
     match result {
         Ok(report) => {
             println!("VERIFIED");
+            // The report quotes the proof (the object's path, its format, the claims):
+            // each line is printed escaped, so that none forges another.
             for line in report.lines {
-                println!("{line}");
+                println!("{}", crate::io::printable(&line));
             }
             Ok(Outcome::Success)
         }
         Err(CheckError::Rejected(failure)) => {
             println!("REJECTED");
-            println!("{}: {failure}", args.input.display());
+            println!(
+                "{}: {}",
+                crate::io::shown(&args.input),
+                crate::io::printable(&failure.to_string())
+            );
             Ok(Outcome::Refuted)
         }
         Err(unreadable) => Err(unreadable.into()),

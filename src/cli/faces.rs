@@ -74,7 +74,7 @@ pub fn object_json(path: &std::path::Path, object: &Object) -> Value {
 /// The object as readable text.
 pub fn object_text(path: &std::path::Path, object: &Object) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "object: {}", path.display());
+    let _ = writeln!(s, "object: {}", crate::io::shown(&path));
     let _ = writeln!(s, "vertices: {}", object.vertices.len());
     let _ = writeln!(s, "faces: {}", object.faces.len());
     let _ = writeln!(s, "convex: {}", if object.is_convex { "yes" } else { "no" });

@@ -39,7 +39,7 @@ pub fn run(args: FcArgs) -> CliResult {
     let certificate = verdict::decide_grasp(&grasp)?;
     if let Some(path) = &args.certificate {
         std::fs::write(path, certificate.to_json() + "\n")
-            .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+            .map_err(|e| format!("{}: cannot write: {e}", crate::io::shown(&path)))?;
     }
     let rank = verdict::rank_profile(&grasp.primitive_wrenches()).rank();
     let on_cones = cones.as_ref().map(|c| cone_verdict(&certificate, c));
@@ -74,7 +74,7 @@ pub fn run(args: FcArgs) -> CliResult {
 fn verify(grasp: &Grasp, path: &Path, as_json: bool) -> CliResult {
     let text = read_text(path)?;
     let certificate =
-        Certificate::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        Certificate::from_json(&text).map_err(|e| format!("{}: {e}", crate::io::shown(&path)))?;
     let result = verdict::verify_grasp_certificate(grasp, &certificate);
     if as_json {
         let out = json!({
@@ -93,7 +93,10 @@ fn verify(grasp: &Grasp, path: &Path, as_json: bool) -> CliResult {
         }
         Err(e) => {
             if !as_json {
-                println!("certificate rejected: {e}");
+                println!(
+                    "certificate rejected: {}",
+                    crate::io::printable(&e.to_string())
+                );
             }
             Ok(Outcome::Refuted)
         }

@@ -3,7 +3,7 @@
 
 use super::{CliError, CliResult, Outcome};
 use crate::plan::output::{finish, print_result, Coverage, ObjectFile};
-use crate::plan::store::merge_records;
+use crate::plan::store::{merge_records, read_manifest};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -28,8 +28,14 @@ pub struct MergeArgs {
 
 pub fn run(args: MergeArgs) -> CliResult {
     let selection = super::plan::selection(args.top, args.min_side.as_deref())?;
-    let (manifest, records) = merge_records(&args.dirs)?;
-    let object_path = PathBuf::from(&manifest.object);
+    // The object the first directory's manifest names, read first: every directory's
+    // records are decided again from it (`plan::audit`) before they are merged.
+    let first = args
+        .dirs
+        .first()
+        .ok_or_else(|| -> CliError { "no plan directory given".into() })?;
+    let planned = read_manifest(first)?;
+    let object_path = PathBuf::from(&planned.object);
     let (object, bytes) =
         crate::plan::stages::load_object_and_bytes(&object_path).map_err(|e| -> CliError {
             format!(
@@ -38,23 +44,24 @@ pub fn run(args: MergeArgs) -> CliResult {
             .into()
         })?;
     let sha = crate::plan::stages::sha256_hex(&bytes);
-    if sha != manifest.object_sha256 {
+    if sha != planned.object_sha256 {
         return Err(format!(
             "{}: SHA-256 {sha} differs from the planned object's {}",
-            object_path.display(),
-            manifest.object_sha256
+            crate::io::shown(&object_path),
+            planned.object_sha256
         )
         .into());
     }
-    if manifest.faces != object.faces.len() {
+    if planned.faces != object.faces.len() {
         return Err(format!(
             "{}: the manifest says {} faces, the object has {}",
-            object_path.display(),
-            manifest.faces,
+            crate::io::shown(&object_path),
+            planned.faces,
             object.faces.len()
         )
         .into());
     }
+    let (manifest, records) = merge_records(&args.dirs, &object)?;
     let file = ObjectFile {
         object: &object,
         path: &object_path,

@@ -74,7 +74,10 @@ pub enum Command {
 
 /// Parses the arguments, runs the subcommand, and maps the result to an exit code.
 pub fn run() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(error) => return refused_arguments(&error),
+    };
     let result = match cli.command {
         Command::Project(args) => project::run(args),
         Command::Redund(args) => redund::run(args),
@@ -94,9 +97,42 @@ pub fn run() -> ExitCode {
             ExitCode::from(u8::try_from(128 + signal.clamp(0, 127)).unwrap_or(255))
         }
         Err(error) => {
-            eprintln!("error: {error}");
+            // Error messages are one line: everything in them that a user or a file gave is
+            // escaped, the line breaks included, so none can forge a line or send an escape.
+            eprintln!("error: {}", crate::io::printable(&error.to_string()));
             ExitCode::from(2)
         }
+    }
+}
+
+/// What clap says about arguments it refuses (or `--help`, `--version`), with every
+/// argument that holds a non-printing character shown escaped where clap quotes it, and any
+/// other non-printing character escaped line by line. Exit code 2 for an error, 0 for help.
+fn refused_arguments(error: &clap::Error) -> ExitCode {
+    let mut text = error.render().to_string();
+    let mut raw: Vec<String> = std::env::args_os()
+        .skip(1)
+        .map(|a| a.to_string_lossy().into_owned())
+        .filter(|a| a.chars().any(crate::io::non_printing))
+        .collect();
+    // Longest first, so that an argument holding another is replaced whole.
+    raw.sort_by_key(|a| std::cmp::Reverse(a.len()));
+    for arg in &raw {
+        text = text.replace(arg.as_str(), &crate::io::printable(arg));
+        // `--opt=value` is quoted as its value.
+        if let Some((_, value)) = arg.split_once('=') {
+            if !value.is_empty() {
+                text = text.replace(value, &crate::io::printable(value));
+            }
+        }
+    }
+    let text = crate::io::printable_lines(&text);
+    if error.use_stderr() {
+        eprint!("{text}");
+        ExitCode::from(2)
+    } else {
+        print!("{text}");
+        ExitCode::from(0)
     }
 }
 

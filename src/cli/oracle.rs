@@ -66,7 +66,9 @@ fn print_text(judged: &[Judged], disagreements: usize) {
         };
         println!(
             "grasp {}: claimed {}{quality}, exact {}{cones}: {mark}{refuted}",
-            j.name, j.claimed, j.exact
+            crate::io::printable(&j.name),
+            j.claimed,
+            j.exact
         );
     }
     println!();

@@ -245,14 +245,16 @@ fn interrupted_message(args: &PlanArgs, result: &PlanResult, signal: i32) -> Str
     let Some(dir) = &args.out else {
         return format!("{head}; without --out nothing was saved to resume from");
     };
-    let mut words: Vec<String> = std::env::args().collect();
+    let mut words: Vec<String> = std::env::args_os()
+        .map(|w| w.to_string_lossy().into_owned())
+        .collect();
     if !words.iter().any(|w| w == "--resume") {
         words.push("--resume".to_string());
     }
     format!(
         "{head} in {}; {} marks the run incomplete (\"interrupted\"); go on with:\n  {}",
-        crate::plan::store::records_path(dir).display(),
-        dir.join("result.json").display(),
+        crate::io::shown(&crate::plan::store::records_path(dir)),
+        crate::io::shown(&dir.join("result.json")),
         shell_words(words)
     )
 }
@@ -323,6 +325,7 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
             Hint::Float
         },
     };
+    let mut existing = None;
     if let Some(dir) = &args.out {
         store::prepare(dir, &manifest)?;
         if args.resume {
@@ -330,11 +333,13 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
             if removed > 0 && !args.quiet {
                 eprintln!("plan: removed {removed} temporary files of an interrupted run");
             }
+            // Read once, bound to this run and decided again from the object (`plan::audit`).
+            existing = Some(store::resumable_records(dir, &manifest, &object)?);
         }
     }
     let settings = RunSettings {
         dir: args.out.as_deref(),
-        resume: args.resume,
+        existing: existing.as_ref(),
         manifest: Some(&manifest),
         shard,
         threads: args.threads,

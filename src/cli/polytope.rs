@@ -51,16 +51,16 @@ pub fn run(args: PolytopeArgs) -> CliResult {
     let comment = format!(
         "certify-grasp polytope {}: faces {}, signs {}, mu {mu}, m {}\n\
          variables a1 b1 a2 b2 a3 b3 a4 b4 x0 y0 z0",
-        args.input.display(),
-        args.faces,
-        args.signs,
+        crate::io::shown(&args.input),
+        crate::io::printable(&args.faces),
+        crate::io::printable(&args.signs),
         args.cone
     );
     let mut text: String = comment.lines().map(|l| format!("* {l}\n")).collect();
     text.push_str(&cdd::write_ine(&polytope, None));
     match args.output {
         Some(path) => std::fs::write(&path, text)
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?,
+            .map_err(|e| format!("cannot write {}: {e}", crate::io::shown(&path)))?,
         None => print!("{text}"),
     }
     Ok(Outcome::Success)

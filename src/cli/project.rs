@@ -53,11 +53,11 @@ pub struct ProjectArgs {
 /// Reads and parses an `.ine` file; errors name the file and line.
 pub fn read_polytope(path: &Path) -> Result<HPolytope, String> {
     let text = crate::io::read_text(path, crate::io::INE_CAP).map_err(|e| e.to_string())?;
-    let p = read_ine(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let p = read_ine(&text).map_err(|e| format!("{}: {e}", crate::io::shown(&path)))?;
     if p.dim == 0 {
         return Err(format!(
             "{}: the polytope has no variables (n = 1 column: d = 0)",
-            path.display()
+            crate::io::shown(&path)
         ));
     }
     Ok(p)
@@ -88,7 +88,7 @@ pub fn parse_columns(text: &str, dim: usize) -> Result<Vec<usize>, String> {
 pub fn emit(text: &str, output: Option<&Path>) -> Result<(), String> {
     match output {
         Some(path) => {
-            std::fs::write(path, text).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+            std::fs::write(path, text).map_err(|e| format!("{}: cannot write: {e}", crate::io::shown(&path)))
         }
         None => {
             use std::io::Write;
@@ -104,7 +104,7 @@ pub fn run(args: ProjectArgs) -> CliResult {
     let eliminate = parse_columns(&args.eliminate, p.dim)?;
     let method = Method::from(args.method);
     let projection =
-        project(&p, &eliminate, method).map_err(|e| format!("{}: {e}", args.input.display()))?;
+        project(&p, &eliminate, method).map_err(|e| format!("{}: {e}", crate::io::shown(&args.input)))?;
     emit(
         &write_ine(&projection.polytope, None),
         args.output.as_deref(),

@@ -24,12 +24,12 @@ pub struct RedundArgs {
 
 pub fn run(args: RedundArgs) -> CliResult {
     let p = read_polytope(&args.input)?;
-    let outcome = remove_redundancy(&p).map_err(|e| format!("{}: {e}", args.input.display()))?;
+    let outcome = remove_redundancy(&p).map_err(|e| format!("{}: {e}", crate::io::shown(&args.input)))?;
     verify_redundancy_certificate(&p, &outcome)
-        .map_err(|e| format!("{}: certificate check failed: {e}", args.input.display()))?;
+        .map_err(|e| format!("{}: certificate check failed: {e}", crate::io::shown(&args.input)))?;
     let minimal = match &outcome {
         RedundancyOutcome::Empty { .. } => {
-            eprintln!("{}: the polytope is empty", args.input.display());
+            eprintln!("{}: the polytope is empty", crate::io::shown(&args.input));
             empty_polytope(p.dim)
         }
         RedundancyOutcome::NonEmpty(r) => r.minimal.clone(),

@@ -38,7 +38,7 @@ pub fn run(args: RenderArgs) -> CliResult {
     };
     let bytes = crate::io::read_bytes(&path, crate::io::JSON_CAP)?;
     let result: PlanResult = serde_json::from_slice(&bytes)
-        .map_err(|e| -> CliError { format!("{}: {e}", path.display()).into() })?;
+        .map_err(|e| -> CliError { format!("{}: {e}", crate::io::shown(&path)).into() })?;
     let region = result
         .regions
         .iter()
@@ -46,7 +46,7 @@ pub fn run(args: RenderArgs) -> CliResult {
         .ok_or_else(|| -> CliError {
             format!(
                 "{}: no region of rank {} ({} regions)",
-                path.display(),
+                crate::io::shown(&path),
                 args.region,
                 result.regions.len()
             )
@@ -59,10 +59,10 @@ pub fn run(args: RenderArgs) -> CliResult {
         None => best_view(&object, region),
     };
     drawable(&object, region)
-        .map_err(|e| -> CliError { format!("{}: {e}", path.display()).into() })?;
+        .map_err(|e| -> CliError { format!("{}: {e}", crate::io::shown(&path)).into() })?;
     let svg = render_svg(&object, region, view);
     std::fs::write(&args.svg, svg)
-        .map_err(|e| -> CliError { format!("{}: {e}", args.svg.display()).into() })?;
+        .map_err(|e| -> CliError { format!("{}: {e}", crate::io::shown(&args.svg)).into() })?;
     Ok(Outcome::Success)
 }
 

@@ -22,9 +22,10 @@ use std::time::{Duration, Instant};
 pub struct RunSettings<'a> {
     /// Where records are written (none: in memory only).
     pub dir: Option<&'a Path>,
-    /// Skip quadruples whose record is already in `dir`.
-    pub resume: bool,
-    /// What the run plans: records found with `resume` are checked against it.
+    /// The records already in `dir` whose quadruples are skipped (`--resume`), read and
+    /// decided again from the object by the caller (`store::resumable_records`).
+    pub existing: Option<&'a BTreeMap<u64, QuadrupleRecord>>,
+    /// What the run plans: the database of `dir` is bound to it.
     pub manifest: Option<&'a Manifest>,
     pub shard: Shard,
     /// Worker threads (none: all cores).
@@ -119,8 +120,8 @@ where
 }
 
 /// Plans the quadruples `todo` (index and faces, `total` of them, for the progress line)
-/// with `plan_one`, streamed: only the records are kept. With `resume`, the records already
-/// in the directory's database (of the shard) are kept and their quadruples skipped.
+/// with `plan_one`, streamed: only the records are kept. The `existing` records (of the
+/// shard) are kept and their quadruples skipped.
 pub fn run_list<I, F>(
     todo: I,
     total: u64,
@@ -132,16 +133,26 @@ where
     F: Fn(u64, [usize; 4]) -> Result<QuadrupleOutput, PlanError> + Sync,
 {
     let started = Instant::now();
-    let mut existing = match (settings.resume, settings.dir, settings.manifest) {
-        (true, Some(dir), Some(manifest)) => store::resumable_records(dir, manifest)?,
-        _ => BTreeMap::new(),
+    let mut existing: BTreeMap<u64, QuadrupleRecord> = settings
+        .existing
+        .map(|records| {
+            records
+                .iter()
+                .filter(|(index, _)| settings.shard.contains(**index))
+                .map(|(index, record)| (*index, record.clone()))
+                .collect()
+        })
+        .unwrap_or_default();
+    let writer = match (settings.dir, settings.manifest) {
+        (Some(dir), Some(manifest)) => Some(Mutex::new(RecordWriter::open(dir, manifest)?)),
+        (Some(dir), None) => {
+            return Err(RunError::Store(StoreError::Invalid {
+                path: store::records_path(dir),
+                message: "no manifest to bind the records database to".to_string(),
+            }))
+        }
+        (None, _) => None,
     };
-    existing.retain(|index, _| settings.shard.contains(*index));
-    let writer = settings
-        .dir
-        .map(RecordWriter::open)
-        .transpose()?
-        .map(Mutex::new);
     let resumed = existing.len() as u64;
     let progress = Progress::start(
         Counts {
@@ -245,7 +256,7 @@ mod tests {
     fn settings(shard: Shard, threads: usize) -> RunSettings<'static> {
         RunSettings {
             dir: None,
-            resume: false,
+            existing: None,
             manifest: None,
             shard,
             threads: Some(threads),

@@ -82,14 +82,35 @@ pub fn signal_name(signal: i32) -> String {
 }
 
 /// A command line as a POSIX shell reads it back: words of safe characters as they are,
-/// the others in single quotes.
+/// the others in single quotes, and words holding a non-printing character
+/// (`crate::io::non_printing`: a newline, ESC, a bidirectional override) in bash's `$'...'`
+/// with those characters escaped, so that the line printed is one line and sends no escape
+/// sequence.
 pub fn shell_words<I: IntoIterator<Item = String>>(words: I) -> String {
+    use std::fmt::Write as _;
     let safe = |c: char| c.is_ascii_alphanumeric() || "-_./=:,+@%".contains(c);
     words
         .into_iter()
         .map(|w| {
             if !w.is_empty() && w.chars().all(safe) {
                 w
+            } else if w.chars().any(crate::io::non_printing) {
+                let mut quoted = String::from("$'");
+                for c in w.chars() {
+                    let _ = match c {
+                        '\\' => write!(quoted, "\\\\"),
+                        '\'' => write!(quoted, "\\'"),
+                        '\n' => write!(quoted, "\\n"),
+                        '\r' => write!(quoted, "\\r"),
+                        '\t' => write!(quoted, "\\t"),
+                        c if !crate::io::non_printing(c) => write!(quoted, "{c}"),
+                        c if c.is_ascii() => write!(quoted, "\\x{:02x}", u32::from(c)),
+                        c if u32::from(c) <= 0xffff => write!(quoted, "\\u{:04x}", u32::from(c)),
+                        c => write!(quoted, "\\U{:08x}", u32::from(c)),
+                    };
+                }
+                quoted.push('\'');
+                quoted
             } else {
                 format!("'{}'", w.replace('\'', "'\\''"))
             }
@@ -121,6 +142,11 @@ mod tests {
         assert_eq!(
             shell_words(words),
             "plan 'my object.off' --mu 1/4 'it'\\''s' ''"
+        );
+        let words = ["a\nmu = 2\x1b[31m\u{202e}'\\", "\u{e0041}"].map(String::from);
+        assert_eq!(
+            shell_words(words),
+            "$'a\\nmu = 2\\x1b[31m\\u202e\\'\\\\' $'\\U000e0041'"
         );
     }
 }

@@ -2,9 +2,11 @@
 //! (`pipeline`: P3, the 16 sign patterns, projection, region LP), the quadruples and their
 //! shards, the run over them (`driver`: parallel, resumable), what the user sees of it
 //! (`progress`) and how it stops on a signal (`interrupt`), the plan directory and its
-//! records (`store`, `record`), and the end of a run (`output`: ranking, proofs,
+//! records (`store`, `record`; `audit`: every record decided again from the object before
+//! `merge` or `--resume` uses it), and the end of a run (`output`: ranking, proofs,
 //! `result.json`).
 
+pub mod audit;
 pub mod best_first;
 pub mod candidates;
 pub mod driver;

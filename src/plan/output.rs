@@ -56,7 +56,7 @@ pub fn finish(
         return Ok(result);
     };
     store::prepare(dir, manifest)?;
-    store::RecordWriter::open(dir)?.store_all(records)?;
+    store::RecordWriter::open(dir, manifest)?.store_all(records)?;
     let regions_dir = dir.join("regions");
     std::fs::create_dir_all(&regions_dir).map_err(|error| StoreError::Io {
         path: regions_dir.clone(),
@@ -81,6 +81,22 @@ pub fn finish(
                         .map_err(|error| StoreError::Io { path, error })?;
                     region.proof = Some(format!("regions/{name}"));
                     region.claim = claim;
+                }
+                // An exact region's box is certified by the planner: a box the proof
+                // writer cannot certify is a record this program did not plan (a records
+                // database is hostile input; `plan::audit` cannot decide that a box lies in
+                // Q_s). Only the float planner's boxes may fail.
+                Err(error) if !manifest.float => {
+                    return Err(StoreError::Invalid {
+                        path: regions_dir.join(&name),
+                        message: format!(
+                            "quadruple {}: signs {}: the region's box is not certified (the \
+                             proof writer says: {error}); the record is not one this program \
+                             planned",
+                            region.quadruple,
+                            signs_text(&region.signs)
+                        ),
+                    })
                 }
                 Err(error) => region.proof_error = Some(error),
             }
@@ -172,7 +188,9 @@ pub fn print_result(result: &PlanResult, json: bool) {
             String::from_utf8_lossy(&store::to_json_bytes(result)).trim_end()
         );
     } else {
-        print!("{}", table(result));
+        // The object's path is escaped where the table names it; every line is escaped
+        // again, as a last guard (a proof error quotes the proof writer).
+        print!("{}", crate::io::printable_lines(&table(result)));
     }
 }
 
@@ -260,7 +278,7 @@ pub fn table(result: &PlanResult) -> String {
     let _ = writeln!(
         out,
         "plan of {}: {} faces, {} quadruples, mu = {}, m = {}, method {}, weights wu = {}, wv = {}{}",
-        m.object,
+        crate::io::printable(&m.object),
         m.faces,
         m.quadruples,
         m.mu,

@@ -357,8 +357,9 @@ pub fn pattern_polytope(
     })
 }
 
-/// One sign pattern: P_s, emptiness, projection, region LP, representative grasp.
-fn plan_pattern(
+/// One sign pattern: P_s, emptiness, projection, region LP, representative grasp (also
+/// run by `plan::audit` to decide again a pattern recorded without a region).
+pub fn plan_pattern(
     object: &Object,
     faces: &[usize; 4],
     signs: Signs,

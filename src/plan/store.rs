@@ -10,14 +10,18 @@
 //! ```
 //!
 //! A database is read as hostile input: it must be a regular file, carry this program's
-//! application id and schema, and every record is checked against the manifest
-//! ([`check_record`]) before it is used.
+//! application id and schema, be bound to the run (its `plan` table, written when the
+//! database is created, holds the object's hash, mu, m, the pyramid mode, the weights, the
+//! method and the layout version, and must equal the manifest's), and every record is
+//! checked against the manifest ([`check_record`]) and, before `merge` or `--resume` uses
+//! it, decided again from the object (`plan::audit`).
 
 use super::pyramids::PyramidMode;
 use super::quadruples::{quadruple_count, quadruple_index};
 use super::record::{
     q_text, sign_patterns, P3Record, PatternOutcome, QuadrupleRecord, RegionRecord,
 };
+use crate::grasp::Object;
 use crate::num::Q;
 use rusqlite::{Connection, OpenFlags};
 use serde::{Deserialize, Serialize};
@@ -38,11 +42,14 @@ pub const MANIFEST_VERSION: u64 = 3;
 pub const RECORDS_FILE: &str = "records.sqlite";
 /// `PRAGMA application_id` of a records database ("CGRP").
 pub const RECORDS_APPLICATION_ID: i64 = 0x4347_5250;
-/// `PRAGMA user_version` of a records database: the version of its schema.
-pub const RECORDS_SCHEMA_VERSION: i64 = 1;
+/// `PRAGMA user_version` of a records database: the version of its schema (1: the
+/// `records` table only; 2: and the `plan` table that binds it to its run).
+pub const RECORDS_SCHEMA_VERSION: i64 = 2;
 /// The table of a records database: a record is the compact JSON of a `QuadrupleRecord`.
 const RECORDS_SCHEMA: &str =
     "CREATE TABLE records (quadruple INTEGER PRIMARY KEY, record TEXT NOT NULL) STRICT";
+/// The table that binds a records database to its run: one row per field of [`binding`].
+const PLAN_SCHEMA: &str = "CREATE TABLE plan (key TEXT PRIMARY KEY, value TEXT NOT NULL) STRICT";
 
 /// What a plan run computes: two runs (or shards) with equal manifests give records that
 /// may be merged.
@@ -109,16 +116,16 @@ pub enum StoreError {
 impl fmt::Display for StoreError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            StoreError::Io { path, error } => write!(f, "{}: {error}", path.display()),
+            StoreError::Io { path, error } => write!(f, "{}: {error}", crate::io::shown(&path)),
             StoreError::Read(error) => write!(f, "{error}"),
-            StoreError::Json { path, error } => write!(f, "{}: {error}", path.display()),
+            StoreError::Json { path, error } => write!(f, "{}: {error}", crate::io::shown(&path)),
             StoreError::Db { path, error } => {
-                write!(f, "{}: records database: {error}", path.display())
+                write!(f, "{}: records database: {error}", crate::io::shown(&path))
             }
             StoreError::ManifestMismatch { path, field } => write!(
                 f,
                 "{}: manifest differs in '{field}': these records come from a different run",
-                path.display()
+                crate::io::shown(&path)
             ),
             StoreError::Conflict {
                 quadruple,
@@ -127,10 +134,10 @@ impl fmt::Display for StoreError {
             } => write!(
                 f,
                 "quadruple {quadruple}: {} and {} hold different records",
-                first.display(),
-                second.display()
+                crate::io::shown(&first),
+                crate::io::shown(&second)
             ),
-            StoreError::Invalid { path, message } => write!(f, "{}: {message}", path.display()),
+            StoreError::Invalid { path, message } => write!(f, "{}: {message}", crate::io::shown(&path)),
         }
     }
 }
@@ -406,6 +413,79 @@ pub fn first_difference(a: &Manifest, b: &Manifest) -> Option<&'static str> {
     fields.iter().find(|(_, same)| !same).map(|(name, _)| *name)
 }
 
+/// What binds a records database to its run, as the rows `(key, value)` of its `plan`
+/// table: every field of the manifest that decides what a record holds (the layout's format
+/// and version, the object's hash and face count, mu, m, the pyramid mode, the method, the
+/// weights, the float planner), not the object's path (where it is, not what it is).
+pub fn binding(m: &Manifest) -> Vec<(&'static str, String)> {
+    vec![
+        ("format", m.format.clone()),
+        ("version", m.version.to_string()),
+        ("object_sha256", m.object_sha256.clone()),
+        ("faces", m.faces.to_string()),
+        ("quadruples", m.quadruples.to_string()),
+        ("mu", m.mu.to_string()),
+        ("cone", m.cone.to_string()),
+        ("pyramids", m.pyramids.clone()),
+        ("method", m.method.clone()),
+        ("wu", m.wu.to_string()),
+        ("wv", m.wv.to_string()),
+        ("float", m.float.to_string()),
+    ]
+}
+
+/// Whether the database's `plan` table is the binding of `manifest`: the first field that
+/// differs, is missing or is unknown is an error that names it.
+fn check_binding(conn: &Connection, path: &Path, manifest: &Manifest) -> Result<(), StoreError> {
+    let mut statement = conn
+        .prepare("SELECT key, value FROM plan ORDER BY key")
+        .map_err(db_error(path))?;
+    let rows = statement
+        .query_map([], |row| Ok((row.get::<_, String>(0)?, row.get::<_, String>(1)?)))
+        .map_err(db_error(path))?;
+    let mut stored = BTreeMap::new();
+    for row in rows {
+        let (key, value) = row.map_err(db_error(path))?;
+        stored.insert(key, value);
+    }
+    let expected = binding(manifest);
+    for (key, value) in &expected {
+        match stored.get(*key) {
+            None => {
+                return Err(invalid(
+                    path,
+                    format!(
+                        "the database does not say which run its records belong to (no '{key}' \
+                         in its plan table)"
+                    ),
+                ))
+            }
+            Some(present) if present != value => {
+                return Err(invalid(
+                    path,
+                    format!(
+                        "the records were planned with {key} = {}, but this run's manifest \
+                         says {key} = {}: they belong to another run",
+                        crate::io::printable(present),
+                        crate::io::printable(value)
+                    ),
+                ))
+            }
+            Some(_) => {}
+        }
+    }
+    if let Some(key) = stored.keys().find(|k| !expected.iter().any(|(e, _)| e == k)) {
+        return Err(invalid(
+            path,
+            format!(
+                "the plan table has a field '{}' that plan does not write",
+                crate::io::printable(key)
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// The records database of the plan directory `dir`.
 pub fn records_path(dir: &Path) -> PathBuf {
     dir.join(RECORDS_FILE)
@@ -468,6 +548,17 @@ fn check_schema(conn: &Connection, path: &Path) -> Result<(), StoreError> {
     let version: i64 = conn
         .pragma_query_value(None, "user_version", |row| row.get(0))
         .map_err(db_error(path))?;
+    if version == 1 {
+        return Err(invalid(
+            path,
+            format!(
+                "records schema version 1, whose records are not bound to their run; this \
+                 program reads version {RECORDS_SCHEMA_VERSION} (the database names the object, \
+                 mu, m, pyramids, weights and method it was planned for): plan again into a \
+                 new directory"
+            ),
+        ));
+    }
     if version != RECORDS_SCHEMA_VERSION {
         return Err(invalid(
             path,
@@ -495,12 +586,31 @@ fn check_schema(conn: &Connection, path: &Path) -> Result<(), StoreError> {
             "the table 'records' is missing or is not the one plan creates",
         ));
     }
+    let sql: Option<String> = conn
+        .query_row(
+            "SELECT sql FROM sqlite_schema WHERE type = 'table' AND name = 'plan'",
+            [],
+            |row| row.get(0),
+        )
+        .map(Some)
+        .or_else(|e| match e {
+            rusqlite::Error::QueryReturnedNoRows => Ok(None),
+            e => Err(e),
+        })
+        .map_err(db_error(path))?;
+    if sql.as_deref() != Some(PLAN_SCHEMA) {
+        return Err(invalid(
+            path,
+            "the table 'plan' is missing or is not the one plan creates",
+        ));
+    }
     Ok(())
 }
 
 /// Every record of the directory's database, by quadruple index, each checked against
-/// `manifest` ([`check_record`]) and against its row's key. A directory without a database
-/// is an error.
+/// `manifest` ([`check_record`]) and against its row's key, in a database bound to the run
+/// of `manifest` ([`binding`]). A directory without a database is an error. (The records
+/// are not yet decided again from the object: [`audited_records`] does that.)
 pub fn read_records(
     dir: &Path,
     manifest: &Manifest,
@@ -511,6 +621,7 @@ pub fn read_records(
     let conn = Connection::open_with_flags(&path, flags).map_err(db_error(&path))?;
     harden(&conn, &path)?;
     check_schema(&conn, &path)?;
+    check_binding(&conn, &path, manifest)?;
     let mut statement = conn
         .prepare("SELECT quadruple, record FROM records ORDER BY quadruple")
         .map_err(db_error(&path))?;
@@ -540,15 +651,29 @@ pub fn read_records(
     Ok(records)
 }
 
-/// The records already in `dir` for `--resume`: those of [`read_records`], or none when the
-/// directory has no database yet.
+/// The records of [`read_records`], each decided again from `object` (`plan::audit`): the
+/// first that does not match is an error naming the database and the quadruple.
+pub fn audited_records(
+    dir: &Path,
+    manifest: &Manifest,
+    object: &Object,
+) -> Result<BTreeMap<u64, QuadrupleRecord>, StoreError> {
+    let records = read_records(dir, manifest)?;
+    super::audit::audit_records(object, manifest, &records)
+        .map_err(|message| invalid(&records_path(dir), message))?;
+    Ok(records)
+}
+
+/// The records already in `dir` for `--resume`: those of [`audited_records`], or none when
+/// the directory has no database yet.
 pub fn resumable_records(
     dir: &Path,
     manifest: &Manifest,
+    object: &Object,
 ) -> Result<BTreeMap<u64, QuadrupleRecord>, StoreError> {
     match fs::symlink_metadata(records_path(dir)) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(BTreeMap::new()),
-        _ => read_records(dir, manifest),
+        _ => audited_records(dir, manifest, object),
     }
 }
 
@@ -590,9 +715,10 @@ pub struct RecordWriter {
 }
 
 impl RecordWriter {
-    /// Opens the database of `dir`, creating it (and its table) if there is none; an
-    /// existing file must be a records database of this program.
-    pub fn open(dir: &Path) -> Result<RecordWriter, StoreError> {
+    /// Opens the database of `dir`, creating it (its tables, and the binding to the run of
+    /// `manifest`) if there is none; an existing file must be a records database of this
+    /// program bound to that run.
+    pub fn open(dir: &Path, manifest: &Manifest) -> Result<RecordWriter, StoreError> {
         let path = records_path(dir);
         let exists = fs::symlink_metadata(&path).is_ok();
         if exists {
@@ -612,13 +738,23 @@ impl RecordWriter {
             .query_row("SELECT count(*) FROM sqlite_schema", [], |row| row.get(0))
             .map_err(db_error(&path))?;
         if tables == 0 {
-            conn.execute_batch(&format!(
+            let tx = conn.unchecked_transaction().map_err(db_error(&path))?;
+            tx.execute_batch(&format!(
                 "PRAGMA application_id = {RECORDS_APPLICATION_ID}; \
-                 PRAGMA user_version = {RECORDS_SCHEMA_VERSION}; {RECORDS_SCHEMA};"
+                 PRAGMA user_version = {RECORDS_SCHEMA_VERSION}; {RECORDS_SCHEMA}; {PLAN_SCHEMA};"
             ))
             .map_err(db_error(&path))?;
+            for (key, value) in binding(manifest) {
+                tx.execute(
+                    "INSERT INTO plan (key, value) VALUES (?1, ?2)",
+                    rusqlite::params![key, value],
+                )
+                .map_err(db_error(&path))?;
+            }
+            tx.commit().map_err(db_error(&path))?;
         }
         check_schema(&conn, &path)?;
+        check_binding(&conn, &path, manifest)?;
         Ok(RecordWriter {
             conn,
             path,
@@ -702,9 +838,19 @@ impl RecordWriter {
 }
 
 /// The records of several directories of the same run, merged: equal manifests are
-/// required, and a quadruple present twice must have equal records.
+/// required, every directory's records are those of [`audited_records`] for `object`, and a
+/// quadruple present twice must have equal records.
 pub fn merge_records(
     dirs: &[PathBuf],
+    object: &Object,
+) -> Result<(Manifest, BTreeMap<u64, QuadrupleRecord>), StoreError> {
+    merge_with(dirs, |dir, manifest| audited_records(dir, manifest, object))
+}
+
+/// [`merge_records`] with the records of each directory read by `read`.
+fn merge_with(
+    dirs: &[PathBuf],
+    read: impl Fn(&Path, &Manifest) -> Result<BTreeMap<u64, QuadrupleRecord>, StoreError>,
 ) -> Result<(Manifest, BTreeMap<u64, QuadrupleRecord>), StoreError> {
     let mut manifest: Option<Manifest> = None;
     let mut merged: BTreeMap<u64, (QuadrupleRecord, PathBuf)> = BTreeMap::new();
@@ -718,7 +864,7 @@ pub fn merge_records(
                 });
             }
         }
-        let records = read_records(dir, &present)?;
+        let records = read(dir, &present)?;
         manifest.get_or_insert(present);
         for (index, record) in records {
             if let Some((other, other_dir)) = merged.get(&index) {
@@ -797,7 +943,7 @@ mod tests {
     }
 
     fn write(dir: &Path, records: &[QuadrupleRecord]) {
-        let mut writer = RecordWriter::open(dir).unwrap();
+        let mut writer = RecordWriter::open(dir, &manifest()).unwrap();
         for r in records {
             writer.push(r).unwrap();
         }
@@ -815,7 +961,7 @@ mod tests {
         let read = read_records(&a, &manifest()).unwrap();
         assert_eq!(read.keys().copied().collect::<Vec<_>>(), vec![0, 2]);
         assert_eq!(read[&2], record(2));
-        let (m, records) = merge_records(&[a.clone(), b.clone()]).unwrap();
+        let (m, records) = merge_with(&[a.clone(), b.clone()], read_records).unwrap();
         assert_eq!(m, manifest());
         assert_eq!(records.keys().copied().collect::<Vec<_>>(), vec![0, 1, 2]);
         let mut other = record(2);
@@ -827,11 +973,11 @@ mod tests {
         write(&b, &[other.clone()]);
         assert_eq!(read_records(&b, &manifest()).unwrap()[&2], other);
         assert!(matches!(
-            merge_records(&[a.clone(), b.clone()]),
+            merge_with(&[a.clone(), b.clone()], read_records),
             Err(StoreError::Conflict { quadruple: 2, .. })
         ));
         // store_all makes the rows equal to the records given, and leaves the others.
-        RecordWriter::open(&b)
+        RecordWriter::open(&b, &manifest())
             .unwrap()
             .store_all(&BTreeMap::from([(2, record(2)), (3, record(3))]))
             .unwrap();
@@ -846,7 +992,7 @@ mod tests {
     fn a_batch_is_committed_when_full_and_pending_records_are_not_visible() {
         let dir = temp_dir("batch");
         prepare(&dir, &manifest()).unwrap();
-        let mut writer = RecordWriter::open(&dir).unwrap();
+        let mut writer = RecordWriter::open(&dir, &manifest()).unwrap();
         writer.push(&record(0)).unwrap();
         assert!(read_records(&dir, &manifest()).unwrap().is_empty());
         writer.commit().unwrap();
@@ -874,7 +1020,38 @@ mod tests {
 
     #[test]
     fn tampered_databases_are_refused_with_the_reason() {
-        let cases: [(&str, &str, &str); 9] = [
+        let cases: [(&str, &str, &str); 15] = [
+            (
+                "bound-mu",
+                "UPDATE plan SET value = '1/4' WHERE key = 'mu';",
+                "the records were planned with mu = 1/4, but this run's manifest says mu = 1/2: \
+                 they belong to another run",
+            ),
+            (
+                "bound-object",
+                "UPDATE plan SET value = 'ff' WHERE key = 'object_sha256';",
+                "planned with object_sha256 = ff, but this run's manifest says object_sha256 = 00",
+            ),
+            (
+                "unbound",
+                "DELETE FROM plan WHERE key = 'cone';",
+                "no 'cone' in its plan table",
+            ),
+            (
+                "bound-extra",
+                "INSERT INTO plan VALUES ('seed', '7');",
+                "a field 'seed' that plan does not write",
+            ),
+            (
+                "no-plan",
+                "DROP TABLE plan;",
+                "the table 'plan' is missing or is not the one plan creates",
+            ),
+            (
+                "schema-1",
+                "PRAGMA user_version = 1;",
+                "records schema version 1, whose records are not bound to their run",
+            ),
             (
                 "app",
                 "PRAGMA application_id = 7;",
@@ -928,7 +1105,7 @@ mod tests {
             let dir = tampered(name, sql);
             let e = read_records(&dir, &manifest()).unwrap_err().to_string();
             assert!(e.contains(RECORDS_FILE) && e.contains(says), "{name}: {e}");
-            let e = merge_records(std::slice::from_ref(&dir))
+            let e = merge_with(std::slice::from_ref(&dir), read_records)
                 .unwrap_err()
                 .to_string();
             assert!(e.contains(says), "{name}: {e}");
@@ -943,9 +1120,15 @@ mod tests {
             e.contains("records database: file is not a database"),
             "{e}"
         );
-        assert!(RecordWriter::open(&dir).is_err());
+        assert!(RecordWriter::open(&dir, &manifest()).is_err());
         fs::remove_file(records_path(&dir)).unwrap();
-        assert!(resumable_records(&dir, &manifest()).unwrap().is_empty());
+        let cube = crate::grasp::faces::load_object(
+            &Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/objects/cube.off"),
+        )
+        .unwrap();
+        assert!(resumable_records(&dir, &manifest(), &cube)
+            .unwrap()
+            .is_empty());
         let e = read_records(&dir, &manifest()).unwrap_err().to_string();
         assert!(e.contains("No such file"), "{e}");
         fs::create_dir(records_path(&dir)).unwrap();
