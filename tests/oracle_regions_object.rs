@@ -136,7 +136,7 @@ fn a_box_in_object_coordinates_is_decided_as_the_box_is() {
             let file = write_claims(&dir, &format!("{form}-{name}"), claim, rectangles);
             let (_, got) = oracle_json(&file);
             assert_eq!(outcome(&got), outcome(&expected), "{form} {name}: {got}");
-            assert_eq!(got["projected_contacts"], json!([]));
+            assert_eq!(got["off_plane"], json!([]));
         }
     }
 }
@@ -219,47 +219,94 @@ fn a_turned_rectangle_around_a_refuted_box_is_refuted() {
 }
 
 #[test]
-fn corners_off_the_face_plane_are_projected_onto_it_and_the_report_says_so() {
-    let dir = scratch("oracle_regions_object", "projected");
+fn rectangles_off_their_face_plane_are_refuted_with_the_distance() {
+    // A rectangle that is not on its face's plane holds no contact of the object: the claim
+    // is wrong (exit 1, REFUTED, the distance), however good its projection is (here the
+    // projection is the verified box of true.json, whose claim alone exits 0).
+    let dir = scratch("oracle_regions_object", "off-plane");
     let (_, object) = tetrahedron();
     let region = corpus_region("true.json");
-    let rectangles: Vec<Value> = corners_ab(&region, &object)
-        .iter()
-        .enumerate()
-        .map(|(i, (f, c))| {
-            let face = &object.faces[*f];
-            // Contact 2 lifted off its face along the normal by 1/1000 of it.
-            let lift = if i == 2 {
-                face.normal.scale(&Q::new(1, 1000).unwrap())
-            } else {
-                Vec3::zero()
-            };
-            json!({
-                "polygon": face.source_polygons[0],
-                "corners": c.iter().map(|ab| text(&point(face, ab).add(&lift))).collect::<Vec<_>>(),
+    let (code, boxed) = oracle_json(&repo("corpus/claims/regions/true.json").to_string_lossy());
+    assert_eq!(code, 0, "{boxed}");
+    assert_eq!(boxed["status"], "VERIFIED");
+    assert_eq!(boxed["off_plane"], json!([]));
+    // Contact 2 lifted along its face's normal by 1/1000 of it, or 10^50 times it; the
+    // claim is stated both ways (force closure, equilibrium).
+    let thousandth = Q::new(1, 1000).unwrap();
+    let huge = Q::parse("100000000000000000000000000000000000000000000000000").unwrap();
+    for (name, scale, kind) in [
+        ("lifted", &thousandth, "force-closure"),
+        ("far", &huge, "equilibrium"),
+    ] {
+        let lifted_face = region["faces"][2].as_u64().unwrap() as usize;
+        let rectangles: Vec<Value> = corners_ab(&region, &object)
+            .iter()
+            .enumerate()
+            .map(|(i, (f, c))| {
+                let face = &object.faces[*f];
+                let lift = if i == 2 {
+                    face.normal.scale(scale)
+                } else {
+                    Vec3::zero()
+                };
+                json!({
+                    "polygon": face.source_polygons[0],
+                    "corners": c.iter().map(|ab| text(&point(face, ab).add(&lift))).collect::<Vec<_>>(),
+                })
             })
-        })
-        .collect();
-    let file = write_claims(&dir, "lifted.json", "force-closure", rectangles);
-    let (code, got) = oracle_json(&file);
-    assert_eq!(code, 0, "{got}");
-    assert_eq!(got["projected_contacts"], json!([2]));
-    // Projected, the corners are the box again: a region proof with the strongest claim.
-    let (_, boxed) = oracle_json(&repo("corpus/claims/regions/true.json").to_string_lossy());
-    assert_eq!(outcome(&got), outcome(&boxed));
-    assert!(
-        got["proof_claim"]
-            .as_str()
-            .unwrap()
-            .contains("force closure"),
-        "{got}"
-    );
-    let o = run(&["oracle", "--regions", &file]);
-    assert!(
-        stdout(&o).contains("corners of contact 2 lie off their face's plane"),
-        "{}",
-        stdout(&o)
-    );
+            .collect();
+        let file = write_claims(&dir, &format!("{name}.json"), kind, rectangles);
+        let (code, got) = oracle_json(&file);
+        assert_eq!(code, 1, "{name}: {got}");
+        assert_eq!(got["status"], "REFUTED", "{name}: {got}");
+        assert_eq!(got["proof_claim"], Value::Null, "{name}: {got}");
+        let off = got["off_plane"].as_array().unwrap();
+        assert_eq!(off.len(), 1, "{name}: {got}");
+        assert_eq!(off[0]["contact"], 2);
+        assert_eq!(off[0]["face"], lifted_face);
+        // The distance is |scale n|; its square exactly.
+        let n = &object.faces[lifted_face].normal;
+        let expected = &(scale * scale) * &n.norm_squared();
+        assert_eq!(q(&off[0]["distance_squared"]), expected, "{name}: {got}");
+        let distance = certify_grasp::num::sqrt_below(&expected, 10_000_000).to_decimal(6);
+        assert_eq!(off[0]["distance"], distance.as_str());
+        // About |n| / 1000 or |n| 10^50: the digits of 0.001 |n| and 10^50 |n|.
+        let leading = certify_grasp::num::sqrt_below(&n.norm_squared(), 10_000_000)
+            .to_decimal(4)
+            .replace('.', "");
+        assert!(
+            distance
+                .replace('.', "")
+                .trim_start_matches('0')
+                .starts_with(leading.trim_start_matches('0')),
+            "{name}: {distance} for |n| = {leading}"
+        );
+        let o = run(&["oracle", "--regions", &file]);
+        assert_eq!(o.status.code(), Some(1));
+        let text = stdout(&o);
+        assert!(
+            text.contains(": REFUTED")
+                && text.contains(&format!(
+                    "wrong claim: contact 2: corner {} ",
+                    off[0]["corner"]
+                ))
+                && text.contains(&format!("is not on the plane of face {lifted_face}"))
+                && text.contains(&format!("at distance {distance}")),
+            "{name}: {text}"
+        );
+        assert!(!text.contains("whole box"), "{name}: {text}");
+        // No proof is written for it.
+        let proofs = dir.join(format!("proofs-{name}"));
+        let o = run(&[
+            "oracle",
+            "--regions",
+            &file,
+            "--proofs",
+            &proofs.to_string_lossy(),
+        ]);
+        assert_eq!(o.status.code(), Some(1));
+        assert_eq!(std::fs::read_dir(&proofs).unwrap().count(), 0);
+    }
 }
 
 #[test]

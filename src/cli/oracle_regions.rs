@@ -23,18 +23,18 @@ pub fn run(path: &Path, as_json: bool, proofs: Option<&Path>) -> CliResult {
     let mut file = read_region_claims_file(path)?;
     if let Some(dir) = proofs {
         std::fs::create_dir_all(dir)
-            .map_err(|e| format!("{}: cannot create: {e}", dir.display()))?;
+            .map_err(|e| format!("{}: cannot create: {e}", crate::io::shown(dir)))?;
         file.object_path = relative_to(&file.object_file, dir);
     }
     let judged = judge_all(&file).map_err(|e| e.in_file(path))?;
     if let Some(dir) = proofs {
         let written = write_proofs(dir, &judged)?;
-        eprintln!("wrote {written} region proofs to {}", dir.display());
+        eprintln!("wrote {written} region proofs to {}", crate::io::shown(dir));
     }
     if as_json {
         println!(
             "{}",
-            serde_json::to_string_pretty(&report_json(&file, &judged))?
+            crate::io::printable_json(&serde_json::to_string_pretty(&report_json(&file, &judged))?)
         );
     } else {
         for j in &judged {
@@ -62,7 +62,7 @@ fn write_proofs(dir: &Path, judged: &[Judged]) -> Result<usize, String> {
         if let Some(proof) = &j.proof {
             let path = dir.join(format!("region-{:04}.proof.json", i + 1));
             write_proof(&path, &Proof::Regions(Box::new(proof.clone())))
-                .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+                .map_err(|e| format!("{}: cannot write: {e}", crate::io::shown(&path)))?;
             written += 1;
         }
     }
@@ -89,12 +89,16 @@ fn describe_cones(c: ConeVerdict) -> &'static str {
 fn print_judged(file: &RegionClaimsFile, j: &Judged) {
     println!(
         "region {}: claimed {}: {}",
-        j.label,
+        crate::io::printable(&j.label),
         j.kind.name(),
         j.status.name()
     );
     if let Some(c) = &j.counterexample {
-        println!("  counterexample: vertex {}: {}", c.vertex, c.reason);
+        println!(
+            "  counterexample: vertex {}: {}",
+            c.vertex,
+            crate::io::printable(&c.reason)
+        );
         let v = box_vertex(&file.object, &j.claim, c.vertex);
         for i in 0..4 {
             println!(
@@ -106,16 +110,16 @@ fn print_judged(file: &RegionClaimsFile, j: &Judged) {
             println!("    Coulomb cones: {}", describe_cones(cones));
         }
     }
-    if !j.projected.is_empty() {
-        let list: Vec<String> = j.projected.iter().map(usize::to_string).collect();
-        println!(
-            "  note: corners of contact {} lie off their face's plane; decided for their \
-             orthogonal projections onto it",
-            list.join(", ")
-        );
+    for off in &j.off_plane {
+        println!("  wrong claim: {}", off.reason());
+    }
+    if !j.off_plane.is_empty() {
+        // What the vertices of the projections would give is no conclusion about the claim.
+        println!("  checked: the rectangles' corners against their faces' planes");
+        return;
     }
     if let Some(why) = &j.undecided {
-        println!("  undecided: {why}");
+        println!("  undecided: {}", crate::io::printable(why));
     }
     println!("  checked: {}", vertices_checked(&j.decision));
     println!("  equilibrium: {}", equilibrium_line(&j.decision));

@@ -6,8 +6,10 @@
 //! - `rectangles`: rectangles in object coordinates (a corner and two edge vectors, or four
 //!   corners), each on a face named by the input mesh's own polygon index, by a point on
 //!   it, or by our face number. A foreign tool needs neither our face numbers nor our
-//!   frames. Corners are converted to (a, b) exactly ([`Face::coordinates`]); a corner off
-//!   the face's plane is projected onto it (orthogonally, exactly) and the claim says so.
+//!   frames. Corners are converted to (a, b) exactly ([`Face::coordinates`]). A corner off
+//!   the face's plane makes the claim wrong (a rectangle that is not on the face holds no
+//!   contact of the object): the claim is refuted with the corner's distance from the
+//!   plane ([`OffPlane`]), not decided for the corners' projections.
 //!   The rectangle need not be aligned with our frame: the region decided is the convex
 //!   hull of the four corners (`BoxClaim`), for any quadrilateral.
 
@@ -204,9 +206,42 @@ pub struct NamedClaim {
     pub label: String,
     pub kind: RegionClaimKind,
     pub claim: BoxClaim,
-    /// The contacts whose object-coordinate corners were off their face's plane and were
-    /// projected onto it.
-    pub projected: Vec<usize>,
+    /// The contacts whose object-coordinate corners are off their face's plane (the
+    /// farthest corner of each): a claim with any is wrong, whatever its projections are.
+    pub off_plane: Vec<OffPlane>,
+}
+
+/// A rectangle's corner that is not on its face's plane.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct OffPlane {
+    pub contact: usize,
+    /// The corner (0..4) farthest from the plane.
+    pub corner: usize,
+    pub face: usize,
+    pub point: Vec3,
+    /// Its distance from the face's plane, squared (exact: the distance itself is in
+    /// general irrational).
+    pub distance_squared: Q,
+}
+
+impl OffPlane {
+    /// The distance from the plane, from below, with 6 significant digits.
+    pub fn distance_text(&self) -> String {
+        crate::num::sqrt_below(&self.distance_squared, 10_000_000).to_decimal(6)
+    }
+
+    /// The refutation in words.
+    pub fn reason(&self) -> String {
+        format!(
+            "contact {}: corner {} {} is not on the plane of face {}: it lies at distance {}              from it (squared distance {}); a rectangle off its face is not a region of grasps              of the object",
+            self.contact,
+            self.corner,
+            self.point,
+            self.face,
+            self.distance_text(),
+            self.distance_squared
+        )
+    }
 }
 
 /// Reads a region claims file and the object it names (relative to the file).
@@ -256,7 +291,7 @@ fn named_claim(
         .name
         .as_ref()
         .map_or_else(|| number.to_string(), |n| format!("{number} ({n})"));
-    let (claim, projected) = match (&r.faces, &r.boxes, &r.rectangles) {
+    let (claim, off_plane) = match (&r.faces, &r.boxes, &r.rectangles) {
         (Some(faces), Some(boxes), None) => (ab_claim(faces, boxes, r.signs)?, Vec::new()),
         (None, None, Some(rectangles)) => object_claim(object, rectangles, r.signs)?,
         _ => {
@@ -270,7 +305,7 @@ fn named_claim(
         label,
         kind: r.claim,
         claim,
-        projected,
+        off_plane,
     })
 }
 
@@ -299,10 +334,10 @@ fn object_claim(
     object: &Object,
     rectangles: &[ObjectRectangle; 4],
     signs: Signs,
-) -> Result<(BoxClaim, Vec<usize>), FormatError> {
+) -> Result<(BoxClaim, Vec<OffPlane>), FormatError> {
     let mut faces = [0; 4];
     let mut corners: [[(Q, Q); 4]; 4] = Default::default();
-    let mut projected = Vec::new();
+    let mut off_plane = Vec::new();
     for (i, rect) in rectangles.iter().enumerate() {
         let place = format!("rectangles[{i}]");
         let points = rect.corner_points().map_err(|e| e.within(&place))?;
@@ -310,8 +345,26 @@ fn object_claim(
             .face_of(object, &points)
             .map_err(|e| e.within(&place))?;
         let face = &object.faces[f];
-        if points.iter().any(|p| !face.plane_contains(p)) {
-            projected.push(i);
+        // (n . (p - o))^2 / |n|^2 for each corner; the farthest is reported.
+        let normal_squared = face.normal.norm_squared();
+        let farthest = points
+            .iter()
+            .enumerate()
+            .map(|(j, p)| {
+                let along = face.normal.dot(&p.sub(&face.origin));
+                (j, &(&along * &along) / &normal_squared)
+            })
+            .max_by(|x, y| x.1.cmp(&y.1).then(y.0.cmp(&x.0)));
+        if let Some((corner, distance_squared)) = farthest {
+            if distance_squared.is_positive() {
+                off_plane.push(OffPlane {
+                    contact: i,
+                    corner,
+                    face: f,
+                    point: points[corner].clone(),
+                    distance_squared,
+                });
+            }
         }
         faces[i] = f;
         corners[i] = points.map(|p| face.coordinates(&p));
@@ -321,7 +374,7 @@ fn object_claim(
         signs: signs.0,
         corners,
     };
-    Ok((claim, projected))
+    Ok((claim, off_plane))
 }
 
 impl ObjectRectangle {

@@ -3,7 +3,7 @@
 //! vertices (`regions::claim`); VERIFIED, REFUTED with a counterexample vertex, or
 //! UNDECIDED, and the region proof of every box that is a concurrent-grasp region.
 
-use crate::formats::region_claims::{NamedClaim, RegionClaimKind, RegionClaimsFile};
+use crate::formats::region_claims::{NamedClaim, OffPlane, RegionClaimKind, RegionClaimsFile};
 use crate::formats::FormatError;
 use crate::grasp::coulomb::{cone_verdict, ConeContact, ConeVerdict};
 use crate::grasp::friction::Pyramid;
@@ -68,8 +68,9 @@ pub struct Judged {
     pub label: String,
     pub kind: RegionClaimKind,
     pub claim: BoxClaim,
-    /// The contacts whose corners were projected onto their face's plane.
-    pub projected: Vec<usize>,
+    /// The contacts whose rectangles are off their face's plane (the claim is then refuted,
+    /// whatever the decision of the corners' projections says).
+    pub off_plane: Vec<OffPlane>,
     pub decision: BoxDecision,
     pub status: Status,
     pub counterexample: Option<Counterexample>,
@@ -231,6 +232,9 @@ pub fn judge(
     let pyramids = claim_pyramids(&file.object, claim, &file.mu, file.m)
         .map_err(|e| in_region(e.to_string()))?;
     let (status, counterexample, undecided) = match named.kind {
+        // A rectangle not on its face's plane holds no contact of the object: a wrong claim,
+        // refuted with the distance (`OffPlane::reason`), before any vertex is decided.
+        _ if !named.off_plane.is_empty() => (Status::Refuted, None, None),
         RegionClaimKind::ForceClosure => {
             match force_closure_counterexample(&decision, &claim.faces) {
                 Some(c) => (Status::Refuted, Some(c), None),
@@ -243,13 +247,17 @@ pub fn judge(
         (Some(c), None) => cone_conclusion(file, claim, c.vertex),
         _ => None,
     };
-    let proof = concurrent_region_proof(file, index + 1, claim, &decision, &pyramids);
+    let proof = if named.off_plane.is_empty() {
+        concurrent_region_proof(file, index + 1, claim, &decision, &pyramids)
+    } else {
+        Err("no region proof: a rectangle is not on its face's plane".to_string())
+    };
     let whole = whole_box_force_closure(&proof);
     Ok(Judged {
         label: named.label.clone(),
         kind: named.kind,
         claim: claim.clone(),
-        projected: named.projected.clone(),
+        off_plane: named.off_plane.clone(),
         decision,
         status,
         counterexample,
@@ -356,7 +364,15 @@ fn judged_json(file: &RegionClaimsFile, j: &Judged) -> Value {
     };
     json!({
         "name": j.label,
-        "projected_contacts": j.projected,
+        "off_plane": j.off_plane.iter().map(|o| json!({
+            "contact": o.contact,
+            "corner": o.corner,
+            "face": o.face,
+            "point": o.point.0.iter().map(Q::to_string).collect::<Vec<_>>(),
+            "distance_squared": o.distance_squared.to_string(),
+            "distance": o.distance_text(),
+            "reason": o.reason(),
+        })).collect::<Vec<_>>(),
         "claim": j.kind.name(),
         "status": j.status.name(),
         "counterexample": counterexample,
