@@ -133,6 +133,29 @@ pub fn printable(text: &str) -> Cow<'_, str> {
     Cow::Owned(out)
 }
 
+/// JSON text as it is printed: every [`non_printing`] character other than the line breaks
+/// of the layout escaped as `\uXXXX` (a UTF-16 pair above U+FFFF). serde_json escapes only
+/// C0 controls; DEL, C1 controls and bidirectional overrides would otherwise reach the
+/// terminal raw. Such characters can only be inside strings (the layout is spaces and
+/// newlines, and a newline in a string is already `\n`), so the JSON means the same.
+pub fn printable_json(text: &str) -> Cow<'_, str> {
+    if !text.chars().any(|c| c != '\n' && non_printing(c)) {
+        return Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len() + 8);
+    for c in text.chars() {
+        if c != '\n' && non_printing(c) {
+            let mut units = [0u16; 2];
+            for unit in c.encode_utf16(&mut units) {
+                let _ = write!(out, "\\u{unit:04x}");
+            }
+        } else {
+            out.push(c);
+        }
+    }
+    Cow::Owned(out)
+}
+
 /// A path as it is printed: [`printable`] of its text (bytes that are not UTF-8 shown as
 /// U+FFFD).
 pub fn shown(path: &Path) -> String {
@@ -263,7 +286,21 @@ mod tests {
         assert_eq!(printable(&once), once, "escaping twice changes nothing");
         assert_eq!(printable_lines("a\x1b\nb\rc\n"), "a\\x1b\nb\\rc\n");
         assert_eq!(shown(Path::new("dir\n/x\x1b.off")), "dir\\n/x\\x1b.off");
-        for c in ['\u{0}', '\u{1f}', '\u{7f}', '\u{85}', '\u{9f}', '\u{200b}', '\u{2066}'] {
+        let json = serde_json::json!({"a\u{202e}": "x\u{7f}\u{9b}\n\u{e0041}"});
+        let text = serde_json::to_string_pretty(&json).unwrap();
+        let shown_json = printable_json(&text);
+        assert!(
+            !shown_json.chars().any(|c| c != '\n' && non_printing(c)),
+            "{shown_json}"
+        );
+        assert_eq!(
+            serde_json::from_str::<serde_json::Value>(&shown_json).unwrap(),
+            json
+        );
+        assert!(shown_json.contains("\\udb40\\udc41"), "{shown_json}");
+        for c in [
+            '\u{0}', '\u{1f}', '\u{7f}', '\u{85}', '\u{9f}', '\u{200b}', '\u{2066}',
+        ] {
             assert!(non_printing(c), "{c:?}");
         }
         for c in [' ', 'a', '~', 'é', '\u{3b1}', '\u{fffd}', '\u{1f600}'] {

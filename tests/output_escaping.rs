@@ -103,7 +103,12 @@ fn every_subcommand_escapes_what_it_prints() {
     clean(&dir, &["fc", &grasp], 0, false);
     clean(&dir, &["fc", &missing], 2, true);
     let certificate = format!("{EVIL}/certificate.json");
-    clean(&dir, &["fc", &grasp, "--certificate", &certificate], 0, false);
+    clean(
+        &dir,
+        &["fc", &grasp, "--certificate", &certificate],
+        0,
+        false,
+    );
     clean(&dir, &["fc", &grasp, "--verify", &certificate], 0, false);
     clean(&dir, &["fc", &grasp, "--verify", &missing], 2, true);
     std::fs::write(
@@ -151,7 +156,12 @@ fn every_subcommand_escapes_what_it_prints() {
     );
     assert!(plan.stdout.contains("plan of evil\\n"), "{}", plan.stdout);
     clean(&dir, &["plan", &object, "--mu", "1/4"], 0, true);
-    clean(&dir, &["plan", &object, "--mu", "1/4", "--json", "--quiet"], 0, false);
+    clean(
+        &dir,
+        &["plan", &object, "--mu", "1/4", "--json", "--quiet"],
+        0,
+        false,
+    );
     clean(&dir, &["plan", &missing], 2, true);
     clean(
         &dir,
@@ -164,7 +174,12 @@ fn every_subcommand_escapes_what_it_prints() {
     clean(&dir, &["merge", &missing], 2, true);
     let svg = format!("{EVIL}/x.svg");
     clean(&dir, &["render", &out, "--svg", &svg], 0, false);
-    clean(&dir, &["render", &out, "--svg", &svg, "--region", "99"], 2, true);
+    clean(
+        &dir,
+        &["render", &out, "--svg", &svg, "--region", "99"],
+        2,
+        true,
+    );
     clean(&dir, &["render", &missing, "--svg", &svg], 2, true);
 
     // check: a proof whose object path holds the name (the plan's proofs name the object
@@ -188,15 +203,28 @@ fn every_subcommand_escapes_what_it_prints() {
     drop(elsewhere);
     let proof = "elsewhere/plan/regions/region-0001.json";
     let verified = clean(&dir, &["check", proof], 0, true);
-    assert!(verified.stdout.starts_with("VERIFIED\n"), "{}", verified.stdout);
+    assert!(
+        verified.stdout.starts_with("VERIFIED\n"),
+        "{}",
+        verified.stdout
+    );
     let text = std::fs::read_to_string(dir.join(proof)).unwrap();
-    let rejected = text.replacen("\"mu\": \"1/4\"", "\"mu\": \"1/2\"", 1);
+    let rejected = text.replacen("\"mu\": \"1/4\"", "\"mu\": \"1/8\"", 1);
     assert_ne!(rejected, text);
-    std::fs::write(evil.join("rejected.json"), rejected.replace("../../../", "../")).unwrap();
+    std::fs::write(
+        evil.join("rejected.json"),
+        rejected.replace("../../../", "../"),
+    )
+    .unwrap();
     clean(&dir, &["check", &format!("{EVIL}/rejected.json")], 1, true);
     clean(&dir, &["check", &missing], 2, true);
     std::fs::write(evil.join("not-a-proof.json"), "{\"format\": 1}").unwrap();
-    clean(&dir, &["check", &format!("{EVIL}/not-a-proof.json")], 2, true);
+    clean(
+        &dir,
+        &["check", &format!("{EVIL}/not-a-proof.json")],
+        2,
+        true,
+    );
 
     // Arguments the command line refuses, quoted in clap's message.
     clean(&dir, &["plan", &object, "--cone", EVIL], 2, true);

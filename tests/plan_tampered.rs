@@ -94,7 +94,11 @@ fn tampered_records_are_refused_by_merge_and_resume() {
         dir.join("object.off"),
     )
     .unwrap();
-    std::fs::copy(repo("corpus/objects/tetrahedron.off"), dir.join("tetra.off")).unwrap();
+    std::fs::copy(
+        repo("corpus/objects/tetrahedron.off"),
+        dir.join("tetra.off"),
+    )
+    .unwrap();
     let plan = |object: &str, out: &str| {
         let args = [
             "plan",
@@ -240,11 +244,8 @@ fn tampered_records_are_refused_by_merge_and_resume() {
             Box::new(|d: &Path| {
                 let object =
                     certify_grasp::grasp::faces::load_object(&d.join("../object.off")).unwrap();
-                let faces: Vec<usize> = records(d)
-                    .into_iter()
-                    .find(|r| r.0 == best.0)
-                    .unwrap()
-                    .1["faces"]
+                let faces: Vec<usize> = records(d).into_iter().find(|r| r.0 == best.0).unwrap().1
+                    ["faces"]
                     .as_array()
                     .unwrap()
                     .iter()
@@ -257,8 +258,12 @@ fn tampered_records_are_refused_by_merge_and_resume() {
                     let (lower, upper) = (ends("lower"), ends("upper"));
                     let half = Q::new(1, 4).unwrap();
                     let grown = certify_grasp::regions::box_lp::GraspBox {
-                        lower: std::array::from_fn(|k| &lower[k] - &(&(&upper[k] - &lower[k]) * &half)),
-                        upper: std::array::from_fn(|k| &upper[k] + &(&(&upper[k] - &lower[k]) * &half)),
+                        lower: std::array::from_fn(|k| {
+                            &lower[k] - &(&(&upper[k] - &lower[k]) * &half)
+                        }),
+                        upper: std::array::from_fn(|k| {
+                            &upper[k] + &(&(&upper[k] - &lower[k]) * &half)
+                        }),
                     };
                     let four = std::array::from_fn(|i| &object.faces[faces[i]]);
                     let weights = certify_grasp::regions::box_lp::Weights {
@@ -271,7 +276,8 @@ fn tampered_records_are_refused_by_merge_and_resume() {
                         &object.centre_of_mass,
                         &weights,
                     );
-                    let text = |v: &[Q]| Value::Array(v.iter().map(|x| x.to_string().into()).collect());
+                    let text =
+                        |v: &[Q]| Value::Array(v.iter().map(|x| x.to_string().into()).collect());
                     p["lower"] = text(&grown.lower);
                     p["upper"] = text(&grown.upper);
                     p["u"] = m.u.to_string().into();

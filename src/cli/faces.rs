@@ -22,9 +22,8 @@ pub struct FacesArgs {
 pub fn run(args: FacesArgs) -> CliResult {
     let object = load_object(&args.input)?;
     let out = if args.json {
-        let mut s = serde_json::to_string_pretty(&object_json(&args.input, &object))?;
-        s.push('\n');
-        s
+        let s = serde_json::to_string_pretty(&object_json(&args.input, &object))?;
+        format!("{}\n", crate::io::printable_json(&s))
     } else {
         object_text(&args.input, &object)
     };
@@ -74,7 +73,7 @@ pub fn object_json(path: &std::path::Path, object: &Object) -> Value {
 /// The object as readable text.
 pub fn object_text(path: &std::path::Path, object: &Object) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "object: {}", crate::io::shown(&path));
+    let _ = writeln!(s, "object: {}", crate::io::shown(path));
     let _ = writeln!(s, "vertices: {}", object.vertices.len());
     let _ = writeln!(s, "faces: {}", object.faces.len());
     let _ = writeln!(s, "convex: {}", if object.is_convex { "yes" } else { "no" });

@@ -39,7 +39,7 @@ pub fn run(args: FcArgs) -> CliResult {
     let certificate = verdict::decide_grasp(&grasp)?;
     if let Some(path) = &args.certificate {
         std::fs::write(path, certificate.to_json() + "\n")
-            .map_err(|e| format!("{}: cannot write: {e}", crate::io::shown(&path)))?;
+            .map_err(|e| format!("{}: cannot write: {e}", crate::io::shown(path)))?;
     }
     let rank = verdict::rank_profile(&grasp.primitive_wrenches()).rank();
     let on_cones = cones.as_ref().map(|c| cone_verdict(&certificate, c));
@@ -52,7 +52,10 @@ pub fn run(args: FcArgs) -> CliResult {
             "rank": rank,
             "certificate": serde_json::to_value(&certificate)?,
         });
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        println!(
+            "{}",
+            crate::io::printable_json(&serde_json::to_string_pretty(&out)?)
+        );
     } else {
         println!("verdict: {}", certificate.verdict());
         println!(
@@ -74,7 +77,7 @@ pub fn run(args: FcArgs) -> CliResult {
 fn verify(grasp: &Grasp, path: &Path, as_json: bool) -> CliResult {
     let text = read_text(path)?;
     let certificate =
-        Certificate::from_json(&text).map_err(|e| format!("{}: {e}", crate::io::shown(&path)))?;
+        Certificate::from_json(&text).map_err(|e| format!("{}: {e}", crate::io::shown(path)))?;
     let result = verdict::verify_grasp_certificate(grasp, &certificate);
     if as_json {
         let out = json!({
@@ -82,7 +85,10 @@ fn verify(grasp: &Grasp, path: &Path, as_json: bool) -> CliResult {
             "accepted": result.is_ok(),
             "reason": result.as_ref().err().map(|e| e.to_string()),
         });
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        println!(
+            "{}",
+            crate::io::printable_json(&serde_json::to_string_pretty(&out)?)
+        );
     }
     match result {
         Ok(()) => {

@@ -108,6 +108,9 @@ pub fn run() -> ExitCode {
 /// What clap says about arguments it refuses (or `--help`, `--version`), with every
 /// argument that holds a non-printing character shown escaped where clap quotes it, and any
 /// other non-printing character escaped line by line. Exit code 2 for an error, 0 for help.
+/// clap's text drops ANSI escape sequences from the values it quotes, so each argument is
+/// looked for both as given and without them; if a line break of an argument is still in
+/// the text after that, clap's message is replaced by one that names the argument escaped.
 fn refused_arguments(error: &clap::Error) -> ExitCode {
     let mut text = error.render().to_string();
     let mut raw: Vec<String> = std::env::args_os()
@@ -118,13 +121,39 @@ fn refused_arguments(error: &clap::Error) -> ExitCode {
     // Longest first, so that an argument holding another is replaced whole.
     raw.sort_by_key(|a| std::cmp::Reverse(a.len()));
     for arg in &raw {
-        text = text.replace(arg.as_str(), &crate::io::printable(arg));
+        let value = arg
+            .split_once('=')
+            .map(|(_, v)| v)
+            .filter(|v| !v.is_empty());
         // `--opt=value` is quoted as its value.
-        if let Some((_, value)) = arg.split_once('=') {
-            if !value.is_empty() {
-                text = text.replace(value, &crate::io::printable(value));
+        for form in std::iter::once(arg.as_str()).chain(value) {
+            // Shown as given, its escape sequences escaped, where clap quotes it.
+            let shown = crate::io::printable(form);
+            // (The stripped form only when it still holds a non-printing character: "a" of
+            // "a\x1b[0m" is in the text elsewhere, and cannot forge anything.)
+            for quoted in [form.to_string(), strip_ansi(form)] {
+                if quoted.chars().any(crate::io::non_printing) && quoted != shown {
+                    text = text.replace(&quoted, &shown);
+                }
             }
         }
+    }
+    let forged = raw.iter().any(|arg| {
+        arg.split('\n').skip(1).any(|piece| {
+            let piece = strip_ansi(piece);
+            !piece.is_empty() && text.contains(&format!("\n{piece}"))
+        })
+    });
+    if forged {
+        let list: Vec<String> = raw
+            .iter()
+            .map(|a| format!("'{}'", crate::io::printable(a)))
+            .collect();
+        text = format!(
+            "error: the arguments were refused ({}); among them {}\n",
+            error.kind(),
+            list.join(", ")
+        );
     }
     let text = crate::io::printable_lines(&text);
     if error.use_stderr() {
@@ -136,7 +165,61 @@ fn refused_arguments(error: &clap::Error) -> ExitCode {
     }
 }
 
+/// `text` without its ANSI escape sequences (CSI `ESC [ ... final`, OSC `ESC ] ... BEL` or
+/// `ESC ] ... ESC \\`, and two-character `ESC x`), as clap's plain text shows a value.
+fn strip_ansi(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c != '\x1b' {
+            out.push(c);
+            continue;
+        }
+        match chars.next() {
+            Some('[') => {
+                for c in chars.by_ref() {
+                    if ('\x40'..='\x7e').contains(&c) {
+                        break;
+                    }
+                }
+            }
+            Some(']') => {
+                while let Some(c) = chars.next() {
+                    if c == '\x07' {
+                        break;
+                    }
+                    if c == '\x1b' && chars.peek() == Some(&'\\') {
+                        chars.next();
+                        break;
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
 /// The error of a subcommand that a later change implements.
 pub fn not_yet(what: &str) -> CliError {
     format!("`{what}` is not implemented in this build").into()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::strip_ansi;
+
+    #[test]
+    fn ansi_sequences_are_stripped_as_clap_shows_values() {
+        assert_eq!(
+            strip_ansi("evil\nmu = 2\x1b[31m\u{202e}"),
+            "evil\nmu = 2\u{202e}"
+        );
+        assert_eq!(
+            strip_ansi("a\x1b]0;title\x07b\x1b]8;;x\x1b\\c\x1bMd"),
+            "abcd"
+        );
+        assert_eq!(strip_ansi("plain"), "plain");
+        assert_eq!(strip_ansi("\x1b[1;2"), "");
+    }
 }

@@ -39,7 +39,10 @@ pub fn run(args: OracleArgs) -> CliResult {
     let judged = judge(&claims).map_err(|e| e.in_file(input))?;
     let disagreements = disagreements(&judged);
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report_json(&judged))?);
+        println!(
+            "{}",
+            crate::io::printable_json(&serde_json::to_string_pretty(&report_json(&judged))?)
+        );
     } else {
         print_text(&judged, disagreements);
     }

@@ -53,11 +53,11 @@ pub struct ProjectArgs {
 /// Reads and parses an `.ine` file; errors name the file and line.
 pub fn read_polytope(path: &Path) -> Result<HPolytope, String> {
     let text = crate::io::read_text(path, crate::io::INE_CAP).map_err(|e| e.to_string())?;
-    let p = read_ine(&text).map_err(|e| format!("{}: {e}", crate::io::shown(&path)))?;
+    let p = read_ine(&text).map_err(|e| format!("{}: {e}", crate::io::shown(path)))?;
     if p.dim == 0 {
         return Err(format!(
             "{}: the polytope has no variables (n = 1 column: d = 0)",
-            crate::io::shown(&path)
+            crate::io::shown(path)
         ));
     }
     Ok(p)
@@ -87,9 +87,8 @@ pub fn parse_columns(text: &str, dim: usize) -> Result<Vec<usize>, String> {
 /// Writes `text` to `output`, or to stdout.
 pub fn emit(text: &str, output: Option<&Path>) -> Result<(), String> {
     match output {
-        Some(path) => {
-            std::fs::write(path, text).map_err(|e| format!("{}: cannot write: {e}", crate::io::shown(&path)))
-        }
+        Some(path) => std::fs::write(path, text)
+            .map_err(|e| format!("{}: cannot write: {e}", crate::io::shown(path))),
         None => {
             use std::io::Write;
             std::io::stdout()
@@ -103,8 +102,8 @@ pub fn run(args: ProjectArgs) -> CliResult {
     let p = read_polytope(&args.input)?;
     let eliminate = parse_columns(&args.eliminate, p.dim)?;
     let method = Method::from(args.method);
-    let projection =
-        project(&p, &eliminate, method).map_err(|e| format!("{}: {e}", crate::io::shown(&args.input)))?;
+    let projection = project(&p, &eliminate, method)
+        .map_err(|e| format!("{}: {e}", crate::io::shown(&args.input)))?;
     emit(
         &write_ine(&projection.polytope, None),
         args.output.as_deref(),

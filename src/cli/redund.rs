@@ -24,9 +24,14 @@ pub struct RedundArgs {
 
 pub fn run(args: RedundArgs) -> CliResult {
     let p = read_polytope(&args.input)?;
-    let outcome = remove_redundancy(&p).map_err(|e| format!("{}: {e}", crate::io::shown(&args.input)))?;
-    verify_redundancy_certificate(&p, &outcome)
-        .map_err(|e| format!("{}: certificate check failed: {e}", crate::io::shown(&args.input)))?;
+    let outcome =
+        remove_redundancy(&p).map_err(|e| format!("{}: {e}", crate::io::shown(&args.input)))?;
+    verify_redundancy_certificate(&p, &outcome).map_err(|e| {
+        format!(
+            "{}: certificate check failed: {e}",
+            crate::io::shown(&args.input)
+        )
+    })?;
     let minimal = match &outcome {
         RedundancyOutcome::Empty { .. } => {
             eprintln!("{}: the polytope is empty", crate::io::shown(&args.input));

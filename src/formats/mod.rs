@@ -92,7 +92,7 @@ impl FormatError {
 impl fmt::Display for FormatError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if let Some(file) = &self.file {
-            write!(f, "{}: ", crate::io::shown(&file))?;
+            write!(f, "{}: ", crate::io::shown(file))?;
         }
         if !self.place.is_empty() {
             write!(f, "{}: ", self.place)?;

@@ -149,11 +149,9 @@ pub fn least_balancing_mu(
     let (Some(lowest), Some(highest)) = (up_to.recip(), from.recip()) else {
         return Ok(None);
     };
-    let found = crate::num::largest_grid_point(&lowest, &highest, |t| {
-        match t.recip() {
-            Some(mu) => directions_can_balance(faces, &mu, m),
-            None => Ok(false),
-        }
+    let found = crate::num::largest_grid_point(&lowest, &highest, |t| match t.recip() {
+        Some(mu) => directions_can_balance(faces, &mu, m),
+        None => Ok(false),
     })?;
     Ok(found.and_then(|t| t.recip()))
 }

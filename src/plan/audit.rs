@@ -124,8 +124,9 @@ pub fn audit_record(
                     .map_err(at)?;
             }
             PatternOutcome::EmptyPolytope => {
-                let polytope = pattern_polytope(object, &record.faces, &pattern.signs, &set.pyramids)
-                    .map_err(|e| at(e.to_string()))?;
+                let polytope =
+                    pattern_polytope(object, &record.faces, &pattern.signs, &set.pyramids)
+                        .map_err(|e| at(e.to_string()))?;
                 if is_feasible(&polytope) {
                     return Err(at(
                         "the record says P_s is empty, but it has a point (exact LP)".into(),
@@ -136,8 +137,9 @@ pub fn audit_record(
                 facets: 0,
                 vertex_rows: 0,
             } if !manifest.float => {
-                let polytope = pattern_polytope(object, &record.faces, &pattern.signs, &set.pyramids)
-                    .map_err(|e| at(e.to_string()))?;
+                let polytope =
+                    pattern_polytope(object, &record.faces, &pattern.signs, &set.pyramids)
+                        .map_err(|e| at(e.to_string()))?;
                 let full = projection_is_full_dimensional(&polytope, &FOCUS)
                     .map_err(|e| at(e.to_string()))?;
                 if full != Some(false) {
@@ -165,9 +167,14 @@ pub fn audit_record(
                     rows: VertexRows::All,
                     hint: Hint::Float,
                 };
-                let (planned, _) =
-                    plan_pattern(object, &record.faces, pattern.signs, &set.pyramids, &options)
-                        .map_err(|e| at(e.to_string()))?;
+                let (planned, _) = plan_pattern(
+                    object,
+                    &record.faces,
+                    pattern.signs,
+                    &set.pyramids,
+                    &options,
+                )
+                .map_err(|e| at(e.to_string()))?;
                 if let PatternOutcome::Region(region) = planned.outcome {
                     return Err(at(format!(
                         "the record says the pattern holds no box with positive sides, but \
@@ -198,7 +205,9 @@ fn pyramid_set(sets: &[PyramidSet], tilted: bool, float: bool) -> Result<&Pyrami
 fn describe_p3(p3: &P3Record) -> String {
     match p3 {
         P3Record::Holds => "P3 holds at mu".to_string(),
-        P3Record::Shrunk { mu_used } => format!("P3 holds with the centred pyramids of mu' = {mu_used}"),
+        P3Record::Shrunk { mu_used } => {
+            format!("P3 holds with the centred pyramids of mu' = {mu_used}")
+        }
         P3Record::Tilted(t) => format!("P3 holds with tilted sub-pyramids of scale {}", t.scale),
         P3Record::Both { mu_used, tilt } => format!(
             "P3 holds with the centred pyramids of mu' = {mu_used} and with tilted ones of \
@@ -250,8 +259,7 @@ fn audit_region(
         if measured.value != region.optimum {
             return Err(differs("the optimum", &region.optimum, &measured.value));
         }
-        if region.optimum > region.lp_optimum || region.optimum < value_below(&region.lp_optimum)
-        {
+        if region.optimum > region.lp_optimum || region.optimum < value_below(&region.lp_optimum) {
             return Err(format!(
                 "the recorded LP optimum {} is not the LP optimum of a box of value {} (which \
                  is at most the LP optimum and at least the 20-bit value below it)",

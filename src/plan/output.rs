@@ -88,7 +88,7 @@ pub fn finish(
                 // Q_s). Only the float planner's boxes may fail.
                 Err(error) if !manifest.float => {
                     return Err(StoreError::Invalid {
-                        path: regions_dir.join(&name),
+                        path: store::records_path(dir),
                         message: format!(
                             "quadruple {}: signs {}: the region's box is not certified (the \
                              proof writer says: {error}); the record is not one this program \
@@ -185,7 +185,9 @@ pub fn print_result(result: &PlanResult, json: bool) {
     if json {
         println!(
             "{}",
-            String::from_utf8_lossy(&store::to_json_bytes(result)).trim_end()
+            crate::io::printable_json(
+                String::from_utf8_lossy(&store::to_json_bytes(result)).trim_end()
+            )
         );
     } else {
         // The object's path is escaped where the table names it; every line is escaped

@@ -239,7 +239,7 @@ pub fn plan_quadruple(
             Some(previous) => better_patterns(previous, mark_tilted(output, set.tilted)),
         });
     }
-    best.ok_or_else(|| PlanError::NoPyramids { faces })
+    best.ok_or(PlanError::NoPyramids { faces })
 }
 
 /// Plans quadruple `index` with the given pyramids (which satisfy P3), recorded as `p3_record`.

@@ -116,16 +116,16 @@ pub enum StoreError {
 impl fmt::Display for StoreError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            StoreError::Io { path, error } => write!(f, "{}: {error}", crate::io::shown(&path)),
+            StoreError::Io { path, error } => write!(f, "{}: {error}", crate::io::shown(path)),
             StoreError::Read(error) => write!(f, "{error}"),
-            StoreError::Json { path, error } => write!(f, "{}: {error}", crate::io::shown(&path)),
+            StoreError::Json { path, error } => write!(f, "{}: {error}", crate::io::shown(path)),
             StoreError::Db { path, error } => {
-                write!(f, "{}: records database: {error}", crate::io::shown(&path))
+                write!(f, "{}: records database: {error}", crate::io::shown(path))
             }
             StoreError::ManifestMismatch { path, field } => write!(
                 f,
                 "{}: manifest differs in '{field}': these records come from a different run",
-                crate::io::shown(&path)
+                crate::io::shown(path)
             ),
             StoreError::Conflict {
                 quadruple,
@@ -134,10 +134,12 @@ impl fmt::Display for StoreError {
             } => write!(
                 f,
                 "quadruple {quadruple}: {} and {} hold different records",
-                crate::io::shown(&first),
-                crate::io::shown(&second)
+                crate::io::shown(first),
+                crate::io::shown(second)
             ),
-            StoreError::Invalid { path, message } => write!(f, "{}: {message}", crate::io::shown(&path)),
+            StoreError::Invalid { path, message } => {
+                write!(f, "{}: {message}", crate::io::shown(path))
+            }
         }
     }
 }
@@ -441,7 +443,9 @@ fn check_binding(conn: &Connection, path: &Path, manifest: &Manifest) -> Result<
         .prepare("SELECT key, value FROM plan ORDER BY key")
         .map_err(db_error(path))?;
     let rows = statement
-        .query_map([], |row| Ok((row.get::<_, String>(0)?, row.get::<_, String>(1)?)))
+        .query_map([], |row| {
+            Ok((row.get::<_, String>(0)?, row.get::<_, String>(1)?))
+        })
         .map_err(db_error(path))?;
     let mut stored = BTreeMap::new();
     for row in rows {
@@ -474,7 +478,10 @@ fn check_binding(conn: &Connection, path: &Path, manifest: &Manifest) -> Result<
             Some(_) => {}
         }
     }
-    if let Some(key) = stored.keys().find(|k| !expected.iter().any(|(e, _)| e == k)) {
+    if let Some(key) = stored
+        .keys()
+        .find(|k| !expected.iter().any(|(e, _)| e == k))
+    {
         return Err(invalid(
             path,
             format!(

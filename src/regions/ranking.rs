@@ -533,13 +533,13 @@ mod tests {
         assert_eq!(summary.empty_polytopes, 1);
         assert_eq!(summary.empty_boxes, 1);
         let text = why_empty(&summary, &Q::new(1, 2).unwrap(), PyramidMode::Full).unwrap();
-        assert!(
-            text.contains("fail P3 for 3 of 4 quadruples"),
-            "{text}"
-        );
+        assert!(text.contains("fail P3 for 3 of 4 quadruples"), "{text}");
         assert!(text.contains("mu' = 2/5"), "{text}");
         assert!(text.contains("--pyramids best"), "{text}");
-        assert!(text.contains("holds no box with positive sides (1 patterns)"), "{text}");
+        assert!(
+            text.contains("holds no box with positive sides (1 patterns)"),
+            "{text}"
+        );
         let tilted = Summary {
             tilt_not_found: 1,
             nearest_faces: Some([0, 1, 2, 4]),
@@ -567,7 +567,10 @@ mod tests {
             text.contains("for 1578481 of 1578481 quadruples no friction pyramids"),
             "{text}"
         );
-        assert!(text.contains("rejected by the exact candidate filter"), "{text}");
+        assert!(
+            text.contains("rejected by the exact candidate filter"),
+            "{text}"
+        );
     }
 
     #[test]

@@ -301,7 +301,7 @@ impl fmt::Display for MeshErrorKind {
 impl fmt::Display for MeshError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match &self.file {
-            Some(file) => write!(f, "{}: {}", crate::io::shown(&file), self.kind),
+            Some(file) => write!(f, "{}: {}", crate::io::shown(file), self.kind),
             None => write!(f, "{}", self.kind),
         }
     }
