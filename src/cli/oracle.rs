@@ -39,7 +39,10 @@ pub fn run(args: OracleArgs) -> CliResult {
     let judged = judge(&claims).map_err(|e| e.in_file(input))?;
     let disagreements = disagreements(&judged);
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report_json(&judged))?);
+        println!(
+            "{}",
+            crate::io::printable_json(&serde_json::to_string_pretty(&report_json(&judged))?)
+        );
     } else {
         print_text(&judged, disagreements);
     }
@@ -66,7 +69,9 @@ fn print_text(judged: &[Judged], disagreements: usize) {
         };
         println!(
             "grasp {}: claimed {}{quality}, exact {}{cones}: {mark}{refuted}",
-            j.name, j.claimed, j.exact
+            crate::io::printable(&j.name),
+            j.claimed,
+            j.exact
         );
     }
     println!();

@@ -239,7 +239,7 @@ pub fn plan_quadruple(
             Some(previous) => better_patterns(previous, mark_tilted(output, set.tilted)),
         });
     }
-    best.ok_or_else(|| PlanError::NoPyramids { faces })
+    best.ok_or(PlanError::NoPyramids { faces })
 }
 
 /// Plans quadruple `index` with the given pyramids (which satisfy P3), recorded as `p3_record`.
@@ -357,8 +357,9 @@ pub fn pattern_polytope(
     })
 }
 
-/// One sign pattern: P_s, emptiness, projection, region LP, representative grasp.
-fn plan_pattern(
+/// One sign pattern: P_s, emptiness, projection, region LP, representative grasp (also
+/// run by `plan::audit` to decide again a pattern recorded without a region).
+pub fn plan_pattern(
     object: &Object,
     faces: &[usize; 4],
     signs: Signs,
