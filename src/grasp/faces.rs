@@ -69,7 +69,8 @@ pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
     }
     keyed.sort_by(|f, g| (&f.0, &f.1).cmp(&(&g.0, &g.1)));
     let faces: Vec<Face> = keyed.into_iter().map(|(_, _, face)| face).collect();
-    let is_convex = is_convex_solid(&mesh, &faces, &centre_of_mass);
+    let inside = tetrahedron_centroid(&mesh.vertices).unwrap_or_else(|| centre_of_mass.clone());
+    let is_convex = is_convex_solid(&mesh, &faces, &inside);
     Ok(Object {
         vertices: mesh.vertices,
         faces,
@@ -78,15 +79,33 @@ pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
     })
 }
 
+/// The centroid of the first four affinely independent vertices (`v_0`, the first vertex
+/// after it, the first off their line, the first off their plane): strictly inside the
+/// solid when it is convex (inside the tetrahedron, whose interior is in the solid's), with
+/// coordinates no longer than four vertices' (the centre of mass, a sum over the whole
+/// mesh, can be far longer: distinct long denominators multiply). `None` if the vertices
+/// are coplanar.
+fn tetrahedron_centroid(vertices: &[Vec3]) -> Option<Vec3> {
+    let v0 = vertices.first()?;
+    let a = vertices.iter().find(|v| *v != v0)?;
+    let (da, rest) = (a.sub(v0), vertices.iter());
+    let b = rest.clone().find(|v| !da.cross(&v.sub(v0)).is_zero())?;
+    let n = da.cross(&b.sub(v0));
+    let c = rest.clone().find(|v| !n.dot(&v.sub(v0)).is_zero())?;
+    let sum = v0.add(a).add(b).add(c);
+    Some(sum.scale(&Q::new(1, 4)?))
+}
+
 /// Whether the solid bounded by the checked mesh is convex, in time linear in the size of
 /// the mesh (testing every vertex against every face plane is quadratic). Three exact tests:
-/// 1. the centre of mass `g` lies strictly on the inner side of every face's plane;
+/// 1. the point `g` (the centroid of four affinely independent vertices) lies strictly on
+///    the inner side of every face's plane;
 /// 2. the ray from `g` through the centroid of face 0's corners (a point inside face 0)
 ///    meets no other closed face;
 /// 3. every edge between two faces is convex: a corner of one face off the edge lies on the
 ///    inner side of the other's plane, or on it with the two faces coplanar and wound alike.
 ///
-/// A convex solid passes all three (its centre of mass is interior). Conversely, by 1 the
+/// A convex solid passes all three (`g` is interior). Conversely, by 1 the
 /// radial projection from `g` maps each face onto the sphere preserving orientation, so it
 /// is a branched covering of the sphere whose degree is the number of surface points on a
 /// ray; by 2 that degree is 1, so the surface is an embedded sphere, star-shaped about `g`.
@@ -523,14 +542,24 @@ fn face_of_piece(
 /// start has the smallest vertex index. Lengths and distances do not change when the
 /// object is rotated or translated, and scale together, so the frame moves with the
 /// object (and does not depend on where a polygon's vertex list starts).
+///
+/// Distances to the centre of mass are computed for the tied corners only: the centre's
+/// coordinates can be far longer than the corners' (an object whose coordinates have
+/// distinct long denominators), and most faces have one longest edge.
 fn frame_corner(corners: &[Vec3], ids: &[usize], centre_of_mass: &Vec3) -> usize {
     let n = corners.len();
-    let key = |k: usize| {
-        let length = corners[(k + 1) % n].sub(&corners[k]).norm_squared();
-        let distance = corners[k].sub(centre_of_mass).norm_squared();
-        (std::cmp::Reverse(length), distance, ids[k])
+    let lengths: Vec<Q> = (0..n)
+        .map(|k| corners[(k + 1) % n].sub(&corners[k]).norm_squared())
+        .collect();
+    let Some(longest) = lengths.iter().max() else {
+        return 0;
     };
-    (0..n).min_by_key(|&k| key(k)).unwrap_or(0)
+    let tied: Vec<usize> = (0..n).filter(|&k| &lengths[k] == longest).collect();
+    if let [only] = tied.as_slice() {
+        return *only;
+    }
+    let key = |k: usize| (corners[k].sub(centre_of_mass).norm_squared(), ids[k]);
+    tied.into_iter().min_by_key(|&k| key(k)).unwrap_or(0)
 }
 
 /// A face from its strictly convex corners (counter-clockwise seen from outside), the
@@ -587,19 +616,15 @@ fn primitive_constraint(ca: Q, cb: Q, rhs: Q) -> EdgeConstraint {
     EdgeConstraint { ca, cb, rhs }
 }
 
-/// The centre of mass of the solid, from signed tetrahedra against the origin.
+/// The centre of mass of the solid, from signed tetrahedra against the origin, summed as
+/// integers over one common denominator (no gcd per term); the checked mesh has positive
+/// volume.
 fn centre_of_mass(mesh: &CheckedMesh) -> Vec3 {
-    let mut acc = Vec3::zero();
-    for polygon in &mesh.polygons {
-        let p0 = &mesh.vertices[polygon[0]];
-        for w in 1..polygon.len() - 1 {
-            let (a, b) = (&mesh.vertices[polygon[w]], &mesh.vertices[polygon[w + 1]]);
-            let d = Vec3::triple(p0, a, b);
-            acc = acc.add(&p0.add(a).add(b).scale(&d));
-        }
+    let integrals = crate::linalg::integer::FanIntegrals::of(&mesh.vertices, &mesh.polygons);
+    match integrals.centre() {
+        Some([x, y, z]) => Vec3::new(x, y, z),
+        None => Vec3::zero(),
     }
-    let scale = Q::one() / (Q::from_int(4) * &mesh.volume6);
-    acc.scale(&scale)
 }
 
 #[cfg(test)]

@@ -71,6 +71,89 @@ impl CommonDenominator {
     }
 }
 
+/// The signed volume and first moment of a closed polygon mesh by fan tetrahedra against
+/// the origin, summed as integers: every vertex is written over the common denominator `L`
+/// of all coordinates (`crate::num::points_over_common_denominator`), so the sums take no gcd
+/// (summing fractions reduces every partial sum, and with distinct denominators those grow
+/// with each term: 42 vertices with 2,000-digit denominators took minutes).
+pub struct FanIntegrals {
+    /// `sum det(P_0, P_a, P_b)`: six times the signed volume, times `L^3`.
+    pub volume: BigInt,
+    /// `sum det(P_0, P_a, P_b) (P_0 + P_a + P_b)`: 24 times the first moment, times `L^4`.
+    pub moment: [BigInt; 3],
+    /// `L`.
+    pub common: BigInt,
+}
+
+impl FanIntegrals {
+    /// With `L p = c_p P_p` (`crate::num::CommonPoints`), `det(L p_0, L p_a, L p_b)` is the
+    /// small determinant `det(P_0, P_a, P_b)` times three cofactors, and the moment is
+    /// `sum_p (L p) W_p`, `W_p` the sum of the determinants of the tetrahedra at p.
+    pub fn of(vertices: &[super::Vec3], polygons: &[Vec<usize>]) -> FanIntegrals {
+        let points = crate::num::points_over_common_denominator(
+            vertices.iter().map(|v| [&v.0[0], &v.0[1], &v.0[2]]),
+        );
+        let (small, cofactor) = (&points.small, &points.cofactor);
+        let mut volume = BigInt::zero();
+        let mut weight = vec![BigInt::zero(); vertices.len()];
+        for polygon in polygons {
+            let Some(&p0) = polygon.first() else {
+                continue;
+            };
+            for w in polygon[1..].windows(2) {
+                let (a, b) = (w[0], w[1]);
+                let (x, y, z) = (&small[p0], &small[a], &small[b]);
+                let mut d = &x[0] * (&y[1] * &z[2] - &y[2] * &z[1])
+                    + &x[1] * (&y[2] * &z[0] - &y[0] * &z[2])
+                    + &x[2] * (&y[0] * &z[1] - &y[1] * &z[0]);
+                for c in [&cofactor[p0], &cofactor[a], &cofactor[b]] {
+                    if !c.is_one() {
+                        d *= c;
+                    }
+                }
+                for v in [p0, a, b] {
+                    weight[v] += &d;
+                }
+                volume += d;
+            }
+        }
+        let mut moment: [BigInt; 3] = Default::default();
+        for (v, w) in weight.iter().enumerate() {
+            if w.is_zero() {
+                continue;
+            }
+            let scaled = if cofactor[v].is_one() {
+                w.clone()
+            } else {
+                w * &cofactor[v]
+            };
+            for k in 0..3 {
+                moment[k] += &small[v][k] * &scaled;
+            }
+        }
+        FanIntegrals {
+            volume,
+            moment,
+            common: points.common,
+        }
+    }
+
+    /// Six times the signed volume.
+    pub fn volume6(&self) -> Q {
+        Q::from_bigints(self.volume.clone(), self.common.pow(3)).unwrap_or_else(Q::zero)
+    }
+
+    /// The centre of mass `moment / (4 L volume)`, or `None` for zero volume.
+    pub fn centre(&self) -> Option<[Q; 3]> {
+        let d = &self.volume * &self.common * BigInt::from(4);
+        if d.is_zero() {
+            return None;
+        }
+        let [x, y, z] = self.moment.clone().map(|m| Q::from_bigints(m, d.clone()));
+        Some([x?, y?, z?])
+    }
+}
+
 /// Divides the vector by the gcd of its entries (no-op for the zero vector). The direction and
 /// the orientation are kept.
 pub fn make_primitive(v: &mut [BigInt]) {

@@ -4,12 +4,14 @@
 //! without touching callers. Nothing here goes through `f64`, except [`Q::to_f64`], which
 //! exists only for the float hint path and for display of approximate values.
 
+mod common;
 mod gcd;
 mod parse;
 mod rational;
 mod sign;
 mod sqrt;
 
+pub use common::{points_over_common_denominator, CommonPoints};
 pub use gcd::{gcd, lcm};
 pub use parse::ParseError;
 pub use rational::Q;

@@ -268,15 +268,9 @@ fn components(polygons: &[Vec<usize>]) -> usize {
 
 /// Six times the signed volume enclosed by the polygons (fan triangulation; exact for
 /// any simple planar polygon).
+/// Summed as integers over one common denominator (no gcd per term).
 pub fn signed_volume6(vertices: &[Vec3], polygons: &[Vec<usize>]) -> Q {
-    let mut total = Q::zero();
-    for polygon in polygons {
-        let p0 = &vertices[polygon[0]];
-        for w in 1..polygon.len() - 1 {
-            total += Vec3::triple(p0, &vertices[polygon[w]], &vertices[polygon[w + 1]]);
-        }
-    }
-    total
+    crate::linalg::integer::FanIntegrals::of(vertices, polygons).volume6()
 }
 
 #[cfg(test)]
