@@ -3,6 +3,8 @@
 //! written for a proof are deterministic. See `docs/PROOF_FORMAT.md`.
 
 use crate::num::Q;
+use num_bigint::BigInt;
+use num_traits::Zero;
 use serde::de::{self, Deserializer};
 use serde::ser::Serializer;
 use serde::{Deserialize, Serialize};
@@ -21,8 +23,17 @@ pub const VERSION_WITH_FORCES: u64 = 2;
 /// The longest string a proof may hold (every number is a string): a longer one is refused
 /// before it is parsed, so that a hostile file cannot make the reader build huge integers.
 pub const MAX_STRING_CHARS: usize = 10_000;
-/// The pyramid sizes a proof may use (P3 costs m^4 sign checks).
+/// The pyramid sizes a proof may use (P3 costs 4 m^3 determinants).
 pub const M_RANGE: std::ops::RangeInclusive<usize> = 3..=64;
+/// The vertex certificates of a region: one per vertex of the 8-D box.
+pub const VERTICES: usize = 256;
+/// The most points and source polygon numbers the face list of a region proof may hold in
+/// all (corners, normal, origin, u, v and pyramid edges: every point of a face record,
+/// and every entry of its `source_polygons`): about 350 MB once parsed and verified.
+pub const MAX_FACE_ITEMS: usize = 1 << 18;
+/// The most primitive wrenches (directions over all contacts) and multipliers a
+/// grasp-verdict proof may hold.
+pub const MAX_WRENCHES: usize = 1 << 16;
 /// `kind` of a file of region proofs.
 pub const KIND_REGIONS: &str = "regions";
 /// `kind` of a file holding one single-grasp verdict.
@@ -79,8 +90,18 @@ impl Serialize for Rat {
 
 impl<'de> Deserialize<'de> for Rat {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Rat, D::Error> {
-        let text = String::deserialize(deserializer)?;
-        parse_rational(&text).map(Rat).map_err(de::Error::custom)
+        // The string is read in place (no copy), and its length is checked before parsing.
+        struct RatVisitor;
+        impl de::Visitor<'_> for RatVisitor {
+            type Value = Rat;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("an exact rational as a string, n or n/d")
+            }
+            fn visit_str<E: de::Error>(self, text: &str) -> Result<Rat, E> {
+                parse_rational(text).map(Rat).map_err(E::custom)
+            }
+        }
+        deserializer.deserialize_str(RatVisitor)
     }
 }
 
@@ -107,11 +128,181 @@ pub fn parse_rational(text: &str) -> Result<Q, String> {
             "'{text}' is not an exact rational (expected n or n/d)"
         ));
     }
-    text.parse::<Q>().map_err(|e| e.to_string())
+    // Well-formed decimal integers: short ones (at most 18 digits fit an i64) directly.
+    let int = |s: &str| -> Result<BigInt, String> {
+        match s.len() <= 18 {
+            true => s
+                .parse::<i64>()
+                .map(BigInt::from)
+                .map_err(|e| e.to_string()),
+            false => s.parse::<BigInt>().map_err(|e| e.to_string()),
+        }
+    };
+    match text.split_once('/') {
+        None => Ok(Q::from_bigint(int(text)?)),
+        Some((n, d)) => {
+            let (n, d) = (int(n)?, int(d)?);
+            if d.is_zero() {
+                return Err(format!("'{text}' has a zero denominator"));
+            }
+            Q::from_bigints(n, d).ok_or_else(|| format!("'{text}' has a zero denominator"))
+        }
+    }
 }
 
 /// A point or direction in R^3.
 pub type Point = [Rat; 3];
+
+/// A JSON list of at most `max` items, refused as soon as an item beyond the `max`-th
+/// appears: that item is skipped unread (`IgnoredAny` builds nothing), so a hostile list
+/// costs at most `max` items of memory, never the whole list before its length is known.
+pub struct Bounded<T> {
+    pub max: usize,
+    pub what: &'static str,
+    pub items: std::marker::PhantomData<T>,
+}
+
+impl<T> Bounded<T> {
+    pub fn new(max: usize, what: &'static str) -> Bounded<T> {
+        Bounded {
+            max,
+            what,
+            items: std::marker::PhantomData,
+        }
+    }
+}
+
+impl<'de, T: Deserialize<'de>> de::Visitor<'de> for Bounded<T> {
+    type Value = Vec<T>;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        write!(f, "a list of at most {} {}", self.max, self.what)
+    }
+
+    fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
+        // The size hint is not trusted for allocation beyond a small start.
+        let mut items = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(self.max).min(256));
+        loop {
+            if items.len() == self.max {
+                if seq.next_element::<de::IgnoredAny>()?.is_some() {
+                    return Err(de::Error::custom(format!(
+                        "more than {} {} (the limit)",
+                        self.max, self.what
+                    )));
+                }
+                return Ok(items);
+            }
+            match seq.next_element()? {
+                Some(item) => items.push(item),
+                None => return Ok(items),
+            }
+        }
+    }
+}
+
+impl<'de, T: Deserialize<'de>> de::DeserializeSeed<'de> for Bounded<T> {
+    type Value = Vec<T>;
+
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Vec<T>, D::Error> {
+        d.deserialize_seq(self)
+    }
+}
+
+/// A JSON list whose items' total `cost` is at most `budget`, refused at the first item
+/// that goes over it (each item's own lists are bounded, so at most one item beyond the
+/// budget is ever built).
+pub struct Budgeted<T> {
+    pub budget: usize,
+    pub what: &'static str,
+    pub cost: fn(&T) -> usize,
+}
+
+impl<'de, T: Deserialize<'de>> de::Visitor<'de> for Budgeted<T> {
+    type Value = Vec<T>;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        write!(f, "a list of {} within {} items", self.what, self.budget)
+    }
+
+    fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
+        let mut items = Vec::new();
+        let mut total = 0usize;
+        while let Some(item) = seq.next_element::<T>()? {
+            total = total.saturating_add((self.cost)(&item));
+            if total > self.budget {
+                return Err(de::Error::custom(format!(
+                    "the {} hold more than {} items in all (the limit)",
+                    self.what, self.budget
+                )));
+            }
+            items.push(item);
+        }
+        Ok(items)
+    }
+}
+
+impl<'de, T: Deserialize<'de>> de::DeserializeSeed<'de> for Budgeted<T> {
+    type Value = Vec<T>;
+
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Vec<T>, D::Error> {
+        d.deserialize_seq(self)
+    }
+}
+
+/// What a face record counts against [`MAX_FACE_ITEMS`]: its points and source polygons.
+pub fn face_items(face: &FaceRecord) -> usize {
+    face.corners.len() + face.pyramid.len() + 4 + face.source_polygons.len()
+}
+
+fn at_most<'de, D: Deserializer<'de>, T: Deserialize<'de>>(
+    d: D,
+    max: usize,
+    what: &'static str,
+) -> Result<Vec<T>, D::Error> {
+    d.deserialize_seq(Bounded::new(max, what))
+}
+
+fn face_corners<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Point>, D::Error> {
+    at_most(d, MAX_FACE_ITEMS, "corners")
+}
+
+fn face_sources<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<usize>, D::Error> {
+    at_most(d, MAX_FACE_ITEMS, "source polygons")
+}
+
+fn pyramid_edges<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Point>, D::Error> {
+    at_most(d, *M_RANGE.end(), "pyramid edges")
+}
+
+fn vertex_certificates<'de, D: Deserializer<'de>>(
+    d: D,
+) -> Result<Vec<VertexCertificate>, D::Error> {
+    at_most(d, VERTICES, "vertex certificates")
+}
+
+fn vertex_directions<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Option<Point>>, D::Error> {
+    at_most(d, 4, "directions")
+}
+
+fn contact_list<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<ContactRecord>, D::Error> {
+    d.deserialize_seq(Budgeted {
+        budget: MAX_WRENCHES,
+        what: "contacts and their directions",
+        cost: |c: &ContactRecord| c.directions.len() + 1,
+    })
+}
+
+fn contact_directions<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Point>, D::Error> {
+    at_most(d, MAX_WRENCHES, "directions")
+}
+
+fn wrench_indices<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<usize>, D::Error> {
+    at_most(d, MAX_WRENCHES, "basis indices")
+}
+
+fn multiplier_list<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Rat>, D::Error> {
+    at_most(d, MAX_WRENCHES, "multipliers")
+}
 
 /// The mesh format an object file is read in, whatever its name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
@@ -164,6 +355,7 @@ pub struct FaceRecord {
     /// The face's index among the object's faces (a label; regions refer to it).
     pub index: usize,
     /// Corners in order, counter-clockwise seen from outside the solid.
+    #[serde(deserialize_with = "face_corners")]
     pub corners: Vec<Point>,
     /// Inward normal (not normalised).
     pub normal: Point,
@@ -172,8 +364,10 @@ pub struct FaceRecord {
     pub u: Point,
     pub v: Point,
     /// Indices of the input mesh's polygons (file order, from 0) that make up the face.
+    #[serde(deserialize_with = "face_sources")]
     pub source_polygons: Vec<usize>,
     /// The friction pyramid's edges, in cyclic order around the normal.
+    #[serde(deserialize_with = "pyramid_edges")]
     pub pyramid: Vec<Point>,
 }
 
@@ -200,7 +394,11 @@ pub struct VertexCertificate {
     pub forces: Option<[Point; 4]>,
     /// Empty, or four entries: `Some(w_i)` exactly where x0 = x_i (a direction inside the
     /// pyramid), `None` elsewhere.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        default,
+        skip_serializing_if = "Vec::is_empty",
+        deserialize_with = "vertex_directions"
+    )]
     pub directions: Vec<Option<Point>>,
 }
 
@@ -221,12 +419,13 @@ pub struct RegionRecord {
     #[serde(rename = "box")]
     pub rects: [Rect; 4],
     /// 256 certificates; vertex k takes a_i+ iff bit 2i of k is set, b_i+ iff bit 2i+1 is.
+    #[serde(deserialize_with = "vertex_certificates")]
     pub vertices: Vec<VertexCertificate>,
 }
 
-/// A file of region proofs for one object, one mu and one pyramid size m.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// A file of region proofs for one object, one mu and one pyramid size m. (Read by
+/// `proof::reader`, which streams the regions; the fields as written here.)
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct RegionsProof {
     /// Always [`FORMAT`].
     pub format: String,
@@ -252,31 +451,85 @@ pub struct MisplacedForces {
     pub detail: String,
 }
 
+/// The first vertex certificate of `r` (at position `region` of its file) whose forces do
+/// not fit `version`: version 2 records them at every vertex, version 3 at none (its
+/// checker derives them).
+pub fn misplaced_forces_in(
+    version: u64,
+    region: usize,
+    r: &RegionRecord,
+) -> Option<MisplacedForces> {
+    let with_forces = version == VERSION_WITH_FORCES;
+    let vertex = r
+        .vertices
+        .iter()
+        .position(|v| v.forces.is_some() != with_forces)?;
+    let detail = if with_forces {
+        format!(
+            "version {VERSION_WITH_FORCES} records the forces at every vertex; they are missing"
+        )
+    } else {
+        format!(
+            "version {version} records no forces (the checker derives them from the focus \
+             point); remove them or declare version {VERSION_WITH_FORCES}"
+        )
+    };
+    Some(MisplacedForces {
+        region,
+        vertex,
+        detail,
+    })
+}
+
 impl RegionsProof {
-    /// The first vertex certificate whose forces do not fit the version: version 2 records
-    /// them at every vertex, version 3 at none (its checker derives them).
+    /// The first vertex certificate whose forces do not fit the version
+    /// ([`misplaced_forces_in`]).
     pub fn misplaced_forces(&self) -> Option<MisplacedForces> {
-        let with_forces = self.version == VERSION_WITH_FORCES;
-        self.regions.iter().enumerate().find_map(|(region, r)| {
-            let vertex = r
-                .vertices
-                .iter()
-                .position(|v| v.forces.is_some() != with_forces)?;
-            let detail = if with_forces {
-                format!("version {VERSION_WITH_FORCES} records the forces at every vertex; they are missing")
-            } else {
-                format!(
-                    "version {} records no forces (the checker derives them from the focus \
-                     point); remove them or declare version {VERSION_WITH_FORCES}",
-                    self.version
-                )
-            };
-            Some(MisplacedForces {
-                region,
-                vertex,
-                detail,
-            })
-        })
+        self.regions
+            .iter()
+            .enumerate()
+            .find_map(|(region, r)| misplaced_forces_in(self.version, region, r))
+    }
+
+    /// Everything but the regions.
+    pub fn header(&self) -> RegionsHeader {
+        RegionsHeader {
+            format: self.format.clone(),
+            version: self.version,
+            kind: self.kind.clone(),
+            object: self.object.clone(),
+            mu: self.mu.clone(),
+            m: self.m,
+            faces: self.faces.clone(),
+        }
+    }
+}
+
+/// A region proof without its regions (what the checker holds while it streams them).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RegionsHeader {
+    pub format: String,
+    pub version: u64,
+    pub kind: String,
+    pub object: ObjectRef,
+    pub mu: Rat,
+    pub m: usize,
+    pub faces: Vec<FaceRecord>,
+}
+
+impl RegionsHeader {
+    /// The proof with these regions.
+    pub fn with_regions(self, regions: Vec<RegionRecord>) -> RegionsProof {
+        RegionsProof {
+            format: self.format,
+            version: self.version,
+            kind: self.kind,
+            object: self.object,
+            mu: self.mu,
+            m: self.m,
+            faces: self.faces,
+            regions,
+        }
     }
 }
 
@@ -285,6 +538,7 @@ impl RegionsProof {
 #[serde(deny_unknown_fields)]
 pub struct ContactRecord {
     pub point: Point,
+    #[serde(deserialize_with = "contact_directions")]
     pub directions: Vec<Point>,
 }
 
@@ -293,11 +547,19 @@ pub struct ContactRecord {
 #[serde(deny_unknown_fields)]
 pub struct VerdictCertificate {
     /// force-closure: six primitive wrench indices whose 6x6 determinant is non-zero.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        default,
+        skip_serializing_if = "Vec::is_empty",
+        deserialize_with = "wrench_indices"
+    )]
     pub basis: Vec<usize>,
     /// force-closure: strictly positive; marginal: non-negative, not all zero; one per
     /// primitive wrench (contacts in order, directions in order), combining them to 0.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        default,
+        skip_serializing_if = "Vec::is_empty",
+        deserialize_with = "multiplier_list"
+    )]
     pub multipliers: Vec<Rat>,
     /// marginal: h != 0 with h . w >= 0 for every primitive wrench; none: h . w > 0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -320,6 +582,7 @@ pub struct GraspVerdictProof {
     pub claim: String,
     /// "force-closure", "marginal" or "none".
     pub verdict: String,
+    #[serde(deserialize_with = "contact_list")]
     pub contacts: Vec<ContactRecord>,
     pub certificate: VerdictCertificate,
 }
@@ -374,5 +637,79 @@ mod tests {
         assert!(parse_rational(&long).is_ok());
         let err = parse_rational(&format!("{long}7")).unwrap_err();
         assert!(err.contains("the limit is 10000"), "{err}");
+    }
+
+    /// A list that claims `usize::MAX` items and yields as many as asked for, counting
+    /// how many were built (`deserialize_str`, a number) and how many skipped
+    /// (`deserialize_ignored_any`).
+    struct Endless {
+        built: usize,
+        skipped: usize,
+    }
+
+    struct Item<'a>(&'a mut Endless);
+
+    impl<'de> de::Deserializer<'de> for Item<'_> {
+        type Error = de::value::Error;
+        fn deserialize_any<V: de::Visitor<'de>>(self, v: V) -> Result<V::Value, Self::Error> {
+            self.0.built += 1;
+            v.visit_str("1/2")
+        }
+        fn deserialize_ignored_any<V: de::Visitor<'de>>(
+            self,
+            v: V,
+        ) -> Result<V::Value, Self::Error> {
+            self.0.skipped += 1;
+            v.visit_unit()
+        }
+        serde::forward_to_deserialize_any! {
+            bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes
+            byte_buf option unit unit_struct newtype_struct seq tuple tuple_struct map struct
+            enum identifier
+        }
+    }
+
+    impl<'de> de::SeqAccess<'de> for Endless {
+        type Error = de::value::Error;
+        fn next_element_seed<T: de::DeserializeSeed<'de>>(
+            &mut self,
+            seed: T,
+        ) -> Result<Option<T::Value>, Self::Error> {
+            seed.deserialize(Item(self)).map(Some)
+        }
+        fn size_hint(&self) -> Option<usize> {
+            Some(usize::MAX)
+        }
+    }
+
+    #[test]
+    fn a_list_beyond_its_limit_is_refused_before_the_next_item_is_built() {
+        use de::Visitor;
+        let mut endless = Endless {
+            built: 0,
+            skipped: 0,
+        };
+        let bounded: Bounded<Rat> = Bounded::new(256, "numbers");
+        let err = bounded.visit_seq(&mut endless).unwrap_err();
+        assert_eq!(err.to_string(), "more than 256 numbers (the limit)");
+        // Exactly the limit built (the claimed size reserved nothing: usize::MAX items
+        // would abort), the one beyond it skipped unread.
+        assert_eq!((endless.built, endless.skipped), (256, 1));
+        // The budgeted list stops at the first item over its budget.
+        let mut endless = Endless {
+            built: 0,
+            skipped: 0,
+        };
+        let budget = Budgeted {
+            budget: 1000,
+            what: "numbers",
+            cost: |_: &Rat| 10,
+        };
+        let err = budget.visit_seq(&mut endless).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "the numbers hold more than 1000 items in all (the limit)"
+        );
+        assert_eq!(endless.built, 101);
     }
 }
