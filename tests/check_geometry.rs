@@ -97,10 +97,7 @@ mod recorded_directions {
 
     /// A pyramid given by its inward facet normals.
     fn pyramid(facets: &[V]) -> Pyramid {
-        Pyramid {
-            edges: Vec::new(),
-            facets: facets.to_vec(),
-        }
+        Pyramid::new(Vec::new(), facets.to_vec())
     }
 
     fn x() -> [V; 4] {
@@ -556,10 +553,7 @@ mod triangles {
             face([Q::from_int(2), q(3, 2), z()]),
             face([z(), z(), Q::from_int(5)]),
         ];
-        let pyramid = Pyramid {
-            edges: Vec::new(),
-            facets: Vec::new(),
-        };
+        let pyramid = Pyramid::new(Vec::new(), Vec::new());
         let contacts = faces.each_ref().map(|f| Contact {
             face: f,
             pyramid: &pyramid,

@@ -8,6 +8,7 @@ use super::mesh::{self, Mesh};
 use super::vector::{self as vec, V};
 use crate::num::Q;
 use crate::proof::types::FaceRecord;
+use std::collections::BTreeSet;
 
 /// A face whose record the checker has verified.
 pub struct Face {
@@ -30,8 +31,62 @@ impl Face {
         )
     }
 
-    /// Whether `x` (a point of the face's plane) lies in the closed face.
+    /// Whether `x` (a point of the face's plane) lies in the closed face, in `O(log n)`
+    /// turns for the verified (strictly convex, counter-clockwise) corners c_0..c_(n-1).
+    /// From c_0 the rays to c_1, ..., c_(n-1) turn one way through less than a half-turn,
+    /// and the closed face is the union of the fan triangles (c_0, c_k, c_(k+1)). If `x` is
+    /// in the closed wedge between the rays to c_1 and c_(n-1), "x on the inner side of or
+    /// on the ray to c_k" holds for k = 1 up to some K and fails after it (x = c_0 is on
+    /// every ray: K = n - 2); inside that wedge's slice between c_K and c_(K+1) the face is
+    /// the triangle (c_0, c_K, c_(K+1)), so `x` is in the face iff it is on the inner side of
+    /// (or on) the edge c_K c_(K+1).
     pub fn contains(&self, x: &V) -> bool {
+        self.locate(x, false)
+    }
+
+    /// Whether `x` (a point of the face's plane) lies in the open face (strictly on the
+    /// inner side of every edge), by the same fan search as [`Face::contains`]: in the open
+    /// wedge at c_0, with K the largest index whose ray c_0 c_K has `x` on its inner side
+    /// or on it, `x` is strictly inside iff it is strictly on the inner side of edge
+    /// c_K c_(K+1) (on the diagonal c_0 c_K, the points strictly before c_K are interior).
+    pub fn contains_strictly(&self, x: &V) -> bool {
+        self.locate(x, true)
+    }
+
+    fn locate(&self, x: &V, strict: bool) -> bool {
+        let (c, n) = (&self.corners, self.corners.len());
+        let side = |p: &V, q: &V| turn(p, q, x, &self.normal);
+        if n < 3 {
+            // Not a verified face (those have at least three corners): every edge.
+            return (0..n).all(|k| {
+                let t = side(&c[k], &c[(k + 1) % n]);
+                t < 0 || (!strict && t == 0)
+            });
+        }
+        let inner = |p: &V, q: &V| {
+            let t = side(p, q);
+            t < 0 || (!strict && t == 0)
+        };
+        // In the wedge: on the inner side of edge c_0 c_1 and of edge c_(n-1) c_0.
+        if !inner(&c[0], &c[1]) || !inner(&c[n - 1], &c[0]) {
+            return false;
+        }
+        // The largest K in [1, n - 2] with x on the inner side of (or on) the ray c_0 c_K.
+        let (mut lo, mut hi) = (1, n - 2);
+        while lo < hi {
+            let mid = lo + (hi - lo).div_ceil(2);
+            if side(&c[0], &c[mid]) <= 0 {
+                lo = mid;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        inner(&c[lo], &c[lo + 1])
+    }
+
+    /// [`Face::contains`] by every edge, the definition (for the tests).
+    #[cfg(test)]
+    pub fn contains_by_every_edge(&self, x: &V) -> bool {
         let n = self.corners.len();
         (0..n).all(|k| {
             turn(
@@ -193,9 +248,13 @@ fn check_sources(
         }
         area += vec::dot(&inward, &face.normal);
     }
+    // Every corner is a vertex of a source polygon: one ordered set of their vertices.
+    let vertices: BTreeSet<&V> = sorted
+        .iter()
+        .flat_map(|&p| mesh.polygons[p].iter().map(|&i| &mesh.vertices[i]))
+        .collect();
     for (k, corner) in face.corners.iter().enumerate() {
-        let found = sorted.iter().any(|&p| mesh.corners(p).contains(&corner));
-        ensure(found, item, || {
+        ensure(vertices.contains(corner), item, || {
             format!("corner {k} is not a vertex of a source polygon")
         })?;
     }
@@ -225,18 +284,17 @@ fn check_sources(
 /// and its centroid lies in one of the (closed) polygons. A partly shared edge counts as
 /// boundary: that can only refuse a true piece, never accept a false one.
 pub fn is_piece_of_union(face: &Face, polygons: &[Vec<&V>]) -> bool {
-    let mut edges: Vec<(&V, &V)> = Vec::new();
+    let mut edges: BTreeSet<(&V, &V)> = BTreeSet::new();
     for polygon in polygons {
         let n = polygon.len();
         for k in 0..n {
-            edges.push((polygon[k], polygon[(k + 1) % n]));
+            edges.insert((polygon[k], polygon[(k + 1) % n]));
         }
     }
-    let boundary = edges
-        .iter()
-        .filter(|(p, q)| !edges.iter().any(|(r, s)| r == q && s == p));
+    let chains = Chains::new(face);
+    let boundary = edges.iter().filter(|(p, q)| !edges.contains(&(*q, *p)));
     for (p, q) in boundary {
-        if segment_meets_open_face(face, p, q) {
+        if chains.segment_meets_open_face(p, q) {
             return false;
         }
     }
@@ -251,6 +309,130 @@ pub fn is_piece_of_union(face: &Face, polygons: &[Vec<&V>]) -> bool {
         .any(|polygon| in_closed_polygon(&centroid, polygon, &face.normal))
 }
 
+/// A verified face prepared for segment tests in `O(log n)`: its edge vectors
+/// e_k = c_(k+1) - c_k turn one way through exactly one revolution (strict convexity), so
+/// their angles from e_0 increase with k and each lies within less than a half-turn of the
+/// next.
+struct Chains<'a> {
+    face: &'a Face,
+    edges: Vec<V>,
+}
+
+impl<'a> Chains<'a> {
+    fn new(face: &'a Face) -> Chains<'a> {
+        let (c, n) = (&face.corners, face.corners.len());
+        let edges = (0..n).map(|k| vec::sub(&c[(k + 1) % n], &c[k])).collect();
+        Chains { face, edges }
+    }
+
+    /// `(a x b) . (-normal)`: positive when b is counter-clockwise from a (seen from
+    /// outside, the corners' sense), zero when parallel.
+    fn ccw(&self, a: &V, b: &V) -> Q {
+        -vec::dot(&vec::cross(a, b), &self.face.normal)
+    }
+
+    /// Whether the angle of `v` from e_0 lies in [0, pi) (the "upper" half of
+    /// `check_corners`).
+    fn upper(&self, v: &V) -> bool {
+        let first = &self.edges[0];
+        let side = self.ccw(first, v);
+        side.is_positive() || (side.is_zero() && vec::dot(first, v).is_positive())
+    }
+
+    /// Whether the angle of `a` from e_0, in [0, 2 pi), is below that of `b` (non-zero).
+    fn angle_less(&self, a: &V, b: &V) -> bool {
+        match (self.upper(a), self.upper(b)) {
+            (true, false) => true,
+            (false, true) => false,
+            // In one half-turn the angles differ by less than pi.
+            _ => self.ccw(a, b).is_positive(),
+        }
+    }
+
+    /// The first edge index k (0..n, wrapping n to 0) whose angle is at least that of `d`.
+    fn first_edge_from(&self, d: &V) -> usize {
+        let (mut lo, mut hi) = (0, self.edges.len());
+        while lo < hi {
+            let mid = (lo + hi) / 2;
+            if self.angle_less(&self.edges[mid], d) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        lo % self.edges.len()
+    }
+
+    /// Whether the closed segment `[p, q]` of the face's plane meets the open face, in
+    /// `O(log n)`. With d = q - p and h(x) = turn(p, q, x) (affine; zero on the line pq),
+    /// h changes by (d x e_k) . normal along edge k, whose sign is that of the sine of the
+    /// angle from d to e_k: h is largest at the corner where the edge angles pass the
+    /// angle of d, smallest where they pass that of -d ([`Chains::first_edge_from`]), and
+    /// monotone on the two chains between. The line meets the open face iff h takes both
+    /// signs at corners; then it crosses the boundary once on each chain (found by
+    /// bisection), at parameters t_a < t_b along p + t d, and the open face meets the line
+    /// in the open chord (t_a, t_b), which meets [0, 1] iff t_a < 1 and t_b > 0. A point
+    /// segment (p = q) is a point test.
+    fn segment_meets_open_face(&self, p: &V, q: &V) -> bool {
+        let d = vec::sub(q, p);
+        if vec::is_zero(&d) {
+            return self.face.contains_strictly(p);
+        }
+        let (c, n) = (&self.face.corners, self.face.corners.len());
+        let h = |k: usize| turn_value(p, q, &c[k % n], &self.face.normal);
+        let top = self.first_edge_from(&d);
+        let bottom = self.first_edge_from(&vec::scale(&d, &-Q::one()));
+        let (h_top, h_bottom) = (h(top), h(bottom));
+        if !(h_top.is_positive() && h_bottom.is_negative()) {
+            return false;
+        }
+        // Rising chain bottom -> top and falling chain top -> bottom (indices mod n).
+        let t_rise = self.crossing(p, &d, bottom, (top + n - bottom) % n, true);
+        let t_fall = self.crossing(p, &d, top, (bottom + n - top) % n, false);
+        let (t_a, t_b) = if t_rise <= t_fall {
+            (t_rise, t_fall)
+        } else {
+            (t_fall, t_rise)
+        };
+        t_a < Q::one() && t_b.is_positive()
+    }
+
+    /// The parameter t of the point p + t d where the line crosses the chain of `len` edges
+    /// from corner `start` (h below 0 at its start and above at its end when `rising`, the
+    /// reverse otherwise; monotone in between).
+    fn crossing(&self, p: &V, d: &V, start: usize, len: usize, rising: bool) -> Q {
+        let (c, n) = (&self.face.corners, self.face.corners.len());
+        let q = vec::add(p, d);
+        let h = |pos: usize| turn_value(p, &q, &c[(start + pos) % n], &self.face.normal);
+        // Still on the starting side of the line (h <= 0 rising, h >= 0 falling).
+        let before = |value: &Q| {
+            if rising {
+                !value.is_positive()
+            } else {
+                !value.is_negative()
+            }
+        };
+        // The last position in [0, len - 1] still before the line (position 0 is).
+        let (mut lo, mut hi) = (0, len.saturating_sub(1));
+        while lo < hi {
+            let mid = lo + (hi - lo).div_ceil(2);
+            if before(&h(mid)) {
+                lo = mid;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        let (a, b) = (&c[(start + lo) % n], &c[(start + lo + 1) % n]);
+        let (ha, hb) = (h(lo), h(lo + 1));
+        // y = a + s (b - a) with h(y) = 0: s = ha / (ha - hb), ha and hb of opposite
+        // signs or ha zero, so the denominator is non-zero.
+        let s = (&ha - &hb).recip().map_or_else(Q::zero, |r| &ha * &r);
+        let y = vec::add(a, &vec::scale(&vec::sub(b, a), &s));
+        let dd = vec::dot(d, d).recip().unwrap_or_default();
+        vec::dot(&vec::sub(&y, p), d) * dd
+    }
+}
+
 /// `((q - p) x (x - p)) . n`: negative when `x` is to the inner side of the edge p->q of a
 /// face wound counter-clockwise from outside; affine in `x`.
 fn turn_value(p: &V, q: &V, x: &V, n: &V) -> Q {
@@ -260,8 +442,9 @@ fn turn_value(p: &V, q: &V, x: &V, n: &V) -> Q {
 /// Whether the segment `[p, q]` (in the face's plane) meets the open face: some `t` in
 /// `[0, 1]` with `p + t (q - p)` strictly inside every edge. Each edge's value is affine in
 /// `t`, `A + t B < 0`; the feasible `t` form an interval whose ends are kept with their
-/// openness.
-fn segment_meets_open_face(face: &Face, p: &V, q: &V) -> bool {
+/// openness. `O(n)`: the definition [`Chains::segment_meets_open_face`] is tested against.
+#[cfg(test)]
+fn segment_meets_open_face_by_every_edge(face: &Face, p: &V, q: &V) -> bool {
     let c = &face.corners;
     let m = c.len();
     let (mut lo, mut lo_open) = (Q::zero(), false);
@@ -330,15 +513,15 @@ pub fn check_maximal(record: &FaceRecord, face: &Face, mesh: &Mesh) -> Result<()
     ensure(face.whole, &item, || {
         "the face is a convex piece of a non-convex planar region: it is not maximal".into()
     })?;
+    let mut listed = record.source_polygons.clone();
+    listed.sort_unstable();
     for p in 0..mesh.polygons.len() {
-        let coplanar = mesh.corners(p).iter().all(|x| face.height(x).is_zero());
-        ensure(
-            !coplanar || record.source_polygons.contains(&p),
-            &item,
-            || {
-                format!("mesh polygon {p} lies in the face's plane but is not listed: the face is not maximal")
-            },
-        )?;
+        let coplanar = mesh.polygons[p]
+            .iter()
+            .all(|&i| face.height(&mesh.vertices[i]).is_zero());
+        ensure(!coplanar || listed.binary_search(&p).is_ok(), &item, || {
+            format!("mesh polygon {p} lies in the face's plane but is not listed: the face is not maximal")
+        })?;
     }
     Ok(())
 }
@@ -457,5 +640,119 @@ mod tests {
             }
         }
         assert!(checked > 20, "{checked}");
+    }
+
+    /// A strictly convex polygon of `n` corners in the plane z = 0 (counter-clockwise about
+    /// +z, the inward normal -z): points of the parabola y = x^2 at increasing x, closed by
+    /// the chord, moved by `shift`.
+    fn parabola(n: i64, shift: i64) -> Face {
+        let pts: Vec<[i64; 2]> = (0..n).map(|k| [k + shift, k * k - 3 * shift]).collect();
+        face(&pts)
+    }
+
+    /// A linear congruential sequence of rationals with denominators 1 to 4.
+    struct Lcg(u64);
+
+    impl Lcg {
+        fn next(&mut self, lo: i64, hi: i64) -> Q {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let d = ((self.0 >> 20) % 4) as i64 + 1;
+            let span = ((hi - lo) * d) as u64 + 1;
+            Q::new(lo * d + ((self.0 >> 33) % span) as i64, d).unwrap_or_default()
+        }
+
+        /// A point of the box around the parabola polygon of `n` corners.
+        fn point(&mut self, n: i64) -> V {
+            [self.next(-2, n + 2), self.next(-5, n * n), Q::zero()]
+        }
+    }
+
+    #[test]
+    fn point_location_by_bisection_is_point_location_by_every_edge() {
+        let item = Item::Face { index: 0 };
+        let mut g = Lcg(3);
+        for n in [3, 4, 5, 8, 13] {
+            for shift in [0, 2] {
+                let f = parabola(n, shift);
+                assert!(check_corners(&f, &item).is_ok());
+                let mut probes: Vec<V> = (0..300).map(|_| g.point(n)).collect();
+                // Corners, edge midpoints and points just off them.
+                for k in 0..n as usize {
+                    let (c, d) = (&f.corners[k], &f.corners[(k + 1) % n as usize]);
+                    let mid = vec::scale(&vec::add(c, d), &Q::new(1, 2).unwrap());
+                    probes.push(c.clone());
+                    probes.push(mid.clone());
+                    probes.push(vec::add(
+                        &mid,
+                        &[Q::new(1, 1000).unwrap(), Q::zero(), Q::zero()],
+                    ));
+                    probes.push(vec::sub(
+                        &mid,
+                        &[Q::zero(), Q::new(1, 1000).unwrap(), Q::zero()],
+                    ));
+                }
+                let (mut inside, mut strictly) = (0, 0);
+                for x in &probes {
+                    let closed = f.contains_by_every_edge(x);
+                    assert_eq!(f.contains(x), closed, "n {n}, {x:?}");
+                    let open = (0..n as usize).all(|k| {
+                        turn(
+                            &f.corners[k],
+                            &f.corners[(k + 1) % n as usize],
+                            x,
+                            &f.normal,
+                        ) < 0
+                    });
+                    assert_eq!(f.contains_strictly(x), open, "n {n}, {x:?}");
+                    inside += usize::from(closed);
+                    strictly += usize::from(open);
+                }
+                assert!(
+                    inside > strictly && strictly > 0,
+                    "n {n}: {inside} {strictly}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn segments_meet_the_open_face_by_bisection_as_by_every_edge() {
+        let mut g = Lcg(11);
+        let mut met = 0;
+        let mut total = 0;
+        for n in [3, 4, 6, 9, 16] {
+            let f = parabola(n, 1);
+            let chains = Chains::new(&f);
+            let corners = f.corners.clone();
+            let mut segments: Vec<(V, V)> = (0..400).map(|_| (g.point(n), g.point(n))).collect();
+            // Through corners, along edges, along diagonals, from a corner outward, points.
+            for (k, c) in corners.iter().enumerate() {
+                let d = &corners[(k + 1) % corners.len()];
+                let e = &corners[(k + 2) % corners.len()];
+                segments.push((c.clone(), d.clone()));
+                segments.push((d.clone(), c.clone()));
+                segments.push((c.clone(), e.clone()));
+                let out = vec::sub(&vec::scale(c, &Q::from_int(2)), d);
+                segments.push((c.clone(), out.clone()));
+                segments.push((out, vec::sub(&vec::scale(d, &Q::from_int(2)), c)));
+                segments.push((c.clone(), c.clone()));
+                let mid = vec::scale(&vec::add(c, e), &Q::new(1, 2).unwrap());
+                segments.push((mid.clone(), mid));
+            }
+            for (p, q) in &segments {
+                let expected = segment_meets_open_face_by_every_edge(&f, p, q);
+                assert_eq!(
+                    chains.segment_meets_open_face(p, q),
+                    expected,
+                    "n {n}: {p:?} {q:?}"
+                );
+                met += usize::from(expected);
+                total += 1;
+            }
+        }
+        assert!(met > total / 10 && met < total * 9 / 10, "{met} of {total}");
     }
 }

@@ -15,12 +15,13 @@ pub mod verdict;
 pub use failure::{Failure, Item};
 pub use report::Report;
 
-use crate::proof::reader::{read_proof, ReadError};
+use crate::proof::reader::{for_each_region, read_proof_head, ProofHead, ReadError};
 use crate::proof::types::{
-    ObjectRef, Proof, RegionRecord, RegionsProof, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, M_RANGE,
-    VERSIONS_READ,
+    misplaced_forces_in, FaceRecord, ObjectRef, Proof, Rat, RegionRecord, RegionsHeader,
+    RegionsProof, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, M_RANGE, VERSIONS_READ,
 };
 use sha2::{Digest, Sha256};
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -66,29 +67,53 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 
 /// Reads and checks a proof file; the object is the one it names (relative to the proof's
 /// directory) unless `object` overrides the path. Returns the verified claim in full.
+///
+/// A region proof is read twice: once whole, keeping everything but its regions (so that
+/// a file that is no proof is told apart before anything is checked), then region by
+/// region, each checked and dropped: memory for the faces and one region, whatever the
+/// number of regions.
 pub fn check_file(proof_path: &Path, object: Option<&Path>) -> Result<Report, CheckError> {
     let read =
         |path: &Path, cap: u64| crate::io::read_bytes(path, cap).map_err(CheckError::Unreadable);
     let bytes = read(proof_path, crate::io::PROOF_CAP)?;
-    let proof = read_proof(&bytes).map_err(|error| CheckError::NotAProof {
+    let not_a_proof = |error| CheckError::NotAProof {
         path: proof_path.to_path_buf(),
         error,
-    })?;
-    let object_ref = match &proof {
-        Proof::Regions(p) => Some(&p.object),
-        Proof::GraspVerdict(p) => p.object.as_ref(),
     };
-    let object_bytes = match object_ref {
-        None => None,
-        Some(r) => {
-            let path = match object {
-                Some(path) => path.to_path_buf(),
-                None => resolve(proof_path, &r.path),
-            };
-            Some(read(&path, crate::io::MESH_CAP)?)
+    let object_bytes = |r: &ObjectRef| {
+        let path = match object {
+            Some(path) => path.to_path_buf(),
+            None => resolve(proof_path, &r.path),
+        };
+        read(&path, crate::io::MESH_CAP)
+    };
+    match read_proof_head(&bytes).map_err(not_a_proof)? {
+        ProofHead::GraspVerdict(p) => {
+            let object = p.object.as_ref().map(object_bytes).transpose()?;
+            check_proof(&Proof::GraspVerdict(p), object.as_deref()).map_err(CheckError::Rejected)
         }
-    };
-    check_proof(&proof, object_bytes.as_deref()).map_err(CheckError::Rejected)
+        ProofHead::Regions { header, numbers } => {
+            let object = object_bytes(&header.object)?;
+            let head = Head::of_header(header.as_ref());
+            let rejected = CheckError::Rejected;
+            check_claim_shape(head, &numbers).map_err(rejected)?;
+            let verified = object_and_faces(head, &object).map_err(rejected)?;
+            let mut checks = RegionChecks::new(head, &verified);
+            let mut failure = None;
+            for_each_region(&bytes, |_, region| match checks.region(&region) {
+                Ok(()) => true,
+                Err(f) => {
+                    failure = Some(f);
+                    false
+                }
+            })
+            .map_err(not_a_proof)?;
+            match failure {
+                Some(f) => Err(CheckError::Rejected(f)),
+                None => Ok(checks.report()),
+            }
+        }
+    }
 }
 
 /// The object path of a proof, resolved against the proof file's directory.
@@ -134,13 +159,80 @@ pub struct Verified {
     pub faces: Vec<(usize, face::Face, pyramid::Pyramid)>,
 }
 
-/// What a proof must claim before anything is computed: a version this checker reads, with
-/// forces recorded in version 2 only, mu > 0, m in [`M_RANGE`], at least one region,
-/// region numbers from 1 and distinct. (The reader refuses the first two already; a proof
-/// built in memory comes here without it.)
-fn check_claim_shape(proof: &RegionsProof) -> Result<(), Failure> {
+/// Everything of a region proof but its regions, borrowed (from a proof in memory or from
+/// the header of a streamed one).
+#[derive(Clone, Copy)]
+pub struct Head<'a> {
+    pub version: u64,
+    pub object: &'a ObjectRef,
+    pub mu: &'a Rat,
+    pub m: usize,
+    pub faces: &'a [FaceRecord],
+}
+
+impl<'a> Head<'a> {
+    pub fn of(proof: &'a RegionsProof) -> Head<'a> {
+        Head {
+            version: proof.version,
+            object: &proof.object,
+            mu: &proof.mu,
+            m: proof.m,
+            faces: &proof.faces,
+        }
+    }
+
+    pub fn of_header(header: &'a RegionsHeader) -> Head<'a> {
+        Head {
+            version: header.version,
+            object: &header.object,
+            mu: &header.mu,
+            m: header.m,
+            faces: &header.faces,
+        }
+    }
+}
+
+/// What a proof must claim before anything is computed: a version this checker reads, mu >
+/// 0, m in [`M_RANGE`], at least one region, region numbers (in file order) from 1 and
+/// distinct. (The reader refuses other versions, and fields of one version in a file of
+/// the other, already; a proof built in memory comes here without it.)
+fn check_claim_shape(head: Head, numbers: &[usize]) -> Result<(), Failure> {
     let item = Item::Proof;
-    failure::ensure(VERSIONS_READ.contains(&proof.version), &item, || {
+    failure::ensure(VERSIONS_READ.contains(&head.version), &item, || {
+        format!("version {} is not read by this checker", head.version)
+    })?;
+    let mu = &head.mu.0;
+    failure::ensure(mu.is_positive(), &item, || {
+        format!("mu = {mu} is not positive")
+    })?;
+    failure::ensure(M_RANGE.contains(&head.m), &item, || {
+        format!(
+            "m = {} is outside {} to {} (P3 costs 4 m^3 determinants)",
+            head.m,
+            M_RANGE.start(),
+            M_RANGE.end()
+        )
+    })?;
+    failure::ensure(!numbers.is_empty(), &item, || {
+        "claims no region (a proof must claim at least one)".into()
+    })?;
+    let mut seen = BTreeSet::new();
+    for (k, &number) in numbers.iter().enumerate() {
+        failure::ensure(number >= 1, &item, || {
+            format!(
+                "the region at position {k} of the list has number 0; regions are numbered from 1"
+            )
+        })?;
+        failure::ensure(seen.insert(number), &item, || {
+            format!("region number {number} is used twice")
+        })?;
+    }
+    Ok(())
+}
+
+/// [`check_claim_shape`] for a proof in memory, with its regions' version fields.
+fn check_proof_shape(proof: &RegionsProof) -> Result<(), Failure> {
+    failure::ensure(VERSIONS_READ.contains(&proof.version), &Item::Proof, || {
         format!("version {} is not read by this checker", proof.version)
     })?;
     if let Some(m) = proof.misplaced_forces() {
@@ -153,61 +245,40 @@ fn check_claim_shape(proof: &RegionsProof) -> Result<(), Failure> {
             m.detail,
         ));
     }
-    let mu = &proof.mu.0;
-    failure::ensure(mu.is_positive(), &item, || {
-        format!("mu = {mu} is not positive")
-    })?;
-    failure::ensure(M_RANGE.contains(&proof.m), &item, || {
-        format!(
-            "m = {} is outside {} to {} (P3 costs m^4 checks)",
-            proof.m,
-            M_RANGE.start(),
-            M_RANGE.end()
-        )
-    })?;
-    failure::ensure(!proof.regions.is_empty(), &item, || {
-        "claims no region (a proof must claim at least one)".into()
-    })?;
-    for (k, region) in proof.regions.iter().enumerate() {
-        let number = region.number;
-        failure::ensure(number >= 1, &item, || {
-            format!(
-                "the region at position {k} of the list has number 0; regions are numbered from 1"
-            )
-        })?;
-        failure::ensure(
-            proof.regions[..k].iter().all(|r| r.number != number),
-            &item,
-            || format!("region number {number} is used twice"),
-        )?;
-    }
-    Ok(())
+    let numbers: Vec<usize> = proof.regions.iter().map(|r| r.number).collect();
+    check_claim_shape(Head::of(proof), &numbers)
 }
 
 /// Items 1 and 2: the object file's hash, the mesh (read in the declared format), its
 /// connectedness and orientation, the centre of mass, mu, m, every face and every pyramid.
 pub fn check_object_and_faces(proof: &RegionsProof, bytes: &[u8]) -> Result<Verified, Failure> {
-    check_claim_shape(proof)?;
+    check_proof_shape(proof)?;
+    object_and_faces(Head::of(proof), bytes)
+}
+
+/// Items 1 and 2 once the claim's shape is checked.
+fn object_and_faces(head: Head, bytes: &[u8]) -> Result<Verified, Failure> {
     let object = Item::Object;
-    check_hash(&proof.object, bytes)?;
+    check_hash(head.object, bytes)?;
     let in_object = |e: String| Failure::at(object.clone(), e);
-    let mesh = mesh::parse(proof.object.format, bytes).map_err(in_object)?;
+    let mesh = mesh::parse(head.object.format, bytes).map_err(in_object)?;
     mesh.closed_and_oriented().map_err(in_object)?;
     mesh.connected().map_err(in_object)?;
-    let sigma = mesh.orientation().map_err(in_object)?;
-    let centre = mesh.centre_of_mass();
-    let claimed = vector::of(&proof.object.centre_of_mass);
-    failure::ensure(centre.as_ref() == Some(&claimed), &object, || {
+    let mass = mesh.mass();
+    let sigma = mass.orientation().map_err(in_object)?;
+    let claimed = vector::of(&head.object.centre_of_mass);
+    failure::ensure(mass.centre_is(&claimed), &object, || {
         format!(
             "centre of mass is {}, not {}",
-            centre.as_ref().map_or("undefined".into(), vector::show),
+            mass.show_centre(),
             vector::show(&claimed)
         )
     })?;
     let mut faces: Vec<(usize, face::Face, pyramid::Pyramid)> = Vec::new();
-    for record in &proof.faces {
+    let mut indices = BTreeSet::new();
+    for record in head.faces {
         failure::ensure(
-            faces.iter().all(|(i, _, _)| *i != record.index),
+            indices.insert(record.index),
             &Item::Face {
                 index: record.index,
             },
@@ -215,33 +286,43 @@ pub fn check_object_and_faces(proof: &RegionsProof, bytes: &[u8]) -> Result<Veri
         )?;
         let f = face::check(record, &mesh, &sigma)?;
         let edges: Vec<vector::V> = record.pyramid.iter().map(vector::of).collect();
-        let p = pyramid::check(&edges, &f.normal, &proof.mu.0, proof.m, record.index)?;
+        let p = pyramid::check(&edges, &f.normal, &head.mu.0, head.m, record.index)?;
         faces.push((record.index, f, p));
     }
     Ok(Verified { mesh, sigma, faces })
 }
 
-/// The positions in the face list of a region's four faces (distinct, all listed).
+/// The positions in the face list of a region's four faces (distinct, all listed), by
+/// `positions` (face index to position).
 fn region_faces(
-    verified: &Verified,
+    positions: &BTreeMap<usize, usize>,
     region: &RegionRecord,
     item: &Item,
 ) -> Result<[usize; 4], Failure> {
-    let mut picked = Vec::new();
+    let mut picked = [0; 4];
     for (i, index) in region.faces.iter().enumerate() {
-        let found = verified.faces.iter().position(|(k, _, _)| k == index);
-        let at = found.ok_or_else(|| {
+        let at = positions.get(index).copied().ok_or_else(|| {
             Failure::at(
                 item.clone(),
                 format!("face {index} of contact {i} is not in the proof's face list"),
             )
         })?;
-        failure::ensure(!picked.contains(&at), item, || {
+        failure::ensure(!picked[..i].contains(&at), item, || {
             format!("face {index} is used twice")
         })?;
-        picked.push(at);
+        picked[i] = at;
     }
-    Ok([picked[0], picked[1], picked[2], picked[3]])
+    Ok(picked)
+}
+
+/// Face index to position in the face list.
+fn face_positions(verified: &Verified) -> BTreeMap<usize, usize> {
+    verified
+        .faces
+        .iter()
+        .enumerate()
+        .map(|(at, (index, _, _))| (*index, at))
+        .collect()
 }
 
 fn contacts<'a>(verified: &'a Verified, picked: &[usize; 4]) -> [region::Contact<'a>; 4] {
@@ -272,7 +353,7 @@ pub fn check_one_vertex(
         .get(k)
         .ok_or_else(|| Failure::at(item.clone(), "no such vertex"))?;
     let picked = region_faces(
-        verified,
+        &face_positions(verified),
         region,
         &Item::Region {
             region: region.number,
@@ -283,28 +364,78 @@ pub fn check_one_vertex(
     region::check_vertex(&contacts, &region.signs, &x, cert, &item)
 }
 
-/// Checks a file of region proofs against the object file's bytes (read in the format the
-/// proof declares). Returns the claim in full: object, mu, m, and per region its sentence,
-/// faces, signs and box in face and object coordinates.
-pub fn check_regions(proof: &RegionsProof, bytes: &[u8]) -> Result<Report, Failure> {
-    let verified = check_object_and_faces(proof, bytes)?;
-    let mut convex = None;
-    let mut regions = Vec::new();
-    for region in &proof.regions {
+/// A P3 decision's key: the four pyramids' exact integer edges, in contact order.
+type P3Key<'v> = [&'v [vector::IV]; 4];
+
+/// The regions of one proof, checked one at a time against its verified object and faces.
+/// What depends only on the faces is decided once and kept: P3 per four pyramids (keyed
+/// by their exact edges), maximality per face, and per ordered pair of faces the corners
+/// of one on the other's plane; so the cost of a region does not grow with the number of
+/// regions or with the faces' corner counts (beyond `O(log n)` point tests).
+struct RegionChecks<'v> {
+    head: Head<'v>,
+    verified: &'v Verified,
+    positions: BTreeMap<usize, usize>,
+    p3: BTreeMap<P3Key<'v>, Result<(), [usize; 4]>>,
+    maximal: BTreeMap<usize, Result<(), Failure>>,
+    on_plane: BTreeMap<(usize, usize), region::OnPlane>,
+    convex: Option<bool>,
+    lines: Vec<Vec<String>>,
+}
+
+impl<'v> RegionChecks<'v> {
+    fn new(head: Head<'v>, verified: &'v Verified) -> RegionChecks<'v> {
+        RegionChecks {
+            head,
+            verified,
+            positions: face_positions(verified),
+            p3: BTreeMap::new(),
+            maximal: BTreeMap::new(),
+            on_plane: BTreeMap::new(),
+            convex: None,
+            lines: Vec::new(),
+        }
+    }
+
+    /// Items 4 to 6 for one region.
+    fn region(&mut self, region: &RegionRecord) -> Result<(), Failure> {
+        let verified = self.verified;
         let item = Item::Region {
             region: region.number,
         };
+        if let Some(m) = misplaced_forces_in(self.head.version, 0, region) {
+            let vertex = m.vertex;
+            let at = Item::Vertex {
+                region: region.number,
+                vertex,
+            };
+            return Err(Failure::at(at, m.detail));
+        }
         region::check_shape(region, &item)?;
-        let picked = region_faces(&verified, region, &item)?;
-        let contacts = contacts(&verified, &picked);
+        let picked = region_faces(&self.positions, region, &item)?;
+        let contacts = contacts(verified, &picked);
         // Each vertex's certificate first (it stands on its own), then P3, which extends
-        // them to every grasp of the box.
+        // them to every grasp of the box. A vertex takes one of four corners of each
+        // rectangle: those sixteen points are computed, and tested against their faces,
+        // once.
+        let corners = region::rect_corners(&contacts, &region.rects);
+        let fracs = corners
+            .each_ref()
+            .map(|row| row.each_ref().map(vector::frac));
+        let inside = region::corners_in_faces(&contacts, &corners);
         for (k, cert) in region.vertices.iter().enumerate() {
-            let x = region::vertex_contacts(&contacts, &region.rects, k);
-            region::check_vertex(
+            let at: [region::VertexContact; 4] = std::array::from_fn(|i| {
+                let c = region::corner_of(k, i);
+                region::VertexContact {
+                    x: &corners[i][c],
+                    frac: &fracs[i][c],
+                    inside: inside[i][c],
+                }
+            });
+            region::check_vertex_at(
                 &contacts,
                 &region.signs,
-                &x,
+                &at,
                 cert,
                 &Item::Vertex {
                     region: region.number,
@@ -312,24 +443,69 @@ pub fn check_regions(proof: &RegionsProof, bytes: &[u8]) -> Result<Report, Failu
                 },
             )?;
         }
-        pyramid::check_p3(contacts.each_ref().map(|c| c.pyramid), region.number)?;
+        let key: P3Key<'v> = picked.map(|at| verified.faces[at].2.int_edges.as_slice());
+        let p3 = *self
+            .p3
+            .entry(key)
+            .or_insert_with(|| pyramid::p3([0, 1, 2, 3].map(|i| &verified.faces[picked[i]].2)));
+        pyramid::p3_failure(p3, region.number)?;
         if region.claim == CLAIM_FORCE_CLOSURE
-            && region::non_collinear_triple(&contacts, &region.rects).is_none()
+            && region::non_collinear_triple_at(&contacts, &region.rects, &fracs).is_none()
         {
-            let is_convex = *convex.get_or_insert_with(|| verified.mesh.is_convex(&verified.sigma));
+            let is_convex = *self
+                .convex
+                .get_or_insert_with(|| verified.mesh.is_convex(&verified.sigma));
             failure::ensure(is_convex, &item, || {
                 "claims force closure but the object is not convex".into()
             })?;
             for &at in &picked {
-                face::check_maximal(&proof.faces[at], &verified.faces[at].1, &verified.mesh)?;
+                self.maximal
+                    .entry(at)
+                    .or_insert_with(|| {
+                        face::check_maximal(
+                            &self.head.faces[at],
+                            &verified.faces[at].1,
+                            &verified.mesh,
+                        )
+                    })
+                    .clone()?;
             }
-            region::check_rects_apart(&contacts, &region.rects, &item)?;
+            let mut on: [[region::OnPlane; 4]; 4] = Default::default();
+            for i in 0..4 {
+                for j in 0..4 {
+                    if i != j {
+                        let (fi, fj) = (&verified.faces[picked[i]].1, &verified.faces[picked[j]].1);
+                        on[i][j] = self
+                            .on_plane
+                            .entry((picked[i], picked[j]))
+                            .or_insert_with(|| region::corners_on_plane(fi, fj))
+                            .clone();
+                    }
+                }
+            }
+            region::check_rects_apart_on(&on, &region.rects, &item)?;
         } else if region.claim != CLAIM_FORCE_CLOSURE {
             failure::ensure(region.claim == CLAIM_EQUILIBRIUM, &item, || {
                 format!("unknown claim '{}'", region.claim)
             })?;
         }
-        regions.push(report::region(region, &contacts));
+        self.lines.push(report::region(region, &contacts));
+        Ok(())
     }
-    Ok(report::regions(proof, regions))
+
+    fn report(self) -> Report {
+        report::regions(self.head.object, self.head.mu, self.head.m, self.lines)
+    }
+}
+
+/// Checks a file of region proofs against the object file's bytes (read in the format the
+/// proof declares). Returns the claim in full: object, mu, m, and per region its sentence,
+/// faces, signs and box in face and object coordinates.
+pub fn check_regions(proof: &RegionsProof, bytes: &[u8]) -> Result<Report, Failure> {
+    let verified = check_object_and_faces(proof, bytes)?;
+    let mut checks = RegionChecks::new(Head::of(proof), &verified);
+    for region in &proof.regions {
+        checks.region(region)?;
+    }
+    Ok(checks.report())
 }

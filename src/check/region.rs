@@ -4,9 +4,10 @@
 use super::face::Face;
 use super::failure::{ensure, Failure, Item};
 use super::pyramid::Pyramid;
-use super::vector::{self as vec, V};
+use super::vector::{self as vec, IV, V};
 use crate::num::Q;
 use crate::proof::types::{Rect, RegionRecord, VertexCertificate};
+use num_traits::Signed;
 
 /// A verified face of a region with its verified pyramid.
 pub struct Contact<'a> {
@@ -26,6 +27,36 @@ pub fn vertex_contacts(contacts: &[Contact; 4], rects: &[Rect; 4], k: usize) -> 
     [point(0), point(1), point(2), point(3)]
 }
 
+/// The four corners of each contact's rectangle in object coordinates: `[i][c]` for
+/// contact i and corner c = (bit 1: b+, bit 0: a+), the four points every box vertex takes
+/// contact i at.
+pub fn rect_corners(contacts: &[Contact; 4], rects: &[Rect; 4]) -> [[V; 4]; 4] {
+    std::array::from_fn(|i| {
+        std::array::from_fn(|c| {
+            let (a, b) = (&rects[i].a[c & 1].0, &rects[i].b[(c >> 1) & 1].0);
+            contacts[i].face.point(a, b)
+        })
+    })
+}
+
+/// Whether each rectangle corner of [`rect_corners`] lies in its contact's face.
+pub fn corners_in_faces(contacts: &[Contact; 4], corners: &[[V; 4]; 4]) -> [[bool; 4]; 4] {
+    std::array::from_fn(|i| std::array::from_fn(|c| contacts[i].face.contains(&corners[i][c])))
+}
+
+/// The corner of contact i's rectangle that box vertex `k` takes (see [`corners_in_faces`]).
+pub fn corner_of(k: usize, i: usize) -> usize {
+    (k >> (2 * i)) & 3
+}
+
+/// One contact of a box vertex as the vertex check needs it: the point, the point as an
+/// integer fraction, and whether it lies in its face.
+pub struct VertexContact<'a> {
+    pub x: &'a V,
+    pub frac: &'a vec::Frac,
+    pub inside: bool,
+}
+
 /// Item 5 at one vertex: contacts in their faces, the focus point in the signed pyramids,
 /// and forces along the lines through it that balance: derived from the directions'
 /// cofactors (version 3), or the recorded ones (version 2).
@@ -36,7 +67,26 @@ pub fn check_vertex(
     cert: &VertexCertificate,
     item: &Item,
 ) -> Result<(), Failure> {
-    let focus = vec::of(&cert.focus);
+    let fracs = x.each_ref().map(vec::frac);
+    let at: [VertexContact; 4] = std::array::from_fn(|i| VertexContact {
+        x: &x[i],
+        frac: &fracs[i],
+        inside: contacts[i].face.contains(&x[i]),
+    });
+    check_vertex_at(contacts, signs, &at, cert, item)
+}
+
+/// [`check_vertex`] with the contacts prepared (containment decided once per rectangle
+/// corner, not per vertex). Every test is a sign of an integer expression: the direction
+/// `w_i = s_i (x0 - x_i)` is taken as the integer positive multiple `s_i (X0 d_i - X_i d0)`
+/// of the fractions `x0 = X0 / d0`, `x_i = X_i / d_i`, so no gcd is taken.
+pub fn check_vertex_at(
+    contacts: &[Contact; 4],
+    signs: &[i8; 4],
+    at: &[VertexContact; 4],
+    cert: &VertexCertificate,
+    item: &Item,
+) -> Result<(), Failure> {
     ensure(
         cert.directions.is_empty() || cert.directions.len() == 4,
         item,
@@ -47,16 +97,18 @@ pub fn check_vertex(
             )
         },
     )?;
-    let mut directions = Vec::with_capacity(4);
+    let focus = vec::of(&cert.focus);
+    let focus_frac = vec::frac(&focus);
+    let mut directions: Vec<IV> = Vec::with_capacity(4);
     for i in 0..4 {
         let c = &contacts[i];
-        ensure(c.face.contains(&x[i]), item, || {
-            format!("contact {i} {} is outside its face", vec::show(&x[i]))
+        ensure(at[i].inside, item, || {
+            format!("contact {i} {} is outside its face", vec::show(at[i].x))
         })?;
-        let s = Q::from_int(i64::from(signs[i]));
-        let w = vec::scale(&vec::sub(&focus, &x[i]), &s);
-        for (j, n) in c.pyramid.facets.iter().enumerate() {
-            ensure(!vec::dot(&w, n).is_negative(), item, || {
+        let w = vec::frac_sub(&focus_frac, at[i].frac);
+        let w = if signs[i] < 0 { vec::ineg(w) } else { w };
+        for (j, n) in c.pyramid.int_facets.iter().enumerate() {
+            ensure(!vec::idot(&w, n).is_negative(), item, || {
                 format!(
                     "focus point {} is outside the signed cone of contact {i} (facet {j})",
                     vec::show(&focus)
@@ -64,13 +116,13 @@ pub fn check_vertex(
             })?;
         }
         let recorded = cert.directions.get(i).and_then(Option::as_ref).map(vec::of);
-        let direction = match (vec::is_zero(&w), recorded) {
+        let direction = match (vec::iis_zero(&w), recorded) {
             (false, None) => w,
             (true, Some(d)) => {
                 ensure(!vec::is_zero(&d) && c.pyramid.contains(&d), item, || {
                     format!("recorded direction {i} is not a non-zero direction of the pyramid")
                 })?;
-                d
+                vec::frac(&d).num
             }
             (true, None) => {
                 return Err(Failure::at(
@@ -89,10 +141,14 @@ pub fn check_vertex(
         };
         directions.push(direction);
     }
-    let directions = [0, 1, 2, 3].map(|i| directions[i].clone());
+    let directions: [IV; 4] = std::array::from_fn(|i| directions[i].clone());
     match &cert.forces {
         None => check_derived_forces(&directions, item),
-        Some(forces) => check_recorded_forces(x, &directions, forces, item),
+        Some(forces) => {
+            let x = [0, 1, 2, 3].map(|i| at[i].x.clone());
+            let d = directions.map(|v| v.map(Q::from_bigint));
+            check_recorded_forces(&x, &d, forces, item)
+        }
     }
 }
 
@@ -105,11 +161,15 @@ pub fn check_vertex(
 /// Given P3 and the focus point in every signed pyramid this always holds (a choice of
 /// directions in a closed half-space would give a choice of edges there), so it is the
 /// vertex's own certificate, checked before P3 and so also by [`super::check_one_vertex`].
-fn check_derived_forces(directions: &[V; 4], item: &Item) -> Result<(), Failure> {
-    // Positive multiples (primitive integer vectors): the same signs, integer arithmetic.
-    let d = directions.each_ref().map(vec::primitive);
-    let l = super::pyramid::cofactors(d.each_ref());
-    if let Some(i) = l.iter().position(Q::is_zero) {
+/// The directions are integer positive multiples of the true ones: the same signs.
+fn check_derived_forces(d: &[IV; 4], item: &Item) -> Result<(), Failure> {
+    let l = [
+        vec::sign_of(&vec::idet(&d[1], &d[2], &d[3])),
+        -vec::sign_of(&vec::idet(&d[0], &d[2], &d[3])),
+        vec::sign_of(&vec::idet(&d[0], &d[1], &d[3])),
+        -vec::sign_of(&vec::idet(&d[0], &d[1], &d[2])),
+    ];
+    if let Some(i) = l.iter().position(|&s| s == 0) {
         return Err(Failure::at(
             item.clone(),
             format!(
@@ -118,17 +178,14 @@ fn check_derived_forces(directions: &[V; 4], item: &Item) -> Result<(), Failure>
             ),
         ));
     }
-    let signs: Vec<&str> = l
-        .iter()
-        .map(|x| if x.is_positive() { "+" } else { "-" })
-        .collect();
+    let signs: Vec<&str> = l.iter().map(|&x| if x > 0 { "+" } else { "-" }).collect();
     ensure(
-        l.iter().all(Q::is_positive) || l.iter().all(Q::is_negative),
+        l.iter().all(|&s| s > 0) || l.iter().all(|&s| s < 0),
         item,
         || {
             format!(
                 "the cofactors of the force directions have signs {}: the directions do not \
-                 positively span R^3, no positive forces along them balance",
+             positively span R^3, no positive forces along them balance",
                 signs.join(" ")
             )
         },
@@ -221,6 +278,25 @@ pub fn segment_meets_rect(p: &(Q, Q), q: &(Q, Q), r: &Rect) -> bool {
     !(corners.iter().all(|c| c > &line) || corners.iter().all(|c| c < &line))
 }
 
+/// The corners of one face on another's plane in the first's (a, b) coordinates, `None`
+/// for coplanar faces ([`corners_on_plane`]).
+pub type OnPlane = Option<Vec<(Q, Q)>>;
+
+/// The corners of `fi` on the plane of `fj` (a vertex or an edge of `fi`, or none), in
+/// `fi`'s (a, b) coordinates; `None` when more than two are (coplanar faces).
+pub fn corners_on_plane(fi: &Face, fj: &Face) -> OnPlane {
+    let mut on = Vec::new();
+    for c in &fi.corners {
+        if fj.height(c).is_zero() {
+            if on.len() == 2 {
+                return None;
+            }
+            on.push(c);
+        }
+    }
+    Some(on.iter().filter_map(|c| coordinates(fi, c)).collect())
+}
+
 /// Item 6: no rectangle R_i meets another face F_j of the quadruple. On a convex object F_i
 /// lies on one side of F_j's plane and F_i n F_j is inside F_i n plane(F_j), the corners
 /// of F_i on that plane (a vertex or an edge); R_i must miss it.
@@ -229,25 +305,34 @@ pub fn check_rects_apart(
     rects: &[Rect; 4],
     item: &Item,
 ) -> Result<(), Failure> {
-    for i in 0..4 {
-        for j in 0..4 {
+    let on: [[OnPlane; 4]; 4] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| corners_on_plane(contacts[i].face, contacts[j].face))
+    });
+    check_rects_apart_on(&on, rects, item)
+}
+
+/// [`check_rects_apart`] given `on[i][j]`, the corners of face i on face j's plane
+/// ([`corners_on_plane`]; the diagonal is not read).
+pub fn check_rects_apart_on(
+    on: &[[OnPlane; 4]; 4],
+    rects: &[Rect; 4],
+    item: &Item,
+) -> Result<(), Failure> {
+    for (i, (row, rect)) in on.iter().zip(rects).enumerate() {
+        for (j, ab) in row.iter().enumerate() {
             if i == j {
                 continue;
             }
-            let (fi, fj) = (contacts[i].face, contacts[j].face);
-            let on: Vec<&V> = fi
-                .corners
-                .iter()
-                .filter(|c| fj.height(c).is_zero())
-                .collect();
-            ensure(on.len() <= 2, item, || {
-                format!("faces of contacts {i} and {j} are coplanar")
-            })?;
-            let ab: Vec<(Q, Q)> = on.iter().filter_map(|c| coordinates(fi, c)).collect();
+            let Some(ab) = ab else {
+                return Err(Failure::at(
+                    item.clone(),
+                    format!("faces of contacts {i} and {j} are coplanar"),
+                ));
+            };
             let meets = match ab.as_slice() {
                 [] => false,
-                [p] => segment_meets_rect(p, p, &rects[i]),
-                [p, q] => segment_meets_rect(p, q, &rects[i]),
+                [p] => segment_meets_rect(p, p, rect),
+                [p, q] => segment_meets_rect(p, q, rect),
                 _ => true,
             };
             ensure(!meets, item, || {
@@ -280,22 +365,41 @@ fn triangle_normal(x: &[V; 4], [i, j, k]: [usize; 3]) -> V {
 /// vertex. With c = D at the box centre, c . D > 0 at all 256 vertices makes D non-zero on
 /// the whole box. Returns the first such triple.
 pub fn non_collinear_triple(contacts: &[Contact; 4], rects: &[Rect; 4]) -> Option<[usize; 3]> {
-    let centre = centre_contacts(contacts, rects);
-    let vertices: Vec<[V; 4]> = (0..256)
-        .map(|k| vertex_contacts(contacts, rects, k))
-        .collect();
-    [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]
-        .into_iter()
-        .find(|&triple| never_collinear(&centre, &vertices, triple))
+    let corners = rect_corners(contacts, rects);
+    let fracs = corners.each_ref().map(|row| row.each_ref().map(vec::frac));
+    non_collinear_triple_at(contacts, rects, &fracs)
 }
 
-/// Whether c . D > 0 at every vertex, c = D at the centre (so c != 0).
-fn never_collinear(centre: &[V; 4], vertices: &[[V; 4]], triple: [usize; 3]) -> bool {
-    let c = triangle_normal(centre, triple);
-    !vec::is_zero(&c)
-        && vertices
-            .iter()
-            .all(|x| vec::dot(&c, &triangle_normal(x, triple)).is_positive())
+/// [`non_collinear_triple`] given the rectangles' corners ([`rect_corners`]) as integer
+/// fractions ([`vec::frac`]): at each vertex D is taken as the positive multiple
+/// `(X_j d_i - X_i d_j) x (X_k d_i - X_i d_k)`, so the 256 tests take no gcd.
+pub fn non_collinear_triple_at(
+    contacts: &[Contact; 4],
+    rects: &[Rect; 4],
+    corners: &[[vec::Frac; 4]; 4],
+) -> Option<[usize; 3]> {
+    let centre = centre_contacts(contacts, rects);
+    [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]
+        .into_iter()
+        .find(|&triple| never_collinear(&centre, |k, i| &corners[i][corner_of(k, i)], triple))
+}
+
+/// Whether c . D > 0 at every vertex v (contact i of vertex v at `vertex(v, i)`), c = D at
+/// the centre (so c != 0). D involves three contacts only, so of the 256 vertices the 64
+/// with the other contact at its first corner give every distinct value.
+fn never_collinear<'a>(
+    centre: &[V; 4],
+    vertex: impl Fn(usize, usize) -> &'a vec::Frac,
+    [i, j, k]: [usize; 3],
+) -> bool {
+    let c = vec::primitive_int(&triangle_normal(centre, [i, j, k]));
+    let other = (0..4).find(|p| ![i, j, k].contains(p)).unwrap_or(3);
+    !vec::iis_zero(&c)
+        && (0..256).filter(|v| corner_of(*v, other) == 0).all(|v| {
+            let (xi, xj, xk) = (vertex(v, i), vertex(v, j), vertex(v, k));
+            let d = vec::icross(&vec::frac_sub(xj, xi), &vec::frac_sub(xk, xi));
+            vec::idot(&c, &d).is_positive()
+        })
 }
 
 #[cfg(test)]
@@ -343,20 +447,21 @@ mod tests {
             face([q(2), half(3), q(0)]),
             face(v(0, 0, 5)),
         ];
-        let pyramid = Pyramid {
-            edges: Vec::new(),
-            facets: Vec::new(),
-        };
+        let pyramid = Pyramid::new(Vec::new(), Vec::new());
         let contacts = faces.each_ref().map(|f| Contact {
             face: f,
             pyramid: &pyramid,
         });
         let centre = centre_contacts(&contacts, &rects);
-        let vertices: Vec<[V; 4]> = (0..256)
-            .map(|k| vertex_contacts(&contacts, &rects, k))
+        let vertices: Vec<[vec::Frac; 4]> = (0..256)
+            .map(|k| {
+                vertex_contacts(&contacts, &rects, k)
+                    .each_ref()
+                    .map(vec::frac)
+            })
             .collect();
         (
-            never_collinear(&centre, &vertices, [0, 1, 2]),
+            never_collinear(&centre, |k, i| &vertices[k][i], [0, 1, 2]),
             non_collinear_triple(&contacts, &rects),
         )
     }

@@ -6,7 +6,7 @@
 
 use super::region::Contact;
 use super::vector::{self as vec};
-use crate::proof::types::{GraspVerdictProof, ObjectRef, RegionRecord, RegionsProof};
+use crate::proof::types::{GraspVerdictProof, ObjectRef, Rat, RegionRecord};
 
 /// A verified claim.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -57,10 +57,10 @@ pub fn region(region: &RegionRecord, contacts: &[Contact; 4]) -> Vec<String> {
     lines
 }
 
-/// The report of a verified region proof from its regions' lines.
-pub fn regions(proof: &RegionsProof, regions: Vec<Vec<String>>) -> Report {
-    let mut lines = object_lines(&proof.object);
-    lines.push(format!("mu = {}, m = {}", proof.mu, proof.m));
+/// The report of a verified region proof (object, mu and m) from its regions' lines.
+pub fn regions(object: &ObjectRef, mu: &Rat, m: usize, regions: Vec<Vec<String>>) -> Report {
+    let mut lines = object_lines(object);
+    lines.push(format!("mu = {mu}, m = {m}"));
     let mut claims = Vec::new();
     for region in regions {
         claims.extend(region.first().cloned());

@@ -8,6 +8,10 @@ use num_traits::{One, Zero};
 /// A point or direction.
 pub type V = [Q; 3];
 
+/// A direction as an integer vector (a positive multiple of a rational one): determinant and
+/// dot-product signs need no fractions and no gcds.
+pub type IV = [BigInt; 3];
+
 /// The exact coordinates of a proof point.
 pub fn of(p: &Point) -> V {
     [p[0].0.clone(), p[1].0.clone(), p[2].0.clone()]
@@ -74,6 +78,158 @@ pub fn primitive(a: &V) -> V {
     [x, y, z]
 }
 
+/// The primitive integer vector of `a` (see [`primitive`]) as integers.
+pub fn primitive_int(a: &V) -> IV {
+    primitive(a).map(|x| x.numer().clone())
+}
+
+pub fn icross(a: &IV, b: &IV) -> IV {
+    [
+        &a[1] * &b[2] - &a[2] * &b[1],
+        &a[2] * &b[0] - &a[0] * &b[2],
+        &a[0] * &b[1] - &a[1] * &b[0],
+    ]
+}
+
+pub fn idot(a: &IV, b: &IV) -> BigInt {
+    &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]
+}
+
+/// det(a, b, c) of integer vectors.
+pub fn idet(a: &IV, b: &IV, c: &IV) -> BigInt {
+    idot(a, &icross(b, c))
+}
+
+/// A rational point as an integer vector over one positive denominator (not reduced: the
+/// denominator is the product of the coordinates' distinct denominators, so building one
+/// takes no gcd). Differences of such points are positive multiples of integer vectors,
+/// which is all a sign test needs.
+#[derive(Clone, Debug)]
+pub struct Frac {
+    pub num: IV,
+    pub den: BigInt,
+}
+
+/// The [`Frac`] of `v`.
+pub fn frac(v: &V) -> Frac {
+    let mut den = BigInt::one();
+    let mut seen: Vec<&BigInt> = Vec::new();
+    for x in v {
+        let d = x.denom();
+        if !d.is_one() && !seen.contains(&d) {
+            den *= d;
+            seen.push(d);
+        }
+    }
+    let num = std::array::from_fn(|k| {
+        let d = v[k].denom();
+        if d == &den {
+            v[k].numer().clone()
+        } else {
+            v[k].numer() * (&den / d)
+        }
+    });
+    Frac { num, den }
+}
+
+/// A positive multiple of `b - a` as an integer vector: `b.num a.den - a.num b.den`.
+pub fn frac_sub(b: &Frac, a: &Frac) -> IV {
+    std::array::from_fn(|k| {
+        let x = if a.den.is_one() {
+            b.num[k].clone()
+        } else {
+            &b.num[k] * &a.den
+        };
+        if b.den.is_one() {
+            x - &a.num[k]
+        } else {
+            x - &a.num[k] * &b.den
+        }
+    })
+}
+
+pub fn iis_zero(a: &IV) -> bool {
+    a.iter().all(Zero::is_zero)
+}
+
+pub fn ineg(a: IV) -> IV {
+    a.map(|x| -x)
+}
+
+/// The leading bits of an integer vector: `v = 2^s (m + f)` with `m` the componentwise
+/// `floor(v / 2^s)`, `|m_k| <= 2^40` and `|f_k| < 1`, for a shift `s` common to the three
+/// coordinates. Determinant signs of large vectors are decided from these in `i128` when
+/// an exact error bound allows ([`det_sign`]), else exactly.
+#[derive(Clone, Copy, Debug)]
+pub struct Shadow {
+    pub m: [i128; 3],
+    /// `max |m_k|`.
+    pub max: i128,
+}
+
+/// Bits kept of each coordinate: products of three stay below 2^120, six such terms fit an
+/// `i128`.
+const SHADOW_BITS: u64 = 40;
+
+/// The [`Shadow`] of `v`.
+pub fn shadow(v: &IV) -> Shadow {
+    let bits = v.iter().map(BigInt::bits).max().unwrap_or(0);
+    let shift = bits.saturating_sub(SHADOW_BITS);
+    // `>>` on a BigInt rounds towards minus infinity; |v_k| < 2^bits, so the result is
+    // below 2^40 in magnitude and converts.
+    let m = std::array::from_fn(|k| {
+        use num_traits::ToPrimitive;
+        (&v[k] >> shift).to_i128().unwrap_or(0)
+    });
+    let max = m.iter().map(|x: &i128| x.abs()).max().unwrap_or(0);
+    Shadow { m, max }
+}
+
+/// `b x c` of shadows (components below 2^81 in magnitude).
+pub fn shadow_cross(b: &Shadow, c: &Shadow) -> [i128; 3] {
+    let (b, c) = (&b.m, &c.m);
+    [
+        b[1] * c[2] - b[2] * c[1],
+        b[2] * c[0] - b[0] * c[2],
+        b[0] * c[1] - b[1] * c[0],
+    ]
+}
+
+/// The sign of `det(a, b, c)` from the shadows, when they decide it: `bc` is
+/// [`shadow_cross`] of b and c. With a = 2^sa (A + alpha) and so on (|alpha_k| <= 1), det
+/// is trilinear, so det(a, b, c) / 2^(sa + sb + sc) = det(A, B, C) plus seven terms each
+/// with an alpha, beta or gamma in place of A, B or C; |det(x, y, z)| <= 6 |x| |y| |z| in the
+/// max norm, so they sum to at most E = 6 (|B||C| + |A||C| + |A||B| + |A| + |B| + |C| + 1).
+/// If |det(A, B, C)| > E the signs agree (and det is not zero); else `None`.
+pub fn shadow_det_sign(a: &Shadow, b: &Shadow, c: &Shadow, bc: &[i128; 3]) -> Option<i8> {
+    let d = a.m[0] * bc[0] + a.m[1] * bc[1] + a.m[2] * bc[2];
+    let (x, y, z) = (a.max, b.max, c.max);
+    let bound = 6 * (y * z + x * z + x * y + x + y + z + 1);
+    if d > bound {
+        Some(1)
+    } else if d < -bound {
+        Some(-1)
+    } else {
+        None
+    }
+}
+
+/// The sign of `det(a, b, c)` (-1, 0 or 1): from the shadows when they decide it, else
+/// exactly.
+pub fn det_sign(a: (&IV, &Shadow), b: (&IV, &Shadow), c: (&IV, &Shadow)) -> i8 {
+    let bc = shadow_cross(b.1, c.1);
+    shadow_det_sign(a.1, b.1, c.1, &bc).unwrap_or_else(|| sign_of(&idet(a.0, b.0, c.0)))
+}
+
+/// -1, 0 or 1.
+pub fn sign_of(x: &BigInt) -> i8 {
+    match x.sign() {
+        num_bigint::Sign::Minus => -1,
+        num_bigint::Sign::NoSign => 0,
+        num_bigint::Sign::Plus => 1,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -92,5 +248,44 @@ mod tests {
             primitive(&[q(0, 1), q(-2, 7), q(0, 1)]),
             [q(0, 1), q(-1, 1), q(0, 1)]
         );
+    }
+
+    #[test]
+    fn shadow_signs_are_exact_signs_or_undecided() {
+        // Pseudo-random integer vectors of 1 to 300 digits, some dependent, some nearly.
+        let mut seed = 99u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            seed >> 11
+        };
+        let mut decided = 0;
+        for trial in 0..3000 {
+            let digits = 1 + (next() % 300) as u32;
+            let big = |n: &mut dyn FnMut() -> u64| -> BigInt {
+                let scale = BigInt::from(10).pow(digits);
+                let x = BigInt::from(n() % 2_000_001) - 1_000_000;
+                x * &scale / 1_000_000 + BigInt::from(n() % 1000) - 500
+            };
+            let mut v = || -> IV { [big(&mut next), big(&mut next), big(&mut next)] };
+            let (a, b) = (v(), v());
+            let c = match trial % 4 {
+                // Exactly dependent: det 0, which no shadow may claim to be non-zero.
+                0 => [&a[0] + &b[0], &a[1] + &b[1], &a[2] + &b[2]],
+                // Nearly dependent: a + b plus a small change.
+                1 => [&a[0] + &b[0] + 1, &a[1] + &b[1], &a[2] + &b[2]],
+                _ => v(),
+            };
+            let exact = sign_of(&idet(&a, &b, &c));
+            let (sa, sb, sc) = (shadow(&a), shadow(&b), shadow(&c));
+            let filtered = shadow_det_sign(&sa, &sb, &sc, &shadow_cross(&sb, &sc));
+            if let Some(s) = filtered {
+                assert_eq!(s, exact, "trial {trial}");
+                decided += 1;
+            }
+            assert_eq!(det_sign((&a, &sa), (&b, &sb), (&c, &sc)), exact);
+        }
+        assert!(decided > 1000, "{decided}");
     }
 }

@@ -13,6 +13,8 @@ mod stl;
 use super::vector::{self, V};
 use crate::num::Q;
 use crate::proof::types::{MeshFormat, MAX_STRING_CHARS};
+use num_bigint::BigInt;
+use num_traits::{One, Zero};
 use std::collections::BTreeMap;
 
 /// Vertices and polygons (vertex indices) in file order.
@@ -185,41 +187,69 @@ impl Mesh {
         }
     }
 
-    /// Six times the signed volume and its first moment, summed over fan tetrahedra.
-    fn volume_and_moment(&self) -> (Q, V) {
-        let mut volume = Q::zero();
-        let mut moment = vector::zero();
-        for polygon in 0..self.polygons.len() {
-            let c = self.corners(polygon);
-            for k in 1..c.len() - 1 {
-                let d = vector::det(c[0], c[k], c[k + 1]);
-                let sum = vector::add(&vector::add(c[0], c[k]), c[k + 1]);
-                moment = vector::add(&moment, &vector::scale(&sum, &d));
+    /// The solid's volume and first moment over fan tetrahedra, summed as integers
+    /// ([`Mass`]). With `L p = c_p P_p` ([`crate::num::CommonPoints`]: `P_p` of the point's
+    /// own size), a tetrahedron's `det(L p_0, L p_a, L p_b)` is `det(P_0, P_a, P_b)` times
+    /// the three cofactors, and the moment `sum_t det_t (L p_0 + L p_a + L p_b)` is
+    /// `sum_p (L p) W_p` with `W_p` the sum of `det_t` over the tetrahedra at p: one long
+    /// product per vertex, not per tetrahedron.
+    pub fn mass(&self) -> Mass {
+        let points = crate::num::points_over_common_denominator(
+            self.vertices.iter().map(|v| [&v[0], &v[1], &v[2]]),
+        );
+        let (small, cofactor) = (&points.small, &points.cofactor);
+        let mut volume = BigInt::zero();
+        let mut weight = vec![BigInt::zero(); self.vertices.len()];
+        for polygon in &self.polygons {
+            let p0 = polygon[0];
+            for w in polygon[1..].windows(2) {
+                let (a, b) = (w[0], w[1]);
+                let mut d = det3(
+                    small[p0].each_ref(),
+                    small[a].each_ref(),
+                    small[b].each_ref(),
+                );
+                for c in [&cofactor[p0], &cofactor[a], &cofactor[b]] {
+                    if !c.is_one() {
+                        d *= c;
+                    }
+                }
+                for v in [p0, a, b] {
+                    weight[v] += &d;
+                }
                 volume += d;
             }
         }
-        (volume, moment)
+        let mut moment: [BigInt; 3] = Default::default();
+        for (v, w) in weight.iter().enumerate() {
+            if w.is_zero() {
+                continue;
+            }
+            let scaled = if cofactor[v].is_one() {
+                w.clone()
+            } else {
+                w * &cofactor[v]
+            };
+            for k in 0..3 {
+                moment[k] += &small[v][k] * &scaled;
+            }
+        }
+        Mass {
+            volume,
+            moment,
+            common: points.common,
+        }
     }
 
     /// +1 when polygons wind counter-clockwise seen from outside (positive volume), -1 when
     /// clockwise; an error for zero volume.
     pub fn orientation(&self) -> Result<Q, String> {
-        let (volume, _) = self.volume_and_moment();
-        if volume.is_zero() {
-            return Err("the mesh encloses zero volume".to_string());
-        }
-        Ok(if volume.is_positive() {
-            Q::one()
-        } else {
-            -Q::one()
-        })
+        self.mass().orientation()
     }
 
     /// The solid's centre of mass (exact, from signed tetrahedron volumes).
     pub fn centre_of_mass(&self) -> Option<V> {
-        let (volume, moment) = self.volume_and_moment();
-        let k = (volume * Q::from_int(4)).recip()?;
-        Some(vector::scale(&moment, &k))
+        self.mass().centre()
     }
 
     /// Every vertex lies on the inner side of (or on) every polygon's plane; `sigma` is
@@ -232,6 +262,73 @@ impl Mesh {
                 .iter()
                 .all(|x| !vector::dot(&vector::sub(x, base), &inward).is_negative())
         })
+    }
+}
+
+/// det(a, b, c) of integer vectors.
+fn det3(a: [&BigInt; 3], b: [&BigInt; 3], c: [&BigInt; 3]) -> BigInt {
+    a[0] * (b[1] * c[2] - b[2] * c[1])
+        + a[1] * (b[2] * c[0] - b[0] * c[2])
+        + a[2] * (b[0] * c[1] - b[1] * c[0])
+}
+
+/// The solid's volume and first moment with every vertex written over the common
+/// denominator `L` of all coordinates (integer vertices P = L x): `volume` is
+/// `sum det(P_0, P_a, P_b)` over the fan tetrahedra (six times the signed volume times
+/// `L^3`), `moment` is `sum det(P_0, P_a, P_b) (P_0 + P_a + P_b)` (24 times the first
+/// moment times `L^4`). The centre of mass is `moment / (4 L volume)`. Integer sums: no
+/// gcd while summing, where a rational sum reduces every partial sum.
+pub struct Mass {
+    pub volume: BigInt,
+    pub moment: [BigInt; 3],
+    pub common: BigInt,
+}
+
+impl Mass {
+    /// +1 for a positive volume (polygons counter-clockwise seen from outside), -1 for a
+    /// negative one; an error for zero volume.
+    pub fn orientation(&self) -> Result<Q, String> {
+        match self.volume.sign() {
+            num_bigint::Sign::NoSign => Err("the mesh encloses zero volume".to_string()),
+            num_bigint::Sign::Plus => Ok(Q::one()),
+            num_bigint::Sign::Minus => Ok(-Q::one()),
+        }
+    }
+
+    /// `4 L volume`, the centre's common denominator (zero for zero volume).
+    fn denominator(&self) -> BigInt {
+        &self.volume * &self.common * BigInt::from(4)
+    }
+
+    /// Whether `c` is the centre of mass, by cross-multiplying (no reduction).
+    pub fn centre_is(&self, c: &V) -> bool {
+        let d = self.denominator();
+        !d.is_zero() && (0..3).all(|k| &self.moment[k] * c[k].denom() == c[k].numer() * &d)
+    }
+
+    /// The centre of mass in lowest terms, `None` for zero volume.
+    pub fn centre(&self) -> Option<V> {
+        let d = self.denominator();
+        if d.is_zero() {
+            return None;
+        }
+        let [x, y, z] = self.moment.clone().map(|m| Q::from_bigints(m, d.clone()));
+        Some([x?, y?, z?])
+    }
+
+    /// The centre for a message: in lowest terms if its numbers have at most 2^17 bits
+    /// (about 40,000 digits; the gcd of bigger ones costs seconds), else its size.
+    pub fn show_centre(&self) -> String {
+        let big = |x: &BigInt| x.bits() > 1 << 17;
+        if big(&self.denominator()) || self.moment.iter().any(big) {
+            return format!(
+                "a point whose coordinates have a common denominator of {} bits (unreduced)",
+                self.denominator().bits()
+            );
+        }
+        self.centre()
+            .as_ref()
+            .map_or("undefined".into(), vector::show)
     }
 }
 
