@@ -22,7 +22,8 @@ pub enum P3Result {
     /// Every choice of directions positively spans R^3; `sign` is the common sign of the
     /// cofactors (a property of the ordering of the four pyramids, not of the geometry).
     Holds { sign: Sign },
-    /// The first failing choice, in lexicographic order of edge indices.
+    /// A failing choice (found in `O(m^3)`, not necessarily the first in lexicographic
+    /// order).
     Fails(P3Failure),
 }
 
@@ -130,6 +131,46 @@ fn integer_dot_sign(a: &[BigInt; 3], b: &[BigInt; 3]) -> Sign {
     Sign::from_ordering(d.sign().cmp(&num_bigint::Sign::NoSign))
 }
 
+/// Why `det(a, b, c)` is not one non-zero sign over the choices of one vector per set.
+enum TripleFailure {
+    /// Zero at these indices (into a, b, c).
+    Zero([usize; 3]),
+    /// Of opposite signs at these two choices.
+    Mixed([usize; 3], [usize; 3]),
+}
+
+/// The sign of `det(a, b, c)` when it is the same non-zero sign for every choice of one
+/// vector from each set, else the choices that show it is not.
+fn determinant_sign(
+    a: &[[BigInt; 3]],
+    b: &[[BigInt; 3]],
+    c: &[[BigInt; 3]],
+) -> Result<Sign, TripleFailure> {
+    let crosses: Vec<([usize; 2], [BigInt; 3])> = b
+        .iter()
+        .enumerate()
+        .flat_map(|(j, y)| {
+            c.iter()
+                .enumerate()
+                .map(move |(k, z)| ([j, k], integer_cross(y, z)))
+        })
+        .collect();
+    let mut common: Option<(Sign, [usize; 3])> = None;
+    for (i, x) in a.iter().enumerate() {
+        for ([j, k], cross) in &crosses {
+            let at = [i, *j, *k];
+            let sign = integer_dot_sign(x, cross);
+            match common {
+                _ if sign == Sign::Zero => return Err(TripleFailure::Zero(at)),
+                Some((s, first)) if s != sign => return Err(TripleFailure::Mixed(first, at)),
+                None => common = Some((sign, at)),
+                Some(_) => {}
+            }
+        }
+    }
+    common.map(|(s, _)| s).ok_or(TripleFailure::Zero([0; 3]))
+}
+
 /// The sign of `det(a, b, c)` when it is the same non-zero sign for every choice of one
 /// vector from each set, else `None`.
 fn constant_determinant_sign(
@@ -137,21 +178,64 @@ fn constant_determinant_sign(
     b: &[[BigInt; 3]],
     c: &[[BigInt; 3]],
 ) -> Option<Sign> {
-    let crosses: Vec<[BigInt; 3]> = b
-        .iter()
-        .flat_map(|y| c.iter().map(move |z| integer_cross(y, z)))
-        .collect();
-    let mut common = None;
-    for x in a {
-        for cross in &crosses {
-            let sign = integer_dot_sign(x, cross);
-            if sign == Sign::Zero || common.is_some_and(|s| s != sign) {
-                return None;
-            }
-            common = Some(sign);
+    determinant_sign(a, b, c).ok()
+}
+
+/// The edge choice with `at` for the three pyramids other than `skip` (in increasing order)
+/// and edge 0 for pyramid `skip`.
+fn choice_without(skip: usize, at: [usize; 3]) -> [usize; 4] {
+    let mut c = [0; 4];
+    let mut next = at.into_iter();
+    for (p, slot) in c.iter_mut().enumerate() {
+        if p != skip {
+            *slot = next.next().unwrap_or(0);
         }
     }
-    common
+    c
+}
+
+/// An edge choice that does not positively span R^3 when P3 fails, found from the `m^3`
+/// analysis of [`p3_sign`] (no `m^4` search): a choice where a cofactor is zero; or, where
+/// cofactor `lambda_p` has opposite signs at two choices, one on the path between them that
+/// changes one pyramid's edge at a time (if all of them passed, each step would keep the
+/// common sign, since it keeps the cofactor of the pyramid whose edge changes); or, where
+/// two cofactors are of different constant signs, the choice (0, 0, 0, 0).
+fn failing_choice(edges: [&[Vec3]; 4]) -> [usize; 4] {
+    let integer: Vec<Vec<[BigInt; 3]>> = edges
+        .iter()
+        .map(|e| e.iter().map(integer_direction).collect())
+        .collect();
+    let spans = |c: &[usize; 4]| positively_span(std::array::from_fn(|q| &edges[q][c[q]])).is_ok();
+    let mut common: Option<Sign> = None;
+    for p in 0..4 {
+        let others: Vec<&[[BigInt; 3]]> = (0..4)
+            .filter(|&j| j != p)
+            .map(|j| integer[j].as_slice())
+            .collect();
+        match determinant_sign(others[0], others[1], others[2]) {
+            Err(TripleFailure::Zero(at)) => return choice_without(p, at),
+            Err(TripleFailure::Mixed(from, to)) => {
+                let (from, to) = (choice_without(p, from), choice_without(p, to));
+                let mut at = from;
+                let mut path = vec![from];
+                for q in 0..4 {
+                    if at[q] != to[q] {
+                        at[q] = to[q];
+                        path.push(at);
+                    }
+                }
+                return path.into_iter().find(|c| !spans(c)).unwrap_or(from);
+            }
+            Ok(det) => {
+                let lambda = if p % 2 == 0 { det } else { det.flip() };
+                if common.is_some_and(|s| s != lambda) {
+                    return [0; 4];
+                }
+                common = Some(lambda);
+            }
+        }
+    }
+    [0; 4]
 }
 
 /// P3 as a yes/no answer, with `4 m^3` determinants instead of `4 m^4`: cofactor
@@ -195,39 +279,20 @@ pub fn p3_holds(edges: [&[Vec3]; 4]) -> P3Result {
     if let Some(sign) = p3_sign(edges) {
         return P3Result::Holds { sign };
     }
-    // P3 fails: find the first failing choice to report, by the m^4 loop.
-    let mut common = None;
-    for (i, e0) in edges[0].iter().enumerate() {
-        for (j, e1) in edges[1].iter().enumerate() {
-            for (k, e2) in edges[2].iter().enumerate() {
-                for (l, e3) in edges[3].iter().enumerate() {
-                    let choice = [i, j, k, l];
-                    match positively_span([e0, e1, e2, e3]) {
-                        Ok(sign) if common.is_none() || common == Some(sign) => common = Some(sign),
-                        // Cannot happen by the connectivity argument (changing one edge keeps
-                        // one cofactor), but report it rather than assume it.
-                        Ok(_) => {
-                            return P3Result::Fails(P3Failure {
-                                choice,
-                                cofactors: cofactors([e0, e1, e2, e3]).to_vec(),
-                                reason: P3Reason::WrongSign { index: 0 },
-                            })
-                        }
-                        Err(reason) => {
-                            return P3Result::Fails(P3Failure {
-                                choice,
-                                cofactors: cofactors([e0, e1, e2, e3]).to_vec(),
-                                reason,
-                            })
-                        }
-                    }
-                }
-            }
-        }
-    }
-    P3Result::Holds {
-        sign: common.unwrap_or(Sign::Zero),
-    }
+    // P3 fails: a failing choice from the m^3 analysis (an m^4 search took minutes at
+    // m = 64).
+    let choice = failing_choice(edges);
+    let chosen: [&Vec3; 4] = std::array::from_fn(|q| &edges[q][choice[q]]);
+    let reason = match positively_span(chosen) {
+        Err(reason) => reason,
+        // Cannot happen by the argument of `failing_choice`; reported rather than assumed.
+        Ok(_) => P3Reason::WrongSign { index: 0 },
+    };
+    P3Result::Fails(P3Failure {
+        choice,
+        cofactors: cofactors(chosen).to_vec(),
+        reason,
+    })
 }
 
 /// P3 for four faces: first whether the face normals positively span R^3 (if not, the
@@ -454,7 +519,7 @@ mod tests {
     }
 
     #[test]
-    fn p3_reports_the_first_failing_edge_choice() {
+    fn p3_reports_a_failing_edge_choice() {
         let a = [v(1, 0, 0)];
         let b = [v(0, 1, 0)];
         let c = [v(0, 0, 1)];
@@ -518,7 +583,16 @@ mod tests {
             }
             let expected = if every { common } else { None };
             assert_eq!(p3_sign(edges), expected, "trial {trial}: {sets:?}");
-            assert_eq!(p3_holds(edges).holds(), every, "trial {trial}");
+            match p3_holds(edges) {
+                P3Result::Holds { .. } => assert!(every, "trial {trial}"),
+                P3Result::Fails(f) => {
+                    // The reported choice is one that fails.
+                    assert!(!every, "trial {trial}");
+                    let c = f.choice;
+                    let chosen = [0, 1, 2, 3].map(|q| &edges[q][c[q]]);
+                    assert!(positively_span(chosen).is_err(), "trial {trial}: {c:?}");
+                }
+            }
             if every {
                 holds += 1;
             } else {

@@ -407,7 +407,19 @@ pub fn rank_profile(wrenches: &[Wrench]) -> RankProfile {
 /// The exact verdict of a system of primitive wrenches, with its certificate (already
 /// re-checked by [`verify_certificate`]).
 pub fn decide(wrenches: &[Wrench]) -> Result<Certificate, VerdictError> {
-    let certificate = decide_unchecked(wrenches)?;
+    decide_from(wrenches, &mut Vec::new())
+}
+
+/// [`decide`] with a warm start: `hint` holds rows of the supporting-hyperplane LP (see
+/// `supporting_or_strict`) to start from, and is replaced by the rows of its optimal basis,
+/// so that a sequence of similar grasps (the 256 vertices of a box) starts each LP at or
+/// near the previous optimum. The verdict does not depend on the hint (a wrong one costs
+/// pivots); the multipliers of a force-closure certificate may.
+pub fn decide_from(
+    wrenches: &[Wrench],
+    hint: &mut Vec<usize>,
+) -> Result<Certificate, VerdictError> {
+    let certificate = decide_unchecked(wrenches, hint)?;
     verify_certificate(wrenches, &certificate)
         .map_err(|e| VerdictError::Internal(format!("computed certificate rejected: {e}")))?;
     Ok(certificate)
@@ -416,6 +428,14 @@ pub fn decide(wrenches: &[Wrench]) -> Result<Certificate, VerdictError> {
 /// [`decide`] on the primitive wrenches of a grasp.
 pub fn decide_grasp(grasp: &Grasp) -> Result<Certificate, VerdictError> {
     decide(&grasp.primitive_wrenches())
+}
+
+/// [`decide_from`] on the primitive wrenches of a grasp.
+pub fn decide_grasp_from(
+    grasp: &Grasp,
+    hint: &mut Vec<usize>,
+) -> Result<Certificate, VerdictError> {
+    decide_from(&grasp.primitive_wrenches(), hint)
 }
 
 /// The positive factor c making c w a primitive integer vector (1 for the zero wrench).
@@ -435,7 +455,10 @@ fn primitive_scale(w: &Wrench) -> Q {
 
 /// Decides on the primitive integer multiples c_k w_k (the same rays, so the same
 /// verdict; the LPs stay small), then maps the multipliers back: lambda_k c_k.
-fn decide_unchecked(wrenches: &[Wrench]) -> Result<Certificate, VerdictError> {
+fn decide_unchecked(
+    wrenches: &[Wrench],
+    hint: &mut Vec<usize>,
+) -> Result<Certificate, VerdictError> {
     let scales: Vec<Q> = wrenches.iter().map(primitive_scale).collect();
     let scaled: Vec<Wrench> = wrenches
         .iter()
@@ -449,7 +472,7 @@ fn decide_unchecked(wrenches: &[Wrench]) -> Result<Certificate, VerdictError> {
             .map(|(l, c)| l * c)
             .collect()
     };
-    Ok(match decide_scaled(&scaled)? {
+    Ok(match decide_scaled(&scaled, hint)? {
         Certificate::ForceClosure { basis, multipliers } => Certificate::ForceClosure {
             basis,
             multipliers: back(multipliers),
@@ -465,27 +488,32 @@ fn decide_unchecked(wrenches: &[Wrench]) -> Result<Certificate, VerdictError> {
     })
 }
 
-fn decide_scaled(wrenches: &[Wrench]) -> Result<Certificate, VerdictError> {
-    let equilibrium = match gordan(wrenches)? {
-        Gordan::Separator(h) => return Ok(Certificate::None { separating: *h }),
-        Gordan::Equilibrium(lambda) => lambda,
-    };
-    let profile = rank_profile(wrenches);
-    match supporting_or_strict(wrenches)? {
-        Support::Strict(multipliers) => match <[usize; 6]>::try_from(profile.pivots.as_slice()) {
-            Ok(basis) => Ok(Certificate::ForceClosure { basis, multipliers }),
-            // A strictly positive combination but rank < 6: the cone is a proper subspace.
-            Err(_) => Ok(Certificate::Marginal {
-                equilibrium: multipliers,
-                separating: profile.left_null.ok_or_else(|| {
-                    VerdictError::Internal("rank below 6 without a left null vector".into())
-                })?,
+/// The supporting-hyperplane LP first: a strictly positive combination with rank 6 is
+/// force closure and needs no more (the equilibrium Gordan's LP would find is implied);
+/// otherwise Gordan's alternative tells marginal from none. (Either order gives the same
+/// certificates; this one solves one LP, not two, for a force-closure grasp.)
+fn decide_scaled(wrenches: &[Wrench], hint: &mut Vec<usize>) -> Result<Certificate, VerdictError> {
+    match supporting_or_strict(wrenches, hint)? {
+        Support::Strict(multipliers) => {
+            let profile = rank_profile(wrenches);
+            match <[usize; 6]>::try_from(profile.pivots.as_slice()) {
+                Ok(basis) => Ok(Certificate::ForceClosure { basis, multipliers }),
+                // A strictly positive combination but rank < 6: the cone is a proper subspace.
+                Err(_) => Ok(Certificate::Marginal {
+                    equilibrium: multipliers,
+                    separating: profile.left_null.ok_or_else(|| {
+                        VerdictError::Internal("rank below 6 without a left null vector".into())
+                    })?,
+                }),
+            }
+        }
+        Support::Separator(h) => match gordan(wrenches)? {
+            Gordan::Separator(g) => Ok(Certificate::None { separating: *g }),
+            Gordan::Equilibrium(equilibrium) => Ok(Certificate::Marginal {
+                equilibrium,
+                separating: *h,
             }),
         },
-        Support::Separator(h) => Ok(Certificate::Marginal {
-            equilibrium,
-            separating: *h,
-        }),
     }
 }
 
@@ -543,14 +571,25 @@ fn gordan(wrenches: &[Wrench]) -> Result<Gordan, VerdictError> {
 /// optimum 0 the duals y_k (rows -w_k . h <= 0) and y'_k (rows w_k . h <= 1) satisfy
 /// sum_k (y'_k - y_k) w_k = sum_k w_k and sum_k y'_k = 0, so y' = 0 and
 /// sum_k (1 + y_k) w_k = 0 with every multiplier 1 + y_k >= 1.
-fn supporting_or_strict(wrenches: &[Wrench]) -> Result<Support, VerdictError> {
+fn supporting_or_strict(
+    wrenches: &[Wrench],
+    hint: &mut Vec<usize>,
+) -> Result<Support, VerdictError> {
     let n = wrenches.len();
     let mut rows: Vec<(Vec<Q>, Q)> = wrenches.iter().map(|w| (negated(w), Q::zero())).collect();
     rows.extend(wrenches.iter().map(|w| (w.0.to_vec(), Q::one())));
     let total: Vec<Q> = (0..6)
         .map(|i| wrenches.iter().map(|w| &w.0[i]).sum())
         .collect();
-    match lp::maximize_inequalities(&total, &rows) {
+    let outcome = lp::maximize_inequalities_from(&total, &rows, hint);
+    if let LpOutcome::Optimal(solution) = &outcome {
+        // The rows with non-zero duals: the optimal basis (or part of it) to start from
+        // next time.
+        *hint = (0..solution.duals.len())
+            .filter(|&k| !solution.duals[k].is_zero())
+            .collect();
+    }
+    match outcome {
         LpOutcome::Optimal(solution) if solution.value.is_positive() => {
             Ok(Support::Separator(Box::new(six(&solution.x))))
         }

@@ -365,10 +365,13 @@ pub fn decide_box(
             concurrency: Concurrency::OutsideFace,
         });
     }
+    // Neighbouring vertices have nearly the same wrenches: each verdict's LP starts from
+    // the previous one's optimal basis (the verdicts do not depend on it).
+    let mut hint = Vec::new();
     let verdicts = vertices
         .iter()
         .map(|v| {
-            verdict::decide_grasp(&vertex_grasp(v, &pyramids))
+            verdict::decide_grasp_from(&vertex_grasp(v, &pyramids), &mut hint)
                 .map(|c| c.verdict())
                 .map_err(|error| ClaimError::Verdict {
                     vertex: v.index,
