@@ -3,7 +3,9 @@
 //!   claim is still true, which is then confirmed independently of the checker (with the
 //!   geometry code: the corpus object's own faces, its cone and pyramid predicates, its P3,
 //!   and at every vertex forces from the null space of the directions (exact elimination,
-//!   not the checker's cofactors), strictly inside the cones, with force and moment sums 0);
+//!   not the checker's cofactors), strictly inside the cones, with force and moment sums 0;
+//!   a changed box in its faces and, for force closure, with a contact triangle that never
+//!   degenerates: a slightly grown box can be as true as the golden one);
 //! - a single vertex's certificate checks on its own.
 
 mod proof_support;
@@ -72,6 +74,66 @@ fn fixture() -> &'static Fixture {
     })
 }
 
+/// The box of `region` in its faces (every vertex inside every edge constraint of the
+/// geometry code's face) and, for the force-closure claim, with three contacts that never
+/// become collinear: for some triple, c . D > 0 at every vertex, D the normal of the
+/// contact triangle and c its value at the box centre (D is multi-affine in the box
+/// coordinates; written here with the geometry code's vectors, not the checker's).
+fn box_in_faces_and_never_collinear(
+    object: &certify_grasp::grasp::Object,
+    region: &certify_grasp::proof::RegionRecord,
+) -> bool {
+    let faces: Vec<&certify_grasp::grasp::Face> =
+        region.faces.iter().map(|&f| &object.faces[f]).collect();
+    let at = |k: usize, i: usize| -> (Q, Q) {
+        let r = &region.rects[i];
+        (
+            r.a[(k >> (2 * i)) & 1].0.clone(),
+            r.b[(k >> (2 * i + 1)) & 1].0.clone(),
+        )
+    };
+    for k in 0..256 {
+        for (i, face) in faces.iter().enumerate() {
+            let (a, b) = at(k, i);
+            if face
+                .edges
+                .iter()
+                .any(|e| &(&e.ca * &a) + &(&e.cb * &b) > e.rhs)
+            {
+                return false;
+            }
+        }
+    }
+    if region.claim != certify_grasp::proof::types::CLAIM_FORCE_CLOSURE {
+        return true;
+    }
+    let half = Q::new(1, 2).unwrap();
+    let centre: Vec<Vec3> = (0..4)
+        .map(|i| {
+            let r = &region.rects[i];
+            let a = (&r.a[0].0 + &r.a[1].0) * &half;
+            let b = (&r.b[0].0 + &r.b[1].0) * &half;
+            faces[i].point(&a, &b)
+        })
+        .collect();
+    let normal = |x: &[Vec3], [i, j, k]: [usize; 3]| x[j].sub(&x[i]).cross(&x[k].sub(&x[i]));
+    [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]
+        .iter()
+        .any(|&t| {
+            let c = normal(&centre, t);
+            !c.is_zero()
+                && (0..256).all(|k| {
+                    let x: Vec<Vec3> = (0..4)
+                        .map(|i| {
+                            let (a, b) = at(k, i);
+                            faces[i].point(&a, &b)
+                        })
+                        .collect();
+                    c.dot(&normal(&x, t)).is_positive()
+                })
+        })
+}
+
 /// Confirms the claims of `proof` without the checker. Only the golden's pyramids and mu
 /// may differ (anything else changed and accepted counts as a false acceptance): the faces
 /// must be the corpus object's faces as the geometry code builds them, the pyramids
@@ -84,9 +146,12 @@ fn confirmed(proof: &RegionsProof, golden: &RegionsProof) -> bool {
         return false;
     }
     let (region, old) = (&proof.regions[0], &golden.regions[0]);
-    if (region.faces, region.signs, &region.rects, &region.claim)
-        != (old.faces, old.signs, &old.rects, &old.claim)
-    {
+    if (region.faces, region.signs, &region.claim) != (old.faces, old.signs, &old.claim) {
+        return false;
+    }
+    // A changed box (a grown one can still be true) must lie in its faces and keep three
+    // contacts apart; the vertex loop below confirms equilibrium at its vertices.
+    if region.rects != old.rects && !box_in_faces_and_never_collinear(&object, region) {
         return false;
     }
     let mu = &proof.mu.0;
