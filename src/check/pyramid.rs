@@ -15,8 +15,11 @@ pub struct Pyramid {
     /// `edges` as integer vectors (what P3 is decided on), and their leading bits.
     pub int_edges: Vec<IV>,
     pub shadows: Vec<vec::Shadow>,
-    /// `facets` as integer vectors (what the focus point is tested against).
+    pub wides: Vec<vec::WideShadow>,
+    /// `facets` as integer vectors (what the focus point is tested against), and their
+    /// leading bits.
     pub int_facets: Vec<IV>,
+    pub facet_shadows: Vec<vec::Shadow>,
 }
 
 impl Pyramid {
@@ -33,10 +36,13 @@ impl Pyramid {
     pub fn new(edges: Vec<V>, facets: Vec<V>) -> Pyramid {
         let ints = |v: &[V]| -> Vec<IV> { v.iter().map(vec::primitive_int).collect() };
         let int_edges = ints(&edges);
+        let int_facets = ints(&facets);
         Pyramid {
             shadows: int_edges.iter().map(vec::shadow).collect(),
+            wides: int_edges.iter().map(vec::wide_shadow).collect(),
             int_edges,
-            int_facets: ints(&facets),
+            facet_shadows: int_facets.iter().map(vec::shadow).collect(),
+            int_facets,
             edges,
             facets,
         }
@@ -76,6 +82,7 @@ pub fn check(edges: &[V], normal: &V, mu: &Q, m: usize, face: usize) -> Result<P
     // order check below makes the sum an interior direction.
     let ints: Vec<IV> = edges.iter().map(vec::primitive_int).collect();
     let shadows: Vec<vec::Shadow> = ints.iter().map(vec::shadow).collect();
+    let wides: Vec<vec::WideShadow> = ints.iter().map(vec::wide_shadow).collect();
     let interior = ints.iter().fold(IV::default(), |acc, e| {
         [&acc[0] + &e[0], &acc[1] + &e[1], &acc[2] + &e[2]]
     });
@@ -87,10 +94,16 @@ pub fn check(edges: &[V], normal: &V, mu: &Q, m: usize, face: usize) -> Result<P
         ensure(side != 0, &item, || format!("facet {j} is degenerate"))?;
         for k in 0..m {
             if k != j && k != next {
-                let at = |i: usize| (&ints[i], &shadows[i]);
-                ensure(vec::det_sign(at(k), at(j), at(next)) == side, &item, || {
-                    format!("edges are not in convex cyclic order (facet {j}, edge {k})")
-                })?;
+                let at = |i: usize| vec::Filtered {
+                    v: &ints[i],
+                    low: &shadows[i],
+                    wide: &wides[i],
+                };
+                ensure(
+                    vec::det_sign(&at(k), &at(j), &at(next)) == side,
+                    &item,
+                    || format!("edges are not in convex cyclic order (facet {j}, edge {k})"),
+                )?;
             }
         }
         let n = n.map(|x| {
@@ -148,20 +161,34 @@ enum TripleFailure {
 
 /// The sign of `det(a, b, c)` when it is the same non-zero sign for every choice of `a` in
 /// `sa`, `b` in `sb`, `c` in `sc` (all non-empty). Integer arithmetic only, no gcd: per
-/// pair (b, c) the cross product of their leading bits, per triple the sign from those
-/// when the error bound decides it ([`vec::shadow_det_sign`]), else the exact determinant
-/// (the exact cross product computed once per pair, when first needed).
+/// pair (b, c) the cross product of their leading 40 bits, per triple the sign from those
+/// when the error bound decides it ([`vec::shadow_det_sign`]), else from the leading 256
+/// bits ([`vec::wide_det_sign`]), else the exact determinant (the wider and the exact cross
+/// products computed once per pair, when first needed).
 fn constant_det_sign(sa: &Pyramid, sb: &Pyramid, sc: &Pyramid) -> Result<Sign, TripleFailure> {
     let mut first: Option<(Sign, [usize; 3])> = None;
-    for (j, (b, shb)) in sb.int_edges.iter().zip(&sb.shadows).enumerate() {
-        for (k, (c, shc)) in sc.int_edges.iter().zip(&sc.shadows).enumerate() {
-            let shadow_bc = vec::shadow_cross(shb, shc);
+    for (j, b) in sb.int_edges.iter().enumerate() {
+        for (k, c) in sc.int_edges.iter().enumerate() {
+            let shadow_bc = vec::shadow_cross(&sb.shadows[j], &sc.shadows[k]);
+            let mut wide_bc: Option<IV> = None;
             let mut exact_bc: Option<IV> = None;
-            for (i, (a, sha)) in sa.int_edges.iter().zip(&sa.shadows).enumerate() {
-                let sign = match vec::shadow_det_sign(sha, shb, shc, &shadow_bc) {
+            for (i, a) in sa.int_edges.iter().enumerate() {
+                let low = vec::shadow_det_sign(
+                    &sa.shadows[i],
+                    &sb.shadows[j],
+                    &sc.shadows[k],
+                    &shadow_bc,
+                );
+                let wide = || {
+                    let bc =
+                        wide_bc.get_or_insert_with(|| vec::icross(&sb.wides[j].m, &sc.wides[k].m));
+                    vec::wide_det_sign(&sa.wides[i], &sb.wides[j], &sc.wides[k], bc)
+                };
+                let sign = match low.or_else(wide) {
                     Some(1) => Sign::Plus,
-                    Some(_) => Sign::Minus,
-                    None => {
+                    Some(-1) => Sign::Minus,
+                    // Undecided (the filters give only 1 or -1 when they decide).
+                    _ => {
                         let bc = exact_bc.get_or_insert_with(|| vec::icross(b, c));
                         vec::idot(a, bc).sign()
                     }

@@ -107,8 +107,10 @@ pub fn check_vertex_at(
         })?;
         let w = vec::frac_sub(&focus_frac, at[i].frac);
         let w = if signs[i] < 0 { vec::ineg(w) } else { w };
-        for (j, n) in c.pyramid.int_facets.iter().enumerate() {
-            ensure(!vec::idot(&w, n).is_negative(), item, || {
+        let w_shadow = vec::shadow(&w);
+        let facets = c.pyramid.int_facets.iter().zip(&c.pyramid.facet_shadows);
+        for (j, n) in facets.enumerate() {
+            ensure(vec::dot_sign((&w, &w_shadow), n) >= 0, item, || {
                 format!(
                     "focus point {} is outside the signed cone of contact {i} (facet {j})",
                     vec::show(&focus)

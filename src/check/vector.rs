@@ -214,11 +214,93 @@ pub fn shadow_det_sign(a: &Shadow, b: &Shadow, c: &Shadow, bc: &[i128; 3]) -> Op
     }
 }
 
-/// The sign of `det(a, b, c)` (-1, 0 or 1): from the shadows when they decide it, else
-/// exactly.
-pub fn det_sign(a: (&IV, &Shadow), b: (&IV, &Shadow), c: (&IV, &Shadow)) -> i8 {
-    let bc = shadow_cross(b.1, c.1);
-    shadow_det_sign(a.1, b.1, c.1, &bc).unwrap_or_else(|| sign_of(&idet(a.0, b.0, c.0)))
+/// The leading 256 bits of an integer vector: the second level, for determinants the
+/// 40-bit [`Shadow`] leaves undecided (nearly dependent vectors), before the exact ones.
+#[derive(Clone, Debug)]
+pub struct WideShadow {
+    pub m: IV,
+    pub max: BigInt,
+    /// Whether `m` is the vector itself (it has at most `WIDE_BITS` bits, shift 0).
+    pub exact: bool,
+}
+
+/// Bits kept of each coordinate in a [`WideShadow`].
+const WIDE_BITS: u64 = 256;
+
+/// The [`WideShadow`] of `v` (as [`shadow`], with `WIDE_BITS` bits).
+pub fn wide_shadow(v: &IV) -> WideShadow {
+    let bits = v.iter().map(BigInt::bits).max().unwrap_or(0);
+    let shift = bits.saturating_sub(WIDE_BITS);
+    let m: IV = std::array::from_fn(|k| &v[k] >> shift);
+    let max = m
+        .iter()
+        .map(num_traits::Signed::abs)
+        .max()
+        .unwrap_or_default();
+    WideShadow {
+        m,
+        max,
+        exact: shift == 0,
+    }
+}
+
+/// The sign of `det(a, b, c)` from wide shadows when they decide it (`bc` = `icross` of
+/// b's and c's mantissas), by the error bound of [`shadow_det_sign`]; when the three are
+/// exact, `d` is the determinant itself and its sign is returned unless it is zero. Like
+/// [`shadow_det_sign`], `Some` is always 1 or -1 (a zero determinant is left to the caller's
+/// exact computation, cheap for vectors that short).
+pub fn wide_det_sign(a: &WideShadow, b: &WideShadow, c: &WideShadow, bc: &IV) -> Option<i8> {
+    let d = idot(&a.m, bc);
+    if a.exact && b.exact && c.exact {
+        return match sign_of(&d) {
+            0 => None,
+            s => Some(s),
+        };
+    }
+    let (x, y, z) = (&a.max, &b.max, &c.max);
+    let bound = (y * z + x * z + x * y + x + y + z + 1u32) * 6u32;
+    if d > bound {
+        Some(1)
+    } else if d < -bound {
+        Some(-1)
+    } else {
+        None
+    }
+}
+
+/// An integer vector with both its shadows.
+pub struct Filtered<'a> {
+    pub v: &'a IV,
+    pub low: &'a Shadow,
+    pub wide: &'a WideShadow,
+}
+
+/// The sign of `det(a, b, c)` (-1, 0 or 1): from the 40-bit shadows when they decide it,
+/// else from the 256-bit ones, else exactly.
+pub fn det_sign(a: &Filtered, b: &Filtered, c: &Filtered) -> i8 {
+    let bc = shadow_cross(b.low, c.low);
+    shadow_det_sign(a.low, b.low, c.low, &bc)
+        .or_else(|| {
+            let wbc = icross(&b.wide.m, &c.wide.m);
+            wide_det_sign(a.wide, b.wide, c.wide, &wbc)
+        })
+        .unwrap_or_else(|| sign_of(&idet(a.v, b.v, c.v)))
+}
+
+/// The sign of `a . b` from the 40-bit shadows when they decide it, else exactly: with
+/// a = 2^sa (A + alpha), b = 2^sb (B + beta), |alpha_k|, |beta_k| <= 1, a . b / 2^(sa + sb)
+/// differs from A . B by at most 3 (|A| + |B| + 1) (max norms).
+pub fn dot_sign(a: (&IV, &Shadow), b: (&IV, &Shadow)) -> i8 {
+    let (sa, sb) = (a.1, b.1);
+    let d = sa.m[0] * sb.m[0] + sa.m[1] * sb.m[1] + sa.m[2] * sb.m[2];
+    let bound = 3 * (sa.max + sb.max + 1);
+    if d > bound {
+        1
+    } else if d < -bound {
+        -1
+    } else {
+        sign_of(&idot(a.0, b.0))
+    }
 }
 
 /// -1, 0 or 1.
@@ -260,7 +342,7 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             seed >> 11
         };
-        let mut decided = 0;
+        let (mut decided, mut wide) = (0, 0);
         for trial in 0..3000 {
             let digits = 1 + (next() % 300) as u32;
             let big = |n: &mut dyn FnMut() -> u64| -> BigInt {
@@ -270,11 +352,16 @@ mod tests {
             };
             let mut v = || -> IV { [big(&mut next), big(&mut next), big(&mut next)] };
             let (a, b) = (v(), v());
-            let c = match trial % 4 {
+            let c = match trial % 5 {
                 // Exactly dependent: det 0, which no shadow may claim to be non-zero.
                 0 => [&a[0] + &b[0], &a[1] + &b[1], &a[2] + &b[2]],
-                // Nearly dependent: a + b plus a small change.
+                // Nearly dependent: a + b plus a small change (a relative 10^-digits,
+                // then 10^-(digits / 2), which 256 bits decide up to about 140 digits).
                 1 => [&a[0] + &b[0] + 1, &a[1] + &b[1], &a[2] + &b[2]],
+                2 => {
+                    let small = BigInt::from(10).pow(digits / 2);
+                    [&a[0] + &b[0], &a[1] + &b[1] - small, &a[2] + &b[2]]
+                }
                 _ => v(),
             };
             let exact = sign_of(&idet(&a, &b, &c));
@@ -284,8 +371,20 @@ mod tests {
                 assert_eq!(s, exact, "trial {trial}");
                 decided += 1;
             }
-            assert_eq!(det_sign((&a, &sa), (&b, &sb), (&c, &sc)), exact);
+            let (wa, wb, wc) = (wide_shadow(&a), wide_shadow(&b), wide_shadow(&c));
+            if let Some(s) = wide_det_sign(&wa, &wb, &wc, &icross(&wb.m, &wc.m)) {
+                assert_eq!(s, exact, "trial {trial} (wide)");
+                wide += 1;
+            }
+            let f = |v, low, wide| Filtered { v, low, wide };
+            assert_eq!(
+                det_sign(&f(&a, &sa, &wa), &f(&b, &sb, &wb), &f(&c, &sc, &wc)),
+                exact
+            );
+            let dot = sign_of(&idot(&a, &c));
+            assert_eq!(dot_sign((&a, &sa), (&c, &sc)), dot, "trial {trial} (dot)");
         }
         assert!(decided > 1000, "{decided}");
+        assert!(wide > decided, "{wide} {decided}");
     }
 }

@@ -367,6 +367,9 @@ const STOPPED: &str = "reading stopped by its caller";
 /// unknown; the regions handed to the sink one at a time as they are parsed.
 struct Body<'s, S> {
     sink: &'s mut S,
+    /// Whether to build the fields other than the regions (a second reading of bytes
+    /// already read skips them, so the face list is not held twice).
+    header: bool,
 }
 
 const FIELDS: &[&str] = &[
@@ -374,21 +377,24 @@ const FIELDS: &[&str] = &[
 ];
 
 impl<'de, S: RegionSink> DeserializeSeed<'de> for Body<'_, S> {
-    type Value = RegionsHeader;
+    type Value = Option<RegionsHeader>;
 
-    fn deserialize<D: de::Deserializer<'de>>(self, d: D) -> Result<RegionsHeader, D::Error> {
+    fn deserialize<D: de::Deserializer<'de>>(
+        self,
+        d: D,
+    ) -> Result<Option<RegionsHeader>, D::Error> {
         d.deserialize_map(self)
     }
 }
 
 impl<'de, S: RegionSink> Visitor<'de> for Body<'_, S> {
-    type Value = RegionsHeader;
+    type Value = Option<RegionsHeader>;
 
     fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
         f.write_str("a region proof")
     }
 
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RegionsHeader, A::Error> {
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Option<RegionsHeader>, A::Error> {
         fn once<T, E: de::Error>(slot: &Option<T>, name: &'static str) -> Result<(), E> {
             match slot {
                 Some(_) => Err(E::duplicate_field(name)),
@@ -404,6 +410,10 @@ impl<'de, S: RegionSink> Visitor<'de> for Body<'_, S> {
         let mut faces: Option<Vec<FaceRecord>> = None;
         let mut regions: Option<()> = None;
         while let Some(key) = map.next_key::<std::borrow::Cow<'de, str>>()? {
+            if !self.header && key != "regions" {
+                map.next_value::<IgnoredAny>()?;
+                continue;
+            }
             match key.as_ref() {
                 "format" => {
                     once(&format, "format")?;
@@ -448,7 +458,10 @@ impl<'de, S: RegionSink> Visitor<'de> for Body<'_, S> {
             }
         }
         regions.ok_or_else(|| de::Error::missing_field("regions"))?;
-        Ok(RegionsHeader {
+        if !self.header {
+            return Ok(None);
+        }
+        Ok(Some(RegionsHeader {
             format: format.ok_or_else(|| de::Error::missing_field("format"))?,
             version: version.ok_or_else(|| de::Error::missing_field("version"))?,
             kind: kind.ok_or_else(|| de::Error::missing_field("kind"))?,
@@ -456,7 +469,7 @@ impl<'de, S: RegionSink> Visitor<'de> for Body<'_, S> {
             mu: mu.ok_or_else(|| de::Error::missing_field("mu"))?,
             m: m.ok_or_else(|| de::Error::missing_field("m"))?,
             faces: faces.ok_or_else(|| de::Error::missing_field("faces"))?,
-        })
+        }))
     }
 }
 
@@ -492,18 +505,23 @@ impl<'de, S: RegionSink> Visitor<'de> for Regions<'_, S> {
     }
 }
 
-/// Reads a region proof's body with `sink`; `Ok(None)` if the sink stopped it.
+/// Reads a region proof's body with `sink`, building the header if `header`; `Ok(None)` if
+/// the sink stopped it or the header was not built.
 fn read_body<S: RegionSink>(
     text: &str,
     sink: &mut S,
+    header: bool,
     stopped: impl Fn(&S) -> bool,
 ) -> Result<Option<RegionsHeader>, ReadError> {
     let mut de = serde_json::Deserializer::from_str(text);
-    let read = Body { sink: &mut *sink }
-        .deserialize(&mut de)
-        .and_then(|header| de.end().map(|()| header));
+    let read = Body {
+        sink: &mut *sink,
+        header,
+    }
+    .deserialize(&mut de)
+    .and_then(|header| de.end().map(|()| header));
     match read {
-        Ok(header) => Ok(Some(header)),
+        Ok(header) => Ok(header),
         Err(_) if stopped(sink) => Ok(None),
         Err(e) => Err(ReadError::Body(e)),
     }
@@ -560,7 +578,7 @@ pub fn read_proof(bytes: &[u8]) -> Result<Proof, ReadError> {
                 regions: Vec::new(),
                 misplaced: None,
             };
-            let header = read_body(text, &mut sink, |_| false)?;
+            let header = read_body(text, &mut sink, true, |_| false)?;
             if let Some(m) = sink.misplaced {
                 return Err(misplaced_error(m));
             }
@@ -595,7 +613,7 @@ pub fn read_proof_head(bytes: &[u8]) -> Result<ProofHead, ReadError> {
                 numbers: Vec::new(),
                 misplaced: None,
             };
-            let header = read_body(text, &mut sink, |_| false)?;
+            let header = read_body(text, &mut sink, true, |_| false)?;
             if let Some(m) = sink.misplaced {
                 return Err(misplaced_error(m));
             }
@@ -613,7 +631,10 @@ pub fn read_proof_head(bytes: &[u8]) -> Result<ProofHead, ReadError> {
 
 /// Hands the regions of a region proof to `each` one at a time, in file order, each
 /// dropped after it; stops early when `each` returns `false`. Meant for bytes that
-/// [`read_proof_head`] accepted (it reads them the same way, and so fails the same way).
+/// [`read_proof_head`] accepted: the regions are read the same way (and so fail the same
+/// way), but the other fields are skipped unbuilt and the misplaced-field checks of the
+/// regions are not repeated, so bytes not accepted by [`read_proof_head`] first are not
+/// validated by this alone.
 pub fn for_each_region(
     bytes: &[u8],
     each: impl FnMut(usize, RegionRecord) -> bool,
@@ -635,7 +656,7 @@ pub fn for_each_region(
         each,
         stopped: false,
     };
-    read_body(text, &mut sink, |s| s.stopped).map(|_| ())
+    read_body(text, &mut sink, false, |s| s.stopped).map(|_| ())
 }
 
 #[cfg(test)]
