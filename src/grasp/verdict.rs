@@ -493,6 +493,16 @@ fn decide_unchecked(
 /// otherwise Gordan's alternative tells marginal from none. (Either order gives the same
 /// certificates; this one solves one LP, not two, for a force-closure grasp.)
 fn decide_scaled(wrenches: &[Wrench], hint: &mut Vec<usize>) -> Result<Certificate, VerdictError> {
+    if wrenches.is_empty() {
+        // The supporting LP's "strictly positive combination" of no wrench is the empty
+        // sum, no equilibrium: Gordan's LP decides (none, with any separator).
+        return match gordan(wrenches)? {
+            Gordan::Separator(g) => Ok(Certificate::None { separating: *g }),
+            Gordan::Equilibrium(_) => {
+                Err(VerdictError::Internal("an equilibrium of no wrench".into()))
+            }
+        };
+    }
     match supporting_or_strict(wrenches, hint)? {
         Support::Strict(multipliers) => {
             let profile = rank_profile(wrenches);
