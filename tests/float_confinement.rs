@@ -50,6 +50,14 @@ const ALLOWED: &[(&str, &str)] = &[
         "JSON numbers arriving as floats, converted exactly",
     ),
     (
+        "src/proof/reader.rs",
+        "display: a JSON float where the envelope expects a string, shown in the error",
+    ),
+    (
+        "src/proof/types.rs",
+        "a test's serde Deserializer names f32/f64 in its forwarding list (no float made)",
+    ),
+    (
         "src/oracle/grasps.rs",
         "a float tool's quality value in the report (display)",
     ),
