@@ -1,8 +1,8 @@
 //! What checking costs on large valid proofs and on hostile files (docs/PROOF_FORMAT.md,
-//! "Limits and costs"). Every case is generated here at run time (none is committed), then
-//! `certify-grasp check` (or `oracle --regions`, `faces`) runs on it in a child process of
-//! its own, and the table gives the child's CPU time (user + system), its peak resident
-//! memory and its exit code.
+//! "Limits" and "Cost of checking"). Every case is generated here at run time (none is
+//! committed), then `certify-grasp check` (or `oracle --regions`, `faces`) runs on it in a
+//! child process of its own, and the table gives the child's CPU time (user + system), its
+//! peak resident memory and its exit code.
 //!
 //! `cargo bench --bench check_cost` (all cases), `cargo bench --bench check_cost -- NAME..`
 //! (the cases whose name contains one of the words), `-- --keep DIR` (write the files to
