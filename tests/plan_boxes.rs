@@ -162,8 +162,14 @@ fn the_cube_is_held_on_four_side_faces_with_tilted_pyramids() {
         "full",
     ]);
     let answer = stdout(&never);
-    assert!(answer.contains("fail P3 for 15 of 15 quadruples"), "{answer}");
-    assert!(answer.contains("tilted sub-pyramids (--pyramids best"), "{answer}");
+    assert!(
+        answer.contains("fail P3 for 15 of 15 quadruples"),
+        "{answer}"
+    );
+    assert!(
+        answer.contains("tilted sub-pyramids (--pyramids best"),
+        "{answer}"
+    );
 }
 
 #[test]

@@ -131,7 +131,10 @@ fn threads_shards_merge_and_resume_give_the_same_bytes() {
 fn a_cube_with_centred_pyramids_has_no_region_and_says_why() {
     let dir = scratch("cube");
     object_in(&dir, "cube.off");
-    let out = run(&["plan", "object.off", "--quiet", "--pyramids", "full"], &dir);
+    let out = run(
+        &["plan", "object.off", "--quiet", "--pyramids", "full"],
+        &dir,
+    );
     assert_eq!(out.status.code(), Some(0));
     let text = stdout(&out);
     assert!(text.contains("no region"), "{text}");
@@ -143,7 +146,14 @@ fn a_cube_with_centred_pyramids_has_no_region_and_says_why() {
     let old = run(&["plan", "object.off", "--quiet", "--tilt", "never"], &dir);
     assert_eq!(stdout(&old), text);
     let json = run(
-        &["plan", "object.off", "--quiet", "--json", "--pyramids", "full"],
+        &[
+            "plan",
+            "object.off",
+            "--quiet",
+            "--json",
+            "--pyramids",
+            "full",
+        ],
         &dir,
     );
     let value: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
@@ -158,7 +168,10 @@ fn tetrahedron_at_half_uses_the_largest_pyramids_that_pass_and_full_ones_say_how
     object_in(&dir, "tetrahedron.off");
     // The default: the centred pyramids of the largest mu' <= 1/2 that passes P3 (the
     // threshold is about 0.3661), all five of the paper's regions.
-    let out = run(&["plan", "object.off", "--mu", "1/2", "--quiet", "--json"], &dir);
+    let out = run(
+        &["plan", "object.off", "--mu", "1/2", "--quiet", "--json"],
+        &dir,
+    );
     assert_eq!(out.status.code(), Some(0));
     let value: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let regions = value["regions"].as_array().unwrap();
@@ -166,18 +179,32 @@ fn tetrahedron_at_half_uses_the_largest_pyramids_that_pass_and_full_ones_say_how
     for region in regions {
         assert_eq!(region["pyramids"], "shrunk");
         let mu: certify_grasp::num::Q = region["mu_used"].as_str().unwrap().parse().unwrap();
-        assert!(mu > "0.365".parse().unwrap() && mu < "0.3662".parse().unwrap(), "{mu}");
+        assert!(
+            mu > "0.365".parse().unwrap() && mu < "0.3662".parse().unwrap(),
+            "{mu}"
+        );
     }
     // The paper's full pyramids of mu = 1/2 fail P3, and the answer says at which mu' the
     // quadruple would pass.
     let out = run(
-        &["plan", "object.off", "--mu", "1/2", "--quiet", "--pyramids", "full"],
+        &[
+            "plan",
+            "object.off",
+            "--mu",
+            "1/2",
+            "--quiet",
+            "--pyramids",
+            "full",
+        ],
         &dir,
     );
     assert_eq!(out.status.code(), Some(0));
     let text = stdout(&out);
     assert!(text.contains("fail P3 for 1 of 1 quadruples"), "{text}");
-    assert!(text.contains("would pass with the centred pyramids of mu'"), "{text}");
+    assert!(
+        text.contains("would pass with the centred pyramids of mu'"),
+        "{text}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

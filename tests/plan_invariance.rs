@@ -254,9 +254,8 @@ fn best_pyramids_do_not_change_with_the_frame() {
     // same (times 3/2).
     let dir = scratch("plan_invariance", "best");
     let (vertices, polygons) = read_off(&repo("corpus/objects/tetrahedron.off"));
-    let best = |path: &Path| {
-        planned_regions(&["plan", path.to_str().unwrap(), "--quiet", "--json"])
-    };
+    let best =
+        |path: &Path| planned_regions(&["plan", path.to_str().unwrap(), "--quiet", "--json"]);
     let original = dir.join("original.off");
     write_off(&original, &vertices, &polygons);
     let base = best(&original);

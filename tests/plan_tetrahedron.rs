@@ -182,7 +182,15 @@ fn tetrahedron_at_mu_one_half_fails_p3_and_says_what_would_pass() {
     // The full pyramids of mu = 1/2 fail P3; the answer names the largest scale that passes
     // and the default pyramids that plan with it.
     let output = binary()
-        .args(["plan", TETRAHEDRON, "--quiet", "--mu", "1/2", "--pyramids", "full"])
+        .args([
+            "plan",
+            TETRAHEDRON,
+            "--quiet",
+            "--mu",
+            "1/2",
+            "--pyramids",
+            "full",
+        ])
         .output()
         .expect("the binary runs");
     assert_eq!(

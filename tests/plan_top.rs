@@ -108,7 +108,10 @@ fn float_top_plans_every_quadruple() {
     // The float planner's boxes meet the faces only to its tolerance, so the exact value
     // bound does not hold for them: --float --top ranks a full float run (on the full
     // pyramids: the float planner's tilted pyramids take minutes on this object).
-    let full = plan_json("perturbed-icosahedron.off", &["--float", "--pyramids", "full"]);
+    let full = plan_json(
+        "perturbed-icosahedron.off",
+        &["--float", "--pyramids", "full"],
+    );
     let top = plan_json(
         "perturbed-icosahedron.off",
         &["--float", "--pyramids", "full", "--top", "3"],
