@@ -91,16 +91,16 @@ fn p3_of(faces: &[FaceRecord]) -> bool {
     p3_sign([&e[0][..], &e[1][..], &e[2][..], &e[3][..]]).is_some()
 }
 
-/// Pyramids of 64 edges at the edge of P3: face 0's inscribed at mu0 = 371063/1048576 and
-/// the other three at 181/512 satisfy P3; face 0's at 189984331/536870912 (two parts in
-/// 10^5 wider) do not. Moving the one edge of face 0 that a failing edge choice uses from
+/// Pyramids of 64 edges at the edge of P3: face 0's inscribed at mu0 = 371073/1048576 and
+/// the other three at 181/512 satisfy P3; face 0's at 371074/1048576 (one part in 371,073
+/// wider) do not (the bracket found by bisection on the geometry code's P3 test). Moving the one edge of face 0 that a failing edge choice uses from
 /// the first radius to the second keeps the pyramid convex and the certificates valid
 /// (the pyramid only grows), and breaks P3.
 #[test]
 fn one_edge_moved_at_m64_is_rejected_also_after_a_region_on_the_unmoved_pyramids() {
     let (lo, hi, rest, mu) = (
-        q(371063, 1048576),
-        q(189984331, 536870912),
+        q(371073, 1048576),
+        q(371074, 1048576),
         q(181, 512),
         q(1, 2),
     );

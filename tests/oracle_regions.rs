@@ -227,20 +227,20 @@ fn malformed_claims_exit_2_naming_the_file_and_field() {
         (
             "unordered",
             good.replacen(
-                "\"a\": [\"0.4603604\", \"0.5396396\"]",
-                "\"a\": [\"0.5396396\", \"0.4603604\"]",
+                "\"a\": [\"0.4603473\", \"0.5396558\"]",
+                "\"a\": [\"0.5396558\", \"0.4603473\"]",
                 1,
             ),
             "box[0].a: the lower end exceeds the upper end",
         ),
         (
             "json-float",
-            good.replacen("\"0.4603604\"", "0.4603604", 1),
+            good.replacen("\"0.4603473\"", "0.4603473", 1),
             "box[0].a[0]",
         ),
         (
             "bad-number",
-            good.replacen("\"0.4603604\"", "\"0.46x\"", 1),
+            good.replacen("\"0.4603473\"", "\"0.46x\"", 1),
             "box[0].a[0]",
         ),
         (
@@ -271,7 +271,7 @@ fn malformed_claims_exit_2_naming_the_file_and_field() {
         (
             "three-rects",
             good.replacen(
-                "{\n          \"a\": [\"0.4603604\", \"0.5396396\"],\n          \"b\": [\"0.2875866\", \"0.3790800\"]\n        },",
+                "{\n          \"a\": [\"0.4603473\", \"0.5396558\"],\n          \"b\": [\"0.2875356\", \"0.3791131\"]\n        },",
                 "",
                 1,
             ),
