@@ -98,12 +98,7 @@ fn p3_of(faces: &[FaceRecord]) -> bool {
 /// (the pyramid only grows), and breaks P3.
 #[test]
 fn one_edge_moved_at_m64_is_rejected_also_after_a_region_on_the_unmoved_pyramids() {
-    let (lo, hi, rest, mu) = (
-        q(371073, 1048576),
-        q(371074, 1048576),
-        q(181, 512),
-        q(1, 2),
-    );
+    let (lo, hi, rest, mu) = (q(371073, 1048576), q(371074, 1048576), q(181, 512), q(1, 2));
     let valid = tetrahedron_proof(64, [&lo, &rest, &rest, &rest], &mu);
     assert!(p3_of(&valid.faces));
     assert_eq!(check(&valid).map(|c| c.len()), Ok(1));

@@ -145,6 +145,13 @@ def plan(object_path, mu, m, top=None, out=None, **options) -> Dict[str, Any]:
         args += ["--top", str(top)]
     if out is not None:
         args += ["--out", str(out)]
+    known = set(_native.plan_options()) - {"mu", "cone", "top", "out", "help"}
+    for key in options:
+        if key.replace("_", "-") not in known:
+            raise TypeError(
+                f"plan() got an unexpected keyword argument '{key}' "
+                f"(the options: {', '.join(sorted(k.replace('-', '_') for k in known))})"
+            )
     for key, value in options.items():
         flag = "--" + key.replace("_", "-")
         if value is True:

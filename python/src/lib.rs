@@ -557,6 +557,21 @@ fn plan<'py>(py: Python<'py>, args: Vec<String>) -> PyResult<Bound<'py, PyAny>> 
     to_python(py, &result, false)
 }
 
+/// plan_options(): the long options of `certify-grasp plan` (without `--`), so that the
+/// Python `plan` can refuse an unknown keyword as Python does (a TypeError naming it).
+#[pyfunction]
+fn plan_options() -> Vec<String> {
+    use clap::CommandFactory;
+    Cli::command()
+        .find_subcommand("plan")
+        .map(|plan| {
+            plan.get_arguments()
+                .filter_map(|a| a.get_long().map(str::to_string))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
 /// check(proof_path, object=None)
 #[pyfunction]
 #[pyo3(signature = (proof_path, object=None))]
@@ -599,6 +614,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(verdict, m)?)?;
     m.add_function(wrap_pyfunction!(decide, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
+    m.add_function(wrap_pyfunction!(plan_options, m)?)?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
     Ok(())
 }

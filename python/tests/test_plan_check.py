@@ -147,3 +147,14 @@ class _PathIsItself:
 def test_a_path_like_that_returns_itself_is_an_error_not_a_crash():
     with pytest.raises(cg.CertifyGraspError, match=r"_PathIsItself.__fspath__\(\) did not return a str"):
         cg.decide({"grasps": [{"object": _PathIsItself()}]})
+
+
+def test_an_unknown_keyword_is_a_type_error_naming_it():
+    with pytest.raises(TypeError, match="unexpected keyword argument 'bogus'"):
+        cg.plan(TETRAHEDRON, mu=Fraction(1, 4), m=4, bogus=1)
+    # m is the pyramid's sides: --cone again as a keyword is not an option either.
+    with pytest.raises(TypeError, match="unexpected keyword argument 'cone'"):
+        cg.plan(TETRAHEDRON, mu=Fraction(1, 4), m=4, cone=8)
+    # A real option spelled the Python way still works.
+    result = cg.plan(TETRAHEDRON, mu=Fraction(1, 4), m=4, top=1, pyramids="full", threads=1)
+    assert result["summary"]["regions"] >= 1

@@ -35,6 +35,12 @@ pub enum CheckError {
     /// The proof file is not UTF-8, not JSON, of another format or version, or does not fit
     /// the format (a missing or unknown field, a malformed number, a string over the limit).
     NotAProof { path: PathBuf, error: ReadError },
+    /// The object file the proof names (resolved against the proof's directory, no
+    /// `--object` given) cannot be read.
+    ObjectUnreadable {
+        named: String,
+        error: crate::io::ReadError,
+    },
     /// The proof is well-formed and its claim is rejected.
     Rejected(Failure),
 }
@@ -50,6 +56,13 @@ impl fmt::Display for CheckError {
                     path.display()
                 )
             }
+            CheckError::ObjectUnreadable { named, error } => write!(
+                f,
+                "{error} (the object the proof names, '{}', resolved against the proof's \
+                 directory; if the object has moved, give its path with --object, whose \
+                 hash is still checked)",
+                crate::io::printable(named)
+            ),
             CheckError::Rejected(failure) => write!(f, "{failure}"),
         }
     }
@@ -80,12 +93,14 @@ pub fn check_file(proof_path: &Path, object: Option<&Path>) -> Result<Report, Ch
         path: proof_path.to_path_buf(),
         error,
     };
-    let object_bytes = |r: &ObjectRef| {
-        let path = match object {
-            Some(path) => path.to_path_buf(),
-            None => resolve(proof_path, &r.path),
-        };
-        read(&path, crate::io::MESH_CAP)
+    let object_bytes = |r: &ObjectRef| match object {
+        Some(path) => read(path, crate::io::MESH_CAP),
+        None => crate::io::read_bytes(&resolve(proof_path, &r.path), crate::io::MESH_CAP).map_err(
+            |error| CheckError::ObjectUnreadable {
+                named: r.path.clone(),
+                error,
+            },
+        ),
     };
     match read_proof_head(&bytes).map_err(not_a_proof)? {
         ProofHead::GraspVerdict(p) => {

@@ -77,7 +77,7 @@ pub fn object_text(path: &std::path::Path, object: &Object) -> String {
     let _ = writeln!(s, "vertices: {}", object.vertices.len());
     let _ = writeln!(s, "faces: {}", object.faces.len());
     let _ = writeln!(s, "convex: {}", if object.is_convex { "yes" } else { "no" });
-    let _ = writeln!(s, "centre of mass: {}", object.centre_of_mass);
+    let _ = writeln!(s, "centre of mass: {}", short_point(&object.centre_of_mass));
     for (i, face) in object.faces.iter().enumerate() {
         let corners: Vec<String> = face.corners.iter().map(ToString::to_string).collect();
         let sources: Vec<String> = face
@@ -100,4 +100,20 @@ pub fn object_text(path: &std::path::Path, object: &Object) -> String {
         let _ = writeln!(s, "  source polygons: {}", sources.join(" "));
     }
     s
+}
+
+/// A point as a person reads it: each coordinate exact when short, else 6 significant
+/// digits ([`crate::num::Q::to_short`]), then a note that `--json` has the exact value.
+fn short_point(p: &crate::linalg::Vec3) -> String {
+    let shown: Vec<String> = p.0.iter().map(|c| c.to_short()).collect();
+    let rounded = p.0.iter().zip(&shown).any(|(c, s)| c.to_string() != *s);
+    format!(
+        "({}){}",
+        shown.join(", "),
+        if rounded {
+            " (rounded; exact in --json)"
+        } else {
+            ""
+        }
+    )
 }

@@ -2,10 +2,10 @@
 //! into the result one run would have given, byte for byte.
 
 use super::{CliError, CliResult, Outcome};
-use crate::plan::output::{finish, print_result, Coverage, ObjectFile};
+use crate::plan::output::{finish, print_result, written_message, Coverage, ObjectFile};
 use crate::plan::store::{merge_records, read_manifest};
 use clap::Args;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[derive(Args, Debug)]
 pub struct MergeArgs {
@@ -28,6 +28,9 @@ pub struct MergeArgs {
 
 pub fn run(args: MergeArgs) -> CliResult {
     let selection = super::plan::selection(args.top, args.min_side.as_deref())?;
+    if let Some(out) = &args.out {
+        refuse_input_as_output(out, &args.dirs)?;
+    }
     // The object the first directory's manifest names, read first: every directory's
     // records are decided again from it (`plan::audit`) before they are merged.
     let first = args
@@ -87,5 +90,29 @@ pub fn run(args: MergeArgs) -> CliResult {
         args.out.as_deref(),
     )?;
     print_result(&result, args.json);
+    if let Some(dir) = &args.out {
+        eprintln!("{}", written_message(dir, &result));
+    }
     Ok(Outcome::Success)
+}
+
+/// `--out` may not be one of the merged directories: writing there would replace an input
+/// shard's records and proofs with the merge (compared as canonical paths, so `s0`, `./s0`
+/// and a link to it are the same).
+fn refuse_input_as_output(out: &Path, dirs: &[PathBuf]) -> Result<(), CliError> {
+    let Ok(target) = std::fs::canonicalize(out) else {
+        return Ok(());
+    };
+    match dirs
+        .iter()
+        .find(|d| std::fs::canonicalize(d).is_ok_and(|d| d == target))
+    {
+        Some(dir) => Err(format!(
+            "--out {} is the input directory {}: the merge would overwrite it; name a new directory",
+            crate::io::shown(out),
+            crate::io::shown(dir)
+        )
+        .into()),
+        None => Ok(()),
+    }
 }

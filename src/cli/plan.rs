@@ -9,7 +9,9 @@ use crate::plan::best_first::run_best_first;
 use crate::plan::candidates;
 use crate::plan::driver::{run_list, run_quadruples, thread_pool, RunOutput, RunSettings};
 use crate::plan::interrupt::{shell_words, signal_name, Interrupt};
-use crate::plan::output::{finish, finish_interrupted, print_result, Coverage, ObjectFile};
+use crate::plan::output::{
+    finish, finish_interrupted, print_result, written_message, Coverage, ObjectFile,
+};
 use crate::plan::pipeline::{plan_quadruple, PlanOptions};
 use crate::plan::pyramids::PyramidMode;
 use crate::plan::quadruples::{quadruple_count, quadruple_index, Shard};
@@ -228,6 +230,9 @@ pub fn run(args: PlanArgs) -> CliResult {
     let result = plan_until(&args, Some(&interrupt))?;
     print_result(&result, args.json);
     let Some(signal) = interrupt.signal().filter(|_| result.interrupted.is_some()) else {
+        if let Some(dir) = &args.out {
+            eprintln!("{}", written_message(dir, &result));
+        }
         return Ok(Outcome::Success);
     };
     eprintln!("{}", interrupted_message(&args, &result, signal));

@@ -59,8 +59,17 @@ pub fn run(args: PolytopeArgs) -> CliResult {
     let mut text: String = comment.lines().map(|l| format!("* {l}\n")).collect();
     text.push_str(&cdd::write_ine(&polytope, None));
     match args.output {
-        Some(path) => std::fs::write(&path, text)
-            .map_err(|e| format!("cannot write {}: {e}", crate::io::shown(&path)))?,
+        Some(path) => {
+            std::fs::write(&path, text)
+                .map_err(|e| format!("cannot write {}: {e}", crate::io::shown(&path)))?;
+            let shown = crate::io::shown(&path);
+            eprintln!(
+                "wrote P_s in R^11 ({} inequalities, {} equalities) to {shown}; \
+                 its projection onto the grasp space: certify-grasp project {shown} --eliminate 9,10,11",
+                polytope.inequalities.len(),
+                polytope.equalities.len()
+            );
+        }
         None => print!("{text}"),
     }
     Ok(Outcome::Success)

@@ -84,11 +84,16 @@ pub fn parse_columns(text: &str, dim: usize) -> Result<Vec<usize>, String> {
     Ok(out)
 }
 
-/// Writes `text` to `output`, or to stdout.
-pub fn emit(text: &str, output: Option<&Path>) -> Result<(), String> {
+/// Writes `text` to `output`, or to stdout. Written to a file, `what` (a sentence: what
+/// was written and the next command, `{path}` standing for the file) goes to stderr.
+pub fn emit(text: &str, output: Option<&Path>, what: &str) -> Result<(), String> {
     match output {
-        Some(path) => std::fs::write(path, text)
-            .map_err(|e| format!("{}: cannot write: {e}", crate::io::shown(path))),
+        Some(path) => {
+            std::fs::write(path, text)
+                .map_err(|e| format!("{}: cannot write: {e}", crate::io::shown(path)))?;
+            eprintln!("{}", what.replace("{path}", &crate::io::shown(path)));
+            Ok(())
+        }
         None => {
             use std::io::Write;
             std::io::stdout()
@@ -104,9 +109,17 @@ pub fn run(args: ProjectArgs) -> CliResult {
     let method = Method::from(args.method);
     let projection = project(&p, &eliminate, method)
         .map_err(|e| format!("{}: {e}", crate::io::shown(&args.input)))?;
+    let done = &projection.polytope;
     emit(
-        &write_ine(&projection.polytope, None),
+        &write_ine(done, None),
         args.output.as_deref(),
+        &format!(
+            "wrote the projection onto {} variables ({} facets, {} equalities) to {{path}} \
+             (a minimal, canonical cdd .ine, as lrslib and cddlib read it)",
+            done.dim,
+            done.inequalities.len(),
+            done.equalities.len()
+        ),
     )?;
     if args.stats {
         let s = &projection.stats;

@@ -39,6 +39,15 @@ pub fn run(args: RedundArgs) -> CliResult {
         }
         RedundancyOutcome::NonEmpty(r) => r.minimal.clone(),
     };
-    emit(&write_ine(&minimal, None), args.output.as_deref())?;
+    emit(
+        &write_ine(&minimal, None),
+        args.output.as_deref(),
+        &format!(
+            "wrote the minimal H-representation ({} of {} inequalities, {} equalities) to {{path}}",
+            minimal.inequalities.len(),
+            p.inequalities.len(),
+            minimal.equalities.len()
+        ),
+    )?;
     Ok(Outcome::Success)
 }

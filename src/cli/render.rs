@@ -26,7 +26,8 @@ pub struct RenderArgs {
     pub region: usize,
     /// View direction (from the eye towards the object), as `x,y,z` (default: the
     /// direction from which the four contact rectangles are seen least obliquely).
-    #[arg(long)]
+    /// Negative numbers are values: `--view -1,0,0`.
+    #[arg(long, allow_hyphen_values = true)]
     pub view: Option<String>,
 }
 
@@ -63,6 +64,13 @@ pub fn run(args: RenderArgs) -> CliResult {
     let svg = render_svg(&object, region, view);
     std::fs::write(&args.svg, svg)
         .map_err(|e| -> CliError { format!("{}: {e}", crate::io::shown(&args.svg)).into() })?;
+    eprintln!(
+        "wrote region {} of {} (faces {:?}) to {}; open it in a web browser",
+        region.rank,
+        result.regions.len(),
+        region.faces,
+        crate::io::shown(&args.svg)
+    );
     Ok(Outcome::Success)
 }
 

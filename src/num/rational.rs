@@ -131,6 +131,18 @@ impl Q {
         Some(simplest_positive(lo, hi))
     }
 
+    /// `self` as a person reads it: exact when short (`1/4`, at most 10 characters), else
+    /// in decimal with 6 significant digits (`0.333333`). Output that must be exact (JSON,
+    /// proofs) uses the exact value.
+    pub fn to_short(&self) -> String {
+        let exact = self.to_string();
+        if exact.len() <= 10 {
+            exact
+        } else {
+            self.to_decimal(6)
+        }
+    }
+
     /// `self` in decimal with `significant` significant digits (at least 1), rounded to
     /// nearest (halves away from zero), trailing zeros after the point dropped: `1/3` with
     /// 4 digits is `0.3333`, `-2/3` is `-0.6667`, `12345` with 2 digits is `12000`. For

@@ -58,10 +58,7 @@ pub fn finish(
     store::prepare(dir, manifest)?;
     store::RecordWriter::open(dir, manifest)?.store_all(records)?;
     let regions_dir = dir.join("regions");
-    std::fs::create_dir_all(&regions_dir).map_err(|error| StoreError::Io {
-        path: regions_dir.clone(),
-        error,
-    })?;
+    store::create_dir(&regions_dir)?;
     let object_path = relative_to(object.path, &regions_dir);
     // Proofs are independent: build them in parallel, write them in rank order, a batch at
     // a time (a proof in memory, its rationals as big integers, is about 20 times its file:
@@ -181,6 +178,28 @@ pub fn finish_interrupted(
 }
 
 /// Prints the result on stdout: the readable table, or with `json` the result's JSON.
+/// What a finished run wrote to `dir`, and the command that checks its best proof: the
+/// line `plan --out` and `merge --out` print (on stderr) after the result.
+pub fn written_message(dir: &Path, result: &PlanResult) -> String {
+    let result_path = crate::io::shown(&dir.join("result.json"));
+    match result.regions.first() {
+        None => format!("wrote the records and {result_path} (no region, so no proof)"),
+        Some(best) => {
+            let proof = dir
+                .join("regions")
+                .join(format!("region-{:04}.json", best.rank));
+            format!(
+                "wrote {} region proof{} to {} and the ranked result to {result_path}; \
+                 check the best: certify-grasp check {}",
+                result.regions.len(),
+                if result.regions.len() == 1 { "" } else { "s" },
+                crate::io::shown(&dir.join("regions")),
+                crate::io::shown(&proof)
+            )
+        }
+    }
+}
+
 pub fn print_result(result: &PlanResult, json: bool) {
     if json {
         println!(
@@ -413,7 +432,7 @@ pub fn table(result: &PlanResult) -> String {
             r.region.facets,
             r.region.vertex_rows,
             r.pyramids,
-            short_number(&r.mu_used),
+            r.mu_used.to_short(),
             proof
         );
         let rectangles: Vec<String> = r
@@ -468,16 +487,6 @@ fn longest_side(region: &RankedRegion) -> String {
         .max()
         .map(|q| q.to_decimal(6))
         .unwrap_or_else(|| "-".to_string())
-}
-
-/// A number as written in the table: exact when short (`1/4`), else 6 significant digits.
-fn short_number(x: &Q) -> String {
-    let exact = x.to_string();
-    if exact.len() <= 10 {
-        exact
-    } else {
-        x.to_decimal(6)
-    }
 }
 
 /// A side written with 4 significant digits.

@@ -111,6 +111,8 @@ pub enum StoreError {
     },
     /// A manifest or record that this program cannot have written (what is wrong).
     Invalid { path: PathBuf, message: String },
+    /// `--out` names something that exists and is not a directory (a file, /dev/null).
+    NotADirectory { path: PathBuf },
 }
 
 impl fmt::Display for StoreError {
@@ -140,6 +142,12 @@ impl fmt::Display for StoreError {
             StoreError::Invalid { path, message } => {
                 write!(f, "{}: {message}", crate::io::shown(path))
             }
+            StoreError::NotADirectory { path } => write!(
+                f,
+                "{}: exists and is not a directory (--out names a directory, new or of \
+                 the same run, for the records, the proofs and result.json)",
+                crate::io::shown(path)
+            ),
         }
     }
 }
@@ -178,7 +186,7 @@ pub fn to_json_bytes<T: Serialize>(value: &T) -> Vec<u8> {
 /// Makes the directory ready for a run with `manifest`: creates it, and writes the manifest,
 /// or checks that the one present is equal (a directory of another run is an error).
 pub fn prepare(dir: &Path, manifest: &Manifest) -> Result<(), StoreError> {
-    fs::create_dir_all(dir).map_err(io_error(dir))?;
+    create_dir(dir)?;
     let path = dir.join("manifest.json");
     if path.exists() {
         let present = read_manifest(dir)?;
@@ -188,6 +196,17 @@ pub fn prepare(dir: &Path, manifest: &Manifest) -> Result<(), StoreError> {
         return Ok(());
     }
     write_atomic(&path, &to_json_bytes(manifest))
+}
+
+/// Creates `dir` and its parents where missing; an existing file in its place is an error
+/// that says so (not the system's "File exists").
+pub fn create_dir(dir: &Path) -> Result<(), StoreError> {
+    if dir.exists() && !dir.is_dir() {
+        return Err(StoreError::NotADirectory {
+            path: dir.to_path_buf(),
+        });
+    }
+    fs::create_dir_all(dir).map_err(io_error(dir))
 }
 
 /// Reads `DIR/manifest.json` and checks it ([`check_manifest`]).

@@ -1,0 +1,277 @@
+//! What a new user sees after a command that worked or was refused: one line saying what
+//! was written and the next command (`polytope -o`, `project -o`, `redund -o`,
+//! `render --svg`, `plan --out`, `merge --out`), and errors that say what to do (`--out` on
+//! a file, `merge` into one of its inputs, `check` of a proof whose object moved). The next
+//! commands printed are run as printed. Also: `render --view` takes negative numbers, and
+//! `faces` shows a long centre of mass in decimals, exact in `--json`.
+
+mod cli_support;
+
+use certify_grasp::num::Q;
+use cli_support::*;
+use std::path::Path;
+use std::process::Output;
+
+fn run_in(args: &[&str], dir: &Path) -> Output {
+    bin().args(args).current_dir(dir).output().unwrap()
+}
+
+/// The command a message names after `prefix` (up to the end of its line), as words.
+fn command_after(message: &str, prefix: &str) -> Vec<String> {
+    let at = message
+        .find(prefix)
+        .unwrap_or_else(|| panic!("no '{prefix}' in: {message}"));
+    message[at + prefix.len()..]
+        .lines()
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .map(str::to_string)
+        .collect()
+}
+
+/// Runs a printed `certify-grasp ...` command (without its program name) in `dir`.
+fn run_printed(words: &[String], dir: &Path) -> Output {
+    let args: Vec<&str> = words.iter().map(String::as_str).collect();
+    run_in(&args, dir)
+}
+
+#[test]
+fn polytope_project_and_redund_say_what_they_wrote_and_what_comes_next() {
+    let dir = scratch("newcomer", "polytope");
+    std::fs::copy(
+        repo("corpus/objects/tetrahedron.off"),
+        dir.join("tetrahedron.off"),
+    )
+    .unwrap();
+    let o = run_in(
+        &[
+            "polytope",
+            "tetrahedron.off",
+            "--faces",
+            "0,1,2,3",
+            "--mu",
+            "1/4",
+            "-o",
+            "p.ine",
+        ],
+        &dir,
+    );
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(stdout(&o).is_empty(), "the polytope went to the file");
+    let said = stderr(&o);
+    assert!(said.starts_with("wrote P_s in R^11 ("), "{said}");
+    assert!(said.contains("to p.ine"), "{said}");
+    // The next command, run as printed, projects it.
+    let next = command_after(&said, "certify-grasp ");
+    assert_eq!(next[..2], ["project", "p.ine"]);
+    let mut words = next.clone();
+    words.extend(["-o".to_string(), "g.ine".to_string()]);
+    let o = run_printed(&words, &dir);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let said = stderr(&o);
+    assert!(
+        said.starts_with("wrote the projection onto 8 variables ("),
+        "{said}"
+    );
+    assert!(said.contains("to g.ine"), "{said}");
+    let written = std::fs::read_to_string(dir.join("g.ine")).unwrap();
+    assert!(written.contains("begin"), "{written}");
+    let o = run_in(&["redund", "g.ine", "-o", "r.ine"], &dir);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let said = stderr(&o);
+    assert!(
+        said.starts_with("wrote the minimal H-representation ("),
+        "{said}"
+    );
+    // Without -o the data goes to stdout and nothing else is said.
+    let o = run_in(&["redund", "g.ine"], &dir);
+    assert_eq!(code(&o), 0);
+    assert!(stderr(&o).is_empty(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("begin"));
+}
+
+#[test]
+fn plan_and_merge_name_their_proofs_and_the_check_that_verifies_one() {
+    let dir = scratch("newcomer", "plan");
+    std::fs::copy(
+        repo("corpus/objects/tetrahedron.off"),
+        dir.join("tetrahedron.off"),
+    )
+    .unwrap();
+    let o = run_in(
+        &[
+            "plan",
+            "tetrahedron.off",
+            "--mu",
+            "1/4",
+            "--quiet",
+            "--out",
+            "plan-out",
+        ],
+        &dir,
+    );
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let said = stderr(&o);
+    assert!(
+        said.contains("wrote 5 region proofs to plan-out/regions"),
+        "{said}"
+    );
+    let next = command_after(&said, "check the best: certify-grasp ");
+    assert_eq!(next, ["check", "plan-out/regions/region-0001.json"]);
+    let o = run_printed(&next, &dir);
+    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
+    assert!(stdout(&o).starts_with("VERIFIED"), "{}", stdout(&o));
+    // merge --out says the same of its directory.
+    let o = run_in(&["merge", "plan-out", "--out", "merged"], &dir);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let next = command_after(&stderr(&o), "check the best: certify-grasp ");
+    assert_eq!(next, ["check", "merged/regions/region-0001.json"]);
+    assert_eq!(code(&run_printed(&next, &dir)), 0);
+    // Merging into one of the inputs is refused, under any spelling of its path, and the
+    // input is left as it was.
+    let before = std::fs::read(dir.join("plan-out/result.json")).unwrap();
+    for out in ["plan-out", "./plan-out", "plan-out/"] {
+        let o = run_in(&["merge", "plan-out", "merged", "--out", out], &dir);
+        assert_eq!(code(&o), 2, "{out}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains("is the input directory plan-out"),
+            "{out}: {}",
+            stderr(&o)
+        );
+    }
+    assert_eq!(
+        std::fs::read(dir.join("plan-out/result.json")).unwrap(),
+        before
+    );
+}
+
+#[test]
+fn out_naming_a_file_says_a_directory_is_needed() {
+    let dir = scratch("newcomer", "out-file");
+    std::fs::copy(
+        repo("corpus/objects/tetrahedron.off"),
+        dir.join("tetrahedron.off"),
+    )
+    .unwrap();
+    std::fs::write(dir.join("taken"), "a file").unwrap();
+    for out in ["taken", "/dev/null"] {
+        let o = run_in(&["plan", "tetrahedron.off", "--quiet", "--out", out], &dir);
+        assert_eq!(code(&o), 2, "{out}: {}", stderr(&o));
+        let said = stderr(&o);
+        assert!(
+            said.contains(&format!("{out}: exists and is not a directory")),
+            "{said}"
+        );
+        assert!(!said.contains("os error"), "{said}");
+    }
+    assert_eq!(std::fs::read(dir.join("taken")).unwrap(), b"a file");
+}
+
+#[test]
+fn check_of_a_proof_whose_object_moved_suggests_object() {
+    let dir = scratch("newcomer", "moved");
+    std::fs::copy(
+        repo("corpus/objects/tetrahedron.off"),
+        dir.join("tetrahedron.off"),
+    )
+    .unwrap();
+    let o = run_in(
+        &[
+            "plan",
+            "tetrahedron.off",
+            "--mu",
+            "1/4",
+            "--top",
+            "1",
+            "--quiet",
+            "--out",
+            "p",
+        ],
+        &dir,
+    );
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    std::fs::rename(dir.join("tetrahedron.off"), dir.join("moved.off")).unwrap();
+    let proof = "p/regions/region-0001.json";
+    let o = run_in(&["check", proof], &dir);
+    assert_eq!(code(&o), 2, "{}{}", stdout(&o), stderr(&o));
+    let said = stderr(&o);
+    assert!(said.contains("cannot read"), "{said}");
+    assert!(said.contains("--object"), "{said}");
+    assert!(said.contains("'../../tetrahedron.off'"), "{said}");
+    let o = run_in(&["check", proof, "--object", "moved.off"], &dir);
+    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
+}
+
+#[test]
+fn render_says_what_it_drew_and_takes_negative_view_numbers() {
+    let dir = scratch("newcomer", "render");
+    std::fs::copy(
+        repo("corpus/objects/tetrahedron.off"),
+        dir.join("tetrahedron.off"),
+    )
+    .unwrap();
+    let o = run_in(
+        &[
+            "plan",
+            "tetrahedron.off",
+            "--mu",
+            "1/4",
+            "--quiet",
+            "--out",
+            "p",
+        ],
+        &dir,
+    );
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    for view in [None, Some("-1,0,0"), Some("-1,-2,-3")] {
+        let mut args = vec!["render", "p", "--svg", "r.svg"];
+        if let Some(v) = view {
+            args.extend(["--view", v]);
+        }
+        let o = run_in(&args, &dir);
+        assert_eq!(code(&o), 0, "{view:?}: {}", stderr(&o));
+        assert!(
+            stderr(&o).starts_with("wrote region 1 of 5 (faces "),
+            "{}",
+            stderr(&o)
+        );
+        assert!(stderr(&o).contains("to r.svg"), "{}", stderr(&o));
+        let svg = std::fs::read_to_string(dir.join("r.svg")).unwrap();
+        assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"), "{svg}");
+    }
+}
+
+#[test]
+fn faces_shows_a_long_centre_of_mass_in_decimals_and_exact_in_json() {
+    let object = repo("corpus/objects/irregular.off");
+    let path = object.to_str().unwrap();
+    let text = stdout(&run(&["faces", path]));
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("centre of mass: "))
+        .unwrap();
+    let json: serde_json::Value = serde_json::from_str(&stdout(&run(&["faces", "--json", path])))
+        .expect("faces --json is JSON");
+    let exact: Vec<Q> = json["centre_of_mass"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| Q::parse(c.as_str().unwrap()).unwrap())
+        .collect();
+    // The object is one whose centre has long fractions (else this test tests nothing).
+    assert!(exact.iter().any(|c| c.to_string().len() > 10), "{exact:?}");
+    assert!(line.ends_with(" (rounded; exact in --json)"), "{line}");
+    let inside = &line["centre of mass: (".len()..line.find(')').unwrap()];
+    let shown: Vec<&str> = inside.split(", ").collect();
+    assert_eq!(shown.len(), 3, "{line}");
+    for (s, c) in shown.iter().zip(&exact) {
+        assert!(s.len() <= 12, "{s} is not short");
+        // Six significant digits: within a relative 10^-5 of the exact value.
+        let error = (Q::parse(s).unwrap() - c.clone()).abs();
+        assert!(
+            error * Q::from_int(100_000) <= c.abs(),
+            "{s} is not {c} rounded"
+        );
+    }
+}
