@@ -213,6 +213,16 @@ fn main() {
     if !lengths_only {
         tetrahedron_table();
     }
+    let installed = Command::new("glpsol")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !installed {
+        eprintln!(
+            "FAILED: glpsol is not installed (sh benches/peers/install.sh): nothing compared"
+        );
+        std::process::exit(1);
+    }
     let mut agree = true;
     for (object, mu) in [
         ("corpus/objects/irregular.off", Q::new(1, 5)),
@@ -229,7 +239,8 @@ fn main() {
 /// Plans `object` at `mu` with `wu = 1, wv = 0` and solves every region's LP again with
 /// glpsol (float simplex, the same rows scaled to coprime integers): the exact optimum is
 /// the largest shortest side in object lengths, and glpsol must find the same (within its
-/// printed digits). Returns whether every region agrees (true when glpsol is missing).
+/// printed digits). Returns whether there are regions and glpsol solved each to the same
+/// optimum.
 fn world_length_check(object: &str, mu: &Q) -> bool {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(object);
     let out_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/region-lp");
@@ -263,7 +274,6 @@ fn world_length_check(object: &str, mu: &Q) -> bool {
         "faces", "signs", "facets", "LP rows", "exact", "glpsol", "certified", "agree"
     );
     let (mut regions, mut agreeing, mut worst_share) = (0, 0, f64::INFINITY);
-    let mut glpk_missing = false;
     for (index, faces) in quadruples(loaded.faces.len()).enumerate() {
         if !matches!(p3_at(&loaded, &faces, mu, 4), Ok((p3, _)) if p3.holds()) {
             continue;
@@ -310,7 +320,6 @@ fn world_length_check(object: &str, mu: &Q) -> bool {
                 .ok()
                 .and_then(|_| glpsol(&file, ""))
                 .and_then(|run| run.objective);
-            glpk_missing |= theirs.is_none();
             let ours = region.lp_optimum.to_f64();
             let share = region.u.to_f64() / ours;
             worst_share = worst_share.min(share);
@@ -333,7 +342,7 @@ fn world_length_check(object: &str, mu: &Q) -> bool {
                 match same {
                     Some(true) => "yes",
                     Some(false) => "NO",
-                    None => "-",
+                    None => "NO (glpsol failed)",
                 }
             );
         }
@@ -341,10 +350,7 @@ fn world_length_check(object: &str, mu: &Q) -> bool {
     println!(
         "{regions} regions, {agreeing} agree with glpsol; certified shortest side / LP optimum >= {worst_share:.6} (the box simplification loses at most 1/1024)"
     );
-    if glpk_missing {
-        println!("glpsol not installed (benches/peers/install.sh) or failed: not compared");
-        return true;
-    }
+    // No region, or a region glpsol did not solve, is no agreement: the bench fails.
     regions > 0 && agreeing == regions
 }
 

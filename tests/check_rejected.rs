@@ -414,6 +414,48 @@ fn cases() -> Vec<Case> {
             *a = text(&(rat(a) + Q::new(1, 10).unwrap()));
         }),
     ));
+    // Face 0's origin moved a tenth of its inward normal into the solid: every contact
+    // x = origin + a u + b v moves with it, off the face (a checker that skipped the
+    // parametrisation's checks accepted contacts inside the object).
+    out.push(case(
+        "origin-inside-the-solid",
+        r,
+        "face 0: origin is off the face's plane",
+        mutate(&|v| {
+            let face = v["faces"][0].clone();
+            let moved: Vec<Value> = (0..3)
+                .map(|k| {
+                    text(&(rat(&face["origin"][k]) + rat(&face["normal"][k]) / Q::from_int(10)))
+                })
+                .collect();
+            v["faces"][0]["origin"] = Value::Array(moved);
+        }),
+    ));
+    // Rectangle 0 stretched to a = -1 on face 0 (the triangle a, b >= 0, a + b <= 1): at
+    // box vertex 0 (every lower end) contact 0 is outside the face, which is found before
+    // its cone is tested.
+    out.push(case(
+        "contact-outside-its-face",
+        r,
+        "region 1, vertex 0: contact 0 (41/105, -347/105, -283/105) is outside its face",
+        mutate(&|v| v["regions"][0]["box"][0]["a"][0] = json!("-1")),
+    ));
+    // Face 0's source polygon replaced by polygon 1, a polygon of another face (its inward
+    // normal is not face 0's).
+    out.push(case(
+        "source-polygon-of-another-face",
+        r,
+        "face 0: source polygon 1's inward normal is not a positive multiple of the normal",
+        mutate(&|v| v["faces"][0]["source_polygons"] = json!([1])),
+    ));
+    // A claim sentence the checker does not know: neither equilibrium nor force closure is
+    // verified, so the proof is rejected (not repeated in a VERIFIED report).
+    out.push(case(
+        "unknown-claim",
+        r,
+        "region 1: unknown claim 'every grasp in the box is stable'",
+        mutate(&|v| v["regions"][0]["claim"] = json!("every grasp in the box is stable")),
+    ));
     // The golden proof on the tetrahedron plus an inside-out copy: faces, pyramids and
     // certificates are unchanged (polygons 0 to 3 are the same), the centre of mass is the
     // one recomputed by hand: (0 - (V/8)(10, 0, 0)) / (V - V/8) = (-10/7, 0, 0). With one
@@ -938,7 +980,7 @@ fn failure(path: &std::path::Path) -> (Kind, String) {
     }
 }
 
-const CASES: usize = 49;
+const CASES: usize = 53;
 
 #[test]
 fn adversarial_proofs_are_reproduced_and_fail_with_their_message() {

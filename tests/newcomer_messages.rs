@@ -275,3 +275,163 @@ fn faces_shows_a_long_centre_of_mass_in_decimals_and_exact_in_json() {
         );
     }
 }
+
+#[test]
+fn a_friction_coefficient_of_thousands_of_digits_is_refused_at_once() {
+    let dir = scratch("newcomer", "mu-digits");
+    let object = repo("corpus/objects/tetrahedron.off");
+    let object = object.to_str().unwrap();
+    for mu in [
+        "1e10000",
+        "1e-10000",
+        "1/12345678901234567890123456789012345678901",
+    ] {
+        for args in [
+            vec!["plan", object, "--quiet", "--mu", mu],
+            vec!["polytope", object, "--faces", "0,1,2,3", "--mu", mu],
+        ] {
+            let o = run_within(&args, &dir, 20);
+            assert_eq!(o.code, 2, "{mu}: {}", o.stderr);
+            assert!(o.stderr.contains("--mu: mu = "), "{}", o.stderr);
+            assert!(o.stderr.contains("at most 40 each"), "{}", o.stderr);
+            assert!(o.stderr.len() < 400, "the message is short: {}", o.stderr);
+        }
+    }
+    // Forty digits are accepted, as is a double read exactly.
+    let forty = format!("1/{}", "3".repeat(40));
+    let o = run_within(
+        &["polytope", object, "--faces", "0,1,2,3", "--mu", &forty],
+        &dir,
+        20,
+    );
+    assert_eq!(o.code, 0, "{}", o.stderr);
+}
+
+#[test]
+fn projections_onto_few_variables_end_or_are_refused_with_the_method_to_use() {
+    let dir = scratch("newcomer", "project-bounds");
+    let object = repo("corpus/objects/tetrahedron.off");
+    let o = run_within(
+        &[
+            "polytope",
+            object.to_str().unwrap(),
+            "--faces",
+            "0,1,2,3",
+            "--mu",
+            "1/4",
+            "-o",
+            "p.ine",
+        ],
+        &dir,
+        20,
+    );
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    // Every column: the 0-D answer (P_s has a point), by every method, at once.
+    for method in ["tuple", "fm", "contour"] {
+        let o = run_within(
+            &[
+                "project",
+                "p.ine",
+                "--eliminate",
+                "1,2,3,4,5,6,7,8,9,10,11",
+                "--method",
+                method,
+            ],
+            &dir,
+            20,
+        );
+        assert_eq!(o.code, 0, "{method}: {}", o.stderr);
+        assert!(
+            o.stdout.contains("begin\n0 1 rational\nend")
+                || o.stdout.contains("begin\n0 1 integer\nend"),
+            "{method}: {}",
+            o.stdout
+        );
+    }
+    // Eight columns by tuples: 11.7 million tuples, refused before starting, naming fm,
+    // which answers.
+    let o = run_within(
+        &["project", "p.ine", "--eliminate", "1,2,3,4,5,6,7,8"],
+        &dir,
+        20,
+    );
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(
+        o.stderr.contains("the tuple method would examine"),
+        "{}",
+        o.stderr
+    );
+    assert!(o.stderr.contains("--method fm"), "{}", o.stderr);
+    let o = run_within(
+        &[
+            "project",
+            "p.ine",
+            "--eliminate",
+            "1,2,3,4,5,6,7,8",
+            "--method",
+            "fm",
+        ],
+        &dir,
+        20,
+    );
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    assert!(o.stdout.contains("begin"), "{}", o.stdout);
+}
+
+/// The corpus tetrahedron with every coordinate times `scale` (written out exactly).
+fn scaled_tetrahedron(dir: &Path, name: &str, scale: &str) -> String {
+    let text = std::fs::read_to_string(repo("corpus/objects/tetrahedron.off")).unwrap();
+    let factor = Q::parse(scale).unwrap();
+    let lines: Vec<String> = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| {
+            if (3..7).contains(&i) {
+                l.split_whitespace()
+                    .map(|c| (Q::parse(c).unwrap() * factor.clone()).to_string())
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    std::fs::write(dir.join(name), lines.join("\n") + "\n").unwrap();
+    name.to_string()
+}
+
+#[test]
+fn coordinates_of_thousands_of_digits_are_refused_at_once_and_a_hundred_plan() {
+    let dir = scratch("newcomer", "coordinate-digits");
+    for scale in ["1e10000", "1e-10000", "1e101"] {
+        let file = scaled_tetrahedron(&dir, &format!("t{scale}.off"), scale);
+        for command in ["plan", "faces"] {
+            let o = run_within(
+                &[command, &file, "--quiet"][..if command == "plan" { 3 } else { 2 }],
+                &dir,
+                20,
+            );
+            assert_eq!(o.code, 2, "{scale} {command}: {}", o.stderr);
+            assert!(o.stderr.contains(&file), "{}", o.stderr);
+            assert!(
+                o.stderr.contains("vertex 0: a coordinate has")
+                    && o.stderr.contains("at most 100 are accepted"),
+                "{}",
+                o.stderr
+            );
+            assert!(o.stderr.len() < 600, "the message is short: {}", o.stderr);
+        }
+    }
+    // 10^60 (61 digits) is planned, and its best region is the unscaled one's, scaled: the
+    // table prints its grasp in scientific notation, not in 60 zeros.
+    let file = scaled_tetrahedron(&dir, "t1e60.off", "1e60");
+    let o = run_within(&["plan", &file, "--mu", "1/4", "--top", "1"], &dir, 60);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    let grasp = o
+        .stdout
+        .lines()
+        .find(|l| l.contains("grasp: x1 = ("))
+        .unwrap();
+    assert!(grasp.contains("e59") || grasp.contains("e60"), "{grasp}");
+    assert!(!grasp.contains("000000000000"), "{grasp}");
+}

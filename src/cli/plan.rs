@@ -275,8 +275,9 @@ pub fn plan(args: &PlanArgs) -> Result<PlanResult, CliError> {
 pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<PlanResult, CliError> {
     let mu = parse_q("mu", &args.mu)?;
     if !mu.is_positive() {
-        return Err(format!("--mu must be positive, not {mu}").into());
+        return Err(format!("--mu must be positive, not {}", mu.to_short()).into());
     }
+    crate::grasp::check_mu_digits(&mu).map_err(|e| format!("--mu: {e}"))?;
     crate::grasp::check_sides(args.cone)?;
     if let Some(threads) = args.threads {
         check_threads(threads)?;
@@ -523,7 +524,7 @@ fn up_front(
         out,
         "; about {estimate} pass P3 at mu = {} ({passing} of a sample of {}), about {seconds} s \
          of CPU to plan them",
-        options.mu,
+        options.mu.to_short(),
         sample.len(),
     );
     if let Some(k) = top {

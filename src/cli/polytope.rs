@@ -38,6 +38,7 @@ pub fn run(args: PolytopeArgs) -> CliResult {
     if !mu.is_positive() {
         return Err(FrictionError::NonPositiveMu(mu).into());
     }
+    crate::grasp::check_mu_digits(&mu).map_err(|e| format!("--mu: {e}"))?;
     crate::grasp::check_sides(args.cone)?;
     let object = load_object(&args.input)?;
     check_faces(&object, &faces)?;

@@ -78,6 +78,7 @@ impl Friction {
                     format!("mu is {mu}; the friction coefficient must be > 0"),
                 ));
             }
+            crate::grasp::check_mu_digits(mu).map_err(|e| FormatError::at("mu", e))?;
         }
         Ok(Friction {
             mu: mu.map(|e| e.0.clone()),

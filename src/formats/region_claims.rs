@@ -263,6 +263,7 @@ pub fn region_claims_of_record(
     if !mu.is_positive() {
         return Err(FormatError::at("mu", format!("mu is {mu}; it must be > 0")));
     }
+    crate::grasp::check_mu_digits(&mu).map_err(|e| FormatError::at("mu", e))?;
     let regions = record
         .regions
         .iter()

@@ -51,6 +51,7 @@ pub const MAX_FACES: usize = 200_000;
 
 /// Checks a raw mesh and builds its object.
 pub fn build_object(raw: RawMesh) -> Result<Object, MeshError> {
+    crate::grasp::mesh::check_coordinate_digits(&raw.vertices)?;
     let mesh = topology::check(raw)?;
     let centre_of_mass = centre_of_mass(&mesh);
     // Faces sorted by their source polygons, then by their vertex indices (both

@@ -18,6 +18,28 @@ pub use object::{EdgeConstraint, Face, Object};
 /// files): at least a triangle, at most 64, since P3 alone checks m^4 edge choices.
 pub const PYRAMID_SIDES: std::ops::RangeInclusive<usize> = 3..=64;
 
+/// The most digits a friction coefficient's numerator or denominator may have. Every
+/// physical coefficient fits, and so does the exact value of every double between 1e-9 and
+/// 1e9 (a numerator of at most 34 digits over a power of two of at most 25); beyond, the
+/// pyramids' exact edges grow without bound in size (`--mu 1e10000` never ended).
+pub const MU_DIGITS: usize = 40;
+
+/// Checks that `mu` (already known positive) is written in at most [`MU_DIGITS`] digits
+/// above and below its fraction bar.
+pub fn check_mu_digits(mu: &crate::num::Q) -> Result<(), String> {
+    let digits = |n: &num_bigint::BigInt| n.magnitude().to_string().len();
+    let (above, below) = (digits(mu.numer()), digits(mu.denom()));
+    if above.max(below) <= MU_DIGITS {
+        return Ok(());
+    }
+    Err(format!(
+        "mu = {} has {above} digits above its fraction bar and {below} below: at most \
+         {MU_DIGITS} each are accepted (every physical friction coefficient fits, and every \
+         double between 1e-9 and 1e9 read exactly)",
+        mu.to_short()
+    ))
+}
+
 /// Checks a `--cone` argument against [`PYRAMID_SIDES`].
 pub fn check_sides(m: usize) -> Result<(), String> {
     if PYRAMID_SIDES.contains(&m) {

@@ -145,8 +145,9 @@ impl Q {
 
     /// `self` in decimal with `significant` significant digits (at least 1), rounded to
     /// nearest (halves away from zero), trailing zeros after the point dropped: `1/3` with
-    /// 4 digits is `0.3333`, `-2/3` is `-0.6667`, `12345` with 2 digits is `12000`. For
-    /// display and reports; computed exactly, without floats.
+    /// 4 digits is `0.3333`, `-2/3` is `-0.6667`, `12345` with 2 digits is `12000`; below
+    /// 10^-10 or from 10^21 on, scientific (`1e300`, `4.86e-15`). For display and reports;
+    /// computed exactly, without floats.
     pub fn to_decimal(&self, significant: usize) -> String {
         let significant = significant.max(1);
         if self.is_zero() {
@@ -180,14 +181,19 @@ impl Q {
         }
         let text = n.to_string();
         let point = e + 1; // digits before the decimal point
-        let mut out = if point <= 0 {
+        let mut out = if !(-10..=20).contains(&e) {
+            // Far from 1: scientific, so that 10^300 is not 301 digits for people.
+            let mantissa = format!("{}.{}", &text[..1], &text[1..]);
+            let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+            format!("{mantissa}e{e}")
+        } else if point <= 0 {
             format!("0.{}{}", "0".repeat((-point) as usize), text)
         } else if point as usize >= text.len() {
             format!("{}{}", text, "0".repeat(point as usize - text.len()))
         } else {
             format!("{}.{}", &text[..point as usize], &text[point as usize..])
         };
-        if out.contains('.') {
+        if out.contains('.') && !out.contains('e') {
             out = out.trim_end_matches('0').trim_end_matches('.').to_string();
         }
         if self.is_negative() {
@@ -429,6 +435,18 @@ mod tests {
         assert_eq!(Q::zero().to_decimal(5), "0");
         assert_eq!(q(1, 2).to_decimal(0), "0.5");
         assert_eq!(q(-95, 100).to_decimal(1), "-1");
+        // Far from 1, scientific.
+        assert_eq!(Q::from_int(10).pow(300).to_decimal(5), "1e300");
+        assert_eq!(
+            (Q::from_int(-74774) * Q::from_int(10).pow(296)).to_decimal(5),
+            "-7.4774e300"
+        );
+        assert_eq!(q(1, 3).pow(30).to_decimal(3), "4.86e-15");
+        assert_eq!(
+            Q::from_int(10).pow(20).to_decimal(2),
+            "100000000000000000000"
+        );
+        assert_eq!(Q::from_int(10).pow(21).to_decimal(2), "1e21");
     }
 
     #[test]

@@ -173,6 +173,36 @@ pub enum MeshErrorKind {
     TooManyFaces {
         limit: usize,
     },
+    /// A vertex coordinate written in more than [`COORDINATE_DIGITS`] digits above or below
+    /// its fraction bar.
+    TooManyDigits {
+        vertex: usize,
+        digits: usize,
+    },
+}
+
+/// The most digits a vertex coordinate's numerator or denominator may have. Real meshes
+/// need far fewer (float32 coordinates have denominators below 2^150, and text files 6 to
+/// 17 significant digits); the exact pipeline's cost grows with them (the tetrahedron
+/// scaled by 10^300 plans in 19 s against 1.6 s, and by 10^10000 never ended).
+pub const COORDINATE_DIGITS: usize = 100;
+
+/// Refuses a mesh with a coordinate beyond [`COORDINATE_DIGITS`] (the first, by vertex).
+pub fn check_coordinate_digits(vertices: &[Vec3]) -> Result<(), MeshError> {
+    let digits = |q: &crate::num::Q| {
+        let d = |n: &num_bigint::BigInt| n.magnitude().to_string().len();
+        d(q.numer()).max(d(q.denom()))
+    };
+    for (vertex, v) in vertices.iter().enumerate() {
+        let most = v.0.iter().map(digits).max().unwrap_or(0);
+        if most > COORDINATE_DIGITS {
+            return Err(MeshError::new(MeshErrorKind::TooManyDigits {
+                vertex,
+                digits: most,
+            }));
+        }
+    }
+    Ok(())
 }
 
 /// A mesh error, with the file it came from (if any).
@@ -279,6 +309,12 @@ impl fmt::Display for MeshErrorKind {
                 faces.0, faces.1, edge.0, edge.1
             ),
             ZeroVolume => write!(f, "the mesh encloses zero volume"),
+            TooManyDigits { vertex, digits } => write!(
+                f,
+                "vertex {vertex}: a coordinate has {digits} digits above or below its fraction \
+                 bar; at most {COORDINATE_DIGITS} are accepted (exact planning slows with \
+                 digits: scale or round the mesh)"
+            ),
             TooManyFaces { limit } => write!(
                 f,
                 "the object has more than {limit} faces (the limit: each face takes a few \

@@ -110,6 +110,14 @@ pub enum ProjectionError {
     /// Contour tracking cannot project this input (unbounded, or a lower-dimensional
     /// projection).
     Contour(contour::ContourError),
+    /// The tuple method would examine more tuples than [`tuple_elimination::TUPLE_LIMIT`]:
+    /// `tuples` subsets of 2 to `k + 1` of the `rows` rows that involve the `k` eliminated
+    /// variables.
+    TooManyTuples {
+        k: usize,
+        rows: usize,
+        tuples: u128,
+    },
 }
 
 impl fmt::Display for ProjectionError {
@@ -130,6 +138,14 @@ impl fmt::Display for ProjectionError {
             } => write!(f, "row {row} has {found} coefficients, expected {expected}"),
             ProjectionError::Redundancy(e) => write!(f, "redundancy removal: {e}"),
             ProjectionError::Contour(e) => write!(f, "contour tracking: {e}"),
+            ProjectionError::TooManyTuples { k, rows, tuples } => write!(
+                f,
+                "the tuple method would examine {tuples} tuples of 2 to {} of the {rows} rows \
+                 that involve the {k} eliminated variables (at most {} are examined: the \
+                 count grows as rows^(k + 1)); --method fm eliminates one variable at a time",
+                k + 1,
+                tuple_elimination::TUPLE_LIMIT
+            ),
         }
     }
 }
@@ -150,16 +166,41 @@ pub fn project(
 ) -> Result<Projection, ProjectionError> {
     validate(p, eliminate)?;
     let start = std::time::Instant::now();
-    let mut projection = match method {
-        Method::FourierMotzkin => fourier_motzkin::project(p, eliminate)?,
-        Method::Tuple => tuple_elimination::project(p, eliminate)?,
-        Method::Contour => contour::project_contour(p, eliminate)?,
+    let mut projection = if eliminate.len() == p.dim {
+        onto_no_variables(p)?
+    } else {
+        by_method(p, eliminate, method)?
     };
     projection.stats.rows_in = p.inequalities.len();
     projection.stats.final_facets = projection.polytope.inequalities.len();
     projection.stats.final_equalities = projection.polytope.equalities.len();
     projection.stats.seconds = start.elapsed().as_secs_f64();
     Ok(projection)
+}
+
+/// The projection of `p` onto no variables: the point R^0 if `p` has a point, else empty
+/// (`0 <= -1`), decided by redundancy removal's exact emptiness test, whatever the method.
+fn onto_no_variables(p: &HPolytope) -> Result<Projection, ProjectionError> {
+    let polytope = match super::redundancy::remove_redundancy(p)? {
+        RedundancyOutcome::Empty { .. } => empty_polytope(0),
+        RedundancyOutcome::NonEmpty(_) => HPolytope::new(0),
+    };
+    Ok(Projection {
+        polytope,
+        stats: ProjectionStats::default(),
+    })
+}
+
+fn by_method(
+    p: &HPolytope,
+    eliminate: &[usize],
+    method: Method,
+) -> Result<Projection, ProjectionError> {
+    Ok(match method {
+        Method::FourierMotzkin => fourier_motzkin::project(p, eliminate)?,
+        Method::Tuple => tuple_elimination::project(p, eliminate)?,
+        Method::Contour => contour::project_contour(p, eliminate)?,
+    })
 }
 
 fn validate(p: &HPolytope, eliminate: &[usize]) -> Result<(), ProjectionError> {

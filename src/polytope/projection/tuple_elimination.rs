@@ -71,6 +71,24 @@ fn combination_rank(c: &[usize], binom: &[Vec<usize>]) -> usize {
 /// Largest number of `k x k` minors stored at once; beyond it they are recomputed.
 const MINOR_TABLE_LIMIT: usize = 4_000_000;
 
+/// The most tuples (subsets of 2 to `k + 1` rows) the method examines; beyond, it refuses
+/// with [`ProjectionError::TooManyTuples`] before starting. The paper's use, 3 variables
+/// and 40 rows, is 102,050 tuples; 8 and 28 would be 11.7 million and take minutes.
+pub const TUPLE_LIMIT: u128 = 2_000_000;
+
+/// `sum_{s = 2}^{k + 1} C(n, s)`, saturating.
+fn tuples_examined(n: usize, k: usize) -> u128 {
+    let mut total: u128 = 0;
+    let mut choose: u128 = 1; // C(n, s), from s = 0
+    for s in 1..=(k + 1).min(n) {
+        choose = choose.saturating_mul((n + 1 - s) as u128) / s as u128;
+        if s >= 2 {
+            total = total.saturating_add(choose);
+        }
+    }
+    total
+}
+
 /// `sum l_i rows_i`, made primitive.
 fn combine(rows: &[&Vec<BigInt>], l: &[BigInt]) -> Vec<BigInt> {
     let width = rows.first().map_or(0, |r| r.len());
@@ -121,6 +139,10 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
         .map(|&i| elim_cols.iter().map(|&v| rows[i][v].clone()).collect())
         .collect();
     let n = nonvertical.len();
+    let tuples = tuples_examined(n, k);
+    if tuples > TUPLE_LIMIT {
+        return Err(ProjectionError::TooManyTuples { k, rows: n, tuples });
+    }
     if k > 0 {
         let minor = |c: &[usize]| -> BigInt {
             integer_determinant(c.iter().map(|&j| vectors[j].clone()).collect())
@@ -216,6 +238,15 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn tuples_examined_counts_subsets_of_two_to_k_plus_one_rows() {
+        assert_eq!(tuples_examined(40, 3), 780 + 9880 + 91390);
+        assert_eq!(tuples_examined(28, 8), 11_698_194);
+        assert_eq!(tuples_examined(5, 0), 0);
+        assert_eq!(tuples_examined(3, 5), 3 + 1);
+        assert!(tuples_examined(10_000, 40) > TUPLE_LIMIT);
+    }
+
     use super::*;
     use crate::polytope::projection::{project as project_any, Method};
 
