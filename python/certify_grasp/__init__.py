@@ -32,6 +32,7 @@ __all__ = [
     "check",
     "decide",
     "plan",
+    "repair",
     "verdict",
 ]
 
@@ -159,6 +160,17 @@ def plan(object_path, mu, m, top=None, out=None, **options) -> Dict[str, Any]:
         elif value is not None and value is not False:
             args += [flag, _argument(value)]
     return _native.plan(args)
+
+
+def repair(mesh_path, out_path) -> Dict[str, Any]:
+    """Repairs a mesh exactly, as ``certify-grasp repair MESH -o OUT.off``: equal vertices
+    welded, zero-area and repeated polygons dropped, edges split at T-junctions, polygons
+    oriented; no vertex moves. Writes ``out_path`` (an exact OFF file) and the report beside
+    it (``OUT.repair.json``), and returns that report as a dict: both files' SHA-256 and
+    ``changes``, every change with the input polygon it concerns. A mesh these changes do
+    not make plannable raises ``CertifyGraspError`` naming the place.
+    """
+    return _native.repair(_path(mesh_path, "mesh_path"), _path(out_path, "out_path"))
 
 
 def check(proof_path, object=None) -> ProofCheck:

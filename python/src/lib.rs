@@ -557,6 +557,17 @@ fn plan<'py>(py: Python<'py>, args: Vec<String>) -> PyResult<Bound<'py, PyAny>> 
     to_python(py, &result, false)
 }
 
+/// repair(input, output): `certify-grasp repair INPUT -o OUTPUT`; returns the report file.
+#[pyfunction]
+fn repair<'py>(py: Python<'py>, input: PathBuf, output: PathBuf) -> PyResult<Bound<'py, PyAny>> {
+    let report = guarded(py, move || {
+        let (_, json) = certify_grasp::cli::repair::repair_file(&input, &output)
+            .map_err(|e| e.to_string())?;
+        serde_json::from_slice::<Value>(&json).map_err(|e| e.to_string())
+    })?;
+    to_python(py, &report, false)
+}
+
 /// plan_options(): the long options of `certify-grasp plan` (without `--`), so that the
 /// Python `plan` can refuse an unknown keyword as Python does (a TypeError naming it).
 #[pyfunction]
@@ -615,6 +626,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(decide, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan_options, m)?)?;
+    m.add_function(wrap_pyfunction!(repair, m)?)?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
     Ok(())
 }

@@ -15,6 +15,7 @@ pub mod polytope;
 pub mod project;
 pub mod redund;
 pub mod render;
+pub mod repair;
 
 /// What a successful run concluded: exit code 0 or 1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -58,6 +59,9 @@ pub enum Command {
     Polytope(polytope::PolytopeArgs),
     /// List an object's faces, normals, convexity and centre of mass.
     Faces(faces::FacesArgs),
+    /// Repair a mesh exactly: weld, drop zero-area and repeated polygons, split
+    /// T-junctions, orient; writes an OFF file and a report of every change.
+    Repair(repair::RepairArgs),
     /// Exact force-closure verdict for a grasp given as a contact file.
     Fc(fc::FcArgs),
     /// Decide exactly the grasps (or regions) a float tool made claims about.
@@ -83,6 +87,7 @@ pub fn run() -> ExitCode {
         Command::Redund(args) => redund::run(args),
         Command::Polytope(args) => polytope::run(args),
         Command::Faces(args) => faces::run(args),
+        Command::Repair(args) => repair::run(args),
         Command::Fc(args) => fc::run(args),
         Command::Oracle(args) => oracle::run(args),
         Command::Plan(args) => plan::run(args),

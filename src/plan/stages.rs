@@ -1,17 +1,44 @@
 //! Small adapters to the rest of the crate used by the planner's command-line front ends.
 
+use crate::grasp::faces::build_object;
+use crate::grasp::mesh::repair::repair;
+use crate::grasp::mesh::{parse_mesh, read_mesh_bytes, Format, MeshError};
 use crate::grasp::Object;
 use sha2::{Digest, Sha256};
 use std::path::Path;
 
 /// Loads an object file (OFF, OBJ, PLY, STL).
 pub fn load_object(path: &Path) -> Result<Object, Box<dyn std::error::Error>> {
-    Ok(crate::grasp::faces::load_object(path)?)
+    crate::grasp::faces::load_object(path).map_err(|e| with_repair_hint(path, e))
 }
 
 /// Loads an object file, read once, with its bytes.
 pub fn load_object_and_bytes(path: &Path) -> Result<(Object, Vec<u8>), Box<dyn std::error::Error>> {
-    Ok(crate::grasp::faces::load_object_and_bytes(path)?)
+    crate::grasp::faces::load_object_and_bytes(path).map_err(|e| with_repair_hint(path, e))
+}
+
+/// A mesh error, followed by the `repair` command that fixes it where `repair` would
+/// (the file read again and repaired in memory, the result read as `plan` reads it).
+fn with_repair_hint(path: &Path, error: MeshError) -> Box<dyn std::error::Error> {
+    let fixed = || -> Option<String> {
+        let format = Format::of_path(path).ok()?;
+        let bytes = read_mesh_bytes(path).ok()?;
+        let (mesh, report) = repair(parse_mesh(format, &bytes).ok()?).ok()?;
+        (report.changed() && build_object(mesh).is_ok()).then(|| report.summary())
+    };
+    match fixed() {
+        Some(summary) => {
+            let out = path.with_extension("repaired.off");
+            format!(
+                "{error}; `certify-grasp repair {} -o {}` fixes it exactly ({summary}; no \
+                 vertex moves, every change reported)",
+                crate::io::shown(path),
+                crate::io::shown(&out)
+            )
+            .into()
+        }
+        None => error.into(),
+    }
 }
 
 /// SHA-256 of `bytes`, lower-case hex.

@@ -13,6 +13,7 @@ pub mod obj;
 pub mod off;
 pub mod planar;
 pub mod ply;
+pub mod repair;
 pub mod stl;
 pub mod topology;
 

@@ -89,7 +89,7 @@ pub fn check(mesh: RawMesh) -> Result<CheckedMesh, MeshError> {
 }
 
 /// Every index refers to an existing vertex.
-fn check_indices(mesh: &RawMesh) -> Result<(), MeshError> {
+pub(crate) fn check_indices(mesh: &RawMesh) -> Result<(), MeshError> {
     let count = mesh.vertices.len();
     for (k, polygon) in mesh.polygons.iter().enumerate() {
         if let Some(&bad) = polygon.iter().find(|&&i| i >= count) {

@@ -1,0 +1,110 @@
+//! `certify-grasp repair IN -o OUT.off [--json]`: exact mesh repair by listed
+//! transformations only (`grasp::mesh::repair`), the result checked as `plan` reads it (a
+//! closed, oriented, embedded surface), written as an exact OFF with the report of every
+//! change beside it (`OUT.repair.json`) and on stdout.
+
+use super::{CliError, CliResult, Outcome};
+use crate::grasp::faces::build_object;
+use crate::grasp::mesh::repair::{repair, to_off, RepairReport};
+use crate::grasp::mesh::{parse_mesh, read_mesh_bytes, Format};
+use clap::Args;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+#[derive(Args, Debug)]
+pub struct RepairArgs {
+    /// The mesh to repair (.off, .obj, .ply or .stl).
+    pub input: PathBuf,
+    /// Where to write the repaired mesh (an exact OFF file; the report goes beside it as
+    /// OUT.repair.json).
+    #[arg(short, long, value_name = "OUT.off")]
+    pub output: PathBuf,
+    /// Print the report as JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The report file: both files bound by their hashes, and what changed.
+#[derive(Serialize)]
+struct ReportFile<'a> {
+    format: &'static str,
+    input: String,
+    input_sha256: String,
+    output: String,
+    output_sha256: String,
+    changes: &'a RepairReport,
+}
+
+/// Where the report of a repair to `output` goes: `OUT.repair.json` beside it.
+pub fn report_path(output: &Path) -> PathBuf {
+    output.with_extension("repair.json")
+}
+
+pub fn run(args: RepairArgs) -> CliResult {
+    let (report, json) = repair_file(&args.input, &args.output)?;
+    if args.json {
+        print!(
+            "{}",
+            crate::io::printable_json(&String::from_utf8_lossy(&json))
+        );
+    } else {
+        for line in report.lines() {
+            println!("{}", crate::io::printable(&line));
+        }
+    }
+    eprintln!(
+        "wrote {} and its report {}; plan it: certify-grasp plan {}",
+        crate::io::shown(&args.output),
+        crate::io::shown(&report_path(&args.output)),
+        crate::io::shown(&args.output)
+    );
+    Ok(Outcome::Success)
+}
+
+/// Repairs `input` into `output` and writes the report beside it; returns the changes and
+/// the report file's bytes (the entry point of library callers: Python `repair`).
+pub fn repair_file(input: &Path, output: &Path) -> Result<(RepairReport, Vec<u8>), CliError> {
+    let args = RepairArgs {
+        input: input.to_path_buf(),
+        output: output.to_path_buf(),
+        json: false,
+    };
+    let format = Format::of_path(&args.input)?;
+    let bytes = read_mesh_bytes(&args.input)?;
+    let raw = parse_mesh(format, &bytes).map_err(|e| e.in_file(&args.input))?;
+    let (mesh, report) = repair(raw).map_err(|e| e.in_file(&args.input))?;
+    // The result must be what plan reads: checked by the same reader, embeddedness included.
+    build_object(mesh.clone()).map_err(|e| -> CliError {
+        format!(
+            "{}: cannot be repaired by welding, dropping zero-area and repeated polygons, \
+             splitting edges at T-junctions and orienting: after those, {e}",
+            crate::io::shown(&args.input)
+        )
+        .into()
+    })?;
+    let input_sha256 = crate::plan::stages::sha256_hex(&bytes);
+    let comment = vec![
+        format!(
+            "repaired by certify-grasp from {} (SHA-256 {input_sha256})",
+            crate::io::printable(&args.input.to_string_lossy())
+        ),
+        "no vertex moved: welded, zero-area and repeated polygons dropped, T-junctions split, oriented".to_string(),
+    ];
+    let text = to_off(&mesh, &comment);
+    let write = |path: &Path, bytes: &[u8]| -> Result<(), CliError> {
+        std::fs::write(path, bytes)
+            .map_err(|e| format!("{}: cannot write: {e}", crate::io::shown(path)).into())
+    };
+    write(&args.output, text.as_bytes())?;
+    let file = ReportFile {
+        format: "certify-grasp-repair",
+        input: args.input.to_string_lossy().into_owned(),
+        input_sha256,
+        output: args.output.to_string_lossy().into_owned(),
+        output_sha256: crate::plan::stages::sha256_hex(text.as_bytes()),
+        changes: &report,
+    };
+    let json = crate::plan::store::to_json_bytes(&file);
+    write(&report_path(&args.output), &json)?;
+    Ok((report, json))
+}

@@ -1,0 +1,213 @@
+//! `certify-grasp repair` as a user meets it: `plan` refuses a mesh with a zero-area
+//! triangle and prints the repair command; that command, run as printed, writes an exact
+//! OFF that plans and whose proofs verify, and a report bound to both files by their
+//! hashes. On real meshes (corpus/real): no vertex moves, every dropped polygon has zero
+//! area in the input, and repairing again changes nothing. What repair cannot fix (an open
+//! mesh) is refused with the place, and nothing is written; a gap that is only a missing
+//! sliver (a T-junction) is closed.
+
+mod cli_support;
+
+use certify_grasp::grasp::mesh::{parse_mesh, Format};
+use certify_grasp::linalg::Vec3;
+use cli_support::*;
+use std::collections::BTreeSet;
+use std::path::Path;
+use std::process::Output;
+
+fn run_in(args: &[&str], dir: &Path) -> Output {
+    bin().args(args).current_dir(dir).output().unwrap()
+}
+
+/// The regular tetrahedron of the corpus with face 2 (vertices 2 1 3) split at the
+/// midpoint (0, 0, -1) of its edge 1-2 on that side only, and the gap closed by a
+/// zero-area triangle: the other face on edge 1-2 keeps it whole (a T-junction).
+const SLIVERED: &str = "OFF
+5 6 0
+1 1 1
+1 -1 -1
+-1 1 -1
+-1 -1 1
+0 0 -1
+3 1 0 3
+3 2 0 1
+3 2 4 3
+3 4 1 3
+3 3 0 2
+3 1 4 2
+";
+
+#[test]
+fn plan_names_the_repair_whose_output_plans_and_verifies() {
+    let dir = scratch("repair", "slivered");
+    std::fs::write(dir.join("slivered.off"), SLIVERED).unwrap();
+    let o = run_in(&["plan", "slivered.off", "--mu", "1/4", "--quiet"], &dir);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    let said = stderr(&o);
+    assert!(said.contains("degenerate face"), "{said}");
+    let at = said.find("`certify-grasp ").expect("a repair command");
+    let command: Vec<&str> = said[at + "`certify-grasp ".len()..]
+        .split('`')
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .collect();
+    assert_eq!(
+        command,
+        ["repair", "slivered.off", "-o", "slivered.repaired.off"]
+    );
+    let o = run_in(&command, &dir);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let report = stdout(&o);
+    assert!(
+        report.contains(
+            "dropped zero-area polygons (collinear or repeated corners): 1 (face 5 (line 13))"
+        ),
+        "{report}"
+    );
+    assert!(
+        report.contains(
+            "split edges at vertices lying on them (T-junctions): 1 (face 1 (line 9) at 1 vertex)"
+        ),
+        "{report}"
+    );
+    // The report binds both files by their hashes.
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("slivered.repaired.repair.json")).unwrap())
+            .unwrap();
+    for (field, file) in [
+        ("input_sha256", "slivered.off"),
+        ("output_sha256", "slivered.repaired.off"),
+    ] {
+        let bytes = std::fs::read(dir.join(file)).unwrap();
+        assert_eq!(
+            json[field].as_str().unwrap(),
+            certify_grasp::check::sha256_hex(&bytes),
+            "{field}"
+        );
+    }
+    assert_eq!(json["changes"]["zero_area"].as_array().unwrap().len(), 1);
+    // The repaired tetrahedron has the corpus tetrahedron's four faces and five regions,
+    // and its proofs verify.
+    let o = run_in(
+        &[
+            "plan",
+            "slivered.repaired.off",
+            "--mu",
+            "1/4",
+            "--quiet",
+            "--out",
+            "p",
+        ],
+        &dir,
+    );
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(stdout(&o).contains("4 faces"), "{}", stdout(&o));
+    let o = run_in(&["check", "p/regions/region-0001.json"], &dir);
+    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
+}
+
+#[test]
+fn an_open_mesh_is_refused_with_its_edge_and_nothing_is_written() {
+    let dir = scratch("repair", "open");
+    // Face 4 (3 0 2) removed: its three edges are used once, and no vertex lies inside
+    // them.
+    let open = SLIVERED
+        .replacen("5 6 0", "5 5 0", 1)
+        .replacen("3 3 0 2\n", "", 1);
+    std::fs::write(dir.join("open.off"), open).unwrap();
+    let o = run_in(&["repair", "open.off", "-o", "out.off"], &dir);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("after those, open mesh: edge ("),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.join("out.off").exists());
+    assert!(!dir.join("out.repair.json").exists());
+    // Without the sliver but with face 4, the only gap is the T-junction: closed.
+    let gap = SLIVERED
+        .replacen("5 6 0", "5 5 0", 1)
+        .replacen("3 1 4 2\n", "", 1);
+    std::fs::write(dir.join("gap.off"), gap).unwrap();
+    let o = run_in(&["repair", "gap.off", "-o", "gap-fixed.off"], &dir);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(stdout(&o).contains("T-junctions): 1"), "{}", stdout(&o));
+}
+
+fn parsed(path: &Path) -> certify_grasp::grasp::mesh::RawMesh {
+    let format = Format::of_path(path).unwrap();
+    parse_mesh(format, &std::fs::read(path).unwrap()).unwrap()
+}
+
+/// The input polygon a report entry names ("face K (...)").
+fn polygon_index(entry: &str) -> usize {
+    entry["face ".len()..]
+        .split(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap()
+}
+
+#[test]
+fn real_meshes_are_repaired_without_moving_a_vertex() {
+    let dir = scratch("repair", "real");
+    for name in ["robosuite-milk.stl", "robosuite-cereal.stl"] {
+        let input = repo(&format!("corpus/real/{name}"));
+        let output = dir.join(format!("{name}.off"));
+        let o = run(&[
+            "repair",
+            input.to_str().unwrap(),
+            "-o",
+            output.to_str().unwrap(),
+            "--json",
+        ]);
+        assert_eq!(code(&o), 0, "{name}: {}", stderr(&o));
+        let report: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        let changes = &report["changes"];
+        let dropped = changes["zero_area"].as_array().unwrap();
+        assert!(
+            !dropped.is_empty(),
+            "{name}: the mesh was refused for a zero-area triangle"
+        );
+        // Every dropped polygon has zero area in the input: its corners are collinear.
+        let raw = parsed(&input);
+        for entry in dropped {
+            let k = polygon_index(entry.as_str().unwrap());
+            let c: Vec<&Vec3> = raw.polygons[k].iter().map(|&i| &raw.vertices[i]).collect();
+            let area = c[1].sub(c[0]).cross(&c[2].sub(c[0]));
+            assert!(area.is_zero(), "{name}: {entry} has area");
+        }
+        // No vertex moved, and the output reads as plan reads it.
+        let before: BTreeSet<Vec3> = raw.vertices.iter().cloned().collect();
+        let after = parsed(&output);
+        assert!(after.vertices.iter().all(|v| before.contains(v)), "{name}");
+        let o = run(&["faces", output.to_str().unwrap()]);
+        assert_eq!(code(&o), 0, "{name}: {}", stderr(&o));
+        // Repairing the repaired mesh changes nothing.
+        let again = dir.join(format!("{name}.again.off"));
+        let o = run(&[
+            "repair",
+            output.to_str().unwrap(),
+            "-o",
+            again.to_str().unwrap(),
+            "--json",
+        ]);
+        assert_eq!(code(&o), 0, "{name}: {}", stderr(&o));
+        let second: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        for kind in [
+            "zero_area",
+            "repeated",
+            "split_edges",
+            "reversed",
+            "zero_length_edges",
+        ] {
+            assert!(
+                second["changes"][kind].as_array().unwrap().is_empty(),
+                "{name}: {kind} again"
+            );
+        }
+        assert_eq!(parsed(&again).polygons, after.polygons, "{name}");
+    }
+}
