@@ -4,8 +4,8 @@
 //! 1. Equal vertices are welded into one (the first in the file, as the reader does),
 //!    unused ones dropped; the others keep their order.
 //! 2. A polygon whose corners repeat after welding loses the repeats where they are
-//!    consecutive (a zero-length edge); one left with fewer than three corners, or with
-//!    zero area (Newell normal zero: all corners collinear), is dropped.
+//!    consecutive (a zero-length edge); one left with fewer than three distinct corners,
+//!    or with all its corners on one line (zero area), is dropped.
 //! 3. A polygon with the same corners as an earlier one (in any order) is dropped.
 //! 4. T-junctions: an edge used by one polygon only, with vertices lying exactly inside it
 //!    (what dropping a zero-area triangle leaves), is split at them: a triangle into a fan
@@ -18,7 +18,7 @@
 //! edge, an open boundary, a non-planar polygon, a self-intersection) is left for the
 //! reader's checks to name. Exact throughout.
 
-use super::topology::{check_indices, newell_normal};
+use super::topology::check_indices;
 use super::{MeshError, Origin, PolygonRef, RawMesh};
 use crate::linalg::Vec3;
 use serde::Serialize;
@@ -207,11 +207,14 @@ pub fn repair(raw: RawMesh) -> Result<(RawMesh, RepairReport), MeshError> {
     for (k, polygon) in welded.polygons.iter().enumerate() {
         let mut corners = without_consecutive_repeats(polygon);
         let distinct: BTreeSet<usize> = corners.iter().copied().collect();
-        if corners.len() < 3
-            || distinct.len() < corners.len()
-            || newell_normal(&welded.vertices, &corners).is_zero()
-        {
+        if distinct.len() < 3 || collinear(&welded.vertices, &corners) {
             report.zero_area.push(place(k, &welded.origins));
+            continue;
+        }
+        if distinct.len() < corners.len() {
+            // A corner repeated apart (a pinched polygon) with area: not a listed change;
+            // kept for the reader to name.
+            polygons.push((polygon.clone(), k));
             continue;
         }
         if corners.len() < polygon.len() {
@@ -271,6 +274,21 @@ fn weld_in_order(raw: RawMesh) -> (RawMesh, usize) {
         origins: raw.origins.clone(),
     };
     (mesh, merged.len())
+}
+
+/// Whether all the corners lie on one line (zero area, whatever their order).
+fn collinear(vertices: &[Vec3], corners: &[usize]) -> bool {
+    let p0 = &vertices[corners[0]];
+    let Some(d) = corners
+        .iter()
+        .map(|&i| vertices[i].sub(p0))
+        .find(|d| !d.is_zero())
+    else {
+        return true;
+    };
+    corners
+        .iter()
+        .all(|&i| vertices[i].sub(p0).cross(&d).is_zero())
 }
 
 /// `polygon` without corners equal to the one before them (cyclically).
@@ -554,6 +572,21 @@ mod tests {
         assert_eq!(report.reversed, vec!["face 3".to_string()]);
         assert_eq!(mesh.vertices.len(), 4);
         build_object(mesh).expect("the repaired mesh reads");
+    }
+
+    #[test]
+    fn only_polygons_on_one_line_count_as_zero_area() {
+        let vs = vec![v(0, 0, 0), v(1, 0, 0), v(2, 0, 0), v(0, 1, 0), v(3, 0, 0)];
+        assert!(collinear(&vs, &[0, 1, 2]));
+        assert!(collinear(&vs, &[0, 2, 1, 4]));
+        assert!(!collinear(&vs, &[0, 1, 3]));
+        // A pinched polygon (corner 0 twice, apart) with area is left for the reader.
+        let mut raw = tetrahedron();
+        raw.vertices.push(v(1, 1, 0));
+        raw.polygons[0] = vec![0, 2, 4, 0, 1];
+        let (mesh, report) = repair(raw).unwrap();
+        assert!(report.zero_area.is_empty(), "{report:?}");
+        assert_eq!(mesh.polygons[0].len(), 5);
     }
 
     #[test]
