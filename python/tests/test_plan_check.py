@@ -80,7 +80,8 @@ def test_a_tampered_proof_is_rejected_with_the_reason(planned, tmp_path):
 def test_errors_are_certify_grasp_errors_with_the_command_lines_messages(tmp_path):
     with pytest.raises(cg.CertifyGraspError, match="--mu must be positive"):
         cg.plan(TETRAHEDRON, mu=0, m=4)
-    with pytest.raises(cg.CertifyGraspError, match="unexpected argument"):
+    # An option the command line does not have is a keyword Python does not take.
+    with pytest.raises(TypeError, match="unexpected keyword argument 'no_such_option'"):
         cg.plan(TETRAHEDRON, mu="1/4", m=4, no_such_option=1)
     with pytest.raises(cg.CertifyGraspError, match="missing.off"):
         cg.plan(tmp_path / "missing.off", mu="1/4", m=4)
