@@ -435,3 +435,46 @@ fn coordinates_of_thousands_of_digits_are_refused_at_once_and_a_hundred_plan() {
     assert!(grasp.contains("e59") || grasp.contains("e60"), "{grasp}");
     assert!(!grasp.contains("000000000000"), "{grasp}");
 }
+
+#[test]
+fn top_k_progress_lines_come_every_interval_however_long_a_batch_takes() {
+    use std::io::{BufRead, BufReader};
+    use std::process::Stdio;
+    // The perturbed icosahedron's first batch of best pyramids takes several seconds.
+    let mut child = bin()
+        .args([
+            "plan",
+            "corpus/objects/perturbed-icosahedron.off",
+            "--top",
+            "5",
+        ])
+        .current_dir(repo("."))
+        .env("CERTIFY_GRASP_PROGRESS_SECONDS", "1")
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let stderr = child.stderr.take().unwrap();
+    let started = std::time::Instant::now();
+    let mut seconds: Vec<u64> = Vec::new();
+    for line in BufReader::new(stderr).lines() {
+        let line = line.unwrap();
+        if let Some(rest) = line.strip_prefix("plan --top 5: ") {
+            assert!(rest.contains(" quadruples planned, "), "{line}");
+            let at = rest.rfind('(').unwrap();
+            seconds.push(rest[at + 1..].trim_end_matches(" s)").parse().unwrap());
+        }
+        if seconds.len() >= 5 || started.elapsed().as_secs() > 60 {
+            break;
+        }
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    assert!(seconds.len() >= 5, "progress lines: {seconds:?}");
+    for pair in seconds.windows(2) {
+        assert!(
+            pair[1] <= pair[0] + 3,
+            "a gap between progress lines: {seconds:?}"
+        );
+    }
+}

@@ -561,8 +561,8 @@ fn plan<'py>(py: Python<'py>, args: Vec<String>) -> PyResult<Bound<'py, PyAny>> 
 #[pyfunction]
 fn repair<'py>(py: Python<'py>, input: PathBuf, output: PathBuf) -> PyResult<Bound<'py, PyAny>> {
     let report = guarded(py, move || {
-        let (_, json) = certify_grasp::cli::repair::repair_file(&input, &output)
-            .map_err(|e| e.to_string())?;
+        let (_, json) =
+            certify_grasp::cli::repair::repair_file(&input, &output).map_err(|e| e.to_string())?;
         serde_json::from_slice::<Value>(&json).map_err(|e| e.to_string())
     })?;
     to_python(py, &report, false)

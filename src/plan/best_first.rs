@@ -33,14 +33,59 @@ use crate::regions::ranking::Selection;
 use serde::{Deserialize, Serialize};
 use std::cmp::Reverse;
 use std::collections::{BTreeMap, BinaryHeap};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Condvar, Mutex};
 use std::time::{Duration, Instant};
 
 /// At least this many quadruples (or 8 per worker thread) are planned between two checks of
 /// the stopping rule.
 const BATCH: usize = 32;
 
-/// Seconds between two progress lines of the search.
-const PROGRESS_EVERY: Duration = Duration::from_secs(5);
+/// What the search's progress lines report, updated by the search as it goes and printed
+/// by a ticker thread every `progress::line_interval()` (5 s unless set), so that lines come
+/// on time however long a batch of quadruples takes.
+#[derive(Default)]
+struct SearchStatus {
+    /// Quadruples planned so far (counted as each finishes, within a batch too).
+    finished: AtomicU64,
+    /// The rest of the line: regions, level, pending, best bound left, K-th best.
+    text: Mutex<String>,
+    /// Set when the search ends; the ticker waits on `wake`.
+    stopped: Mutex<bool>,
+    wake: Condvar,
+}
+
+impl SearchStatus {
+    fn set_text(&self, text: String) {
+        *self.text.lock().unwrap_or_else(|e| e.into_inner()) = text;
+    }
+
+    fn stop(&self) {
+        *self.stopped.lock().unwrap_or_else(|e| e.into_inner()) = true;
+        self.wake.notify_all();
+    }
+
+    /// Prints the line every `interval` until [`SearchStatus::stop`].
+    fn tick(&self, k: usize, started: Instant, interval: Duration) {
+        let mut stopped = self.stopped.lock().unwrap_or_else(|e| e.into_inner());
+        loop {
+            let (guard, _) = self
+                .wake
+                .wait_timeout_while(stopped, interval, |stop| !*stop)
+                .unwrap_or_else(|e| e.into_inner());
+            stopped = guard;
+            if *stopped {
+                return;
+            }
+            eprintln!(
+                "plan --top {k}: {} quadruples planned, {} ({:.0} s)",
+                self.finished.load(Ordering::Relaxed),
+                self.text.lock().unwrap_or_else(|e| e.into_inner()),
+                started.elapsed().as_secs_f64()
+            );
+        }
+    }
+}
 
 /// What the best-first search did, for the result.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -140,89 +185,103 @@ where
     // The largest bound of a quadruple dropped for being below the K-th best value.
     let mut dropped: Option<i128> = None;
     let mut t = 0;
-    let mut last_report = Instant::now();
-    let next_bound = loop {
-        let frontier = match (queue.peek().map(|p| p.0), cap(t)) {
-            (Some(a), Some(b)) => Some(a.max(b)),
-            (a, b) => a.or(b),
-        };
-        let Some(frontier) = frontier else {
-            break dropped.map(|b| bounds.value(b));
-        };
-        if kth.is_some_and(|kth| frontier < kth) {
-            break Some(bounds.value(frontier.max(dropped.unwrap_or(frontier))));
-        }
-        // Levels of quadruples the filter rejects plan nothing, so `run_list` would never
-        // see the stop.
-        if let Some(signal) = settings.interrupt.and_then(Interrupt::signal) {
-            output.interrupted = Some(signal);
-            break None;
-        }
-        if settings.progress && last_report.elapsed() >= PROGRESS_EVERY {
-            last_report = Instant::now();
-            eprintln!(
-                "plan --top {k}: {planned} quadruples planned, {} regions, level {t} of {n} \
-                 faces, {} pending, best bound left {}, {k}-th best {} ({:.0} s)",
-                output.records.values().map(region_count).sum::<usize>(),
-                queue.len(),
-                queue
-                    .peek()
-                    .map_or("-".to_string(), |p| bounds.value(p.0).to_decimal(6)),
-                kth_value(&output.records, selection, k)
-                    .map_or("-".to_string(), |v| v.to_decimal(6)),
-                started.elapsed().as_secs_f64()
-            );
-        }
-        let level_first = match (queue.peek(), cap(t)) {
-            (Some(p), Some(c)) => p.0 < c,
-            (None, Some(_)) => true,
-            _ => false,
-        };
-        if level_first {
-            let level = match table.as_mut() {
-                Some(table) => table.add(order[t]),
-                None => level_quadruples(&order, t),
-            };
-            generated += level_size(t);
-            candidates += level.len() as u64;
-            for q in level {
-                let bound = bounds.quadruple_bound(&q);
-                if kth.is_none_or(|kth| bound >= kth) {
-                    let index = quadruple_index(&q, n).unwrap_or(0) as u64;
-                    queue.push((bound, Reverse(index), q));
-                } else {
-                    dropped = dropped.max(Some(bound));
-                }
-            }
-            t += 1;
-            continue;
-        }
-        let mut batch = Vec::with_capacity(batch_size);
-        while batch.len() < batch_size {
-            match queue.pop() {
-                Some((bound, _, _)) if kth.is_some_and(|kth| bound < kth) => {
-                    dropped = dropped.max(Some(bound));
-                    queue.clear(); // everything left is below the K-th best too
-                }
-                Some((_, Reverse(index), q)) => batch.push((index, q)),
-                None => break,
-            }
-        }
-        if batch.is_empty() {
-            continue;
-        }
-        planned += batch.len() as u64;
-        let count = batch.len() as u64;
-        let part = run_list(batch.into_iter(), count, &quiet, &plan_one)?;
-        output.records.extend(part.records);
-        output.stats.extend(part.stats);
-        output.resumed += part.resumed;
-        kth = kth_value(&output.records, selection, k).map(|v| bounds.threshold(&v));
-        if part.interrupted.is_some() {
-            output.interrupted = part.interrupted;
-            break None;
-        }
+    let status = SearchStatus::default();
+    let counted = |index: u64, q: [usize; 4]| {
+        let out = plan_one(index, q);
+        status.finished.fetch_add(1, Ordering::Relaxed);
+        out
     };
+    let next_bound = std::thread::scope(|scope| {
+        if settings.progress {
+            let (status, interval) = (&status, super::progress::line_interval());
+            scope.spawn(move || status.tick(k, started, interval));
+        }
+        let mut search = || -> Result<Option<Q>, RunError> {
+            Ok(loop {
+                let frontier = match (queue.peek().map(|p| p.0), cap(t)) {
+                    (Some(a), Some(b)) => Some(a.max(b)),
+                    (a, b) => a.or(b),
+                };
+                let Some(frontier) = frontier else {
+                    break dropped.map(|b| bounds.value(b));
+                };
+                if kth.is_some_and(|kth| frontier < kth) {
+                    break Some(bounds.value(frontier.max(dropped.unwrap_or(frontier))));
+                }
+                // Levels of quadruples the filter rejects plan nothing, so `run_list` would never
+                // see the stop.
+                if let Some(signal) = settings.interrupt.and_then(Interrupt::signal) {
+                    output.interrupted = Some(signal);
+                    break None;
+                }
+                if settings.progress {
+                    status.set_text(format!(
+                        "{} regions, level {t} of {n} faces, {} pending, best bound left {}, \
+                 {k}-th best {}",
+                        output.records.values().map(region_count).sum::<usize>(),
+                        queue.len(),
+                        queue
+                            .peek()
+                            .map_or("-".to_string(), |p| bounds.value(p.0).to_decimal(6)),
+                        kth_value(&output.records, selection, k)
+                            .map_or("-".to_string(), |v| v.to_decimal(6)),
+                    ));
+                }
+                let level_first = match (queue.peek(), cap(t)) {
+                    (Some(p), Some(c)) => p.0 < c,
+                    (None, Some(_)) => true,
+                    _ => false,
+                };
+                if level_first {
+                    let level = match table.as_mut() {
+                        Some(table) => table.add(order[t]),
+                        None => level_quadruples(&order, t),
+                    };
+                    generated += level_size(t);
+                    candidates += level.len() as u64;
+                    for q in level {
+                        let bound = bounds.quadruple_bound(&q);
+                        if kth.is_none_or(|kth| bound >= kth) {
+                            let index = quadruple_index(&q, n).unwrap_or(0) as u64;
+                            queue.push((bound, Reverse(index), q));
+                        } else {
+                            dropped = dropped.max(Some(bound));
+                        }
+                    }
+                    t += 1;
+                    continue;
+                }
+                let mut batch = Vec::with_capacity(batch_size);
+                while batch.len() < batch_size {
+                    match queue.pop() {
+                        Some((bound, _, _)) if kth.is_some_and(|kth| bound < kth) => {
+                            dropped = dropped.max(Some(bound));
+                            queue.clear(); // everything left is below the K-th best too
+                        }
+                        Some((_, Reverse(index), q)) => batch.push((index, q)),
+                        None => break,
+                    }
+                }
+                if batch.is_empty() {
+                    continue;
+                }
+                planned += batch.len() as u64;
+                let count = batch.len() as u64;
+                let part = run_list(batch.into_iter(), count, &quiet, counted)?;
+                output.records.extend(part.records);
+                output.stats.extend(part.stats);
+                output.resumed += part.resumed;
+                kth = kth_value(&output.records, selection, k).map(|v| bounds.threshold(&v));
+                if part.interrupted.is_some() {
+                    output.interrupted = part.interrupted;
+                    break None;
+                }
+            })
+        };
+        let found = search();
+        status.stop();
+        found
+    })?;
     let total = quadruple_count(n).unwrap_or(0) as u64;
     let filtered = generated - candidates;
     output.elapsed = started.elapsed();

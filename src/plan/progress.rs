@@ -17,7 +17,7 @@ pub const INTERVAL_VARIABLE: &str = "CERTIFY_GRASP_PROGRESS_SECONDS";
 
 /// The interval between progress lines: [`INTERVAL_VARIABLE`] if it holds a whole number of
 /// seconds from 1 to 3600, else [`LINE_INTERVAL`].
-fn line_interval() -> Duration {
+pub fn line_interval() -> Duration {
     std::env::var(INTERVAL_VARIABLE)
         .ok()
         .and_then(|text| text.trim().parse::<u64>().ok())
