@@ -170,3 +170,132 @@ fn the_bound_is_close_on_face_limited_regions() {
         list.len()
     );
 }
+
+/// `path`'s mesh with every vertex x made `scale * x + shift` (exact), as an object.
+fn transformed(path: &str, scale: [&str; 3], shift: [&str; 3]) -> Object {
+    let raw =
+        certify_grasp::grasp::mesh::read_mesh(&Path::new(env!("CARGO_MANIFEST_DIR")).join(path))
+            .unwrap();
+    let vertices = raw
+        .vertices
+        .iter()
+        .map(|v| {
+            let c: [Q; 3] = std::array::from_fn(|k| &v.0[k] * &q(scale[k]) + q(shift[k]));
+            certify_grasp::linalg::Vec3::new(c[0].clone(), c[1].clone(), c[2].clone())
+        })
+        .collect();
+    certify_grasp::grasp::faces::object_from_polygons(vertices, raw.polygons).unwrap()
+}
+
+/// The bound's arithmetic (axis lengths, face erosion, the unit 1/D, rounding, the top grid
+/// cell, the centring boxes) on objects away from the unit cube: scaled by 1/2, 2 and 4,
+/// moved into negative coordinates, stretched unevenly (a 1 x 1 x 7/10 box, whose grasps
+/// need tilted pyramids), and with a face of many edges (the 16-gon prism's caps).
+#[test]
+fn every_region_is_within_its_bound_on_scaled_moved_and_stretched_objects() {
+    let weights = [
+        Weights::default(),
+        Weights {
+            wu: q("1"),
+            wv: q("3"),
+        },
+    ];
+    let mut cases: Vec<(&str, Object, &str, PyramidMode)> = vec![
+        (
+            "irregular / 2",
+            transformed("corpus/objects/irregular.off", ["1/2"; 3], ["0"; 3]),
+            "1/4",
+            PyramidMode::Full,
+        ),
+        (
+            "tetrahedron * 2 - (7, 5, 3)",
+            transformed(
+                "corpus/objects/tetrahedron.off",
+                ["2"; 3],
+                ["-7", "-5", "-3"],
+            ),
+            "1/4",
+            PyramidMode::Full,
+        ),
+        (
+            "octahedron * 4 - (100, 100, 100)",
+            transformed("corpus/objects/octahedron.off", ["4"; 3], ["-100"; 3]),
+            "1/4",
+            PyramidMode::Full,
+        ),
+        (
+            "cube stretched to 1 x 1 x 7/10, moved to negative z",
+            transformed(
+                "corpus/objects/cube.off",
+                ["1", "1", "7/10"],
+                ["0", "0", "-5"],
+            ),
+            "1/2",
+            PyramidMode::Best,
+        ),
+    ];
+    let prism = sixteen_gon_prism();
+    let caps: Vec<usize> = (0..prism.faces.len())
+        .filter(|&f| prism.faces[f].edges.len() == 16)
+        .collect();
+    assert_eq!(caps.len(), 2);
+    let with_caps: Vec<[usize; 4]> = quadruples(prism.faces.len())
+        .filter(|q| caps.iter().all(|c| q.contains(c)))
+        .collect();
+    cases.push(("16-gon prism", prism, "1/2", PyramidMode::Best));
+    for (name, object, mu, pyramids) in cases {
+        let mu = q(mu);
+        let all: Vec<[usize; 4]> = if name == "16-gon prism" {
+            with_caps.clone()
+        } else if pyramids == PyramidMode::Full {
+            candidates(&object, &mu)
+        } else {
+            quadruples(object.faces.len()).collect()
+        };
+        // About 12 quadruples (6 with best pyramids, whose tilts take longer) per object.
+        let (count, ws) = if pyramids == PyramidMode::Full {
+            (12, &weights[..])
+        } else {
+            (6, &weights[..1])
+        };
+        let list: Vec<[usize; 4]> = all.iter().step_by(all.len() / count + 1).copied().collect();
+        for w in ws {
+            let (regions, _, _) = check(&object, &options(mu.clone(), w.clone(), pyramids), &list);
+            assert!(regions > 0, "{name}: no region to check");
+        }
+    }
+}
+
+/// A prism of height 2 over 16 rational points of the unit circle ((1 - t^2, 2t) / (1 + t^2)
+/// for t from -5 to 5, and (-1, 0)): caps of 16 edges, more than the bound's per-edge path
+/// takes (its caps get their own bounding boxes).
+fn sixteen_gon_prism() -> Object {
+    let ts = [
+        "-5", "-5/2", "-5/3", "-1", "-3/5", "-2/5", "-1/5", "0", "1/5", "2/5", "3/5", "1", "5/3",
+        "5/2", "5",
+    ];
+    let mut ring: Vec<(Q, Q)> = ts
+        .iter()
+        .map(|t| {
+            let t = q(t);
+            let d = Q::one() + &t * &t;
+            ((Q::one() - &t * &t) / d.clone(), (q("2") * t) / d)
+        })
+        .collect();
+    ring.push((q("-1"), Q::zero()));
+    let n = ring.len();
+    let vertices: Vec<certify_grasp::linalg::Vec3> = [Q::zero(), q("2")]
+        .iter()
+        .flat_map(|z| {
+            ring.iter().map(move |(x, y)| {
+                certify_grasp::linalg::Vec3::new(x.clone(), y.clone(), z.clone())
+            })
+        })
+        .collect();
+    let mut polygons: Vec<Vec<usize>> = vec![(0..n).rev().collect(), (n..2 * n).collect()];
+    for i in 0..n {
+        let j = (i + 1) % n;
+        polygons.push(vec![i, j, n + j, n + i]);
+    }
+    certify_grasp::grasp::faces::object_from_polygons(vertices, polygons).unwrap()
+}
