@@ -135,7 +135,7 @@ fn plan_and_merge_name_their_proofs_and_the_check_that_verifies_one() {
         let o = run_in(&["merge", "plan-out", "merged", "--out", out], &dir);
         assert_eq!(code(&o), 2, "{out}: {}", stderr(&o));
         assert!(
-            stderr(&o).contains("is the input directory plan-out"),
+            stderr(&o).contains("is in the input directory plan-out"),
             "{out}: {}",
             stderr(&o)
         );

@@ -211,3 +211,129 @@ fn real_meshes_are_repaired_without_moving_a_vertex() {
         assert_eq!(parsed(&again).polygons, after.polygons, "{name}");
     }
 }
+
+#[test]
+fn output_must_be_a_new_off_file_and_is_written_whole_or_not_at_all() {
+    let dir = scratch("repair", "outputs");
+    std::fs::write(dir.join("s.off"), SLIVERED).unwrap();
+    // Not .off: the suggested plan could not read it.
+    let o = run_in(&["repair", "s.off", "-o", "s.stl"], &dir);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("name a file ending in .off"),
+        "{}",
+        stderr(&o)
+    );
+    // The input itself.
+    let o = run_in(&["repair", "s.off", "-o", "./s.off"], &dir);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    assert!(stderr(&o).contains("is the input"), "{}", stderr(&o));
+    assert_eq!(
+        std::fs::read_to_string(dir.join("s.off")).unwrap(),
+        SLIVERED
+    );
+    // The report cannot be written (a directory in its place): neither file is written.
+    std::fs::create_dir(dir.join("d.repair.json")).unwrap();
+    let o = run_in(&["repair", "s.off", "-o", "d.off"], &dir);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    assert!(!dir.join("d.off").exists());
+    assert!(!dir.join("d.off.tmp").exists());
+}
+
+#[test]
+fn a_polygon_with_the_same_corners_in_another_order_is_not_a_repeat() {
+    // A notched pentagonal prism, and a second polygon over the top's corners in another
+    // order (0 3 1 2 4: simple, with area, covering the notch): not a repeat of the top.
+    let dir = scratch("repair", "notch");
+    let notch =
+        "OFF\n10 8 0\n0 0 1\n2 0 1\n2 2 1\n1 1 1\n0 2 1\n0 0 0\n2 0 0\n2 2 0\n1 1 0\n0 2 0\n\
+                 5 0 1 2 3 4\n5 9 8 7 6 5\n4 0 5 6 1\n4 1 6 7 2\n4 2 7 8 3\n4 3 8 9 4\n4 4 9 5 0\n\
+                 5 0 3 1 2 4\n";
+    std::fs::write(dir.join("notch.off"), notch).unwrap();
+    let o = run_in(&["repair", "notch.off", "-o", "out.off", "--json"], &dir);
+    assert_ne!(code(&o), 0, "{}", stdout(&o));
+    assert!(!dir.join("out.off").exists());
+    let o = run_in(&["plan", "notch.off"], &dir);
+    assert!(
+        !stderr(&o).contains("certify-grasp repair"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn errors_after_repair_name_the_input_polygons() {
+    // Polygon 0 (line 8) has a repeated corner and is dropped; the mesh is then open at
+    // polygon 1 (line 9), which faces calls face 1 too.
+    let dir = scratch("repair", "numbering");
+    let open = "OFF\n5 5 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n2 2 2\n3 0 0 4\n3 1 0 3\n3 2 0 1\n3 2 1 3\n3 1 0 2\n";
+    std::fs::write(dir.join("open.off"), open).unwrap();
+    let o = run_in(&["repair", "open.off", "-o", "out.off"], &dir);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    let said = stderr(&o);
+    assert!(said.contains("numbered as in the input"), "{said}");
+    assert!(
+        said.contains("of face 1 (line 9) belongs to no other face"),
+        "{said}"
+    );
+}
+
+/// A prism over an n-gon (integer points near a circle) whose side walls are split at
+/// the midpoints of the cap edges, which the caps do not have: n T-junctions on each cap.
+fn split_wall_prism(n: usize) -> String {
+    let ring: Vec<(i64, i64)> = (0..n)
+        .map(|i| {
+            let a = 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+            (
+                2 * (10000.0 * a.cos()).round() as i64,
+                2 * (10000.0 * a.sin()).round() as i64,
+            )
+        })
+        .collect();
+    let mut v: Vec<(i64, i64, i64)> = ring.iter().map(|&(x, y)| (x, y, 10)).collect();
+    v.extend(ring.iter().map(|&(x, y)| (x, y, 0)));
+    let mut f: Vec<Vec<usize>> = vec![(0..n).collect(), (n..2 * n).rev().collect()];
+    for i in 0..n {
+        let j = (i + 1) % n;
+        let m = ((ring[i].0 + ring[j].0) / 2, (ring[i].1 + ring[j].1) / 2);
+        let (mt, mb) = (v.len(), v.len() + 1);
+        v.push((m.0, m.1, 10));
+        v.push((m.0, m.1, 0));
+        f.push(vec![i, n + i, mb, mt]);
+        f.push(vec![mt, mb, n + j, j]);
+    }
+    let mut text = format!("OFF\n{} {} 0\n", v.len(), f.len());
+    for (x, y, z) in v {
+        text.push_str(&format!("{x} {y} {z}\n"));
+    }
+    for p in f {
+        let list: Vec<String> = p.iter().map(usize::to_string).collect();
+        text.push_str(&format!("{} {}\n", p.len(), list.join(" ")));
+    }
+    text
+}
+
+#[test]
+fn many_t_junctions_and_large_broken_meshes_take_little_time() {
+    let dir = scratch("repair", "many");
+    std::fs::write(dir.join("prism.off"), split_wall_prism(240)).unwrap();
+    let o = run_within(&["repair", "prism.off", "-o", "fixed.off"], &dir, 20);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    // Every cap edge split once: 240 on each cap.
+    assert!(o.stdout.contains("T-junctions): 480 ("), "{}", o.stdout);
+    // 3,000 separate triangles: refused (3,000 components) after the repair attempt, fast,
+    // and plan's hint costs no more.
+    let mut soup = String::from("OFF\n9000 3000 0\n");
+    for t in 0..3000 {
+        let x = 10 * t;
+        soup.push_str(&format!("{x} 0 0\n{} 0 0\n{x} 1 0\n", x + 1));
+    }
+    for t in 0..3000 {
+        soup.push_str(&format!("3 {} {} {}\n", 3 * t, 3 * t + 1, 3 * t + 2));
+    }
+    std::fs::write(dir.join("soup.off"), soup).unwrap();
+    let o = run_within(&["repair", "soup.off", "-o", "soup-fixed.off"], &dir, 20);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    let o = run_within(&["plan", "soup.off", "--quiet"], &dir, 20);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+}

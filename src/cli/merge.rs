@@ -96,19 +96,35 @@ pub fn run(args: MergeArgs) -> CliResult {
     Ok(Outcome::Success)
 }
 
-/// `--out` may not be one of the merged directories: writing there would replace an input
-/// shard's records and proofs with the merge (compared as canonical paths, so `s0`, `./s0`
-/// and a link to it are the same).
+/// `--out` may not be one of the merged directories or inside one: writing there would
+/// replace or mix with an input shard's records and proofs (compared as canonical paths, so
+/// `s0`, `./s0` and a link to it are the same).
 fn refuse_input_as_output(out: &Path, dirs: &[PathBuf]) -> Result<(), CliError> {
-    let Ok(target) = std::fs::canonicalize(out) else {
+    // The nearest existing ancestor, canonical, with the rest of the path after it.
+    let mut existing = out.to_path_buf();
+    let mut rest = Vec::new();
+    while std::fs::canonicalize(&existing).is_err() {
+        match (existing.file_name(), existing.parent()) {
+            (Some(name), Some(parent)) => {
+                rest.push(name.to_os_string());
+                existing = parent.to_path_buf();
+            }
+            _ => return Ok(()),
+        }
+        if existing.as_os_str().is_empty() {
+            existing = PathBuf::from(".");
+        }
+    }
+    let Ok(mut target) = std::fs::canonicalize(&existing) else {
         return Ok(());
     };
+    target.extend(rest.iter().rev());
     match dirs
         .iter()
-        .find(|d| std::fs::canonicalize(d).is_ok_and(|d| d == target))
+        .find(|d| std::fs::canonicalize(d).is_ok_and(|d| target.starts_with(d)))
     {
         Some(dir) => Err(format!(
-            "--out {} is the input directory {}: the merge would overwrite it; name a new directory",
+            "--out {} is in the input directory {}: the merge would overwrite it; name a new directory",
             crate::io::shown(out),
             crate::io::shown(dir)
         )

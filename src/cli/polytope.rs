@@ -63,12 +63,23 @@ pub fn run(args: PolytopeArgs) -> CliResult {
         Some(path) => {
             std::fs::write(&path, text)
                 .map_err(|e| format!("cannot write {}: {e}", crate::io::shown(&path)))?;
-            let shown = crate::io::shown(&path);
+            // The tuple method's count is at most this (rows that involve x0, y0, z0).
+            let rows = polytope.inequalities.len();
+            let tuples = crate::polytope::projection::tuple_elimination::tuples_examined(rows, 3);
+            let method = if tuples > crate::polytope::projection::tuple_elimination::TUPLE_LIMIT {
+                " --method fm"
+            } else {
+                ""
+            };
+            let command = crate::plan::interrupt::shell_words([
+                "project".to_string(),
+                path.to_string_lossy().into_owned(),
+            ]);
             eprintln!(
-                "wrote P_s in R^11 ({} inequalities, {} equalities) to {shown}; \
-                 its projection onto the grasp space: certify-grasp project {shown} --eliminate 9,10,11",
-                polytope.inequalities.len(),
-                polytope.equalities.len()
+                "wrote P_s in R^11 ({rows} inequalities, {} equalities) to {}; its projection \
+                 onto the grasp space: certify-grasp {command} --eliminate 9,10,11{method}",
+                polytope.equalities.len(),
+                crate::io::shown(&path)
             );
         }
         None => print!("{text}"),

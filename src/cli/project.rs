@@ -110,17 +110,23 @@ pub fn run(args: ProjectArgs) -> CliResult {
     let projection = project(&p, &eliminate, method)
         .map_err(|e| format!("{}: {e}", crate::io::shown(&args.input)))?;
     let done = &projection.polytope;
-    emit(
-        &write_ine(done, None),
-        args.output.as_deref(),
-        &format!(
+    let what = if done.dim == 0 {
+        let answer = if done.inequalities.is_empty() {
+            "non-empty: the input has a point"
+        } else {
+            "empty: the input has no point"
+        };
+        format!("wrote the projection onto no variables ({answer}) to {{path}}")
+    } else {
+        format!(
             "wrote the projection onto {} variables ({} facets, {} equalities) to {{path}} \
              (a minimal, canonical cdd .ine, as lrslib and cddlib read it)",
             done.dim,
             done.inequalities.len(),
             done.equalities.len()
-        ),
-    )?;
+        )
+    };
+    emit(&write_ine(done, None), args.output.as_deref(), &what)?;
     if args.stats {
         let s = &projection.stats;
         eprintln!(

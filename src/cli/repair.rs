@@ -6,7 +6,8 @@
 use super::{CliError, CliResult, Outcome};
 use crate::grasp::faces::build_object;
 use crate::grasp::mesh::repair::{repair, to_off, RepairReport};
-use crate::grasp::mesh::{parse_mesh, read_mesh_bytes, Format};
+use crate::grasp::mesh::{check_coordinate_digits, parse_mesh, read_mesh_bytes, Format};
+use crate::plan::interrupt::shell_words;
 use clap::Args;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -53,10 +54,13 @@ pub fn run(args: RepairArgs) -> CliResult {
         }
     }
     eprintln!(
-        "wrote {} and its report {}; plan it: certify-grasp plan {}",
+        "wrote {} and its report {}; plan it: certify-grasp {}",
         crate::io::shown(&args.output),
         crate::io::shown(&report_path(&args.output)),
-        crate::io::shown(&args.output)
+        shell_words([
+            "plan".to_string(),
+            args.output.to_string_lossy().into_owned()
+        ])
     );
     Ok(Outcome::Success)
 }
@@ -69,19 +73,24 @@ pub fn repair_file(input: &Path, output: &Path) -> Result<(RepairReport, Vec<u8>
         output: output.to_path_buf(),
         json: false,
     };
+    check_output(&args)?;
     let format = Format::of_path(&args.input)?;
     let bytes = read_mesh_bytes(&args.input)?;
     let raw = parse_mesh(format, &bytes).map_err(|e| e.in_file(&args.input))?;
-    let (mesh, report) = repair(raw).map_err(|e| e.in_file(&args.input))?;
+    check_coordinate_digits(&raw.vertices).map_err(|e| e.in_file(&args.input))?;
+    let repaired = repair(raw).map_err(|e| e.in_file(&args.input))?;
     // The result must be what plan reads: checked by the same reader, embeddedness included.
-    build_object(mesh.clone()).map_err(|e| -> CliError {
+    build_object(repaired.mesh.clone()).map_err(|e| -> CliError {
         format!(
             "{}: cannot be repaired by welding, dropping zero-area and repeated polygons, \
-             splitting edges at T-junctions and orienting: after those, {e}",
-            crate::io::shown(&args.input)
+             splitting edges at T-junctions and orienting: after those, {} (faces and \
+             vertices numbered as in the input)",
+            crate::io::shown(&args.input),
+            repaired.in_input_numbering(e)
         )
         .into()
     })?;
+    let (mesh, report) = (repaired.mesh, repaired.report);
     let input_sha256 = crate::plan::stages::sha256_hex(&bytes);
     let comment = vec![
         format!(
@@ -91,11 +100,6 @@ pub fn repair_file(input: &Path, output: &Path) -> Result<(RepairReport, Vec<u8>
         "no vertex moved: welded, zero-area and repeated polygons dropped, T-junctions split, oriented".to_string(),
     ];
     let text = to_off(&mesh, &comment);
-    let write = |path: &Path, bytes: &[u8]| -> Result<(), CliError> {
-        std::fs::write(path, bytes)
-            .map_err(|e| format!("{}: cannot write: {e}", crate::io::shown(path)).into())
-    };
-    write(&args.output, text.as_bytes())?;
     let file = ReportFile {
         format: "certify-grasp-repair",
         input: args.input.to_string_lossy().into_owned(),
@@ -105,6 +109,61 @@ pub fn repair_file(input: &Path, output: &Path) -> Result<(RepairReport, Vec<u8>
         changes: &report,
     };
     let json = crate::plan::store::to_json_bytes(&file);
-    write(&report_path(&args.output), &json)?;
+    write_both(
+        &args.output,
+        text.as_bytes(),
+        &report_path(&args.output),
+        &json,
+    )?;
     Ok((report, json))
+}
+
+/// `-o` must name an OFF file (what is written), other than the input.
+fn check_output(args: &RepairArgs) -> Result<(), CliError> {
+    let is_off = args
+        .output
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("off"));
+    if !is_off {
+        return Err(format!(
+            "-o {}: the repaired mesh is written as OFF: name a file ending in .off",
+            crate::io::shown(&args.output)
+        )
+        .into());
+    }
+    let same = std::fs::canonicalize(&args.input)
+        .ok()
+        .zip(std::fs::canonicalize(&args.output).ok())
+        .is_some_and(|(a, b)| a == b);
+    if same {
+        return Err(format!(
+            "-o {} is the input: name another file (the input stays as it is)",
+            crate::io::shown(&args.output)
+        )
+        .into());
+    }
+    Ok(())
+}
+
+/// Writes both files or neither: each to a temporary file beside it, then both renamed.
+fn write_both(a: &Path, a_bytes: &[u8], b: &Path, b_bytes: &[u8]) -> Result<(), CliError> {
+    let temporary = |p: &Path| {
+        let mut name = p.file_name().unwrap_or_default().to_os_string();
+        name.push(".tmp");
+        p.with_file_name(name)
+    };
+    let (ta, tb) = (temporary(a), temporary(b));
+    let fail = |path: &Path, e: std::io::Error| -> CliError {
+        let _ = std::fs::remove_file(&ta);
+        let _ = std::fs::remove_file(&tb);
+        format!("{}: cannot write: {e}", crate::io::shown(path)).into()
+    };
+    std::fs::write(&ta, a_bytes).map_err(|e| fail(a, e))?;
+    std::fs::write(&tb, b_bytes).map_err(|e| fail(b, e))?;
+    std::fs::rename(&tb, b).map_err(|e| fail(b, e))?;
+    std::fs::rename(&ta, a).map_err(|e| {
+        let _ = std::fs::remove_file(b);
+        fail(a, e)
+    })?;
+    Ok(())
 }

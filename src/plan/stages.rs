@@ -20,20 +20,38 @@ pub fn load_object_and_bytes(path: &Path) -> Result<(Object, Vec<u8>), Box<dyn s
 /// A mesh error, followed by the `repair` command that fixes it where `repair` would
 /// (the file read again and repaired in memory, the result read as `plan` reads it).
 fn with_repair_hint(path: &Path, error: MeshError) -> Box<dyn std::error::Error> {
+    use crate::grasp::mesh::MeshErrorKind::*;
+    let repairable = matches!(
+        error.kind.as_ref(),
+        TooFewVertices { .. }
+            | RepeatedVertex { .. }
+            | Degenerate { .. }
+            | OpenMesh { .. }
+            | InconsistentWinding { .. }
+            | NonManifoldEdge { .. }
+    );
     let fixed = || -> Option<String> {
         let format = Format::of_path(path).ok()?;
         let bytes = read_mesh_bytes(path).ok()?;
-        let (mesh, report) = repair(parse_mesh(format, &bytes).ok()?).ok()?;
-        (report.changed() && build_object(mesh).is_ok()).then(|| report.summary())
+        let repaired = repair(parse_mesh(format, &bytes).ok()?).ok()?;
+        let summary = repaired.report.summary();
+        (repaired.report.changed() && build_object(repaired.mesh).is_ok()).then_some(summary)
     };
-    match fixed() {
+    match repairable.then(fixed).flatten() {
         Some(summary) => {
             let out = path.with_extension("repaired.off");
+            let command = crate::plan::interrupt::shell_words(
+                [
+                    "repair",
+                    &path.to_string_lossy(),
+                    "-o",
+                    &out.to_string_lossy(),
+                ]
+                .map(str::to_string),
+            );
             format!(
-                "{error}; `certify-grasp repair {} -o {}` fixes it exactly ({summary}; no \
-                 vertex moves, every change reported)",
-                crate::io::shown(path),
-                crate::io::shown(&out)
+                "{error}; `certify-grasp {command}` fixes it exactly ({summary}; no vertex \
+                 moves, every change reported)"
             )
             .into()
         }

@@ -121,14 +121,24 @@ impl RepairReport {
         )];
         if self.welded_vertices > 0 {
             out.push(format!(
-                "welded {} vertices equal to an earlier one",
-                self.welded_vertices
+                "welded {} {} equal to an earlier one",
+                self.welded_vertices,
+                if self.welded_vertices == 1 {
+                    "vertex"
+                } else {
+                    "vertices"
+                }
             ));
         }
         if self.unused_vertices > 0 {
             out.push(format!(
-                "dropped {} vertices no polygon uses",
-                self.unused_vertices
+                "dropped {} {} no polygon uses",
+                self.unused_vertices,
+                if self.unused_vertices == 1 {
+                    "vertex"
+                } else {
+                    "vertices"
+                }
             ));
         }
         let kinds: [(&str, &[String]); 4] = [
@@ -180,9 +190,20 @@ impl RepairReport {
     }
 }
 
+/// A repaired mesh, what changed, and where each of its polygons and vertices came from.
+#[derive(Clone, Debug)]
+pub struct Repaired {
+    pub mesh: RawMesh,
+    pub report: RepairReport,
+    /// Per polygon of `mesh`, the input polygon it is (or was split from).
+    pub polygon_sources: Vec<usize>,
+    /// Per vertex of `mesh`, its input vertex (the first record with its coordinates).
+    pub vertex_sources: Vec<usize>,
+}
+
 /// The repaired mesh and what changed. Errors only for indices out of range (nothing to
 /// repair there); the result is not checked here (the caller builds the object from it).
-pub fn repair(raw: RawMesh) -> Result<(RawMesh, RepairReport), MeshError> {
+pub fn repair(raw: RawMesh) -> Result<Repaired, MeshError> {
     let mut raw = raw;
     if raw.origins.len() != raw.polygons.len() {
         raw.origins = vec![Origin::Memory; raw.polygons.len()];
@@ -205,7 +226,7 @@ pub fn repair(raw: RawMesh) -> Result<(RawMesh, RepairReport), MeshError> {
     let mut polygons: Vec<(Vec<usize>, usize)> = Vec::new(); // (corners, input index)
     let mut seen: BTreeSet<Vec<usize>> = BTreeSet::new();
     for (k, polygon) in welded.polygons.iter().enumerate() {
-        let mut corners = without_consecutive_repeats(polygon);
+        let corners = without_consecutive_repeats(polygon);
         let distinct: BTreeSet<usize> = corners.iter().copied().collect();
         if distinct.len() < 3 || collinear(&welded.vertices, &corners) {
             report.zero_area.push(place(k, &welded.origins));
@@ -217,15 +238,13 @@ pub fn repair(raw: RawMesh) -> Result<(RawMesh, RepairReport), MeshError> {
             polygons.push((polygon.clone(), k));
             continue;
         }
-        if corners.len() < polygon.len() {
-            report.zero_length_edges.push(place(k, &welded.origins));
-        }
-        let key: Vec<usize> = distinct.into_iter().collect();
-        if !seen.insert(key) {
+        if !seen.insert(cyclic_key(&corners)) {
             report.repeated.push(place(k, &welded.origins));
             continue;
         }
-        corners.shrink_to_fit();
+        if corners.len() < polygon.len() {
+            report.zero_length_edges.push(place(k, &welded.origins));
+        }
         polygons.push((corners, k));
     }
     mend_t_junctions(
@@ -236,7 +255,8 @@ pub fn repair(raw: RawMesh) -> Result<(RawMesh, RepairReport), MeshError> {
     );
     orient(&mut polygons, &welded.origins, &mut report);
     let origins = polygons.iter().map(|&(_, k)| welded.origins[k]).collect();
-    let mesh = compact(RawMesh {
+    let polygon_sources = polygons.iter().map(|&(_, k)| k).collect();
+    let (mesh, vertex_sources) = compact(RawMesh {
         vertices: welded.vertices,
         polygons: polygons.into_iter().map(|(p, _)| p).collect(),
         origins,
@@ -244,7 +264,57 @@ pub fn repair(raw: RawMesh) -> Result<(RawMesh, RepairReport), MeshError> {
     report.unused_vertices = report.vertices_in - report.welded_vertices - mesh.vertices.len();
     report.vertices_out = mesh.vertices.len();
     report.polygons_out = mesh.polygons.len();
-    Ok((mesh, report))
+    Ok(Repaired {
+        mesh,
+        report,
+        polygon_sources,
+        vertex_sources,
+    })
+}
+
+impl Repaired {
+    /// `error`, found reading the repaired mesh, with its polygons and vertices named as in
+    /// the input (their index there; lines and triangles are the input's already).
+    pub fn in_input_numbering(&self, error: MeshError) -> MeshError {
+        use super::MeshErrorKind::*;
+        let face = |f: &mut PolygonRef| {
+            if let Some(&k) = self.polygon_sources.get(f.index) {
+                f.index = k;
+            }
+        };
+        let mut error = error;
+        match error.kind.as_mut() {
+            IndexOutOfRange { face: f, .. }
+            | TooFewVertices { face: f, .. }
+            | RepeatedVertex { face: f, .. }
+            | Degenerate { face: f }
+            | NonPlanar { face: f, .. }
+            | NonSimple { face: f }
+            | OpenMesh { face: f, .. } => face(f),
+            NonManifoldEdge { faces, .. } => faces.iter_mut().for_each(face),
+            InconsistentWinding { faces: (a, b), .. } | SelfIntersecting { faces: (a, b), .. } => {
+                face(a);
+                face(b);
+            }
+            TooManyDigits { vertex, .. } => {
+                if let Some(&v) = self.vertex_sources.get(*vertex) {
+                    *vertex = v;
+                }
+            }
+            _ => {}
+        }
+        error
+    }
+}
+
+/// The polygon's corners as a cycle, the same for every rotation and for the reversal:
+/// the smaller of the two readings that start at the smallest corner.
+fn cyclic_key(corners: &[usize]) -> Vec<usize> {
+    let n = corners.len();
+    let start = (0..n).min_by_key(|&i| corners[i]).unwrap_or(0);
+    let forward: Vec<usize> = (0..n).map(|i| corners[(start + i) % n]).collect();
+    let backward: Vec<usize> = (0..n).map(|i| corners[(start + n - i) % n]).collect();
+    forward.min(backward)
 }
 
 /// Every used vertex record replaced by the first record with its coordinates (the
@@ -252,6 +322,9 @@ pub fn repair(raw: RawMesh) -> Result<(RawMesh, RepairReport), MeshError> {
 /// mesh and the number of used records that were replaced.
 fn weld_in_order(raw: RawMesh) -> (RawMesh, usize) {
     let mut first: BTreeMap<&Vec3, usize> = BTreeMap::new();
+    for (i, v) in raw.vertices.iter().enumerate() {
+        first.entry(v).or_insert(i);
+    }
     let mut merged = BTreeSet::new();
     let polygons = raw
         .polygons
@@ -259,7 +332,7 @@ fn weld_in_order(raw: RawMesh) -> (RawMesh, usize) {
         .map(|p| {
             p.iter()
                 .map(|&i| {
-                    let rep = *first.entry(&raw.vertices[i]).or_insert(i);
+                    let rep = first[&raw.vertices[i]];
                     if rep != i {
                         merged.insert(i);
                     }
@@ -312,28 +385,60 @@ fn edge_uses(polygons: &[(Vec<usize>, usize)]) -> BTreeMap<(usize, usize), Vec<u
     uses
 }
 
-/// The vertices lying strictly inside segment ab, ordered from a to b.
-fn inside_segment(vertices: &[Vec3], used: &[usize], a: usize, b: usize) -> Vec<usize> {
-    let (pa, pb) = (&vertices[a], &vertices[b]);
-    let d = pb.sub(pa);
-    let length2 = d.dot(&d);
-    let mut found: Vec<(crate::num::Q, usize)> = used
-        .iter()
-        .filter(|&&p| p != a && p != b)
-        .filter_map(|&p| {
-            let w = vertices[p].sub(pa);
-            if !w.cross(&d).is_zero() {
-                return None;
-            }
-            let t = w.dot(&d);
-            (t.is_positive() && t < length2).then_some((t, p))
-        })
-        .collect();
-    found.sort();
-    found.into_iter().map(|(_, p)| p).collect()
+/// The used vertices sorted by coordinates (x first), to find those in an edge's bounding
+/// box by binary search on x.
+struct VertexIndex<'a> {
+    vertices: &'a [Vec3],
+    by_x: Vec<usize>,
 }
 
-/// Splits every edge used once at the vertices inside it, until none is left.
+impl<'a> VertexIndex<'a> {
+    fn new(vertices: &'a [Vec3], used: impl Iterator<Item = usize>) -> VertexIndex<'a> {
+        let mut by_x: Vec<usize> = used.collect::<BTreeSet<usize>>().into_iter().collect();
+        by_x.sort_by(|&i, &j| vertices[i].cmp(&vertices[j]));
+        VertexIndex { vertices, by_x }
+    }
+
+    /// The vertices lying strictly inside segment ab, ordered from a to b.
+    fn inside_segment(&self, a: usize, b: usize) -> Vec<usize> {
+        let (pa, pb) = (&self.vertices[a], &self.vertices[b]);
+        let (lo, hi) = if pa.0[0] <= pb.0[0] {
+            (pa, pb)
+        } else {
+            (pb, pa)
+        };
+        let start = self
+            .by_x
+            .partition_point(|&i| self.vertices[i].0[0] < lo.0[0]);
+        let d = pb.sub(pa);
+        let length2 = d.dot(&d);
+        let within = |p: &Vec3, k: usize| {
+            let (x, y) = (&pa.0[k], &pb.0[k]);
+            let (l, h) = if x <= y { (x, y) } else { (y, x) };
+            &p.0[k] >= l && &p.0[k] <= h
+        };
+        let mut found: Vec<(crate::num::Q, usize)> = self.by_x[start..]
+            .iter()
+            .take_while(|&&i| self.vertices[i].0[0] <= hi.0[0])
+            .filter(|&&p| p != a && p != b)
+            .filter(|&&p| within(&self.vertices[p], 1) && within(&self.vertices[p], 2))
+            .filter_map(|&p| {
+                let w = self.vertices[p].sub(pa);
+                if !w.cross(&d).is_zero() {
+                    return None;
+                }
+                let t = w.dot(&d);
+                (t.is_positive() && t < length2).then_some((t, p))
+            })
+            .collect();
+        found.sort();
+        found.into_iter().map(|(_, p)| p).collect()
+    }
+}
+
+/// Splits every edge used once at the vertices inside it, until none is left: in a round,
+/// every open edge of every polygon at once (a triangle split on one edge becomes a fan
+/// from its opposite corner; any other polygon gets the vertices inserted in order).
 fn mend_t_junctions(
     vertices: &[Vec3],
     polygons: &mut Vec<(Vec<usize>, usize)>,
@@ -341,68 +446,63 @@ fn mend_t_junctions(
     report: &mut RepairReport,
 ) {
     let shown = |p: usize| -> [String; 3] { std::array::from_fn(|k| vertices[p].0[k].to_string()) };
-    // Each split adds a vertex to a polygon's boundary, so this ends (at most once per
-    // vertex and edge); the bound is a guard.
+    let index = VertexIndex::new(
+        vertices,
+        polygons.iter().flat_map(|(p, _)| p.iter().copied()),
+    );
+    // Each round adds vertices to polygon boundaries and no vertex twice to one edge, so
+    // this ends; the bound is a guard.
     for _ in 0..=vertices.len() {
-        let used: Vec<usize> = polygons
-            .iter()
-            .flat_map(|(p, _)| p.iter().copied())
-            .collect::<BTreeSet<usize>>()
-            .into_iter()
-            .collect();
-        let open: Vec<((usize, usize), usize)> = edge_uses(polygons)
-            .into_iter()
-            .filter(|(_, list)| list.len() == 1)
-            .map(|(edge, list)| (edge, list[0]))
-            .collect();
+        let uses = edge_uses(polygons);
+        let open = |a: usize, b: usize| {
+            uses.get(&(a.min(b), a.max(b)))
+                .is_some_and(|l| l.len() == 1)
+        };
         let mut changed = false;
-        let mut done: BTreeSet<usize> = BTreeSet::new();
-        for ((lo, hi), at) in open {
-            if done.contains(&at) {
-                continue; // split again on the next round, with its new edges
-            }
-            let (corners, k) = polygons[at].clone();
+        let mut added: Vec<(Vec<usize>, usize)> = Vec::new();
+        for (corners, k) in polygons.iter_mut() {
             let n = corners.len();
-            let Some(w) = (0..n).find(|&w| {
-                let (a, b) = (corners[w], corners[(w + 1) % n]);
-                (a.min(b), a.max(b)) == (lo, hi)
-            }) else {
-                continue;
-            };
-            let (a, b) = (corners[w], corners[(w + 1) % n]);
-            let inside = inside_segment(vertices, &used, a, b);
-            if inside.is_empty() {
+            // Per edge w (corners[w] -> corners[w + 1]): the vertices inside it.
+            let splits: Vec<(usize, Vec<usize>)> = (0..n)
+                .filter(|&w| open(corners[w], corners[(w + 1) % n]))
+                .map(|w| (w, index.inside_segment(corners[w], corners[(w + 1) % n])))
+                .filter(|(_, inside)| !inside.is_empty())
+                .collect();
+            if splits.is_empty() {
                 continue;
             }
-            report.split_edges.push(SplitEdge {
-                polygon: PolygonRef {
-                    index: k,
-                    origin: origins[k],
-                }
-                .to_string(),
-                edge: [shown(a), shown(b)],
-                at: inside.iter().map(|&p| shown(p)).collect(),
-            });
-            let mut chain = vec![a];
-            chain.extend(&inside);
-            chain.push(b);
-            if n == 3 {
-                let c = corners[(w + 2) % 3];
-                let fan: Vec<Vec<usize>> = chain.windows(2).map(|e| vec![e[0], e[1], c]).collect();
-                polygons[at].0 = fan[0].clone();
-                for t in &fan[1..] {
-                    polygons.push((t.clone(), k));
-                    done.insert(polygons.len() - 1);
-                }
-            } else {
-                let mut grown = corners[..=w].to_vec();
-                grown.extend(&inside);
-                grown.extend(&corners[w + 1..]);
-                polygons[at].0 = grown;
-            }
-            done.insert(at);
             changed = true;
+            for (w, inside) in &splits {
+                report.split_edges.push(SplitEdge {
+                    polygon: PolygonRef {
+                        index: *k,
+                        origin: origins[*k],
+                    }
+                    .to_string(),
+                    edge: [shown(corners[*w]), shown(corners[(*w + 1) % n])],
+                    at: inside.iter().map(|&p| shown(p)).collect(),
+                });
+            }
+            if let ([(w, inside)], 3) = (splits.as_slice(), n) {
+                let (a, b, c) = (corners[*w], corners[(w + 1) % 3], corners[(w + 2) % 3]);
+                let mut chain = vec![a];
+                chain.extend(inside);
+                chain.push(b);
+                let mut fan = chain.windows(2).map(|e| vec![e[0], e[1], c]);
+                *corners = fan.next().unwrap_or_default();
+                added.extend(fan.map(|t| (t, *k)));
+            } else {
+                let mut grown = Vec::with_capacity(n + splits.len());
+                for (w, &corner) in corners.iter().enumerate() {
+                    grown.push(corner);
+                    if let Some((_, inside)) = splits.iter().find(|(at, _)| *at == w) {
+                        grown.extend(inside);
+                    }
+                }
+                *corners = grown;
+            }
         }
+        polygons.extend(added);
         if !changed {
             return;
         }
@@ -410,7 +510,9 @@ fn mend_t_junctions(
 }
 
 /// Reverses polygons that traverse a shared edge the same way as their neighbour, breadth
-/// first from each edge-connected part's first polygon (edges used by two polygons only).
+/// first from each edge-connected part's first polygon (edges used by two polygons only);
+/// where that reversed more than half of a part, the part's other polygons are reversed
+/// instead (the fewest changes).
 fn orient(polygons: &mut [(Vec<usize>, usize)], origins: &[Origin], report: &mut RepairReport) {
     let uses = edge_uses(polygons);
     let direction = |p: &[usize], a: usize, b: usize| -> Option<bool> {
@@ -427,11 +529,13 @@ fn orient(polygons: &mut [(Vec<usize>, usize)], origins: &[Origin], report: &mut
         })
     };
     let mut visited = vec![false; polygons.len()];
+    let mut reversed = vec![false; polygons.len()];
     for root in 0..polygons.len() {
         if visited[root] {
             continue;
         }
         visited[root] = true;
+        let mut part = vec![root];
         let mut queue = VecDeque::from([root]);
         while let Some(at) = queue.pop_front() {
             let corners = polygons[at].0.clone();
@@ -451,22 +555,34 @@ fn orient(polygons: &mut [(Vec<usize>, usize)], origins: &[Origin], report: &mut
                 visited[other] = true;
                 if direction(&polygons[other].0, a, b) == Some(true) {
                     polygons[other].0.reverse();
-                    report.reversed.push(
-                        PolygonRef {
-                            index: polygons[other].1,
-                            origin: origins[polygons[other].1],
-                        }
-                        .to_string(),
-                    );
+                    reversed[other] = true;
                 }
+                part.push(other);
                 queue.push_back(other);
             }
         }
+        if 2 * part.iter().filter(|&&p| reversed[p]).count() > part.len() {
+            for &p in &part {
+                polygons[p].0.reverse();
+                reversed[p] = !reversed[p];
+            }
+        }
+    }
+    for (at, _) in reversed.iter().enumerate().filter(|(_, r)| **r) {
+        let k = polygons[at].1;
+        report.reversed.push(
+            PolygonRef {
+                index: k,
+                origin: origins[k],
+            }
+            .to_string(),
+        );
     }
 }
 
-/// The mesh with only the vertices its polygons use, in their input order.
-fn compact(mesh: RawMesh) -> RawMesh {
+/// The mesh with only the vertices its polygons use, in their input order, and per vertex
+/// its index in `mesh`.
+fn compact(mesh: RawMesh) -> (RawMesh, Vec<usize>) {
     let used: BTreeSet<usize> = mesh.polygons.iter().flatten().copied().collect();
     let mut remap = vec![usize::MAX; mesh.vertices.len()];
     let mut vertices = Vec::with_capacity(used.len());
@@ -479,11 +595,12 @@ fn compact(mesh: RawMesh) -> RawMesh {
         .iter()
         .map(|p| p.iter().map(|&i| remap[i]).collect())
         .collect();
-    RawMesh {
+    let mesh = RawMesh {
         vertices,
         polygons,
         origins: mesh.origins,
-    }
+    };
+    (mesh, used.into_iter().collect())
 }
 
 /// The mesh as an exact OFF file (coordinates as integers or `p/q`), with `comment` lines.
@@ -528,7 +645,7 @@ mod tests {
 
     #[test]
     fn a_sound_mesh_is_unchanged() {
-        let (mesh, report) = repair(tetrahedron()).unwrap();
+        let Repaired { mesh, report, .. } = repair(tetrahedron()).unwrap();
         assert!(!report.changed(), "{report:?}");
         assert_eq!(mesh, tetrahedron());
     }
@@ -544,7 +661,7 @@ mod tests {
         raw.polygons.push(vec![1, 2, 4]); // zero area
         raw.origins = vec![Origin::Memory; raw.polygons.len()];
         assert!(build_object(raw.clone()).is_err());
-        let (mesh, report) = repair(raw).unwrap();
+        let Repaired { mesh, report, .. } = repair(raw).unwrap();
         assert_eq!(report.zero_area, vec!["face 5".to_string()]);
         assert_eq!(report.split_edges.len(), 1, "{report:?}");
         assert_eq!(report.split_edges[0].polygon, "face 0");
@@ -565,7 +682,7 @@ mod tests {
         raw.polygons[3] = vec![0, 2, 3]; // reversed
         raw.polygons.push(vec![1, 2, 3]); // repeats polygon 2
         raw.origins = vec![Origin::Memory; raw.polygons.len()];
-        let (mesh, report) = repair(raw).unwrap();
+        let Repaired { mesh, report, .. } = repair(raw).unwrap();
         assert_eq!(report.welded_vertices, 1);
         assert_eq!(report.unused_vertices, 1);
         assert_eq!(report.repeated, vec!["face 4".to_string()]);
@@ -584,7 +701,7 @@ mod tests {
         let mut raw = tetrahedron();
         raw.vertices.push(v(1, 1, 0));
         raw.polygons[0] = vec![0, 2, 4, 0, 1];
-        let (mesh, report) = repair(raw).unwrap();
+        let Repaired { mesh, report, .. } = repair(raw).unwrap();
         assert!(report.zero_area.is_empty(), "{report:?}");
         assert_eq!(mesh.polygons[0].len(), 5);
     }
@@ -594,14 +711,14 @@ mod tests {
         let mut raw = tetrahedron();
         raw.polygons.pop();
         raw.origins.pop();
-        let (mesh, report) = repair(raw).unwrap();
+        let Repaired { mesh, report, .. } = repair(raw).unwrap();
         assert!(!report.changed());
         assert!(build_object(mesh).is_err());
     }
 
     #[test]
     fn the_repaired_mesh_is_written_as_an_off_file_that_reads_back() {
-        let (mesh, _) = repair(tetrahedron()).unwrap();
+        let mesh = repair(tetrahedron()).unwrap().mesh;
         let text = to_off(&mesh, &["a comment".to_string()]);
         let back = super::super::off::parse(&text).unwrap();
         assert_eq!(back.vertices, mesh.vertices);

@@ -77,7 +77,7 @@ const MINOR_TABLE_LIMIT: usize = 4_000_000;
 pub const TUPLE_LIMIT: u128 = 2_000_000;
 
 /// `sum_{s = 2}^{k + 1} C(n, s)`, saturating.
-fn tuples_examined(n: usize, k: usize) -> u128 {
+pub fn tuples_examined(n: usize, k: usize) -> u128 {
     let mut total: u128 = 0;
     let mut choose: u128 = 1; // C(n, s), from s = 0
     for s in 1..=(k + 1).min(n) {
