@@ -306,3 +306,36 @@ fn a_stop_is_seen_while_the_filter_rejects_every_quadruple() {
     assert_eq!(output.interrupted, Some(2));
     assert_eq!(summary.searched, 0);
 }
+
+#[test]
+fn a_panic_in_planning_ends_the_search_with_its_progress_ticker() {
+    // With progress shown, a ticker thread prints lines until the search ends; a panic in
+    // planning must end it too (it waited for the ticker forever before), and surface.
+    let object = object("corpus/objects/tetrahedron.off");
+    let (sender, receiver) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let settings = RunSettings {
+            progress: true,
+            ..in_memory(Some(1), None)
+        };
+        let panicked = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            run_best_first(
+                &object,
+                &Weights::default(),
+                None,
+                &Selection::default(),
+                1,
+                &settings,
+                |_, _| -> Result<QuadrupleOutput, PlanError> { panic!("planning failed") },
+            )
+            .is_ok()
+        }))
+        .is_err();
+        let _ = sender.send(panicked);
+    });
+    assert_eq!(
+        receiver.recv_timeout(std::time::Duration::from_secs(30)),
+        Ok(true),
+        "the search did not end"
+    );
+}

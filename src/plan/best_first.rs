@@ -55,6 +55,15 @@ struct SearchStatus {
     wake: Condvar,
 }
 
+/// Stops the ticker when dropped.
+struct StopOnDrop<'a>(&'a SearchStatus);
+
+impl Drop for StopOnDrop<'_> {
+    fn drop(&mut self) {
+        self.0.stop();
+    }
+}
+
 impl SearchStatus {
     fn set_text(&self, text: String) {
         *self.text.lock().unwrap_or_else(|e| e.into_inner()) = text;
@@ -186,6 +195,19 @@ where
     let mut dropped: Option<i128> = None;
     let mut t = 0;
     let status = SearchStatus::default();
+    let describe = |records: &BTreeMap<u64, super::record::QuadrupleRecord>,
+                    queue: &BinaryHeap<Pending>,
+                    t: usize| {
+        format!(
+            "{} regions, level {t} of {n} faces, {} pending, best bound left {}, {k}-th best {}",
+            records.values().map(region_count).sum::<usize>(),
+            queue.len(),
+            queue
+                .peek()
+                .map_or("-".to_string(), |p| bounds.value(p.0).to_decimal(6)),
+            kth_value(records, selection, k).map_or("-".to_string(), |v| v.to_decimal(6)),
+        )
+    };
     let counted = |index: u64, q: [usize; 4]| {
         let out = plan_one(index, q);
         status.finished.fetch_add(1, Ordering::Relaxed);
@@ -215,17 +237,7 @@ where
                     break None;
                 }
                 if settings.progress {
-                    status.set_text(format!(
-                        "{} regions, level {t} of {n} faces, {} pending, best bound left {}, \
-                 {k}-th best {}",
-                        output.records.values().map(region_count).sum::<usize>(),
-                        queue.len(),
-                        queue
-                            .peek()
-                            .map_or("-".to_string(), |p| bounds.value(p.0).to_decimal(6)),
-                        kth_value(&output.records, selection, k)
-                            .map_or("-".to_string(), |v| v.to_decimal(6)),
-                    ));
+                    status.set_text(describe(&output.records, &queue, t));
                 }
                 let level_first = match (queue.peek(), cap(t)) {
                     (Some(p), Some(c)) => p.0 < c,
@@ -265,12 +277,18 @@ where
                 if batch.is_empty() {
                     continue;
                 }
+                if settings.progress {
+                    // Pending without the batch about to be planned.
+                    status.set_text(describe(&output.records, &queue, t));
+                }
                 planned += batch.len() as u64;
                 let count = batch.len() as u64;
                 let part = run_list(batch.into_iter(), count, &quiet, counted)?;
                 output.records.extend(part.records);
                 output.stats.extend(part.stats);
                 output.resumed += part.resumed;
+                // Quadruples taken from an earlier run count as planned, as in the summary.
+                status.finished.fetch_add(part.resumed, Ordering::Relaxed);
                 kth = kth_value(&output.records, selection, k).map(|v| bounds.threshold(&v));
                 if part.interrupted.is_some() {
                     output.interrupted = part.interrupted;
@@ -278,9 +296,10 @@ where
                 }
             })
         };
-        let found = search();
-        status.stop();
-        found
+        // Stopped however the search ends, a panic included (else the scope would wait
+        // for the ticker forever).
+        let _stop = StopOnDrop(&status);
+        search()
     })?;
     let total = quadruple_count(n).unwrap_or(0) as u64;
     let filtered = generated - candidates;
