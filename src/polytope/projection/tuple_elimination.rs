@@ -73,8 +73,9 @@ const MINOR_TABLE_LIMIT: usize = 4_000_000;
 
 /// The most tuples (subsets of 2 to `k + 1` rows) the method examines; beyond, it refuses
 /// with [`ProjectionError::TooManyTuples`] before starting. The paper's use, 3 variables
-/// and 40 rows, is 102,050 tuples; 8 and 28 would be 11.7 million and take minutes.
-pub const TUPLE_LIMIT: u128 = 2_000_000;
+/// and 40 rows, is 102,050 tuples; random test polytopes reach 3.5 million (4 variables,
+/// 54 rows); 8 and 28 would be 11.7 million and take minutes.
+pub const TUPLE_LIMIT: u128 = 5_000_000;
 
 /// `sum_{s = 2}^{k + 1} C(n, s)`, saturating.
 pub fn tuples_examined(n: usize, k: usize) -> u128 {
