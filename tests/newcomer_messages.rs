@@ -16,6 +16,15 @@ fn run_in(args: &[&str], dir: &Path) -> Output {
     bin().args(args).current_dir(dir).output().unwrap()
 }
 
+/// Copies the corpus tetrahedron into `dir` as `tetrahedron.off`.
+fn tetrahedron_in(dir: &Path) {
+    std::fs::copy(
+        repo("corpus/objects/tetrahedron.off"),
+        dir.join("tetrahedron.off"),
+    )
+    .unwrap();
+}
+
 /// The command a message names after `prefix` (up to the end of its line), as words.
 fn command_after(message: &str, prefix: &str) -> Vec<String> {
     let at = message
@@ -39,11 +48,7 @@ fn run_printed(words: &[String], dir: &Path) -> Output {
 #[test]
 fn polytope_project_and_redund_say_what_they_wrote_and_what_comes_next() {
     let dir = scratch("newcomer", "polytope");
-    std::fs::copy(
-        repo("corpus/objects/tetrahedron.off"),
-        dir.join("tetrahedron.off"),
-    )
-    .unwrap();
+    tetrahedron_in(&dir);
     let o = run_in(
         &[
             "polytope",
@@ -94,11 +99,7 @@ fn polytope_project_and_redund_say_what_they_wrote_and_what_comes_next() {
 #[test]
 fn plan_and_merge_name_their_proofs_and_the_check_that_verifies_one() {
     let dir = scratch("newcomer", "plan");
-    std::fs::copy(
-        repo("corpus/objects/tetrahedron.off"),
-        dir.join("tetrahedron.off"),
-    )
-    .unwrap();
+    tetrahedron_in(&dir);
     let o = run_in(
         &[
             "plan",
@@ -149,11 +150,7 @@ fn plan_and_merge_name_their_proofs_and_the_check_that_verifies_one() {
 #[test]
 fn out_naming_a_file_says_a_directory_is_needed() {
     let dir = scratch("newcomer", "out-file");
-    std::fs::copy(
-        repo("corpus/objects/tetrahedron.off"),
-        dir.join("tetrahedron.off"),
-    )
-    .unwrap();
+    tetrahedron_in(&dir);
     std::fs::write(dir.join("taken"), "a file").unwrap();
     for out in ["taken", "/dev/null"] {
         let o = run_in(&["plan", "tetrahedron.off", "--quiet", "--out", out], &dir);
@@ -171,11 +168,7 @@ fn out_naming_a_file_says_a_directory_is_needed() {
 #[test]
 fn check_of_a_proof_whose_object_moved_suggests_object() {
     let dir = scratch("newcomer", "moved");
-    std::fs::copy(
-        repo("corpus/objects/tetrahedron.off"),
-        dir.join("tetrahedron.off"),
-    )
-    .unwrap();
+    tetrahedron_in(&dir);
     let o = run_in(
         &[
             "plan",
@@ -206,11 +199,7 @@ fn check_of_a_proof_whose_object_moved_suggests_object() {
 #[test]
 fn render_says_what_it_drew_and_takes_negative_view_numbers() {
     let dir = scratch("newcomer", "render");
-    std::fs::copy(
-        repo("corpus/objects/tetrahedron.off"),
-        dir.join("tetrahedron.off"),
-    )
-    .unwrap();
+    tetrahedron_in(&dir);
     let o = run_in(
         &[
             "plan",

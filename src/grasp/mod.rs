@@ -27,11 +27,11 @@ pub const MU_DIGITS: usize = 40;
 /// Checks that `mu` (already known positive) is written in at most [`MU_DIGITS`] digits
 /// above and below its fraction bar.
 pub fn check_mu_digits(mu: &crate::num::Q) -> Result<(), String> {
-    let digits = |n: &num_bigint::BigInt| n.magnitude().to_string().len();
-    let (above, below) = (digits(mu.numer()), digits(mu.denom()));
-    if above.max(below) <= MU_DIGITS {
+    if mu.digits() <= MU_DIGITS {
         return Ok(());
     }
+    let digits = |n: &num_bigint::BigInt| n.magnitude().to_string().len();
+    let (above, below) = (digits(mu.numer()), digits(mu.denom()));
     Err(format!(
         "mu = {} has {above} digits above its fraction bar and {below} below: at most \
          {MU_DIGITS} each are accepted (every physical friction coefficient fits, and every \

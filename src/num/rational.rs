@@ -131,6 +131,13 @@ impl Q {
         Some(simplest_positive(lo, hi))
     }
 
+    /// The digits of the longer of its numerator and denominator (`-123/47` has 3): the
+    /// size the documented input limits count.
+    pub fn digits(&self) -> usize {
+        let d = |n: &BigInt| n.magnitude().to_string().len();
+        d(self.numer()).max(d(self.denom()))
+    }
+
     /// `self` as a person reads it: exact when short (`1/4`, at most 10 characters), else
     /// in decimal with 6 significant digits (`0.333333`). Output that must be exact (JSON,
     /// proofs) uses the exact value.
@@ -447,6 +454,15 @@ mod tests {
             "100000000000000000000"
         );
         assert_eq!(Q::from_int(10).pow(21).to_decimal(2), "1e21");
+    }
+
+    #[test]
+    fn digits_count_the_longer_of_numerator_and_denominator() {
+        assert_eq!(q(-123, 47).digits(), 3);
+        assert_eq!(q(-123, 45).digits(), 2); // 41/15
+        assert_eq!(q(1, 1000).digits(), 4);
+        assert_eq!(Q::zero().digits(), 1);
+        assert_eq!(Q::from_int(10).pow(100).digits(), 101);
     }
 
     #[test]

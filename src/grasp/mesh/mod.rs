@@ -190,12 +190,8 @@ pub const COORDINATE_DIGITS: usize = 100;
 
 /// Refuses a mesh with a coordinate beyond [`COORDINATE_DIGITS`] (the first, by vertex).
 pub fn check_coordinate_digits(vertices: &[Vec3]) -> Result<(), MeshError> {
-    let digits = |q: &crate::num::Q| {
-        let d = |n: &num_bigint::BigInt| n.magnitude().to_string().len();
-        d(q.numer()).max(d(q.denom()))
-    };
     for (vertex, v) in vertices.iter().enumerate() {
-        let most = v.0.iter().map(digits).max().unwrap_or(0);
+        let most = v.0.iter().map(crate::num::Q::digits).max().unwrap_or(0);
         if most > COORDINATE_DIGITS {
             return Err(MeshError::new(MeshErrorKind::TooManyDigits {
                 vertex,
