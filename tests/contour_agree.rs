@@ -1,12 +1,14 @@
 //! Contour tracking agrees exactly (canonical facets) with Fourier-Motzkin and tuple
 //! elimination: on random and degenerate polytopes, and on the concurrent-grasp polytopes
-//! of the regular tetrahedron.
+//! of the regular tetrahedron; and tuple elimination gives the same with and without the
+//! float proposals of its facet tests.
 
 use certify_grasp::grasp::concurrent::{concurrent_grasp_polytope, parse_signs};
 use certify_grasp::grasp::faces::load_object;
 use certify_grasp::grasp::friction::inscribed_pyramid;
 use certify_grasp::num::Q;
 use certify_grasp::polytope::projection::contour::ContourError;
+use certify_grasp::polytope::projection::lifted_facets::set_float_hints;
 use certify_grasp::polytope::projection::{project, Method, ProjectionError};
 use certify_grasp::polytope::{HPolytope, Inequality};
 use proptest::prelude::*;
@@ -59,6 +61,29 @@ fn assert_contour_gives(p: &HPolytope, eliminate: &[usize], expected: &HPolytope
             );
         }
         Err(e) => panic!("contour failed: {e}"),
+    }
+}
+
+/// Tuple elimination with and without the float proposals of its facet tests.
+fn assert_same_without_float_hints(p: &HPolytope, eliminate: &[usize]) {
+    set_float_hints(false);
+    let exact = project(p, eliminate, Method::Tuple);
+    set_float_hints(true);
+    let hinted = project(p, eliminate, Method::Tuple);
+    match (exact, hinted) {
+        (Ok(a), Ok(b)) => assert_eq!(a.polytope, b.polytope, "the float hints changed facets"),
+        (a, b) => assert_eq!(
+            a.is_err(),
+            b.is_err(),
+            "the float hints changed the outcome"
+        ),
+    }
+}
+
+#[test]
+fn tetrahedron_grasp_polytopes_are_the_same_without_float_hints() {
+    for (m, signs) in [(4, "++++"), (4, "+-+-"), (5, "+++-")] {
+        assert_same_without_float_hints(&grasp_polytope(m, signs), &[8, 9, 10]);
     }
 }
 
@@ -163,5 +188,12 @@ proptest! {
     #[test]
     fn contour_agrees_with_fm_and_tuple((p, eliminate) in random_polytope()) {
         assert_agree(&p, &eliminate);
+    }
+
+    /// The float proposals of tuple elimination's facet tests never change its answer
+    /// (other tests of this binary may run meanwhile with them off: same answers).
+    #[test]
+    fn tuple_elimination_is_the_same_without_float_hints((p, eliminate) in random_polytope()) {
+        assert_same_without_float_hints(&p, &eliminate);
     }
 }

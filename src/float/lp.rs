@@ -38,12 +38,12 @@ pub struct BasisHint {
 }
 
 /// A problem in float form: rows `coeffs (rel) rhs` and bounds.
-struct FloatLp {
-    maximize: bool,
-    objective: Vec<f64>,
-    rows: Vec<(Vec<f64>, Relation, f64)>,
-    lower: Vec<Option<f64>>,
-    upper: Vec<Option<f64>>,
+pub(crate) struct FloatLp {
+    pub(crate) maximize: bool,
+    pub(crate) objective: Vec<f64>,
+    pub(crate) rows: Vec<(Vec<f64>, Relation, f64)>,
+    pub(crate) lower: Vec<Option<f64>>,
+    pub(crate) upper: Vec<Option<f64>>,
 }
 
 /// The float solver's time budget per LP, for every microlp solve in the crate. microlp can
@@ -56,6 +56,11 @@ pub const FLOAT_TIME_LIMIT_SECONDS: f64 = 10.0;
 impl FloatLp {
     /// The float optimum, or `None` when the solver fails or runs out of time.
     fn solve(&self) -> Option<FloatSolution> {
+        self.solve_within(FLOAT_TIME_LIMIT_SECONDS)
+    }
+
+    /// [`Self::solve`] with a time budget of `seconds`.
+    pub(crate) fn solve_within(&self, seconds: f64) -> Option<FloatSolution> {
         let mut vars = ProblemVariables::new();
         let xs: Vec<good_lp::Variable> = (0..self.objective.len())
             .map(|j| {
@@ -84,9 +89,7 @@ impl FloatLp {
         } else {
             vars.minimise(objective)
         };
-        let mut model = unsolved
-            .using(microlp)
-            .with_time_limit(FLOAT_TIME_LIMIT_SECONDS);
+        let mut model = unsolved.using(microlp).with_time_limit(seconds);
         for (coeffs, relation, rhs) in &self.rows {
             let e = linear(coeffs);
             model = model.with(match relation {

@@ -30,6 +30,15 @@
 //! Whenever `E` grows the excess is checked again (a rise to 2 rejects the candidate at
 //! once). Every decision is an exact LP answer, an exact rank or an exact comparison.
 //!
+//! The float LP helps twice, never deciding (`float::interior`). It proposes a point; when
+//! that point satisfies every restricted row strictly (checked exactly, in integers), the
+//! optimum is positive without an exact LP. Otherwise its tight rows are the exact simplex's
+//! starting basis. For both, row `j` of the face LP is `r_j . y + 2^(e_j) t <= b_j`, with
+//! `2^(e_j)` near `|r_j|` (positive weights on `t` change neither the sign of `t*` nor the
+//! argument above), so that the float and the exact LP are the same problem. On the
+//! 6-decimal mesh of a 32-sided cylinder with tilted pyramids this planned 3x as many
+//! quadruples per second (`benches/facet_hints.rs` measures it).
+//!
 //! In general (equalities given as pairs of rows, `P` lower-dimensional or not), the same
 //! search from the equalities alone gives the equality set `E0` of `P`; then
 //! `dim pi(P) = n - k - excess(E0)`, every face `F_S` has `E_S` containing `E0`, and the
@@ -38,14 +47,16 @@
 //! affine hull of `pi(P)` is `pi(aff P)`: the combinations of the rows of `E0` with zero
 //! eliminated coefficients.
 
+use crate::float::interior::{face_hint, DyadicPoint, FaceHint};
 use crate::linalg::integer::{bareiss_echelon, integer_row, make_primitive};
-use crate::lp::{maximize_inequalities, LpOutcome};
+use crate::lp::{maximize_inequalities_from, LpOutcome};
 use crate::num::{Sign, Q};
 use crate::polytope::hrep::HPolytope;
 use crate::polytope::redundancy::RedundancyError;
 use num_bigint::BigInt;
 use num_traits::{One, Signed, Zero};
 use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The lifted system prepared for facet tests of candidates (see the module documentation).
 pub struct LiftedFaces {
@@ -192,7 +203,20 @@ impl LiftedFaces {
                 }
                 Implied::Rows(_) => {}
             }
-            match self.interior_depth(restricted)? {
+            let exponents: Vec<u64> = restricted
+                .1
+                .iter()
+                .map(|(coeffs, _)| depth_weight_exponent(coeffs))
+                .collect();
+            let hint = if float_hints_enabled() {
+                face_hint(&restricted.1, &exponents, restricted.0)
+            } else {
+                FaceHint::default()
+            };
+            if strictly_inside(&restricted, hint.point.as_ref()) {
+                return Ok(Some((equal, excess)));
+            }
+            match self.interior_depth(restricted, &hint.tight)? {
                 Depth::Positive => return Ok(Some((equal, excess))),
                 Depth::Empty => return Ok(None),
                 Depth::Zero(newly) => {
@@ -282,34 +306,42 @@ impl LiftedFaces {
 
     /// The LP of the module documentation over the rows restricted to the affine hull of
     /// the current equalities (see [`Self::restrict`]).
-    fn interior_depth(&self, restricted: Restricted) -> Result<Depth, RedundancyError> {
+    /// `basis` (row indices, `restricted.len()` for the cap `t <= 1`) is where the exact
+    /// simplex starts (a hint: a wrong one costs pivots only).
+    fn interior_depth(
+        &self,
+        restricted: Restricted,
+        basis: &[usize],
+    ) -> Result<Depth, RedundancyError> {
         let (free_len, restricted, owner) = restricted;
-        // t = s + t0 with t0 the least right-hand side (at most 1): the origin is feasible,
-        // so the solver needs no phase 1.
+        let weights: Vec<Q> = restricted
+            .iter()
+            .map(|(coeffs, _)| Q::from_bigint(BigInt::one() << depth_weight_exponent(coeffs)))
+            .collect();
+        // t = s + t0 with t0 the least of 1 and every b / w: the origin is feasible, so the
+        // solver needs no phase 1 when it starts from its own basis.
         let t0 = restricted
             .iter()
-            .map(|(_, b)| b)
+            .zip(&weights)
+            .map(|((_, b), w)| &Q::from_bigint(b.clone()) / w)
+            .chain([Q::one()])
             .min()
-            .cloned()
-            .unwrap_or_else(BigInt::one)
-            .min(BigInt::one());
+            .unwrap_or_else(Q::one);
         let mut lp: LpRows = restricted
             .into_iter()
-            .map(|(coeffs, b)| {
-                let row = coeffs
-                    .into_iter()
-                    .map(Q::from_bigint)
-                    .chain([Q::one()])
-                    .collect();
-                (row, Q::from_bigint(b - &t0))
+            .zip(weights)
+            .map(|((coeffs, b), w)| {
+                let rhs = &Q::from_bigint(b) - &(&w * &t0);
+                let row = coeffs.into_iter().map(Q::from_bigint).chain([w]).collect();
+                (row, rhs)
             })
             .collect();
         let mut cap = vec![Q::zero(); free_len + 1];
         cap[free_len] = Q::one();
-        lp.push((cap.clone(), Q::from_bigint(BigInt::one() - &t0)));
-        match maximize_inequalities(&cap, &lp) {
+        lp.push((cap.clone(), &Q::one() - &t0));
+        match maximize_inequalities_from(&cap, &lp, basis) {
             LpOutcome::Infeasible(_) => Ok(Depth::Empty),
-            LpOutcome::Optimal(s) => match (s.value + Q::from_bigint(t0)).sign() {
+            LpOutcome::Optimal(s) => match (&s.value + &t0).sign() {
                 Sign::Negative => Ok(Depth::Empty),
                 Sign::Positive => Ok(Depth::Positive),
                 Sign::Zero => {
@@ -505,6 +537,53 @@ fn implied_equalities(restricted: &mut Restricted) -> Implied {
     Implied::Rows(tight)
 }
 
+/// Whether facet tests ask the float LP for a proposal first (on unless a benchmark or a
+/// test turns it off to compare: the answers are the same either way).
+static FLOAT_HINTS: AtomicBool = AtomicBool::new(true);
+
+/// Turns the float proposals of the facet tests on or off, for the whole process.
+pub fn set_float_hints(enabled: bool) {
+    FLOAT_HINTS.store(enabled, Ordering::Relaxed);
+}
+
+fn float_hints_enabled() -> bool {
+    FLOAT_HINTS.load(Ordering::Relaxed)
+}
+
+/// The face LP gives row `r . y <= b` the weight `2^e` on `t` (`r . y + 2^e t <= b`), `e` the
+/// bit length of the largest coefficient: near `|r|`, so that `t` is about a distance and the
+/// float LP's optimum is a well-centred point. Positive weights change neither the sign of
+/// the optimum nor which rows can be tight on the whole face.
+fn depth_weight_exponent(coeffs: &[BigInt]) -> u64 {
+    coeffs.iter().map(BigInt::bits).max().unwrap_or(0)
+}
+
+/// Whether `point` (the float LP's proposal, `float::interior`) satisfies every restricted
+/// row strictly, decided exactly: then the face LP's optimum is positive (the point with a
+/// small enough `t > 0` is feasible), so the equalities given are the whole equality set.
+/// `false` says nothing (no proposal, or a wrong one), and the exact LP decides.
+fn strictly_inside(restricted: &Restricted, point: Option<&DyadicPoint>) -> bool {
+    let Some(point) = point else {
+        return false;
+    };
+    let (_, rows, _) = restricted;
+    // y = z 2^e, so r . y < b is r . z < b 2^-e for e <= 0, and r . z 2^e < b otherwise.
+    let shift = point.exponent.unsigned_abs() as usize;
+    rows.iter().all(|(coeffs, rhs)| {
+        let mut lhs = BigInt::zero();
+        for (a, z) in coeffs.iter().zip(&point.numerators) {
+            if !a.is_zero() && !z.is_zero() {
+                lhs += a * z;
+            }
+        }
+        if point.exponent <= 0 {
+            lhs < (rhs << shift)
+        } else {
+            (lhs << shift) < *rhs
+        }
+    })
+}
+
 /// The optimum of the face LP.
 enum Depth {
     /// `t* > 0`: the equalities given are the whole equality set.
@@ -518,6 +597,42 @@ enum Depth {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn restricted(rows: &[(&[i64], i64)]) -> Restricted {
+        let rows: Vec<(Vec<BigInt>, BigInt)> = rows
+            .iter()
+            .map(|(c, b)| {
+                (
+                    c.iter().map(|&x| BigInt::from(x)).collect(),
+                    BigInt::from(*b),
+                )
+            })
+            .collect();
+        let owner = (0..rows.len()).collect();
+        (2, rows, owner)
+    }
+
+    fn point(numerators: [i64; 2], exponent: i32) -> DyadicPoint {
+        DyadicPoint {
+            numerators: numerators.iter().map(|&x| BigInt::from(x)).collect(),
+            exponent,
+        }
+    }
+
+    #[test]
+    fn a_proposed_point_counts_only_when_strictly_inside() {
+        // 0 <= x <= 1, 0 <= y <= 1.
+        let square = restricted(&[(&[1, 0], 1), (&[-1, 0], 0), (&[0, 1], 1), (&[0, -1], 0)]);
+        // (1/2, 1/4) is inside; (1, 1/2) is on the boundary; (3/2, 0) is outside.
+        assert!(strictly_inside(&square, Some(&point([2, 1], -2))));
+        assert!(!strictly_inside(&square, Some(&point([2, 1], -1))));
+        assert!(!strictly_inside(&square, Some(&point([3, 0], -1))));
+        assert!(!strictly_inside(&square, None));
+        // A positive exponent: (2, 2) in 0 <= x, y <= 3 but not in the unit square.
+        let big = restricted(&[(&[1, 0], 3), (&[-1, 0], 0), (&[0, 1], 3), (&[0, -1], 0)]);
+        assert!(strictly_inside(&big, Some(&point([1, 1], 1))));
+        assert!(!strictly_inside(&square, Some(&point([1, 1], 1))));
+    }
     use crate::polytope::hrep::Inequality;
 
     /// The prepared test for the polytope of `rows`, built as tuple elimination builds it.
