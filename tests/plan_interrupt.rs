@@ -125,3 +125,68 @@ fn a_signal_stops_the_run_cleanly_and_resume_finishes_it() {
     // Byte for byte the uninterrupted run, but for the directory's name in nothing.
     assert_eq!(plan_dir(&run), plan_dir(&dir.join("whole")));
 }
+
+/// A quadruple that does not finish (Fourier-Motzkin at mu = 1/4 runs for many minutes)
+/// does not hold up a stop: the process ends within the grace of 2 s (plus a margin for a
+/// loaded machine) with the signal's exit code, the records database kept, and the
+/// `--resume` command printed.
+#[test]
+fn a_signal_stops_the_run_within_the_grace_even_inside_a_quadruple() {
+    let dir = scratch("interrupt", "grace");
+    std::fs::copy(
+        repo("corpus/objects/tetrahedron.off"),
+        dir.join("object.off"),
+    )
+    .unwrap();
+    let mut child = bin()
+        .args([
+            "plan",
+            "object.off",
+            "--mu",
+            "1/4",
+            "--method",
+            "fm",
+            "--threads",
+            "1",
+        ])
+        .args(["--quiet", "--out=out"])
+        .current_dir(&dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The records database exists once planning has begun; then the one quadruple is in
+    // Fourier-Motzkin elimination.
+    let records = dir.join("out").join("records.sqlite");
+    let started = std::time::Instant::now();
+    while !records.exists() && started.elapsed() < std::time::Duration::from_secs(60) {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    assert!(records.exists(), "the run began planning");
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    // SAFETY: kill has no memory preconditions; the pid is our child's.
+    assert_eq!(
+        unsafe { libc::kill(child.id() as libc::pid_t, libc::SIGTERM) },
+        0
+    );
+    let sent = std::time::Instant::now();
+    let status = child.wait().unwrap();
+    let waited = sent.elapsed();
+    let mut stderr = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().unwrap(), &mut stderr).unwrap();
+    assert_eq!(status.code(), Some(143), "{stderr}");
+    assert!(
+        waited < std::time::Duration::from_secs(6),
+        "took {waited:?}"
+    );
+    assert!(
+        waited >= std::time::Duration::from_secs(2),
+        "the grace was given: {waited:?}"
+    );
+    assert!(
+        stderr.contains("did not finish within 2 s and were abandoned"),
+        "{stderr}"
+    );
+    assert!(resume_command(&stderr).ends_with("--resume"), "{stderr}");
+    assert!(records.exists());
+}

@@ -8,7 +8,7 @@ use crate::num::Q;
 use crate::plan::best_first::run_best_first;
 use crate::plan::candidates;
 use crate::plan::driver::{run_list, run_quadruples, thread_pool, RunOutput, RunSettings};
-use crate::plan::interrupt::{shell_words, signal_name, Interrupt};
+use crate::plan::interrupt::{shell_words, signal_name, Interrupt, GRACE};
 use crate::plan::output::{
     finish, finish_interrupted, print_result, written_message, Coverage, ObjectFile,
 };
@@ -22,7 +22,7 @@ use crate::regions::ranking::{PlanResult, Selection};
 use crate::regions::solve::Hint;
 use clap::{Args, ValueEnum};
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 /// The projection method of `--method`.
@@ -227,7 +227,14 @@ fn pyramid_mode(args: &PlanArgs) -> PyramidMode {
 pub fn run(args: PlanArgs) -> CliResult {
     let interrupt = Interrupt::on_signals()
         .map_err(|e| -> CliError { format!("cannot handle SIGINT and SIGTERM: {e}").into() })?;
-    let result = plan_until(&args, Some(&interrupt))?;
+    let out = args.out.clone();
+    interrupt.watch(GRACE, move |signal| {
+        eprintln!("{}", abandoned_message(out.as_deref(), signal));
+        std::process::exit(128 + signal);
+    });
+    let result = plan_until(&args, Some(&interrupt));
+    interrupt.planning_done();
+    let result = result?;
     print_result(&result, args.json);
     let Some(signal) = interrupt.signal().filter(|_| result.interrupted.is_some()) else {
         if let Some(dir) = &args.out {
@@ -250,18 +257,42 @@ fn interrupted_message(args: &PlanArgs, result: &PlanResult, signal: i32) -> Str
     let Some(dir) = &args.out else {
         return format!("{head}; without --out nothing was saved to resume from");
     };
+    format!(
+        "{head} in {}; {} marks the run incomplete (\"interrupted\"); go on with:\n  {}",
+        crate::io::shown(&crate::plan::store::records_path(dir)),
+        crate::io::shown(&dir.join("result.json")),
+        resume_command()
+    )
+}
+
+/// What a run tells the user when the quadruples in flight did not finish within [`GRACE`]
+/// of `signal`, and the process ends without them.
+fn abandoned_message(out: Option<&Path>, signal: i32) -> String {
+    let head = format!(
+        "plan: stopped by {}: the quadruples in flight did not finish within {} s and were \
+         abandoned",
+        signal_name(signal),
+        GRACE.as_secs()
+    );
+    let Some(dir) = out else {
+        return format!("{head}; without --out nothing was saved to resume from");
+    };
+    format!(
+        "{head}; the records committed before are kept in {}; go on with:\n  {}",
+        crate::io::shown(&crate::plan::store::records_path(dir)),
+        resume_command()
+    )
+}
+
+/// This process's command line with `--resume` added (once), for a shell.
+fn resume_command() -> String {
     let mut words: Vec<String> = std::env::args_os()
         .map(|w| w.to_string_lossy().into_owned())
         .collect();
     if !words.iter().any(|w| w == "--resume") {
         words.push("--resume".to_string());
     }
-    format!(
-        "{head} in {}; {} marks the run incomplete (\"interrupted\"); go on with:\n  {}",
-        crate::io::shown(&crate::plan::store::records_path(dir)),
-        crate::io::shown(&dir.join("result.json")),
-        shell_words(words)
-    )
+    shell_words(words)
 }
 
 /// Plans as `certify-grasp plan` does (records and proofs written with `--out`) and returns
@@ -414,6 +445,9 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
         }
         _ => run_quadruples(object.faces.len(), &settings, plan_one)?,
     };
+    if let Some(interrupt) = interrupt {
+        interrupt.planning_done();
+    }
     if args.timings {
         eprint!("{}", timings(&output));
     }

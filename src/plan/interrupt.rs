@@ -1,10 +1,20 @@
 //! Stopping a run cleanly on SIGINT or SIGTERM: the first signal asks the run to stop (no
 //! new quadruple is started, those in flight finish and their records are committed, an
 //! incomplete `result.json` is written); a second one ends the process at once, with the
-//! shell's code for the signal (the records committed so far stay in the database).
+//! shell's code for the signal (the records committed so far stay in the database). A
+//! quadruple can take long (Fourier-Motzkin at mu = 1/4 never ends in practice), so the
+//! work in flight gets [`GRACE`] to finish: after that the process ends as on a second
+//! signal ([`Interrupt::watch`]).
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// How long the quadruples in flight may take to finish after a stop is asked for.
+pub const GRACE: Duration = Duration::from_secs(2);
+
+/// How often the watch thread looks at the flags.
+const WATCH_INTERVAL: Duration = Duration::from_millis(20);
 
 /// SIGINT's number.
 pub const SIGINT: i32 = 2;
@@ -16,6 +26,8 @@ pub const SIGTERM: i32 = 15;
 pub struct Interrupt {
     requested: Arc<AtomicBool>,
     signal: Arc<AtomicUsize>,
+    /// Set once no quadruple is in flight any more ([`Interrupt::planning_done`]).
+    planned: Arc<AtomicBool>,
 }
 
 impl Interrupt {
@@ -61,6 +73,41 @@ impl Interrupt {
     /// Whether a stop was asked for.
     pub fn requested(&self) -> bool {
         self.requested.load(Ordering::SeqCst)
+    }
+
+    /// Says that the quadruples are planned (none is in flight): what the run does after
+    /// this (ranking, proofs, `result.json`) is not cut short by [`Interrupt::watch`].
+    pub fn planning_done(&self) {
+        self.planned.store(true, Ordering::SeqCst);
+    }
+
+    /// Starts a thread that calls `expire` with the signal once a stop was asked for and
+    /// `grace` has passed, unless [`Interrupt::planning_done`] came first. The thread ends
+    /// then.
+    pub fn watch<F>(&self, grace: Duration, expire: F)
+    where
+        F: FnOnce(i32) + Send + 'static,
+    {
+        let interrupt = self.clone();
+        std::thread::spawn(move || {
+            let done = || interrupt.planned.load(Ordering::SeqCst);
+            while !interrupt.requested() {
+                if done() {
+                    return;
+                }
+                std::thread::sleep(WATCH_INTERVAL);
+            }
+            let asked = Instant::now();
+            while asked.elapsed() < grace {
+                if done() {
+                    return;
+                }
+                std::thread::sleep(WATCH_INTERVAL);
+            }
+            if !done() {
+                expire(interrupt.signal().unwrap_or(SIGTERM));
+            }
+        });
     }
 
     /// The signal that asked for the stop, if one did.
@@ -134,6 +181,27 @@ mod tests {
         assert_eq!(seen_by_workers.signal(), Some(15));
         assert_eq!(signal_name(15), "SIGTERM");
         assert_eq!(signal_name(2), "SIGINT");
+    }
+
+    #[test]
+    fn the_watch_expires_only_after_the_grace_and_unless_planning_is_done() {
+        use std::sync::mpsc::channel;
+        let grace = Duration::from_millis(200);
+        // Asked to stop while planning: expires, not before the grace.
+        let (sender, expired) = channel();
+        let interrupt = Interrupt::new();
+        interrupt.watch(grace, move |s| sender.send(s).unwrap());
+        let asked = Instant::now();
+        interrupt.request(SIGINT);
+        assert_eq!(expired.recv_timeout(Duration::from_secs(5)), Ok(SIGINT));
+        assert!(asked.elapsed() >= grace);
+        // Planning done within the grace: never expires.
+        let (sender, expired) = channel();
+        let interrupt = Interrupt::new();
+        interrupt.watch(grace, move |s| sender.send(s).unwrap());
+        interrupt.request(SIGTERM);
+        interrupt.planning_done();
+        assert!(expired.recv_timeout(grace * 3).is_err());
     }
 
     #[test]
