@@ -467,3 +467,55 @@ fn top_k_progress_lines_come_every_interval_however_long_a_batch_takes() {
         );
     }
 }
+
+/// The up-front estimate says what it counts in each pyramid mode (P3 at mu only for the
+/// centred pyramids of mu), that its time is a full run's, and, with `--top`, that the
+/// search usually stops far sooner.
+#[test]
+fn the_estimate_says_what_it_counts_in_every_pyramid_mode() {
+    let dir = scratch("newcomer", "estimate");
+    tetrahedron_in(&dir);
+    for (mode, mu, counted) in [
+        (
+            "best",
+            "1/2",
+            "are candidates (directions inside the cones of mu = 1/2",
+        ),
+        (
+            "tilted",
+            "1/2",
+            "are candidates (directions inside the cones of mu = 1/2",
+        ),
+        ("shrunk", "1/2", "can pass P3 at some mu' <= 1/2"),
+        ("full", "1/4", "pass P3 at mu = 1/4"),
+    ] {
+        let out = run_in(
+            &[
+                "plan",
+                "tetrahedron.off",
+                "--top",
+                "1",
+                "--pyramids",
+                mode,
+                "--mu",
+                mu,
+            ],
+            &dir,
+        );
+        assert_eq!(code(&out), 0, "{mode}: {}", stderr(&out));
+        let err = stderr(&out);
+        let estimate = err
+            .lines()
+            .find(|l| l.starts_with("plan: 4 faces, 1 quadruples; about "))
+            .unwrap_or_else(|| panic!("{mode}: no estimate line in {err}"));
+        assert!(estimate.contains(counted), "{mode}: {estimate}");
+        assert!(
+            estimate.contains("a full run would take about"),
+            "{estimate}"
+        );
+        if mode != "full" {
+            assert!(!estimate.contains("pass P3 at mu ="), "{mode}: {estimate}");
+        }
+        assert!(err.contains("usually far sooner than a full run"), "{err}");
+    }
+}

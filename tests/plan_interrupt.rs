@@ -27,8 +27,11 @@ const PLAN: [&str; 8] = [
 /// Runs `command` (stderr a pipe, so progress comes as lines, one a second), sends `signal`
 /// once a progress line shows some quadruples done, and returns the exit code and stderr.
 fn interrupt(mut command: Command, signal: i32) -> (Option<i32>, String) {
+    // A grace far above any quadruple's time, so that the clean stop (not the end at the
+    // grace, tested below) is what a slow machine exercises here.
     let mut child = command
         .env("CERTIFY_GRASP_PROGRESS_SECONDS", "1")
+        .env("CERTIFY_GRASP_STOP_GRACE_SECONDS", "600")
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
@@ -184,7 +187,7 @@ fn a_signal_stops_the_run_within_the_grace_even_inside_a_quadruple() {
         "the grace was given: {waited:?}"
     );
     assert!(
-        stderr.contains("did not finish within 2 s and were abandoned"),
+        stderr.contains("did not come to a clean stop within 2 s"),
         "{stderr}"
     );
     assert!(resume_command(&stderr).ends_with("--resume"), "{stderr}");

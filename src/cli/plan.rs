@@ -8,7 +8,7 @@ use crate::num::Q;
 use crate::plan::best_first::run_best_first;
 use crate::plan::candidates;
 use crate::plan::driver::{run_list, run_quadruples, thread_pool, RunOutput, RunSettings};
-use crate::plan::interrupt::{shell_words, signal_name, Interrupt, GRACE};
+use crate::plan::interrupt::{grace, shell_words, signal_name, Interrupt};
 use crate::plan::output::{
     finish, finish_interrupted, print_result, written_message, Coverage, ObjectFile,
 };
@@ -228,7 +228,7 @@ pub fn run(args: PlanArgs) -> CliResult {
     let interrupt = Interrupt::on_signals()
         .map_err(|e| -> CliError { format!("cannot handle SIGINT and SIGTERM: {e}").into() })?;
     let out = args.out.clone();
-    interrupt.watch(GRACE, move |signal| {
+    interrupt.watch(grace(), move |signal| {
         eprintln!("{}", abandoned_message(out.as_deref(), signal));
         std::process::exit(128 + signal);
     });
@@ -265,20 +265,20 @@ fn interrupted_message(args: &PlanArgs, result: &PlanResult, signal: i32) -> Str
     )
 }
 
-/// What a run tells the user when the quadruples in flight did not finish within [`GRACE`]
-/// of `signal`, and the process ends without them.
+/// What a run tells the user when it did not stop within the grace of `signal` (a
+/// quadruple in flight, or the work before planning, took longer), and the process ends.
 fn abandoned_message(out: Option<&Path>, signal: i32) -> String {
     let head = format!(
-        "plan: stopped by {}: the quadruples in flight did not finish within {} s and were \
-         abandoned",
+        "plan: stopped by {}: the run did not come to a clean stop within {} s (a quadruple \
+         in flight takes longer), so it ends without it",
         signal_name(signal),
-        GRACE.as_secs()
+        grace().as_secs()
     );
     let Some(dir) = out else {
         return format!("{head}; without --out nothing was saved to resume from");
     };
     format!(
-        "{head}; the records committed before are kept in {}; go on with:\n  {}",
+        "{head}; the records of the quadruples finished are kept in {}; go on with:\n  {}",
         crate::io::shown(&crate::plan::store::records_path(dir)),
         resume_command()
     )
@@ -554,18 +554,30 @@ fn up_front(
     let passing = sample.iter().filter(|&&q| directions.passes(q)).count() as u128;
     let estimate = passing * total / (sample.len().max(1) as u128);
     let seconds = estimate * CENTISECONDS_PER_P3_QUADRUPLE / 100;
+    let mu = options.mu.to_short();
+    let which = match options.pyramids {
+        PyramidMode::Full => format!("pass P3 at mu = {mu}"),
+        PyramidMode::Shrunk => {
+            format!("can pass P3 at some mu' <= {mu} (their normals positively span R^3)")
+        }
+        PyramidMode::Best | PyramidMode::Tilted => format!(
+            "are candidates (directions inside the cones of mu = {mu} can positively span R^3)"
+        ),
+    };
     let _ = writeln!(
         out,
-        "; about {estimate} pass P3 at mu = {} ({passing} of a sample of {}), about {seconds} s \
-         of CPU to plan them",
-        options.mu.to_short(),
+        "; about {estimate} {which} ({passing} of a sample of {}); a full run would take about \
+         {seconds} s of CPU (at {} s each; more with many-digit coordinates)",
         sample.len(),
+        Q::new(CENTISECONDS_PER_P3_QUADRUPLE as i64, 100)
+            .map_or_else(String::new, |q| q.to_decimal(2)),
     );
     if let Some(k) = top {
         let _ = writeln!(
             out,
             "--top {k}: quadruples are planned in decreasing order of a bound of their value, \
-             stopping when no quadruple left can rank among the best {k}"
+             stopping when no quadruple left can rank among the best {k}: usually far sooner \
+             than a full run, by how much depends on how close the bound comes to the values"
         );
     } else if seconds > FULL_RUN_SECONDS {
         let _ = writeln!(

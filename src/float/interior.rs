@@ -123,6 +123,10 @@ fn dyadic_point(y: &[f64]) -> Option<DyadicPoint> {
         return None;
     }
     let largest = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    // Below this the scale 2^-exponent would overflow (a garbage point, if a checked one).
+    if largest != 0.0 && largest < f64::MIN_POSITIVE * 2f64.powi(POINT_BITS) {
+        return None;
+    }
     let magnitude = if largest > 0.0 {
         largest.log2().ceil() as i32
     } else {

@@ -54,7 +54,7 @@ pub(crate) struct FloatLp {
 pub const FLOAT_TIME_LIMIT_SECONDS: f64 = 10.0;
 
 impl FloatLp {
-    /// The float optimum, or `None` when the solver fails or runs out of time.
+    /// The float optimum, or `None` when the solver fails (or panics) or runs out of time.
     fn solve(&self) -> Option<FloatSolution> {
         self.solve_within(FLOAT_TIME_LIMIT_SECONDS)
     }
@@ -98,7 +98,7 @@ impl FloatLp {
                 Relation::Equal => e.eq(*rhs),
             });
         }
-        match model.solve() {
+        match super::plan::guarded_solve(|| model.solve())? {
             Ok(solution) => {
                 let x: Vec<f64> = xs.iter().map(|v| solution.value(*v)).collect();
                 let value = self.objective.iter().zip(&x).map(|(c, v)| c * v).sum();

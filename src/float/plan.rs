@@ -101,16 +101,7 @@ pub fn float_maximise(objective: &[f64], rows: &[FloatRow], lower: &[Option<f64>
         }
         model.add_constraint(lhs.leq(row.rhs));
     }
-    // microlp asserts on some badly scaled problems (`dual_edge_sq_norms[r].is_finite()`):
-    // a float solve that panics is a failed solve, never a crash of the planner.
-    let solved = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        FLOAT_SOLVE.with(|flag| flag.set(true));
-        let solved = model.solve();
-        FLOAT_SOLVE.with(|flag| flag.set(false));
-        solved
-    }));
-    FLOAT_SOLVE.with(|flag| flag.set(false));
-    let Ok(solved) = solved else {
+    let Some(solved) = guarded_solve(|| model.solve()) else {
         return FloatLp::Failed("the float solver panicked".to_string());
     };
     match solved {
@@ -129,6 +120,18 @@ thread_local! {
     /// Set while this thread runs a float solve, so that a panic hook can stay silent about
     /// a solver panic that [`float_maximise`] catches.
     static FLOAT_SOLVE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs a float solve, `None` when it panics. microlp asserts on some badly scaled problems
+/// (`dual_edge_sq_norms[r].is_finite()`): a float solve that panics is a failed solve, never
+/// a crash of the planner (nor of an exact computation it only proposes hints to).
+pub(crate) fn guarded_solve<T>(solve: impl FnOnce() -> T) -> Option<T> {
+    let solved = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        FLOAT_SOLVE.with(|flag| flag.set(true));
+        solve()
+    }));
+    FLOAT_SOLVE.with(|flag| flag.set(false));
+    solved.ok()
 }
 
 /// Whether this thread is inside a float solve (for a panic hook: such panics are caught

@@ -178,7 +178,12 @@ where
         })
         .par_bridge()
         .map(|(index, faces)| {
+            // Once a stop is asked for, every finished record is committed at once: the
+            // process may end at the grace without waiting for the quadruples in flight.
             if stopped() {
+                if let Some(writer) = &writer {
+                    writer.lock().unwrap_or_else(|e| e.into_inner()).commit()?;
+                }
                 return Ok(None);
             }
             let output = plan_one(index, faces).map_err(|error| RunError::Plan {
@@ -188,6 +193,9 @@ where
             if let Some(writer) = &writer {
                 let mut writer = writer.lock().unwrap_or_else(|e| e.into_inner());
                 writer.push(&output.record)?;
+                if stopped() {
+                    writer.commit()?;
+                }
             }
             progress.record(region_count(&output.record));
             Ok(Some((index, output)))

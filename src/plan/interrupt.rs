@@ -3,15 +3,33 @@
 //! incomplete `result.json` is written); a second one ends the process at once, with the
 //! shell's code for the signal (the records committed so far stay in the database). A
 //! quadruple can take long (Fourier-Motzkin at mu = 1/4 never ends in practice), so the
-//! work in flight gets [`GRACE`] to finish: after that the process ends as on a second
-//! signal ([`Interrupt::watch`]).
+//! work in flight gets a grace ([`grace`], 2 s) to finish: after that the process ends as on
+//! a second signal ([`Interrupt::watch`]).
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU8, AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-/// How long the quadruples in flight may take to finish after a stop is asked for.
+/// How long the quadruples in flight may take to finish after a stop is asked for, unless
+/// [`GRACE_VARIABLE`] says otherwise.
 pub const GRACE: Duration = Duration::from_secs(2);
+
+/// The environment variable that sets the grace in whole seconds (tests on slow machines).
+pub const GRACE_VARIABLE: &str = "CERTIFY_GRASP_STOP_GRACE_SECONDS";
+
+/// The grace: [`GRACE_VARIABLE`] when it is a positive number of seconds, else [`GRACE`].
+pub fn grace() -> Duration {
+    std::env::var(GRACE_VARIABLE)
+        .ok()
+        .and_then(|v| v.trim().parse::<u64>().ok())
+        .filter(|&s| s > 0)
+        .map_or(GRACE, Duration::from_secs)
+}
+
+/// [`Interrupt`]'s stage: quadruples may be in flight; none is; the watch ends the process.
+const PLANNING: u8 = 0;
+const PLANNED: u8 = 1;
+const EXPIRING: u8 = 2;
 
 /// How often the watch thread looks at the flags.
 const WATCH_INTERVAL: Duration = Duration::from_millis(20);
@@ -26,8 +44,9 @@ pub const SIGTERM: i32 = 15;
 pub struct Interrupt {
     requested: Arc<AtomicBool>,
     signal: Arc<AtomicUsize>,
-    /// Set once no quadruple is in flight any more ([`Interrupt::planning_done`]).
-    planned: Arc<AtomicBool>,
+    /// [`PLANNING`], then [`PLANNED`] ([`Interrupt::planning_done`]) or [`EXPIRING`] (the
+    /// watch), whichever comes first.
+    stage: Arc<AtomicU8>,
 }
 
 impl Interrupt {
@@ -76,21 +95,29 @@ impl Interrupt {
     }
 
     /// Says that the quadruples are planned (none is in flight): what the run does after
-    /// this (ranking, proofs, `result.json`) is not cut short by [`Interrupt::watch`].
+    /// this (ranking, proofs, `result.json`) is not cut short by [`Interrupt::watch`]. If
+    /// the watch has already begun to end the process, this waits for the end.
     pub fn planning_done(&self) {
-        self.planned.store(true, Ordering::SeqCst);
+        let claimed =
+            self.stage
+                .compare_exchange(PLANNING, PLANNED, Ordering::SeqCst, Ordering::SeqCst);
+        if claimed == Err(EXPIRING) {
+            loop {
+                std::thread::park();
+            }
+        }
     }
 
     /// Starts a thread that calls `expire` with the signal once a stop was asked for and
-    /// `grace` has passed, unless [`Interrupt::planning_done`] came first. The thread ends
-    /// then.
+    /// `grace` has passed, unless [`Interrupt::planning_done`] came first (the two claim the
+    /// stage atomically, so exactly one of them goes on). The thread ends then.
     pub fn watch<F>(&self, grace: Duration, expire: F)
     where
         F: FnOnce(i32) + Send + 'static,
     {
         let interrupt = self.clone();
         std::thread::spawn(move || {
-            let done = || interrupt.planned.load(Ordering::SeqCst);
+            let done = || interrupt.stage.load(Ordering::SeqCst) != PLANNING;
             while !interrupt.requested() {
                 if done() {
                     return;
@@ -104,7 +131,13 @@ impl Interrupt {
                 }
                 std::thread::sleep(WATCH_INTERVAL);
             }
-            if !done() {
+            let claimed = interrupt.stage.compare_exchange(
+                PLANNING,
+                EXPIRING,
+                Ordering::SeqCst,
+                Ordering::SeqCst,
+            );
+            if claimed.is_ok() {
                 expire(interrupt.signal().unwrap_or(SIGTERM));
             }
         });

@@ -339,8 +339,16 @@ impl LiftedFaces {
         let mut cap = vec![Q::zero(); free_len + 1];
         cap[free_len] = Q::one();
         lp.push((cap.clone(), &Q::one() - &t0));
-        match maximize_inequalities_from(&cap, &lp, basis) {
-            LpOutcome::Infeasible(_) => Ok(Depth::Empty),
+        // The origin is feasible, so `Infeasible` can only come from a start at the hinted
+        // basis whose repair failed: then the solver starts again from its own basis.
+        let mut outcome = maximize_inequalities_from(&cap, &lp, basis);
+        if matches!(outcome, LpOutcome::Infeasible(_)) && !basis.is_empty() {
+            outcome = maximize_inequalities_from(&cap, &lp, &[]);
+        }
+        match outcome {
+            LpOutcome::Infeasible(_) => Err(RedundancyError::Internal(
+                "face LP infeasible although the origin is feasible".into(),
+            )),
             LpOutcome::Optimal(s) => match (&s.value + &t0).sign() {
                 Sign::Negative => Ok(Depth::Empty),
                 Sign::Positive => Ok(Depth::Positive),
