@@ -143,10 +143,19 @@ fn the_cube_is_held_on_four_side_faces_with_tilted_pyramids() {
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let svg = std::fs::read_to_string(&svg).unwrap();
     assert!(svg.contains("tilted sub-pyramids"), "{svg}");
-    let caption = svg
-        .lines()
-        .find(|l| l.contains(">axes F"))
+    // The four axes take two caption lines, so that they fit the picture's width.
+    let lines: Vec<&str> = svg.lines().collect();
+    let at = lines
+        .iter()
+        .position(|l| l.contains(">axes F"))
         .unwrap_or_else(|| panic!("no tilt axes in\n{svg}"));
+    let caption = format!("{} {}", lines[at], lines.get(at + 1).unwrap_or(&""));
+    for line in &lines[at..(at + 2).min(lines.len())] {
+        assert!(
+            line.len() < 150,
+            "a caption line too long for the width: {line}"
+        );
+    }
     for face in sides {
         assert!(caption.contains(&format!("F{face} (")), "{caption}");
     }

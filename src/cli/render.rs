@@ -280,11 +280,13 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
     let canvas = Canvas::fit(&fit, 640.0, 48.0);
     let map = |p: P3| canvas.map(camera.screen(p));
 
+    // One caption line more for tilted pyramids: their four axes take two lines.
+    let height = if region.tilt.is_some() { 738 } else { 724 };
     let mut svg = String::new();
     let _ = writeln!(
         svg,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"724\" \
-         viewBox=\"0 0 640 724\" font-family=\"sans-serif\">"
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"{height}\" \
+         viewBox=\"0 0 640 {height}\" font-family=\"sans-serif\">"
     );
     let _ = writeln!(
         svg,
@@ -292,7 +294,10 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
          markerWidth=\"7\" markerHeight=\"7\" orient=\"auto-start-reverse\">\
          <path d=\"M0,0 L10,5 L0,10 z\" fill=\"context-stroke\"/></marker></defs>"
     );
-    let _ = writeln!(svg, "<rect width=\"640\" height=\"724\" fill=\"white\"/>");
+    let _ = writeln!(
+        svg,
+        "<rect width=\"640\" height=\"{height}\" fill=\"white\"/>"
+    );
 
     // Faces, far to near.
     let mut order: Vec<(f64, usize)> = object
@@ -456,11 +461,12 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
         region.region.optimum.to_decimal(5)
     );
     if let Some(tilt) = &region.tilt {
-        let [scale, axes] = tilt_caption(tilt, &region.faces);
+        let [scale, first, second] = tilt_caption(tilt, &region.faces);
         let _ = writeln!(
             svg,
             "<text x=\"16\" y=\"700\" font-size=\"11\" fill=\"#444\">{scale}</text>\n\
-             <text x=\"16\" y=\"714\" font-size=\"11\" fill=\"#444\">{axes}</text>"
+             <text x=\"16\" y=\"714\" font-size=\"11\" fill=\"#444\">{first}</text>\n\
+             <text x=\"16\" y=\"728\" font-size=\"11\" fill=\"#444\">{second}</text>"
         );
     }
     let note = if focus_visible {
@@ -478,8 +484,8 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
 }
 
 /// The caption lines of a region planned with tilted sub-pyramids: their common scale, and
-/// each face's axis (dotted arrows in the picture).
-fn tilt_caption(tilt: &crate::plan::record::TiltRecord, faces: &[usize; 4]) -> [String; 2] {
+/// each face's axis (dotted arrows in the picture), two a line (four did not fit the width).
+fn tilt_caption(tilt: &crate::plan::record::TiltRecord, faces: &[usize; 4]) -> [String; 3] {
     let axes: Vec<String> = tilt
         .axes
         .iter()
@@ -489,12 +495,14 @@ fn tilt_caption(tilt: &crate::plan::record::TiltRecord, faces: &[usize; 4]) -> [
             format!("F{face} ({})", c.join(", "))
         })
         .collect();
+    let (first, second) = axes.split_at(axes.len().min(2));
     [
         format!(
             "tilted sub-pyramids inside the cones (dotted arrows: their axes), common scale {}",
             tilt.scale.to_decimal(4)
         ),
-        format!("axes {}", axes.join(", ")),
+        format!("axes {},", first.join(", ")),
+        second.join(", "),
     ]
 }
 
