@@ -254,3 +254,75 @@ fn bad_arguments_are_errors() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `--min-side L` keeps a region whose shortest side is exactly `L` (the comparison is
+/// `>=`) and drops it when `L` is above that side by the least amount, in a full run and in
+/// the best-first search of `--top`.
+#[test]
+fn min_side_keeps_a_region_whose_side_is_exactly_the_limit() {
+    use certify_grasp::num::Q;
+    let dir = scratch("min-side-edge");
+    object_in(&dir, "tetrahedron.off");
+    let base = [
+        "plan",
+        "object.off",
+        "--mu",
+        "1/4",
+        "--pyramids",
+        "full",
+        "--json",
+        "--quiet",
+    ];
+    let regions = |extra: &[&str]| -> (Vec<Q>, u64) {
+        let args: Vec<&str> = base.iter().chain(extra).copied().collect();
+        let out = run(&args, &dir);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let result: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+        let sides = result["regions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| Q::parse(r["u"].as_str().unwrap()).unwrap())
+            .collect();
+        (
+            sides,
+            result["dropped_below_min_side"].as_u64().unwrap_or(0),
+        )
+    };
+    let (all, _) = regions(&[]);
+    assert_eq!(all.len(), 5, "the paper's five regions");
+    let smallest = all.iter().min().unwrap().clone();
+    let tiny = Q::from_bigints(1.into(), num_bigint::BigInt::from(10).pow(80)).unwrap();
+    let above = (&smallest + &tiny).to_string();
+    let exact = smallest.to_string();
+    for top in [&[][..], &["--top", "5"][..]] {
+        let at: Vec<&str> = ["--min-side", exact.as_str()]
+            .iter()
+            .chain(top)
+            .copied()
+            .collect();
+        let (kept, dropped) = regions(&at);
+        assert_eq!(
+            (kept.len(), dropped),
+            (5, 0),
+            "--min-side equal to a side {top:?}"
+        );
+        let over: Vec<&str> = ["--min-side", above.as_str()]
+            .iter()
+            .chain(top)
+            .copied()
+            .collect();
+        let (kept, _) = regions(&over);
+        assert_eq!(
+            kept.len(),
+            4,
+            "--min-side just above the smallest side {top:?}"
+        );
+        assert!(kept.iter().all(|u| u > &smallest));
+    }
+}
