@@ -35,9 +35,11 @@
 //! optimum is positive without an exact LP. Otherwise its tight rows are the exact simplex's
 //! starting basis. For both, row `j` of the face LP is `r_j . y + 2^(e_j) t <= b_j`, with
 //! `2^(e_j)` near `|r_j|` (positive weights on `t` change neither the sign of `t*` nor the
-//! argument above), so that the float and the exact LP are the same problem. On the
-//! 6-decimal mesh of a 32-sided cylinder with tilted pyramids this planned 3x as many
-//! quadruples per second (`benches/facet_hints.rs` measures it).
+//! argument above), so that the float and the exact LP are the same problem. Measured:
+//! 1.1x to 1.6x on quadruples sampled from four objects (`benches/facet_hints.rs`, which
+//! also checks that every record is the same without the proposals), and 3x as many
+//! quadruples per second on the strongest quadruples of a 6-decimal 32-sided cylinder
+//! planned with tilted pyramids.
 //!
 //! In general (equalities given as pairs of rows, `P` lower-dimensional or not), the same
 //! search from the equalities alone gives the equality set `E0` of `P`; then
@@ -216,7 +218,7 @@ impl LiftedFaces {
             if strictly_inside(&restricted, hint.point.as_ref()) {
                 return Ok(Some((equal, excess)));
             }
-            match self.interior_depth(restricted, &hint.tight)? {
+            match self.interior_depth(restricted, &exponents, &hint.tight)? {
                 Depth::Positive => return Ok(Some((equal, excess))),
                 Depth::Empty => return Ok(None),
                 Depth::Zero(newly) => {
@@ -306,17 +308,19 @@ impl LiftedFaces {
 
     /// The LP of the module documentation over the rows restricted to the affine hull of
     /// the current equalities (see [`Self::restrict`]).
-    /// `basis` (row indices, `restricted.len()` for the cap `t <= 1`) is where the exact
-    /// simplex starts (a hint: a wrong one costs pivots only).
+    /// Row `j`'s weight on `t` is `2^exponents[j]` ([`depth_weight_exponent`]); `basis`
+    /// (row indices, `restricted.len()` for the cap `t <= 1`) is where the exact simplex
+    /// starts (a hint: a wrong one costs pivots only).
     fn interior_depth(
         &self,
         restricted: Restricted,
+        exponents: &[u64],
         basis: &[usize],
     ) -> Result<Depth, RedundancyError> {
         let (free_len, restricted, owner) = restricted;
-        let weights: Vec<Q> = restricted
+        let weights: Vec<Q> = exponents
             .iter()
-            .map(|(coeffs, _)| Q::from_bigint(BigInt::one() << depth_weight_exponent(coeffs)))
+            .map(|&e| Q::from_bigint(BigInt::one() << e))
             .collect();
         // t = s + t0 with t0 the least of 1 and every b / w: the origin is feasible, so the
         // solver needs no phase 1 when it starts from its own basis.
@@ -605,6 +609,7 @@ enum Depth {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::polytope::hrep::Inequality;
 
     fn restricted(rows: &[(&[i64], i64)]) -> Restricted {
         let rows: Vec<(Vec<BigInt>, BigInt)> = rows
@@ -641,7 +646,6 @@ mod tests {
         assert!(strictly_inside(&big, Some(&point([1, 1], 1))));
         assert!(!strictly_inside(&square, Some(&point([1, 1], 1))));
     }
-    use crate::polytope::hrep::Inequality;
 
     /// The prepared test for the polytope of `rows`, built as tuple elimination builds it.
     fn setup(rows: &[(&[i64], i64)], eliminate: &[usize]) -> Option<LiftedFaces> {
