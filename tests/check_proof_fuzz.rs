@@ -2,7 +2,9 @@
 //! region proof and a grasp verdict): every mutated file is read and checked, and gives a
 //! report, a rejection or a read error, never a panic. A mutated region proof that is still
 //! VERIFIED must claim exactly what the golden claims (a byte in whitespace, or in a number
-//! the claim does not depend on, may change without changing the claim).
+//! the claim does not depend on, may change without changing the claim). The object's file
+//! name is where to find it, not part of the claim (the claim binds the object by its hash),
+//! so the report's object line is compared without the name.
 
 mod proof_support;
 
@@ -10,6 +12,20 @@ use certify_grasp::check::check_proof;
 use certify_grasp::proof::read_proof;
 use proof_support::*;
 use proptest::prelude::*;
+
+/// The report's lines with the object's file name left out of its "object:" line (the
+/// format and hash after the name stay).
+fn claim_lines(lines: Vec<String>) -> Vec<String> {
+    lines
+        .into_iter()
+        .map(
+            |line| match (line.strip_prefix("object: "), line.rfind(" (")) {
+                (Some(_), Some(at)) => format!("object:{}", &line[at..]),
+                _ => line,
+            },
+        )
+        .collect()
+}
 
 fn golden_report() -> Vec<String> {
     let bytes = std::fs::read(repo(GOLDEN)).unwrap();
@@ -41,7 +57,7 @@ proptest! {
         if let Ok(proof) = read_proof(&bytes) {
             if let Ok(report) = check_proof(&proof, Some(&object)) {
                 if !verdict {
-                    prop_assert_eq!(report.lines, golden_report());
+                    prop_assert_eq!(claim_lines(report.lines), claim_lines(golden_report()));
                 }
             }
         }
