@@ -1,7 +1,9 @@
 //! Shards on a scheduler: the GNU parallel recipe (`examples/shards-parallel.sh`, four
 //! shards, then `merge`) and the Slurm job-array script (`examples/shards-slurm.sh`, its
 //! tasks run with the environment Slurm gives them) give the plan directory and the table
-//! of one run, byte for byte.
+//! of one run, byte for byte. The object is the 5-face prism (5 quadruples, every one a
+//! candidate, so each of up to 5 shards has work), small enough for three runs in each test;
+//! `tests/readme_blocks.rs` runs the README's recipes on the octahedron as written.
 
 #![cfg(unix)]
 
@@ -34,11 +36,7 @@ fn has(program: &str) -> bool {
 
 fn setup(name: &str) -> std::path::PathBuf {
     let dir = scratch("shards", name);
-    std::fs::copy(
-        repo("corpus/objects/octahedron.off"),
-        dir.join("object.off"),
-    )
-    .unwrap();
+    std::fs::copy(repo("corpus/objects/prism.off"), dir.join("object.off")).unwrap();
     dir
 }
 
