@@ -226,6 +226,14 @@ fn bad_arguments_are_errors() {
             "--cone 100000: a pyramid has 3 to 64 sides",
         ),
         (
+            vec!["plan", "object.off", "--cone", "12"],
+            "--cone 12: plan accepts pyramids of 3 to 8 sides",
+        ),
+        (
+            vec!["plan", "object.off", "--cone", "64"],
+            "m = 16 over 150 s and 8 GB",
+        ),
+        (
             vec!["plan", "object.off", "--threads", "100000"],
             "--threads 100000: give 1 to 256 worker threads",
         ),

@@ -309,7 +309,7 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
         return Err(format!("--mu must be positive, not {}", mu.to_short()).into());
     }
     crate::grasp::check_mu_digits(&mu).map_err(|e| format!("--mu: {e}"))?;
-    crate::grasp::check_sides(args.cone)?;
+    crate::grasp::check_plan_sides(args.cone)?;
     if let Some(threads) = args.threads {
         check_threads(threads)?;
     }

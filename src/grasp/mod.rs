@@ -18,6 +18,30 @@ pub use object::{EdgeConstraint, Face, Object};
 /// files): at least a triangle, at most 64, since P3 alone checks m^4 edge choices.
 pub const PYRAMID_SIDES: std::ops::RangeInclusive<usize> = 3..=64;
 
+/// The pyramid side counts `plan` accepts: planning projects P_s, whose 4m pyramid rows
+/// make the projection grow steeply in m. On the regular tetrahedron at mu = 1/4 (one
+/// quadruple, 2 cores): m = 6 in 2.3 s and 0.14 GB, m = 8 in 3.5 s and 0.37 GB, m = 12 in
+/// 33 s and 2.2 GB, m = 16 past 150 s and 8 GB. With m <= 8 the octahedron and a 16-gon
+/// prism stayed under 0.4 GB.
+pub const PLAN_PYRAMID_SIDES: std::ops::RangeInclusive<usize> = 3..=8;
+
+/// Checks a `--cone` argument of `plan` against [`PLAN_PYRAMID_SIDES`].
+pub fn check_plan_sides(m: usize) -> Result<(), String> {
+    check_sides(m)?;
+    if PLAN_PYRAMID_SIDES.contains(&m) {
+        return Ok(());
+    }
+    Err(format!(
+        "--cone {m}: plan accepts pyramids of {} to {} sides. Planning projects the \
+         concurrent-grasp polytope, whose 4m pyramid rows make the projection grow steeply \
+         in m: on the regular tetrahedron m = 12 took 33 s and 2.2 GB, m = 16 over 150 s and \
+         8 GB, m = 8 3.5 s and 0.4 GB. (fc, oracle and polytope accept up to {}.)",
+        PLAN_PYRAMID_SIDES.start(),
+        PLAN_PYRAMID_SIDES.end(),
+        PYRAMID_SIDES.end()
+    ))
+}
+
 /// The most digits a friction coefficient's numerator or denominator may have. Every
 /// physical coefficient fits, and so does the exact value of every double between 1e-9 and
 /// 1e9 (a numerator of at most 34 digits over a power of two of at most 25); beyond, the
