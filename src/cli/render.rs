@@ -507,8 +507,10 @@ fn tilt_caption(tilt: &crate::plan::record::TiltRecord, faces: &[usize; 4]) -> [
 }
 
 /// Among 256 directions spread over the sphere (a Fibonacci lattice; display only), the
-/// view in which the least visible of the region's four rectangles is seen least
-/// obliquely: the largest smallest `|cos|` between the view and a contact face's normal.
+/// view that shows both the region and the object's shape: the largest smallest `|cos|`
+/// between the view and the contact faces' normals (the least visible rectangle seen least
+/// obliquely) and the object's axis of smallest extent (its thinnest principal axis: seen
+/// across it a plate or an extruded profile such as an L-bracket collapses to a strip).
 fn best_view(object: &Object, region: &RankedRegion) -> P3 {
     let normals: Vec<P3> = region
         .faces
@@ -516,11 +518,19 @@ fn best_view(object: &Object, region: &RankedRegion) -> P3 {
         .filter_map(|&f| object.faces.get(f))
         .map(|face| unit(approx(&face.normal)))
         .collect();
+    let vertices: Vec<P3> = object.vertices.iter().map(approx).collect();
+    let thinnest = principal_axes(&vertices).into_iter().next();
+    view_showing(&normals, thinnest.as_slice())
+}
+
+/// The lattice direction of [`best_view`] for unit `normals` and unit `axes`.
+fn view_showing(normals: &[P3], axes: &[P3]) -> P3 {
     let count = 256;
     let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
     let score = |view: P3| {
         normals
             .iter()
+            .chain(axes)
             .map(|n| dot(*n, view).abs())
             .fold(f64::INFINITY, f64::min)
     };
@@ -538,6 +548,57 @@ fn best_view(object: &Object, region: &RankedRegion) -> P3 {
         }
     }
     best
+}
+
+/// The eigenvectors of the points' covariance (unit, orthogonal; by Jacobi rotations), by
+/// increasing eigenvalue: the object's directions of smallest to largest extent.
+fn principal_axes(points: &[P3]) -> Vec<P3> {
+    if points.is_empty() {
+        return Vec::new();
+    }
+    let n = points.len() as f64;
+    let mean = scale(points.iter().fold([0.0; 3], |a, p| add(a, *p)), 1.0 / n);
+    let mut c = [[0.0f64; 3]; 3];
+    for p in points {
+        let d = sub(*p, mean);
+        for i in 0..3 {
+            for j in 0..3 {
+                c[i][j] += d[i] * d[j] / n;
+            }
+        }
+    }
+    let mut v = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    for _ in 0..32 {
+        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
+            if c[p][q].abs() < 1e-300 {
+                continue;
+            }
+            let theta = 0.5 * (2.0 * c[p][q]).atan2(c[q][q] - c[p][p]);
+            let (sin, cos) = theta.sin_cos();
+            // c <- J^T c J with J the rotation in the (p, q) plane; v <- v J.
+            for k in 0..3 {
+                let (ckp, ckq) = (c[k][p], c[k][q]);
+                c[k][p] = cos * ckp - sin * ckq;
+                c[k][q] = sin * ckp + cos * ckq;
+            }
+            for k in 0..3 {
+                let (cpk, cqk) = (c[p][k], c[q][k]);
+                c[p][k] = cos * cpk - sin * cqk;
+                c[q][k] = sin * cpk + cos * cqk;
+            }
+            for row in v.iter_mut() {
+                let (vp, vq) = (row[p], row[q]);
+                row[p] = cos * vp - sin * vq;
+                row[q] = sin * vp + cos * vq;
+            }
+        }
+    }
+    let mut order = [0, 1, 2];
+    order.sort_by(|&a, &b| c[a][a].total_cmp(&c[b][b]));
+    order
+        .iter()
+        .map(|&k| unit([v[0][k], v[1][k], v[2][k]]))
+        .collect()
 }
 
 fn polygon_points(points: impl Iterator<Item = (f64, f64)>) -> String {
@@ -581,6 +642,62 @@ mod tests {
             let e = parse_view(bad).unwrap_err().to_string();
             assert!(e.contains(says), "{bad}: {e}");
         }
+    }
+
+    #[test]
+    fn principal_axes_of_a_long_box_are_its_edges() {
+        // A 4 x 2 x 1 box turned by 30 degrees about z: the axes are the turned edges.
+        let (sin, cos) = (0.5f64, 0.75f64.sqrt());
+        let mut points = Vec::new();
+        for x in [-2.0, 2.0] {
+            for y in [-1.0, 1.0] {
+                for z in [-0.5, 0.5] {
+                    points.push([cos * x - sin * y, sin * x + cos * y, z]);
+                }
+            }
+        }
+        let axes = principal_axes(&points);
+        // Smallest extent first: z (1), then the short edge (2), then the long one (4).
+        for (axis, edge) in axes
+            .iter()
+            .zip([[0.0, 0.0, 1.0], [-sin, cos, 0.0], [cos, sin, 0.0]])
+        {
+            assert!((dot(*axis, edge).abs() - 1.0).abs() < 1e-9, "{axes:?}");
+        }
+    }
+
+    #[test]
+    fn an_extruded_l_is_not_seen_edge_on() {
+        // The L-prism (L in the xy-plane, extruded along z), contacts on four of its side
+        // faces (normals in the xy-plane): the view must show the L (along z) and the
+        // rectangles (along the normals), so it is oblique to both.
+        let object = crate::grasp::faces::load_object(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/corpus/objects/l-prism.off"
+        )))
+        .unwrap();
+        let side: Vec<P3> = object
+            .faces
+            .iter()
+            .map(|f| unit(approx(&f.normal)))
+            .filter(|n| n[2].abs() < 1e-9)
+            .take(4)
+            .collect();
+        assert_eq!(side.len(), 4);
+        let vertices: Vec<P3> = object.vertices.iter().map(approx).collect();
+        let thinnest = principal_axes(&vertices)[0];
+        assert!((thinnest[2].abs() - 1.0).abs() < 1e-9, "{thinnest:?}");
+        let view = view_showing(&side, &[thinnest]);
+        assert!(view[2].abs() > 0.5, "{view:?} sees the L nearly edge-on");
+        for n in &side {
+            assert!(
+                dot(*n, view).abs() > 0.5,
+                "{view:?} sees a rectangle edge-on"
+            );
+        }
+        // Without the shape's axes the view is edge-on to the L: what the axes fix.
+        let contacts_only = view_showing(&side, &[]);
+        assert!(contacts_only[2].abs() < 0.2, "{contacts_only:?}");
     }
 
     #[test]
