@@ -576,21 +576,19 @@ fn principal_axes(points: &[P3]) -> Vec<P3> {
             let theta = 0.5 * (2.0 * c[p][q]).atan2(c[q][q] - c[p][p]);
             let (sin, cos) = theta.sin_cos();
             // c <- J^T c J with J the rotation in the (p, q) plane; v <- v J.
+            let turn = |row: &mut [f64; 3]| {
+                let (xp, xq) = (row[p], row[q]);
+                row[p] = cos * xp - sin * xq;
+                row[q] = sin * xp + cos * xq;
+            };
+            c.iter_mut().for_each(turn); // c J
+            let (rp, rq) = (c[p], c[q]);
             for k in 0..3 {
-                let (ckp, ckq) = (c[k][p], c[k][q]);
-                c[k][p] = cos * ckp - sin * ckq;
-                c[k][q] = sin * ckp + cos * ckq;
+                // J^T (c J): rows p and q mixed.
+                c[p][k] = cos * rp[k] - sin * rq[k];
+                c[q][k] = sin * rp[k] + cos * rq[k];
             }
-            for k in 0..3 {
-                let (cpk, cqk) = (c[p][k], c[q][k]);
-                c[p][k] = cos * cpk - sin * cqk;
-                c[q][k] = sin * cpk + cos * cqk;
-            }
-            for row in v.iter_mut() {
-                let (vp, vq) = (row[p], row[q]);
-                row[p] = cos * vp - sin * vq;
-                row[q] = sin * vp + cos * vq;
-            }
+            v.iter_mut().for_each(turn); // v J
         }
     }
     let mut order = [0, 1, 2];
