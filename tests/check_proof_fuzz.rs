@@ -1,30 +1,71 @@
 //! The proof reader and checker against byte-level mutations of the golden proofs (a
 //! region proof and a grasp verdict): every mutated file is read and checked, and gives a
 //! report, a rejection or a read error, never a panic. A mutated region proof that is still
-//! VERIFIED must claim exactly what the golden claims (a byte in whitespace, or in a number
-//! the claim does not depend on, may change without changing the claim). The object's file
-//! name is where to find it, not part of the claim (the claim binds the object by its hash),
-//! so the report's object line is compared without the name.
+//! VERIFIED must claim no more than the golden claims: the same object (by hash: its file
+//! name is only where to find it), faces, signs, m and kind of claim, a mu at least the
+//! golden's (more friction certifies more) and every rectangle's intervals inside the
+//! golden's (a sub-box of a region is a region). A byte in whitespace, or in a number the
+//! claim does not depend on, may change without changing the claim; a smaller box or a
+//! larger mu is a weaker claim that may well be true.
 
 mod proof_support;
 
 use certify_grasp::check::check_proof;
+use certify_grasp::num::Q;
 use certify_grasp::proof::read_proof;
 use proof_support::*;
 use proptest::prelude::*;
 
-/// The report's lines with the object's file name left out of its "object:" line (the
-/// format and hash after the name stay).
-fn claim_lines(lines: Vec<String>) -> Vec<String> {
-    lines
-        .into_iter()
-        .map(
-            |line| match (line.strip_prefix("object: "), line.rfind(" (")) {
-                (Some(_), Some(at)) => format!("object:{}", &line[at..]),
-                _ => line,
-            },
-        )
-        .collect()
+/// The report's object line with the file name left out (the format and hash after the
+/// name stay; the format's " (" is the line's last).
+fn without_name(line: &str) -> String {
+    match (line.strip_prefix("object: "), line.rfind(" (")) {
+        (Some(_), Some(at)) => format!("object:{}", &line[at..]),
+        _ => line.to_string(),
+    }
+}
+
+/// `(mu, m)` of a "mu = X, m = Y" line.
+fn friction(line: &str) -> Option<(Q, String)> {
+    let (mu, m) = line.strip_prefix("mu = ")?.split_once(", m = ")?;
+    Some((Q::parse(mu).ok()?, m.to_string()))
+}
+
+/// The text before the intervals and the four ends of a "  contact i: face f, a in [lo,
+/// hi], b in [lo, hi]" line.
+fn contact(line: &str) -> Option<(String, [Q; 4])> {
+    let (head, rest) = line.split_once(", a in [")?;
+    let (a, rest) = rest.split_once("], b in [")?;
+    let b = rest.strip_suffix(']')?;
+    let ends = |text: &str| -> Option<(Q, Q)> {
+        let (lo, hi) = text.split_once(", ")?;
+        Some((Q::parse(lo).ok()?, Q::parse(hi).ok()?))
+    };
+    let ((a0, a1), (b0, b1)) = (ends(a)?, ends(b)?);
+    Some((head.to_string(), [a0, a1, b0, b1]))
+}
+
+/// Why the mutated report claims more than (or other than) the golden one, if it does.
+fn claims_more(mutated: &[String], golden: &[String]) -> Option<String> {
+    if mutated.len() != golden.len() {
+        return Some(format!("{} lines, not {}", mutated.len(), golden.len()));
+    }
+    for (m, g) in mutated.iter().zip(golden) {
+        if g.trim_start().starts_with("corners ") && m.trim_start().starts_with("corners ") {
+            continue; // the rectangle's corners, derived from the intervals checked below
+        }
+        let weaker = match (friction(g), friction(m), contact(g), contact(m)) {
+            (Some((gm, gk)), Some((mm, mk)), _, _) => gk == mk && mm >= gm,
+            (_, _, Some((gh, ge)), Some((mh, me))) => {
+                gh == mh && me[0] >= ge[0] && me[1] <= ge[1] && me[2] >= ge[2] && me[3] <= ge[3]
+            }
+            _ => without_name(m) == without_name(g),
+        };
+        if !weaker {
+            return Some(format!("'{m}' claims more than '{g}'"));
+        }
+    }
+    None
 }
 
 fn golden_report() -> Vec<String> {
@@ -57,9 +98,42 @@ proptest! {
         if let Ok(proof) = read_proof(&bytes) {
             if let Ok(report) = check_proof(&proof, Some(&object)) {
                 if !verdict {
-                    prop_assert_eq!(claim_lines(report.lines), claim_lines(golden_report()));
+                    let golden = golden_report();
+                    prop_assert!(claims_more(&report.lines, &golden).is_none(),
+                        "{:?}\n{:?}\n{:?}", claims_more(&report.lines, &golden), report.lines, golden);
                 }
             }
         }
+    }
+}
+
+#[test]
+fn a_stronger_claim_is_told_from_a_weaker_one() {
+    let golden = golden_report();
+    assert_eq!(claims_more(&golden, &golden), None);
+    let edit = |from: &str, to: &str| -> Vec<String> {
+        golden.iter().map(|l| l.replacen(from, to, 1)).collect()
+    };
+    // Weaker: a smaller box, more friction, another file name of the same object.
+    assert_eq!(
+        claims_more(&edit("[19/40, 21/40]", "[19/40, 1/2]"), &golden),
+        None
+    );
+    assert_eq!(claims_more(&edit("mu = 1/4", "mu = 114"), &golden), None);
+    assert_eq!(claims_more(&edit("../corpus", "0./corpus"), &golden), None);
+    // Stronger or other: a larger box, less friction, another m, face, hash or sign.
+    for (from, to) in [
+        ("[19/40, 21/40]", "[19/40, 22/40]"),
+        ("[19/40, 21/40]", "[18/40, 21/40]"),
+        ("mu = 1/4", "mu = 1/5"),
+        ("m = 4", "m = 5"),
+        ("contact 0: face 0", "contact 0: face 1"),
+        ("SHA-256 1", "SHA-256 2"),
+        ("signs ++++", "signs +++-"),
+    ] {
+        assert!(
+            claims_more(&edit(from, to), &golden).is_some(),
+            "{from} -> {to}"
+        );
     }
 }

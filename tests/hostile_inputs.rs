@@ -298,7 +298,14 @@ fn merge_and_resume_check_plan_directories_alike() {
         (
             "\"cone\": 4",
             "\"cone\": 100000",
-            "cone = 100000 is not from 3 to 64",
+            "cone = 100000 is not from 3 to 8",
+        ),
+        // A directory planned with m = 16 (accepted before plan's limit): merge would plan
+        // records again at m = 16 (gigabytes), so it is refused up front.
+        (
+            "\"cone\": 4",
+            "\"cone\": 16",
+            "cone = 16 is not from 3 to 8, the pyramid sides this version plans",
         ),
     ];
     for (k, (from, to, says)) in manifest_cases.iter().enumerate() {

@@ -219,11 +219,11 @@ fn bad_arguments_are_errors() {
         ),
         (
             vec!["plan", "object.off", "--cone", "2"],
-            "--cone 2: a pyramid has 3 to 64 sides",
+            "--cone 2: plan accepts pyramids of 3 to 8 sides",
         ),
         (
             vec!["plan", "object.off", "--cone", "100000"],
-            "--cone 100000: a pyramid has 3 to 64 sides",
+            "--cone 100000: plan accepts pyramids of 3 to 8 sides",
         ),
         (
             vec!["plan", "object.off", "--cone", "12"],

@@ -1,4 +1,4 @@
-//! Every `sh` command block of the README and docs/PYTHON.md runs as written, from a directory laid out as a
+//! Every `sh` command block of the README and docs/PYTHON.md (none there today) runs as written, from a directory laid out as a
 //! fresh clone (the corpus, examples and proofs of this checkout; outputs written beside
 //! them), each block as one bash script with `set -euo pipefail`.
 //!
@@ -27,11 +27,23 @@ use std::process::Command;
 
 const BIN: &str = env!("CARGO_BIN_EXE_certify-grasp");
 
-/// The bodies of the README's blocks fenced as `sh`.
+/// The bodies of the README's blocks fenced as `sh`. Another shell fence (`bash`, `shell`,
+/// `console`, indented) is an error: it would not be run.
 fn sh_blocks(markdown: &str) -> Vec<String> {
     let mut blocks = Vec::new();
     let mut current: Option<String> = None;
     for line in markdown.lines() {
+        let fence = line.trim_start();
+        for other in ["```bash", "```shell", "```console", "```zsh"] {
+            assert!(
+                !fence.starts_with(other),
+                "a {other} block would not be run: fence it as ```sh"
+            );
+        }
+        assert!(
+            !(fence == "```sh" && fence.len() != line.trim_end().len()),
+            "an indented ```sh block would not be run"
+        );
         match (&mut current, line.trim_end()) {
             (None, "```sh") => current = Some(String::new()),
             (Some(_), "```") => blocks.extend(current.take()),
@@ -68,7 +80,8 @@ fn script(block: &str) -> String {
 }
 
 /// A stand-in `sbatch`: `--array=A-B` runs the script once per task, in order; any other
-/// submission runs it once. Options it does not know are ignored.
+/// submission runs it once. Other options are ignored; an array it cannot run as Slurm
+/// would (steps, lists, `%` limits) is refused.
 const FAKE_SBATCH: &str = r#"#!/usr/bin/env bash
 set -euo pipefail
 array=""
@@ -76,6 +89,10 @@ while [[ $# -gt 0 && $1 == --* ]]; do
   case "$1" in --array=*) array=${1#--array=} ;; esac
   shift
 done
+if [[ -n $array && ! $array =~ ^[0-9]+-[0-9]+$ ]]; then
+  echo "sbatch stand-in: --array=$array is not A-B" >&2
+  exit 1
+fi
 script=$1
 shift
 if [[ -n $array ]]; then
@@ -139,7 +156,8 @@ fn every_sh_block_of_the_readme_and_python_docs_runs_as_written() {
     for doc in ["README.md", "docs/PYTHON.md"] {
         blocks.extend(sh_blocks(&std::fs::read_to_string(repo(doc)).unwrap()));
     }
-    assert!(blocks.len() >= 4, "found {} sh blocks", blocks.len());
+    // The README's: set-up, proof check, pip, the two shard recipes, Slurm, examples.
+    assert_eq!(blocks.len(), 6, "found {} sh blocks", blocks.len());
     let dir = fresh_clone("blocks");
     let parallel = has("parallel");
     for (index, block) in blocks.iter().enumerate() {
@@ -157,8 +175,12 @@ fn every_sh_block_of_the_readme_and_python_docs_runs_as_written() {
     ] {
         assert!(dir.join(made).exists(), "{made}");
     }
+    // The three shard recipes give the result of one run, so the same result.
+    let result = |name: &str| std::fs::read(dir.join(name).join("result.json")).unwrap();
+    let slurm = result("octa-slurm");
     if parallel {
-        assert!(dir.join("octa/result.json").exists());
+        assert_eq!(result("octa-parallel"), slurm);
+        assert_eq!(result("octa-hand"), slurm);
     }
 }
 
@@ -175,4 +197,13 @@ fn the_runner_sees_a_failing_command() {
     assert!(!dir.join("after").exists());
     let blocks = sh_blocks("text\n```sh\na\nb\n```\n```python\nc\n```\n```sh\nd\n```\n");
     assert_eq!(blocks, ["a\nb\n", "d\n"]);
+    assert!(std::panic::catch_unwind(|| sh_blocks("```bash\nx\n```\n")).is_err());
+    assert!(std::panic::catch_unwind(|| sh_blocks("  ```sh\nx\n  ```\n")).is_err());
+    // The sbatch stand-in refuses an array it would run differently from Slurm.
+    let steps = Command::new(dir.join("bin/sbatch"))
+        .args(["--array=0-6:2", "script.sh"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(!steps.status.success());
 }

@@ -112,7 +112,7 @@ pub struct PlanArgs {
     /// Coulomb friction coefficient (exact: 1/2, 0.5).
     #[arg(long, default_value = "1/2", allow_hyphen_values = true)]
     pub mu: String,
-    /// Sides of each friction pyramid (3 to 64).
+    /// Sides of each friction pyramid (3 to 8: the projection grows steeply in m).
     #[arg(long, default_value_t = 4)]
     pub cone: usize,
     /// Keep only the best K regions; without --shard or --float, found best first

@@ -27,7 +27,6 @@ pub const PLAN_PYRAMID_SIDES: std::ops::RangeInclusive<usize> = 3..=8;
 
 /// Checks a `--cone` argument of `plan` against [`PLAN_PYRAMID_SIDES`].
 pub fn check_plan_sides(m: usize) -> Result<(), String> {
-    check_sides(m)?;
     if PLAN_PYRAMID_SIDES.contains(&m) {
         return Ok(());
     }

@@ -244,8 +244,14 @@ pub fn check_manifest(m: &Manifest) -> Result<(), String> {
     if !m.mu.is_positive() {
         return Err(format!("mu = {} is not positive", m.mu));
     }
-    if !crate::grasp::PYRAMID_SIDES.contains(&m.cone) {
-        return Err(format!("cone = {} is not from 3 to 64", m.cone));
+    if !crate::grasp::PLAN_PYRAMID_SIDES.contains(&m.cone) {
+        return Err(format!(
+            "cone = {} is not from {} to {}, the pyramid sides this version plans (and \
+             re-checks records with: a record is planned again, and larger m takes gigabytes)",
+            m.cone,
+            crate::grasp::PLAN_PYRAMID_SIDES.start(),
+            crate::grasp::PLAN_PYRAMID_SIDES.end()
+        ));
     }
     if !["tuple", "fm", "contour"].contains(&m.method.as_str()) {
         return Err(format!("unknown method '{}'", m.method));
