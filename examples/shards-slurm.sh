@@ -3,7 +3,7 @@
 #
 #   N=16
 #   jid=$(sbatch --parsable --array=0-$((N - 1)) examples/shards-slurm.sh plan OBJECT OUT --mu 1/4)
-#   sbatch --dependency=afterok:$jid examples/shards-slurm.sh merge "$N" OUT
+#   sbatch --dependency=afterok:${jid%%;*} examples/shards-slurm.sh merge "$N" OUT
 #
 # Task $SLURM_ARRAY_TASK_ID of $SLURM_ARRAY_TASK_COUNT runs
 #   certify-grasp plan OBJECT --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT --out OUT.shard-ID --resume
@@ -25,6 +25,10 @@ case "$mode" in
     shift 2
     : "${SLURM_ARRAY_TASK_ID:?run as a job array: sbatch --array=0-N-1}"
     : "${SLURM_ARRAY_TASK_COUNT:?run as a job array: sbatch --array=0-N-1}"
+    if [[ -n ${SLURM_ARRAY_TASK_STEP:-} && ${SLURM_ARRAY_TASK_STEP} != 1 ]]; then
+      echo "give the array as A-B without a step (:${SLURM_ARRAY_TASK_STEP}): task ids are shard numbers" >&2
+      exit 2
+    fi
     index=$((SLURM_ARRAY_TASK_ID - ${SLURM_ARRAY_TASK_MIN:-0}))
     exec "$bin" plan "$object" --shard "$index/$SLURM_ARRAY_TASK_COUNT" \
       --out "$out.shard-$index" --resume --threads "${SLURM_CPUS_PER_TASK:-1}" "$@"

@@ -138,4 +138,17 @@ fn the_slurm_array_script_shards_and_merges() {
         .unwrap();
     assert_ne!(bare.status.code(), Some(0));
     assert!(String::from_utf8_lossy(&bare.stderr).contains("job array"));
+    // An array with a step (--array=0-6:2) would number the shards wrongly: refused.
+    let stepped = Command::new("bash")
+        .arg(&script)
+        .args(["plan", "object.off", "slurm-step"])
+        .env("CERTIFY_GRASP", BIN)
+        .env("SLURM_ARRAY_TASK_ID", "2")
+        .env("SLURM_ARRAY_TASK_COUNT", "4")
+        .env("SLURM_ARRAY_TASK_STEP", "2")
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(stepped.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&stepped.stderr).contains("without a step"));
 }
