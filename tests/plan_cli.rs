@@ -334,3 +334,35 @@ fn min_side_keeps_a_region_whose_side_is_exactly_the_limit() {
         assert!(kept.iter().all(|u| u > &smallest));
     }
 }
+
+#[test]
+fn a_full_run_beyond_a_million_quadruples_is_refused_up_front() {
+    // A 528-triangle fruit with shrunk pyramids: about 6e8 candidates, which a full run
+    // would plan for years and hold in memory (it reached 24 GB before planning one). The
+    // refusal comes while counting, and names --top and --shard; a shard that is still too
+    // large is refused the same way.
+    let dir = scratch("full-run-limit");
+    let object = cli_support::repo("corpus/real/robosuite-lemon.stl");
+    let object = object.to_str().unwrap();
+    for extra in [&[][..], &["--shard", "3/10"][..]] {
+        let mut args = vec![
+            "plan",
+            object,
+            "--mu",
+            "1/4",
+            "--pyramids",
+            "shrunk",
+            "--quiet",
+        ];
+        args.extend_from_slice(extra);
+        let out = cli_support::run_within(&args, &dir, 60);
+        assert_eq!(out.code, 2, "{args:?}: {}", out.stderr);
+        for says in [
+            "would plan more than 1000000 candidate quadruples",
+            "--top K",
+            "--shard i/n",
+        ] {
+            assert!(out.stderr.contains(says), "{args:?}: {}", out.stderr);
+        }
+    }
+}

@@ -7,14 +7,16 @@ use crate::float::plan::DEFAULT_TOLERANCE;
 use crate::num::Q;
 use crate::plan::best_first::run_best_first;
 use crate::plan::candidates;
-use crate::plan::driver::{run_list, run_quadruples, thread_pool, RunOutput, RunSettings};
+use crate::plan::driver::{
+    run_list, run_quadruples, thread_pool, RunOutput, RunSettings, FULL_RUN_QUADRUPLES,
+};
 use crate::plan::interrupt::{grace, shell_words, signal_name, Interrupt};
 use crate::plan::output::{
     finish, finish_interrupted, print_result, written_message, Coverage, ObjectFile,
 };
 use crate::plan::pipeline::{plan_quadruple, PlanOptions};
 use crate::plan::pyramids::PyramidMode;
-use crate::plan::quadruples::{quadruple_count, quadruple_index, Shard};
+use crate::plan::quadruples::{quadruple_count, Shard};
 use crate::plan::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
 use crate::polytope::projection::Method;
 use crate::regions::box_lp::{VertexRows, Weights};
@@ -430,12 +432,8 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
             output
         }
         (None, Some(directions)) if total >= candidates::FILTER_FROM_QUADRUPLES => {
-            let n = object.faces.len();
-            let todo: Vec<(u64, [usize; 4])> = candidates::all_candidates(directions)
-                .into_iter()
-                .map(|q| (quadruple_index(&q, n).unwrap_or(0) as u64, q))
-                .filter(|(i, _)| shard.contains(*i))
-                .collect();
+            let todo = candidates::shard_candidates(directions, &shard, FULL_RUN_QUADRUPLES)
+                .map_err(|found| too_many_for_a_full_run(u128::from(found), true, &shard))?;
             let count = todo.len() as u64;
             // This shard's quadruples (indices i mod count), less its candidates.
             let (i, m) = (u128::from(shard.index), u128::from(shard.count));
@@ -443,7 +441,14 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
             coverage.filtered = (in_shard - u128::from(count)) as u64;
             run_list(todo.into_iter(), count, &settings, plan_one)?
         }
-        _ => run_quadruples(object.faces.len(), &settings, plan_one)?,
+        _ => {
+            let (i, m) = (u128::from(shard.index), u128::from(shard.count));
+            let in_shard = (total + m - 1 - i) / m;
+            if in_shard > u128::from(FULL_RUN_QUADRUPLES) {
+                return Err(too_many_for_a_full_run(in_shard, false, &shard));
+            }
+            run_quadruples(object.faces.len(), &settings, plan_one)?
+        }
     };
     if let Some(interrupt) = interrupt {
         interrupt.planning_done();
@@ -482,6 +487,30 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
 /// The line printed before a run: faces, quadruples (of the shard), and an estimate from the
 /// P3 stage (the test, and where it fails the largest mu' or tilted pyramids) timed on up
 /// to 32 quadruples, for at most about a second.
+/// The refusal of a full run (or shard) of more than [`FULL_RUN_QUADRUPLES`] quadruples:
+/// `count` of them (`candidates`: at least, counted until past the limit).
+fn too_many_for_a_full_run(count: u128, candidates: bool, shard: &Shard) -> CliError {
+    let what = if candidates {
+        format!("more than {FULL_RUN_QUADRUPLES} candidate quadruples (at least {count})")
+    } else {
+        format!("{count} quadruples")
+    };
+    let part = if shard.count > 1 {
+        format!("shard {}/{}", shard.index, shard.count)
+    } else {
+        "a full run".to_string()
+    };
+    let days = count / 4 / 86_400;
+    format!(
+        "{part} would plan {what}: at about 0.25 s each, {days} days of CPU or more, with \
+         every record held in memory until the ranking; plan plans at most \
+         {FULL_RUN_QUADRUPLES} in one run. Use --top K (best first: the first K regions of a \
+         full run, usually far sooner), or split the run with --shard i/n, n large enough \
+         that each shard has at most {FULL_RUN_QUADRUPLES}"
+    )
+    .into()
+}
+
 fn announcement(
     object: &crate::grasp::Object,
     options: &PlanOptions,

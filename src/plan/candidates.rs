@@ -36,6 +36,7 @@
 
 use super::pipeline::{PlanError, PlanOptions};
 use super::pyramids::PyramidMode;
+use super::quadruples::quadruple_index;
 use crate::grasp::friction::inscribed_pyramid;
 use crate::grasp::tilt::circumscribed_pyramid;
 use crate::grasp::Object;
@@ -111,7 +112,7 @@ pub fn filtered_count(
         return Ok(0);
     };
     let directions = Directions::new(object, mu, cone, kind)?;
-    Ok((total - all_candidates(&directions).len() as u128) as u64)
+    Ok((total - candidate_count(&directions)) as u64)
 }
 
 /// The positive multiple of `v` with integer coordinates (times the lcm of denominators).
@@ -489,6 +490,41 @@ pub fn all_candidates(directions: &Directions) -> Vec<[usize; 4]> {
     }
     found.sort_unstable();
     found
+}
+
+/// The number of quadruples that pass P3, counted a level at a time (memory of one level).
+pub fn candidate_count(directions: &Directions) -> u128 {
+    let mut table = TripleTable::new(directions);
+    (0..directions.faces())
+        .map(|face| table.add(face).len() as u128)
+        .sum()
+}
+
+/// The candidates of `shard` with their indices, by increasing index, if there are at most
+/// `limit`; otherwise `Err(k)`, `k > limit` the count when enumeration stopped (memory of one
+/// level beyond the limit).
+pub fn shard_candidates(
+    directions: &Directions,
+    shard: &crate::plan::quadruples::Shard,
+    limit: u64,
+) -> Result<Vec<(u64, [usize; 4])>, u64> {
+    let n = directions.faces();
+    let mut table = TripleTable::new(directions);
+    let mut found = Vec::new();
+    for face in 0..n {
+        found.extend(
+            table
+                .add(face)
+                .into_iter()
+                .map(|q| (quadruple_index(&q, n).unwrap_or(0) as u64, q))
+                .filter(|(i, _)| shard.contains(*i)),
+        );
+        if found.len() as u64 > limit {
+            return Err(found.len() as u64);
+        }
+    }
+    found.sort_unstable();
+    Ok(found)
 }
 
 /// A deterministic sample of `count` quadruples (four distinct faces, sorted) of `faces`

@@ -17,6 +17,11 @@ use std::path::Path;
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
+/// The most quadruples one full run (or shard) plans: every record is held in memory until
+/// the ranking, and at a quarter of a second each a million take about three days of CPU.
+/// Beyond, `plan` refuses and names `--top` and `--shard` (a shard of a million or fewer).
+pub const FULL_RUN_QUADRUPLES: u64 = 1_000_000;
+
 /// How to run.
 #[derive(Clone, Debug)]
 pub struct RunSettings<'a> {
