@@ -337,3 +337,52 @@ fn many_t_junctions_and_large_broken_meshes_take_little_time() {
     let o = run_within(&["plan", "soup.off", "--quiet"], &dir, 20);
     assert_eq!(o.code, 2, "{}", o.stderr);
 }
+
+#[test]
+fn hull_makes_one_solid_of_a_convex_decomposition() {
+    // A V-HACD decomposition from a robotics package (several closed convex pieces, refused
+    // as it is): --hull writes the exact convex hull of all its vertices, which plans, is
+    // convex, contains every input vertex (checked here independently: no vertex beyond a
+    // face's plane) and says what it did in its report.
+    let dir = scratch("repair", "hull");
+    let input = repo("corpus/real/pybullet-lego_vhacd.obj");
+    let input = input.to_str().unwrap();
+    let o = run_in(&["plan", input, "--quiet"], &dir);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    let o = run_in(&["repair", input, "-o", "hull.off", "--hull"], &dir);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains(
+            "convex hull of the input's 1107 vertices (its 1882 polygons set aside): 210 triangles"
+        ),
+        "{}",
+        stdout(&o)
+    );
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("hull.repair.json")).unwrap()).unwrap();
+    assert_eq!(report["hull"]["input_vertices"], 1107);
+    let object =
+        certify_grasp::grasp::faces::load_object(&dir.join("hull.off")).expect("the hull plans");
+    let vertices = parsed(Path::new(input)).vertices;
+    for face in &object.faces {
+        for v in &vertices {
+            // The inward normal: every vertex on its inner side or on the face's plane.
+            assert!(!v.sub(&face.origin).dot(&face.normal).is_negative());
+        }
+    }
+    let o = run_in(&["faces", "hull.off"], &dir);
+    assert!(stdout(&o).contains("convex: yes"), "{}", stdout(&o));
+    // A flat mesh has no solid hull: refused, nothing written.
+    std::fs::write(
+        dir.join("flat.off"),
+        "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n",
+    )
+    .unwrap();
+    let o = run_in(
+        &["repair", "flat.off", "-o", "flat-hull.off", "--hull"],
+        &dir,
+    );
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    assert!(stderr(&o).contains("lie in one plane"), "{}", stderr(&o));
+    assert!(!dir.join("flat-hull.off").exists());
+}

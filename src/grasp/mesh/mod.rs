@@ -9,6 +9,7 @@
 //! format.
 
 pub mod embedded;
+pub mod hull;
 pub mod obj;
 pub mod off;
 pub mod planar;

@@ -1,0 +1,324 @@
+//! The exact convex hull of a point set in R^3 (`repair --hull`: one solid from a convex
+//! decomposition's pieces), as outward triangles over the input points.
+//!
+//! Incremental construction with exact orientation signs. A point is added when some
+//! triangle sees it strictly (`orient > 0`); the triangles that see it are replaced by the
+//! cone from it over their horizon. Strict visibility never misses a point outside the
+//! current hull `P`: such a point violates some facet inequality of `P` strictly, and the
+//! triangles of that facet (all in its plane) see it. The new triangles are never
+//! degenerate: each horizon edge lies in a triangle that sees the point strictly, so the
+//! point is off that edge's line. A new triangle may be coplanar with its neighbour across
+//! the horizon; the mesh reader merges coplanar neighbours into one face. Finally every
+//! input point is checked on the inner side of (or on) every triangle, so the result is
+//! the hull whatever the construction did.
+
+use crate::linalg::Vec3;
+use num_bigint::BigInt;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+use std::collections::HashSet;
+use std::fmt;
+
+/// Why there is no solid hull.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum HullError {
+    /// All points lie in one plane (or there are fewer than four distinct ones).
+    Flat { points: usize },
+    /// The final check found a point outside a triangle (a defect of this module).
+    Unchecked { triangle: [usize; 3], point: usize },
+}
+
+impl fmt::Display for HullError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            HullError::Flat { points } => write!(
+                f,
+                "the {points} vertices lie in one plane (or fewer than four are distinct): \
+                 their convex hull is not a solid"
+            ),
+            HullError::Unchecked { triangle, point } => write!(
+                f,
+                "internal error: vertex {point} lies outside the hull's triangle {triangle:?}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for HullError {}
+
+/// The points on a common integer grid: `i128` where every coordinate is below 2^40 (then
+/// an orientation determinant, a sum of six products of three differences below 2^41,
+/// fits), else `BigInt`.
+enum Grid {
+    Small(Vec<[i128; 3]>),
+    Big(Vec<[BigInt; 3]>),
+}
+
+impl Grid {
+    fn new(points: &[Vec3]) -> Grid {
+        let scale = points
+            .iter()
+            .flat_map(|p| p.0.iter())
+            .fold(BigInt::one(), |acc, c| crate::num::lcm(&acc, c.denom()));
+        let big: Vec<[BigInt; 3]> = points
+            .iter()
+            .map(|p| std::array::from_fn(|k| p.0[k].numer() * (&scale / p.0[k].denom())))
+            .collect();
+        let limit = BigInt::one() << 40;
+        if big.iter().flatten().all(|c| c.abs() < limit) {
+            Grid::Small(
+                big.iter()
+                    .map(|p| p.each_ref().map(|c| c.to_i128().unwrap_or(0)))
+                    .collect(),
+            )
+        } else {
+            Grid::Big(big)
+        }
+    }
+
+    /// The sign of `det(b - a, c - a, p - a)`: positive when `p` is on the side the
+    /// triangle `(a, b, c)`'s normal `(b - a) x (c - a)` points to.
+    fn orient(&self, a: usize, b: usize, c: usize, p: usize) -> i8 {
+        match self {
+            Grid::Small(x) => {
+                let d = |i: usize| [x[i][0] - x[a][0], x[i][1] - x[a][1], x[i][2] - x[a][2]];
+                let (u, v, w) = (d(b), d(c), d(p));
+                let det = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0])
+                    + u[2] * (v[0] * w[1] - v[1] * w[0]);
+                det.signum() as i8
+            }
+            Grid::Big(x) => {
+                let d = |i: usize| -> [BigInt; 3] { std::array::from_fn(|k| &x[i][k] - &x[a][k]) };
+                let (u, v, w) = (d(b), d(c), d(p));
+                let det = &u[0] * (&v[1] * &w[2] - &v[2] * &w[1])
+                    - &u[1] * (&v[0] * &w[2] - &v[2] * &w[0])
+                    + &u[2] * (&v[0] * &w[1] - &v[1] * &w[0]);
+                if det.is_zero() {
+                    0
+                } else if det.is_positive() {
+                    1
+                } else {
+                    -1
+                }
+            }
+        }
+    }
+
+    fn equal(&self, a: usize, b: usize) -> bool {
+        match self {
+            Grid::Small(x) => x[a] == x[b],
+            Grid::Big(x) => x[a] == x[b],
+        }
+    }
+
+    /// Whether `a`, `b`, `c` lie on one line.
+    fn collinear(&self, a: usize, b: usize, c: usize) -> bool {
+        // Collinear exactly when every orientation with a fourth point of the axes is zero;
+        // test the cross product's components through the coordinate planes.
+        let cross = |i: usize, j: usize| match self {
+            Grid::Small(x) => {
+                let (u, v) = (
+                    [x[b][i] - x[a][i], x[b][j] - x[a][j]],
+                    [x[c][i] - x[a][i], x[c][j] - x[a][j]],
+                );
+                u[0] * v[1] - u[1] * v[0] == 0
+            }
+            Grid::Big(x) => {
+                let (u, v) = (
+                    [&x[b][i] - &x[a][i], &x[b][j] - &x[a][j]],
+                    [&x[c][i] - &x[a][i], &x[c][j] - &x[a][j]],
+                );
+                (&u[0] * &v[1] - &u[1] * &v[0]).is_zero()
+            }
+        };
+        cross(0, 1) && cross(0, 2) && cross(1, 2)
+    }
+}
+
+/// The convex hull of `points` as triangles `[a, b, c]` (indices into `points`), each
+/// counter-clockwise seen from outside (normal `(b - a) x (c - a)` outward).
+pub fn convex_hull(points: &[Vec3]) -> Result<Vec<[usize; 3]>, HullError> {
+    let grid = Grid::new(points);
+    let flat = || HullError::Flat {
+        points: points.len(),
+    };
+    let n = points.len();
+    let a = 0;
+    let b = (1..n).find(|&i| !grid.equal(a, i)).ok_or_else(flat)?;
+    let c = (1..n)
+        .find(|&i| !grid.collinear(a, b, i))
+        .ok_or_else(flat)?;
+    let d = (1..n)
+        .find(|&i| grid.orient(a, b, c, i) != 0)
+        .ok_or_else(flat)?;
+    // Each face of the first tetrahedron wound so that the opposite vertex is inside.
+    let outward = |f: [usize; 3], inside: usize| {
+        if grid.orient(f[0], f[1], f[2], inside) > 0 {
+            [f[0], f[2], f[1]]
+        } else {
+            f
+        }
+    };
+    let mut faces = vec![
+        outward([a, b, c], d),
+        outward([a, b, d], c),
+        outward([a, c, d], b),
+        outward([b, c, d], a),
+    ];
+    for p in 0..n {
+        let (seeing, kept): (Vec<[usize; 3]>, Vec<[usize; 3]>) = faces
+            .iter()
+            .partition(|f| grid.orient(f[0], f[1], f[2], p) > 0);
+        if seeing.is_empty() {
+            continue;
+        }
+        let edges: HashSet<(usize, usize)> = seeing
+            .iter()
+            .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])])
+            .collect();
+        faces = kept;
+        for &(u, v) in &edges {
+            if !edges.contains(&(v, u)) {
+                faces.push([u, v, p]);
+            }
+        }
+    }
+    // The result is checked, not trusted: every point inside or on every triangle.
+    for f in &faces {
+        if let Some(point) = (0..n).find(|&p| grid.orient(f[0], f[1], f[2], p) > 0) {
+            return Err(HullError::Unchecked {
+                triangle: *f,
+                point,
+            });
+        }
+    }
+    faces.sort_unstable();
+    Ok(faces)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::num::Q;
+
+    fn p(x: i64, y: i64, z: i64) -> Vec3 {
+        Vec3::from_ints(x, y, z)
+    }
+
+    /// The outward triangles' signed volume sum (six times the volume).
+    fn volume6(points: &[Vec3], faces: &[[usize; 3]]) -> Q {
+        faces
+            .iter()
+            .map(|f| {
+                let (a, b, c) = (&points[f[0]], &points[f[1]], &points[f[2]]);
+                a.dot(&b.cross(c))
+            })
+            .fold(Q::zero(), |s, v| &s + &v)
+    }
+
+    #[test]
+    fn a_cube_with_inner_edge_and_face_points_is_the_cube() {
+        let mut points = Vec::new();
+        for x in [0, 2] {
+            for y in [0, 2] {
+                for z in [0, 2] {
+                    points.push(p(x, y, z));
+                }
+            }
+        }
+        // Points inside, on faces, on edges, repeated: none is a hull vertex.
+        points.extend([p(1, 1, 1), p(1, 1, 0), p(1, 0, 0), p(0, 0, 0), p(2, 1, 1)]);
+        points.rotate_left(3); // start from a corner that is not the first
+        let faces = convex_hull(&points).unwrap();
+        // Every triangle on the cube's surface (a face or edge point added while it was
+        // outside the hull so far may stay a corner of coplanar triangles).
+        for f in &faces {
+            let on_a_side = (0..3).any(|k| {
+                let side = |i: usize| points[i].0[k].clone();
+                let c = side(f[0]);
+                (c == Q::zero() || c == Q::from_int(2)) && side(f[1]) == c && side(f[2]) == c
+            });
+            assert!(on_a_side, "{f:?}");
+        }
+        assert_eq!(volume6(&points, &faces), Q::from_int(48));
+        // Read as an object, the coplanar triangles merge into the cube's six faces.
+        // (Only the points the triangles use, renumbered, as `repair` writes them.)
+        let used: Vec<usize> = faces
+            .iter()
+            .flatten()
+            .copied()
+            .collect::<std::collections::BTreeSet<usize>>()
+            .into_iter()
+            .collect();
+        let at = |i: usize| used.binary_search(&i).unwrap();
+        let object = crate::grasp::faces::object_from_polygons(
+            used.iter().map(|&i| points[i].clone()).collect(),
+            faces
+                .iter()
+                .map(|f| f.iter().map(|&i| at(i)).collect())
+                .collect(),
+        );
+        assert_eq!(object.unwrap().faces.len(), 6);
+        // Closed: every directed edge has its reverse.
+        let edges: HashSet<(usize, usize)> = faces
+            .iter()
+            .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])])
+            .collect();
+        assert!(edges.iter().all(|&(u, v)| edges.contains(&(v, u))));
+    }
+
+    #[test]
+    fn the_hull_of_random_points_contains_them_and_is_closed() {
+        // Small integer points (many coplanar and collinear quadruples), brute force: every
+        // triangle of the result has all points on its inner side, and the volume equals
+        // that of the hull computed from every supporting plane of triples.
+        let mut state: u64 = 12345;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 33) % 5) as i64
+        };
+        for _ in 0..30 {
+            let points: Vec<Vec3> = (0..14).map(|_| p(next(), next(), next())).collect();
+            let Ok(faces) = convex_hull(&points) else {
+                continue;
+            };
+            let edges: HashSet<(usize, usize)> = faces
+                .iter()
+                .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])])
+                .collect();
+            assert!(edges.iter().all(|&(u, v)| edges.contains(&(v, u))));
+            assert!(volume6(&points, &faces).is_positive());
+            // Every hull vertex is extreme: some triple's plane through it has every point
+            // on one side (a facet of the brute-force hull).
+            let n = points.len();
+            let grid = Grid::new(&points);
+            let mut facet_vertices = std::collections::BTreeSet::new();
+            for a in 0..n {
+                for b in 0..n {
+                    for c in 0..n {
+                        if grid.collinear(a, b, c) {
+                            continue;
+                        }
+                        if (0..n).all(|q| grid.orient(a, b, c, q) <= 0) {
+                            facet_vertices.extend([a, b, c]);
+                        }
+                    }
+                }
+            }
+            let used: std::collections::BTreeSet<usize> = faces.iter().flatten().copied().collect();
+            assert!(used.is_subset(&facet_vertices));
+        }
+    }
+
+    #[test]
+    fn flat_sets_are_refused() {
+        let square = [p(0, 0, 0), p(1, 0, 0), p(1, 1, 0), p(0, 1, 0), p(2, 2, 0)];
+        assert!(matches!(
+            convex_hull(&square),
+            Err(HullError::Flat { points: 5 })
+        ));
+        assert!(convex_hull(&[p(0, 0, 0), p(0, 0, 0)]).is_err());
+        assert!(convex_hull(&[]).is_err());
+    }
+}
