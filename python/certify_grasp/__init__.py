@@ -162,15 +162,19 @@ def plan(object_path, mu, m, top=None, out=None, **options) -> Dict[str, Any]:
     return _native.plan(args)
 
 
-def repair(mesh_path, out_path) -> Dict[str, Any]:
+def repair(mesh_path, out_path, hull=False) -> Dict[str, Any]:
     """Repairs a mesh exactly, as ``certify-grasp repair MESH -o OUT.off``: equal vertices
     welded, zero-area and repeated polygons dropped, edges split at T-junctions, polygons
     oriented; no vertex moves. Writes ``out_path`` (an exact OFF file) and the report beside
     it (``OUT.repair.json``), and returns that report as a dict: both files' SHA-256 and
     ``changes``, every change with the input polygon it concerns. A mesh these changes do
-    not make plannable raises ``CertifyGraspError`` naming the place.
+    not make plannable raises ``CertifyGraspError`` naming the place. With ``hull=True``
+    the mesh repaired is the exact convex hull of all its vertices (``--hull``: a convex
+    decomposition becomes one solid), and the report has ``hull``.
     """
-    return _native.repair(_path(mesh_path, "mesh_path"), _path(out_path, "out_path"))
+    if not isinstance(hull, bool):
+        raise TypeError(f"hull must be True or False, not {hull!r}")
+    return _native.repair(_path(mesh_path, "mesh_path"), _path(out_path, "out_path"), hull)
 
 
 def check(proof_path, object=None) -> ProofCheck:

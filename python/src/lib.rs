@@ -557,12 +557,19 @@ fn plan<'py>(py: Python<'py>, args: Vec<String>) -> PyResult<Bound<'py, PyAny>> 
     to_python(py, &result, false)
 }
 
-/// repair(input, output): `certify-grasp repair INPUT -o OUTPUT`; returns the report file.
+/// repair(input, output, hull=False): `certify-grasp repair INPUT -o OUTPUT [--hull]`;
+/// returns the report file.
 #[pyfunction]
-fn repair<'py>(py: Python<'py>, input: PathBuf, output: PathBuf) -> PyResult<Bound<'py, PyAny>> {
+#[pyo3(signature = (input, output, hull=false))]
+fn repair<'py>(
+    py: Python<'py>,
+    input: PathBuf,
+    output: PathBuf,
+    hull: bool,
+) -> PyResult<Bound<'py, PyAny>> {
     let report = guarded(py, move || {
-        let (_, json) =
-            certify_grasp::cli::repair::repair_file(&input, &output).map_err(|e| e.to_string())?;
+        let (_, _, json) = certify_grasp::cli::repair::repair_file_with(&input, &output, hull)
+            .map_err(|e| e.to_string())?;
         serde_json::from_slice::<Value>(&json).map_err(|e| e.to_string())
     })?;
     to_python(py, &report, false)

@@ -37,3 +37,17 @@ def test_an_open_mesh_is_refused_naming_the_place(tmp_path):
     with pytest.raises(cg.CertifyGraspError, match="open mesh: edge"):
         cg.repair(mesh, tmp_path / "out.off")
     assert not (tmp_path / "out.off").exists()
+
+
+def test_hull_makes_one_solid_of_a_convex_decomposition(tmp_path, cli):
+    mesh = REPO / "corpus" / "real" / "pybullet-lego_vhacd.obj"
+    out = tmp_path / "lego.off"
+    report = cg.repair(mesh, out, hull=True)
+    assert report["hull"] == {"input_vertices": 1107, "input_polygons": 1882, "hull_triangles": 210}
+    # What the command line writes, byte for byte.
+    again = tmp_path / "cli.off"
+    done = subprocess.run([cli, "repair", str(mesh), "-o", str(again), "--hull"], capture_output=True)
+    assert done.returncode == 0, done.stderr
+    assert again.read_bytes() == out.read_bytes()
+    with pytest.raises(TypeError, match="hull must be True or False"):
+        cg.repair(mesh, out, hull="yes")
