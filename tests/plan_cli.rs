@@ -365,4 +365,28 @@ fn a_full_run_beyond_a_million_quadruples_is_refused_up_front() {
             assert!(out.stderr.contains(says), "{args:?}: {}", out.stderr);
         }
     }
+    // --top with --float plans every quadruple: told so, and refused before --out is made
+    // (a refused run leaves no manifest to block another).
+    let args = [
+        "plan",
+        object,
+        "--mu",
+        "1/4",
+        "--pyramids",
+        "shrunk",
+        "--top",
+        "3",
+        "--float",
+        "--out",
+        "refused",
+    ];
+    let out = cli_support::run_within(&args, &dir, 60);
+    assert_eq!(out.code, 2, "{}", out.stderr);
+    assert!(
+        out.stderr
+            .contains("--top 3 with --float or --shard plans every quadruple"),
+        "{}",
+        out.stderr
+    );
+    assert!(!dir.join("refused").exists());
 }

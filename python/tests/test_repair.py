@@ -43,7 +43,11 @@ def test_hull_makes_one_solid_of_a_convex_decomposition(tmp_path, cli):
     mesh = REPO / "corpus" / "real" / "pybullet-lego_vhacd.obj"
     out = tmp_path / "lego.off"
     report = cg.repair(mesh, out, hull=True)
-    assert report["hull"] == {"input_vertices": 1107, "input_polygons": 1882, "hull_triangles": 210}
+    assert report["hull"] == {
+        "input_vertices": 1107,
+        "input_polygons": 1882,
+        "hull_triangles": 210,
+    }
     # What the command line writes, byte for byte.
     again = tmp_path / "cli.off"
     done = subprocess.run([cli, "repair", str(mesh), "-o", str(again), "--hull"], capture_output=True)

@@ -364,6 +364,33 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
             Hint::Float
         },
     };
+    let kind = candidates::filter_kind(&options);
+    let total = quadruple_count(object.faces.len()).unwrap_or(0);
+    let directions = kind
+        .map(|kind| candidates::Directions::new(&object, &options.mu, options.cone, kind))
+        .transpose()
+        .map_err(|e| -> CliError { e.to_string().into() })?;
+    // The float planner's boxes meet the faces only to its tolerance, so the value bound
+    // (proved for exact regions) is not used for it: --float --top plans every quadruple.
+    let best_first = args.top.filter(|_| args.shard.is_none() && !args.float);
+
+    // A full run's quadruples (and a refusal of too many) before anything is written.
+    let full_run = match (best_first, &directions) {
+        (Some(_), _) => None,
+        (None, Some(directions)) if total >= candidates::FILTER_FROM_QUADRUPLES => Some(
+            candidates::shard_candidates(directions, &shard, FULL_RUN_QUADRUPLES).map_err(
+                |found| too_many_for_a_full_run(u128::from(found), true, &shard, args.top),
+            )?,
+        ),
+        _ => {
+            let (i, m) = (u128::from(shard.index), u128::from(shard.count));
+            let in_shard = (total + m - 1 - i) / m;
+            if in_shard > u128::from(FULL_RUN_QUADRUPLES) {
+                return Err(too_many_for_a_full_run(in_shard, false, &shard, args.top));
+            }
+            None
+        }
+    };
     let mut existing = None;
     if let Some(dir) = &args.out {
         store::prepare(dir, &manifest)?;
@@ -392,15 +419,7 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
             plan_quadruple(&object, index, faces, &options)
         }
     };
-    let kind = candidates::filter_kind(&options);
-    let total = quadruple_count(object.faces.len()).unwrap_or(0);
-    let directions = kind
-        .map(|kind| candidates::Directions::new(&object, &options.mu, options.cone, kind))
-        .transpose()
-        .map_err(|e| -> CliError { e.to_string().into() })?;
-    // The float planner's boxes meet the faces only to its tolerance, so the value bound
-    // (proved for exact regions) is not used for it: --float --top plans every quadruple.
-    let best_first = args.top.filter(|_| args.shard.is_none() && !args.float);
+
     if !args.quiet {
         // With the candidate filter the estimate counts P3 quadruples on a sample; without
         // it (tilted sub-pyramids) every quadruple's P3 stage is timed on a few.
@@ -431,9 +450,8 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
             coverage.best_first = Some(summary);
             output
         }
-        (None, Some(directions)) if total >= candidates::FILTER_FROM_QUADRUPLES => {
-            let todo = candidates::shard_candidates(directions, &shard, FULL_RUN_QUADRUPLES)
-                .map_err(|found| too_many_for_a_full_run(u128::from(found), true, &shard))?;
+        (None, Some(_)) if total >= candidates::FILTER_FROM_QUADRUPLES => {
+            let todo = full_run.unwrap_or_default();
             let count = todo.len() as u64;
             // This shard's quadruples (indices i mod count), less its candidates.
             let (i, m) = (u128::from(shard.index), u128::from(shard.count));
@@ -441,14 +459,7 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
             coverage.filtered = (in_shard - u128::from(count)) as u64;
             run_list(todo.into_iter(), count, &settings, plan_one)?
         }
-        _ => {
-            let (i, m) = (u128::from(shard.index), u128::from(shard.count));
-            let in_shard = (total + m - 1 - i) / m;
-            if in_shard > u128::from(FULL_RUN_QUADRUPLES) {
-                return Err(too_many_for_a_full_run(in_shard, false, &shard));
-            }
-            run_quadruples(object.faces.len(), &settings, plan_one)?
-        }
+        _ => run_quadruples(object.faces.len(), &settings, plan_one)?,
     };
     if let Some(interrupt) = interrupt {
         interrupt.planning_done();
@@ -484,12 +495,15 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
     Ok(result)
 }
 
-/// The line printed before a run: faces, quadruples (of the shard), and an estimate from the
-/// P3 stage (the test, and where it fails the largest mu' or tilted pyramids) timed on up
-/// to 32 quadruples, for at most about a second.
 /// The refusal of a full run (or shard) of more than [`FULL_RUN_QUADRUPLES`] quadruples:
-/// `count` of them (`candidates`: at least, counted until past the limit).
-fn too_many_for_a_full_run(count: u128, candidates: bool, shard: &Shard) -> CliError {
+/// `count` of them (`candidates`: at least, counted until past the limit); `top` when
+/// `--top` was given with `--float` or `--shard` (which plan every quadruple).
+fn too_many_for_a_full_run(
+    count: u128,
+    candidates: bool,
+    shard: &Shard,
+    top: Option<usize>,
+) -> CliError {
     let what = if candidates {
         format!("more than {FULL_RUN_QUADRUPLES} candidate quadruples (at least {count})")
     } else {
@@ -500,17 +514,30 @@ fn too_many_for_a_full_run(count: u128, candidates: bool, shard: &Shard) -> CliE
     } else {
         "a full run".to_string()
     };
-    let days = count / 4 / 86_400;
+    let days = count.div_ceil(4 * 86_400);
+    let advice = match top {
+        Some(k) => format!(
+            "--top {k} with --float or --shard plans every quadruple of the run or shard and \
+             keeps the best {k}; the best-first search (the first {k} regions of a full run, \
+             usually far sooner) runs with neither"
+        ),
+        None => format!(
+            "Use --top K (best first: the first K regions of a full run, usually far sooner), \
+             or split the run with --shard i/n, n large enough that each shard has at most \
+             {FULL_RUN_QUADRUPLES}"
+        ),
+    };
     format!(
-        "{part} would plan {what}: at about 0.25 s each, {days} days of CPU or more, with \
-         every record held in memory until the ranking; plan plans at most \
-         {FULL_RUN_QUADRUPLES} in one run. Use --top K (best first: the first K regions of a \
-         full run, usually far sooner), or split the run with --shard i/n, n large enough \
-         that each shard has at most {FULL_RUN_QUADRUPLES}"
+        "{part} would plan {what}: at about 0.25 s each, about {days} days of CPU or more, \
+         with every record held in memory until the ranking; plan plans at most \
+         {FULL_RUN_QUADRUPLES} in one run. {advice}"
     )
     .into()
 }
 
+/// The line printed before a run: faces, quadruples (of the shard), and an estimate from the
+/// P3 stage (the test, and where it fails the largest mu' or tilted pyramids) timed on up
+/// to 32 quadruples, for at most about a second.
 fn announcement(
     object: &crate::grasp::Object,
     options: &PlanOptions,

@@ -71,7 +71,8 @@ pub fn run(args: RepairArgs) -> CliResult {
     } else {
         if let Some(h) = &hull {
             println!(
-                "convex hull of the input's {} vertices (its {} polygons set aside): {} triangles",
+                "convex hull of the input's {} vertices (its {} polygons set aside): {} triangles, \
+                 repaired as follows",
                 h.input_vertices, h.input_polygons, h.hull_triangles
             );
         }
