@@ -45,12 +45,14 @@ impl fmt::Display for HullError {
 
 impl std::error::Error for HullError {}
 
-/// The points on a common integer grid: `i128` where every coordinate is below 2^40 (then
-/// an orientation determinant, a sum of six products of three differences below 2^41,
-/// fits), else `BigInt`.
+/// The points as integers: on a common grid, in `i128`, where every coordinate is then below
+/// 2^40 (an orientation determinant, a sum of six products of three differences below
+/// 2^41, fits); else each point by its own homogeneous coordinates `(X, w)`, `w > 0` the
+/// lcm of its denominators, in `BigInt` (a common grid of unrelated denominators would be
+/// their lcm: hundreds of digits on every point).
 enum Grid {
     Small(Vec<[i128; 3]>),
-    Big(Vec<[BigInt; 3]>),
+    Homogeneous(Vec<[BigInt; 4]>),
 }
 
 impl Grid {
@@ -59,19 +61,37 @@ impl Grid {
             .iter()
             .flat_map(|p| p.0.iter())
             .fold(BigInt::one(), |acc, c| crate::num::lcm(&acc, c.denom()));
-        let big: Vec<[BigInt; 3]> = points
-            .iter()
-            .map(|p| std::array::from_fn(|k| p.0[k].numer() * (&scale / p.0[k].denom())))
-            .collect();
         let limit = BigInt::one() << 40;
-        if big.iter().flatten().all(|c| c.abs() < limit) {
-            Grid::Small(
-                big.iter()
-                    .map(|p| p.each_ref().map(|c| c.to_i128().unwrap_or(0)))
+        let small = (scale < limit)
+            .then(|| {
+                points
+                    .iter()
+                    .map(|p| {
+                        let scaled: [BigInt; 3] =
+                            std::array::from_fn(|k| p.0[k].numer() * (&scale / p.0[k].denom()));
+                        scaled
+                            .iter()
+                            .all(|c| c.abs() < limit)
+                            .then(|| scaled.each_ref().map(|c| c.to_i128().unwrap_or(0)))
+                    })
+                    .collect::<Option<Vec<[i128; 3]>>>()
+            })
+            .flatten();
+        match small {
+            Some(points) => Grid::Small(points),
+            None => Grid::Homogeneous(
+                points
+                    .iter()
+                    .map(|p| {
+                        let w =
+                            p.0.iter()
+                                .fold(BigInt::one(), |acc, c| crate::num::lcm(&acc, c.denom()));
+                        let x: [BigInt; 3] =
+                            std::array::from_fn(|k| p.0[k].numer() * (&w / p.0[k].denom()));
+                        [x[0].clone(), x[1].clone(), x[2].clone(), w]
+                    })
                     .collect(),
-            )
-        } else {
-            Grid::Big(big)
+            ),
         }
     }
 
@@ -86,35 +106,23 @@ impl Grid {
                     + u[2] * (v[0] * w[1] - v[1] * w[0]);
                 det.signum() as i8
             }
-            Grid::Big(x) => {
-                let d = |i: usize| -> [BigInt; 3] { std::array::from_fn(|k| &x[i][k] - &x[a][k]) };
-                let (u, v, w) = (d(b), d(c), d(p));
-                let det = &u[0] * (&v[1] * &w[2] - &v[2] * &w[1])
-                    - &u[1] * (&v[0] * &w[2] - &v[2] * &w[0])
-                    + &u[2] * (&v[0] * &w[1] - &v[1] * &w[0]);
-                if det.is_zero() {
-                    0
-                } else if det.is_positive() {
-                    1
-                } else {
-                    -1
-                }
-            }
+            // det [a 1; b 1; c 1; p 1] = -det(b - a, c - a, p - a) (subtract row a, expand
+            // along the last column), and scaling a row by its w > 0 keeps the sign.
+            Grid::Homogeneous(x) => -sign(&det4([&x[a], &x[b], &x[c], &x[p]])),
         }
     }
 
     fn equal(&self, a: usize, b: usize) -> bool {
         match self {
             Grid::Small(x) => x[a] == x[b],
-            Grid::Big(x) => x[a] == x[b],
+            Grid::Homogeneous(x) => (0..3).all(|k| &x[a][k] * &x[b][3] == &x[b][k] * &x[a][3]),
         }
     }
 
-    /// Whether `a`, `b`, `c` lie on one line.
+    /// Whether `a`, `b`, `c` lie on one line: their projections on the three coordinate
+    /// planes are each collinear.
     fn collinear(&self, a: usize, b: usize, c: usize) -> bool {
-        // Collinear exactly when every orientation with a fourth point of the axes is zero;
-        // test the cross product's components through the coordinate planes.
-        let cross = |i: usize, j: usize| match self {
+        let plane = |i: usize, j: usize| match self {
             Grid::Small(x) => {
                 let (u, v) = (
                     [x[b][i] - x[a][i], x[b][j] - x[a][j]],
@@ -122,15 +130,42 @@ impl Grid {
                 );
                 u[0] * v[1] - u[1] * v[0] == 0
             }
-            Grid::Big(x) => {
-                let (u, v) = (
-                    [&x[b][i] - &x[a][i], &x[b][j] - &x[a][j]],
-                    [&x[c][i] - &x[a][i], &x[c][j] - &x[a][j]],
-                );
-                (&u[0] * &v[1] - &u[1] * &v[0]).is_zero()
+            // det [a_i a_j w_a; b_i b_j w_b; c_i c_j w_c], zero exactly when collinear.
+            Grid::Homogeneous(x) => {
+                fn row(r: &[BigInt; 4], i: usize, j: usize) -> [&BigInt; 3] {
+                    [&r[i], &r[j], &r[3]]
+                }
+                let (p, q, r) = (row(&x[a], i, j), row(&x[b], i, j), row(&x[c], i, j));
+                let det = p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0])
+                    + p[2] * (q[0] * r[1] - q[1] * r[0]);
+                det.is_zero()
             }
         };
-        cross(0, 1) && cross(0, 2) && cross(1, 2)
+        plane(0, 1) && plane(0, 2) && plane(1, 2)
+    }
+}
+
+/// The determinant of four rows of four, by the 2 x 2 minors of the first two rows and of
+/// the last two (Laplace).
+fn det4(r: [&[BigInt; 4]; 4]) -> BigInt {
+    let minor =
+        |x: &[BigInt; 4], y: &[BigInt; 4], i: usize, j: usize| &x[i] * &y[j] - &x[j] * &y[i];
+    let top = |i, j| minor(r[0], r[1], i, j);
+    let bottom = |i, j| minor(r[2], r[3], i, j);
+    top(0, 1) * bottom(2, 3) - top(0, 2) * bottom(1, 3)
+        + top(0, 3) * bottom(1, 2)
+        + top(1, 2) * bottom(0, 3)
+        - top(1, 3) * bottom(0, 2)
+        + top(2, 3) * bottom(0, 1)
+}
+
+fn sign(x: &BigInt) -> i8 {
+    if x.is_zero() {
+        0
+    } else if x.is_positive() {
+        1
+    } else {
+        -1
     }
 }
 
@@ -309,6 +344,55 @@ mod tests {
             let used: std::collections::BTreeSet<usize> = faces.iter().flatten().copied().collect();
             assert!(used.is_subset(&facet_vertices));
         }
+    }
+
+    #[test]
+    fn unrelated_denominators_and_large_integers_take_the_homogeneous_path() {
+        // Small-grid points each divided by its own large prime (a common grid would be the
+        // product of all of them), and the same points scaled by 2^50: the hull is checked
+        // independently in Q (closed, positive volume, every point inside every triangle),
+        // and scaling changes no decision, so the triangles are the same.
+        let primes = [1_000_000_007i64, 998_244_353, 1_000_000_009, 754_974_721];
+        let mut state: u64 = 99;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 33) % 7) as i64 - 3
+        };
+        let points: Vec<Vec3> = (0..24)
+            .map(|i| {
+                let d = Q::from_int(primes[i % 4]);
+                Vec3([next(), next(), next()].map(|c| &Q::from_int(c) / &d))
+            })
+            .collect();
+        assert!(matches!(Grid::new(&points), Grid::Homogeneous(_)));
+        let faces = convex_hull(&points).unwrap();
+        let edges: HashSet<(usize, usize)> = faces
+            .iter()
+            .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])])
+            .collect();
+        assert!(edges.iter().all(|&(u, v)| edges.contains(&(v, u))));
+        assert!(volume6(&points, &faces).is_positive());
+        for f in &faces {
+            let (a, b, c) = (&points[f[0]], &points[f[1]], &points[f[2]]);
+            let normal = b.sub(a).cross(&c.sub(a));
+            assert!(!normal.is_zero());
+            assert!(points.iter().all(|q| !q.sub(a).dot(&normal).is_positive()));
+        }
+        let big = Q::from_bigint(BigInt::one() << 50);
+        let scaled: Vec<Vec3> = points.iter().map(|p| p.scale(&big)).collect();
+        assert_eq!(convex_hull(&scaled).unwrap(), faces);
+        // Integer points take the i128 grid; times 2^45 they are past it (homogeneous, w = 1):
+        // the two kinds of sign make the same decisions, so the same triangles.
+        let integers: Vec<Vec3> = (0..30).map(|_| p(next(), next(), next())).collect();
+        let past: Vec<Vec3> = integers
+            .iter()
+            .map(|p| p.scale(&Q::from_bigint(BigInt::one() << 45)))
+            .collect();
+        assert!(matches!(Grid::new(&integers), Grid::Small(_)));
+        assert!(matches!(Grid::new(&past), Grid::Homogeneous(_)));
+        assert_eq!(convex_hull(&past).unwrap(), convex_hull(&integers).unwrap());
     }
 
     #[test]
