@@ -239,6 +239,15 @@ mod tests {
         Vec3::from_ints(x, y, z)
     }
 
+    /// Closed and consistently wound: every directed edge has its reverse.
+    fn assert_closed(faces: &[[usize; 3]]) {
+        let edges: HashSet<(usize, usize)> = faces
+            .iter()
+            .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])])
+            .collect();
+        assert!(edges.iter().all(|&(u, v)| edges.contains(&(v, u))));
+    }
+
     /// The outward triangles' signed volume sum (six times the volume).
     fn volume6(points: &[Vec3], faces: &[[usize; 3]]) -> Q {
         faces
@@ -293,12 +302,7 @@ mod tests {
                 .collect(),
         );
         assert_eq!(object.unwrap().faces.len(), 6);
-        // Closed: every directed edge has its reverse.
-        let edges: HashSet<(usize, usize)> = faces
-            .iter()
-            .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])])
-            .collect();
-        assert!(edges.iter().all(|&(u, v)| edges.contains(&(v, u))));
+        assert_closed(&faces);
     }
 
     #[test]
@@ -318,11 +322,7 @@ mod tests {
             let Ok(faces) = convex_hull(&points) else {
                 continue;
             };
-            let edges: HashSet<(usize, usize)> = faces
-                .iter()
-                .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])])
-                .collect();
-            assert!(edges.iter().all(|&(u, v)| edges.contains(&(v, u))));
+            assert_closed(&faces);
             assert!(volume6(&points, &faces).is_positive());
             // Every hull vertex is extreme: some triple's plane through it has every point
             // on one side (a facet of the brute-force hull).
@@ -368,11 +368,7 @@ mod tests {
             .collect();
         assert!(matches!(Grid::new(&points), Grid::Homogeneous(_)));
         let faces = convex_hull(&points).unwrap();
-        let edges: HashSet<(usize, usize)> = faces
-            .iter()
-            .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])])
-            .collect();
-        assert!(edges.iter().all(|&(u, v)| edges.contains(&(v, u))));
+        assert_closed(&faces);
         assert!(volume6(&points, &faces).is_positive());
         for f in &faces {
             let (a, b, c) = (&points[f[0]], &points[f[1]], &points[f[2]]);
