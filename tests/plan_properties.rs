@@ -221,7 +221,7 @@ proptest! {
         mu_num in 1i64..=6,
         m in 3usize..=6,
     ) {
-        use certify_grasp::plan::candidates::{all_candidates, Directions, FilterKind};
+        use certify_grasp::plan::candidates::{all_candidates, Arithmetic, Directions, FilterKind};
         let Some((vertices, polygons)) = hull(&points) else { return Ok(()); };
         let Ok(object) = object_from_polygons(vertices, polygons) else { return Ok(()); };
         let mu = Q::new(mu_num, 8).unwrap();
@@ -230,6 +230,7 @@ proptest! {
             .filter(|&q| p3_alone(&object, q, &mu, m))
             .collect();
         prop_assert_eq!(&all_candidates(&directions), &expected);
+        prop_assert_eq!(&all_candidates(&directions.clone().computed_in(Arithmetic::Wide)), &expected);
         prop_assert_eq!(&all_candidates(&directions.big_only()), &expected);
         let normals = Directions::new(&object, &mu, m, FilterKind::Normals).unwrap();
         let spanning: Vec<[usize; 4]> = quadruples(object.faces.len())

@@ -1,4 +1,5 @@
-//! Exact numbers: the rational type [`Q`], the [`Sign`] of a predicate, and exact parsing.
+//! Exact numbers: the rational type [`Q`], the [`Sign`] of a predicate, exact parsing, and
+//! the stack-allocated fixed-width integer [`Wide`] for determinant signs.
 //!
 //! `Q` is a newtype so that a small-integer fast path can later live behind the same API
 //! without touching callers. Nothing here goes through `f64`, except [`Q::to_f64`], which
@@ -11,6 +12,7 @@ mod rational;
 mod scale_grid;
 mod sign;
 mod sqrt;
+mod wide;
 
 pub use common::{points_over_common_denominator, CommonPoints};
 pub use gcd::{gcd, lcm};
@@ -19,3 +21,4 @@ pub use rational::Q;
 pub use scale_grid::{grid_floor, largest_grid_point, on_grid};
 pub use sign::Sign;
 pub use sqrt::{sqrt_below, sqrt_strictly_below, SMOOTH_BOUND};
+pub use wide::Wide;

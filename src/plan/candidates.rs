@@ -18,7 +18,10 @@
 //! Determinants use the edges as primitive integer vectors. When every coordinate is below
 //! 2^40 in absolute value, a cross product has coordinates below 2 * 2^80 and a dot product
 //! with a third vector is below 3 * 2 * 2^120 < 2^123, so `i128` is exact without
-//! overflow checks; otherwise every determinant is a `BigInt` one.
+//! overflow checks. Up to `Wide::DET3_BITS` (192) bits they are computed in the
+//! stack-allocated 640-bit `num::Wide` (its bound is argued there): float32 meshes have
+//! pyramid edges of 160 to 175 bits, and this is 2.5 times faster than `BigInt`, whose
+//! every product allocates. Beyond that every determinant is a `BigInt` one.
 //!
 //! Which directions: the centred pyramids at mu (`--pyramids full`), the face normals
 //! (`shrunk`: a quadruple is planned at some mu' iff its normals positively span R^3, the
@@ -41,6 +44,7 @@ use crate::grasp::friction::inscribed_pyramid;
 use crate::grasp::tilt::circumscribed_pyramid;
 use crate::grasp::Object;
 use crate::linalg::Vec3;
+use crate::num::Wide;
 use num_bigint::BigInt;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 use rayon::prelude::*;
@@ -59,11 +63,31 @@ const SMALL: i64 = 1 << 40;
 #[derive(Clone, Debug)]
 pub struct Directions {
     big: Vec<Vec<[BigInt; 3]>>,
-    /// The same vectors in `i64` when every coordinate is below [`SMALL`].
-    small: Option<Vec<Vec<[i64; 3]>>>,
+    /// The same vectors in the smallest fixed-width integers that compute their
+    /// determinants exactly, if any do.
+    fast: Fast,
     /// Whether a triple allows a sign that some choice of directions gives (cones), rather
     /// than the one sign every choice gives (P3 of pyramids).
     possible: bool,
+}
+
+/// The directions in fixed-width integers.
+#[derive(Clone, Debug)]
+enum Fast {
+    /// Every coordinate below [`SMALL`].
+    I128(Vec<Vec<[i128; 3]>>),
+    /// Every coordinate below `2^Wide::DET3_BITS`.
+    Wide(Vec<Vec<[Wide; 3]>>),
+    /// Some coordinate too large for either: `BigInt` determinants.
+    None,
+}
+
+/// The integers a [`Directions`] computes its determinants in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Arithmetic {
+    I128,
+    Wide,
+    BigInt,
 }
 
 /// What the filter tests, for a plan's options.
@@ -165,24 +189,57 @@ impl Directions {
             .iter()
             .map(|dirs| dirs.iter().map(integer_vector).collect())
             .collect();
-        let small = big
+        let bits = big.iter().flatten().flatten().map(|c| c.bits()).max();
+        let arithmetic = match bits.unwrap_or(0) {
+            b if b <= u64::from(SMALL.trailing_zeros()) => Arithmetic::I128,
+            b if b <= Wide::DET3_BITS => Arithmetic::Wide,
+            _ => Arithmetic::BigInt,
+        };
+        let directions = Directions {
+            big,
+            fast: Fast::None,
+            possible: false,
+        };
+        directions.computed_in(arithmetic)
+    }
+
+    /// The same directions with determinants computed in `arithmetic`. Panics if the
+    /// coordinates are too large for it (tests use it to compare the three).
+    pub fn computed_in(mut self, arithmetic: Arithmetic) -> Directions {
+        self.fast = match arithmetic {
+            Arithmetic::I128 => {
+                Fast::I128(self.converted(|c| c.to_i128().filter(|x| x.abs() < i128::from(SMALL))))
+            }
+            Arithmetic::Wide => Fast::Wide(self.converted(|c| {
+                Some(c)
+                    .filter(|c| c.bits() <= Wide::DET3_BITS)
+                    .and_then(Wide::from_bigint)
+            })),
+            Arithmetic::BigInt => Fast::None,
+        };
+        self
+    }
+
+    fn converted<T>(&self, convert: impl Fn(&BigInt) -> Option<T>) -> Vec<Vec<[T; 3]>> {
+        self.big
             .iter()
             .map(|dirs| {
                 dirs.iter()
                     .map(|v| {
-                        let c: Option<Vec<i64>> = v
-                            .iter()
-                            .map(|x| x.to_i64().filter(|x| x.abs() < SMALL))
-                            .collect();
-                        c.map(|c| [c[0], c[1], c[2]])
+                        let [x, y, z] = v.each_ref().map(&convert);
+                        [x, y, z].map(|c| c.expect("coordinate too large for the arithmetic"))
                     })
-                    .collect::<Option<Vec<[i64; 3]>>>()
+                    .collect()
             })
-            .collect::<Option<Vec<_>>>();
-        Directions {
-            big,
-            small,
-            possible: false,
+            .collect()
+    }
+
+    /// The integers the determinants are computed in.
+    pub fn arithmetic(&self) -> Arithmetic {
+        match self.fast {
+            Fast::I128(_) => Arithmetic::I128,
+            Fast::Wide(_) => Arithmetic::Wide,
+            Fast::None => Arithmetic::BigInt,
         }
     }
 
@@ -193,10 +250,9 @@ impl Directions {
         self
     }
 
-    /// The same directions with the `i128` path switched off (to test the `BigInt` one).
-    pub fn big_only(mut self) -> Directions {
-        self.small = None;
-        self
+    /// The same directions with `BigInt` determinants (to test the fixed-width paths).
+    pub fn big_only(self) -> Directions {
+        self.computed_in(Arithmetic::BigInt)
     }
 
     /// The number of faces.
@@ -207,9 +263,10 @@ impl Directions {
     /// The sign of `det(x, y, z)` when it is one non-zero sign for every choice of a
     /// direction of face `x`, `y` and `z`: 1 or -1; 0 otherwise (some zero or both signs).
     pub fn triple_sign(&self, x: usize, y: usize, z: usize) -> i8 {
-        match &self.small {
-            Some(small) => small_sign(&small[x], &small[y], &small[z]),
-            None => big_sign(&self.big[x], &self.big[y], &self.big[z]),
+        match &self.fast {
+            Fast::I128(d) => constant_sign(&d[x], &d[y], &d[z]),
+            Fast::Wide(d) => constant_sign(&d[x], &d[y], &d[z]),
+            Fast::None => constant_sign(&self.big[x], &self.big[y], &self.big[z]),
         }
     }
 
@@ -222,9 +279,10 @@ impl Directions {
             let s = self.triple_sign(x, y, z);
             return (s > 0, s < 0);
         }
-        match &self.small {
-            Some(small) => small_possible(&small[x], &small[y], &small[z]),
-            None => big_possible(&self.big[x], &self.big[y], &self.big[z]),
+        match &self.fast {
+            Fast::I128(d) => possible_signs(&d[x], &d[y], &d[z]),
+            Fast::Wide(d) => possible_signs(&d[x], &d[y], &d[z]),
+            Fast::None => possible_signs(&self.big[x], &self.big[y], &self.big[z]),
         }
     }
 
@@ -250,102 +308,122 @@ impl Directions {
     }
 }
 
-/// Which signs `det(a, b, c)` takes over every choice of one vector from each set.
-fn small_possible(x: &[[i64; 3]], y: &[[i64; 3]], z: &[[i64; 3]]) -> (bool, bool) {
-    let (mut positive, mut negative) = (false, false);
-    for b in y {
-        for c in z {
-            let b = b.map(i128::from);
-            let c = c.map(i128::from);
-            let cross = [
-                b[1] * c[2] - b[2] * c[1],
-                b[2] * c[0] - b[0] * c[2],
-                b[0] * c[1] - b[1] * c[0],
-            ];
-            for a in x {
-                let d = i128::from(a[0]) * cross[0]
-                    + i128::from(a[1]) * cross[1]
-                    + i128::from(a[2]) * cross[2];
-                positive |= d > 0;
-                negative |= d < 0;
-            }
-        }
-    }
-    (positive, negative)
+/// The signs `det(a, b, c)` takes over choices of one vector from each set.
+#[derive(Clone, Copy, Debug, Default)]
+struct Taken {
+    positive: bool,
+    negative: bool,
+    zero: bool,
 }
 
-/// [`small_possible`] in `BigInt`.
-fn big_possible(x: &[[BigInt; 3]], y: &[[BigInt; 3]], z: &[[BigInt; 3]]) -> (bool, bool) {
-    let (mut positive, mut negative) = (false, false);
-    for b in y {
-        for c in z {
-            let cross = [
-                &b[1] * &c[2] - &b[2] * &c[1],
-                &b[2] * &c[0] - &b[0] * &c[2],
-                &b[0] * &c[1] - &b[1] * &c[0],
-            ];
-            for a in x {
-                let d = &a[0] * &cross[0] + &a[1] * &cross[1] + &a[2] * &cross[2];
-                positive |= d.is_positive();
-                negative |= d.is_negative();
-            }
-        }
-    }
-    (positive, negative)
+/// Integers in which `det(a, b, c) = a . (b x c)` is computed exactly.
+trait DetInteger: Sized {
+    fn cross(b: &[Self; 3], c: &[Self; 3]) -> [Self; 3];
+    /// The sign of `a . w`.
+    fn dot_sign(a: &[Self; 3], w: &[Self; 3]) -> i8;
 }
 
-fn small_sign(x: &[[i64; 3]], y: &[[i64; 3]], z: &[[i64; 3]]) -> i8 {
-    let mut common = 0i8;
+/// Coordinates below [`SMALL`]: products and sums stay below 2^123 (module comment).
+impl DetInteger for i128 {
+    fn cross(b: &[i128; 3], c: &[i128; 3]) -> [i128; 3] {
+        [
+            b[1] * c[2] - b[2] * c[1],
+            b[2] * c[0] - b[0] * c[2],
+            b[0] * c[1] - b[1] * c[0],
+        ]
+    }
+    fn dot_sign(a: &[i128; 3], w: &[i128; 3]) -> i8 {
+        (a[0] * w[0] + a[1] * w[1] + a[2] * w[2]).signum() as i8
+    }
+}
+
+/// Coordinates below `2^Wide::DET3_BITS`.
+impl DetInteger for Wide {
+    fn cross(b: &[Wide; 3], c: &[Wide; 3]) -> [Wide; 3] {
+        [
+            b[1].mul(&c[2]).sub(&b[2].mul(&c[1])),
+            b[2].mul(&c[0]).sub(&b[0].mul(&c[2])),
+            b[0].mul(&c[1]).sub(&b[1].mul(&c[0])),
+        ]
+    }
+    fn dot_sign(a: &[Wide; 3], w: &[Wide; 3]) -> i8 {
+        a[0].mul(&w[0])
+            .add(&a[1].mul(&w[1]))
+            .add(&a[2].mul(&w[2]))
+            .signum()
+    }
+}
+
+impl DetInteger for BigInt {
+    fn cross(b: &[BigInt; 3], c: &[BigInt; 3]) -> [BigInt; 3] {
+        [
+            &b[1] * &c[2] - &b[2] * &c[1],
+            &b[2] * &c[0] - &b[0] * &c[2],
+            &b[0] * &c[1] - &b[1] * &c[0],
+        ]
+    }
+    fn dot_sign(a: &[BigInt; 3], w: &[BigInt; 3]) -> i8 {
+        let d = &a[0] * &w[0] + &a[1] * &w[1] + &a[2] * &w[2];
+        if d.is_positive() {
+            1
+        } else if d.is_negative() {
+            -1
+        } else {
+            0
+        }
+    }
+}
+
+/// The signs of `det(a, b, c)` over every choice of `a` in `x`, `b` in `y`, `c` in `z`,
+/// stopping as soon as `known` says the rest cannot change the answer.
+fn signs_taken<T: DetInteger>(
+    x: &[[T; 3]],
+    y: &[[T; 3]],
+    z: &[[T; 3]],
+    known: fn(&Taken) -> bool,
+) -> Taken {
+    let mut taken = Taken::default();
     for b in y {
         for c in z {
-            let b = b.map(i128::from);
-            let c = c.map(i128::from);
-            let cross = [
-                b[1] * c[2] - b[2] * c[1],
-                b[2] * c[0] - b[0] * c[2],
-                b[0] * c[1] - b[1] * c[0],
-            ];
+            let cross = T::cross(b, c);
             for a in x {
-                let d = i128::from(a[0]) * cross[0]
-                    + i128::from(a[1]) * cross[1]
-                    + i128::from(a[2]) * cross[2];
-                let s = d.signum() as i8;
-                if s == 0 || (common != 0 && s != common) {
-                    return 0;
+                match T::dot_sign(a, &cross) {
+                    1 => taken.positive = true,
+                    -1 => taken.negative = true,
+                    _ => taken.zero = true,
                 }
-                common = s;
+                if known(&taken) {
+                    return taken;
+                }
             }
         }
     }
-    common
+    taken
 }
 
-fn big_sign(x: &[[BigInt; 3]], y: &[[BigInt; 3]], z: &[[BigInt; 3]]) -> i8 {
-    let mut common = 0i8;
-    for b in y {
-        for c in z {
-            let cross = [
-                &b[1] * &c[2] - &b[2] * &c[1],
-                &b[2] * &c[0] - &b[0] * &c[2],
-                &b[0] * &c[1] - &b[1] * &c[0],
-            ];
-            for a in x {
-                let d = &a[0] * &cross[0] + &a[1] * &cross[1] + &a[2] * &cross[2];
-                let s: i8 = if d.is_positive() {
-                    1
-                } else if d.is_negative() {
-                    -1
-                } else {
-                    0
-                };
-                if s == 0 || (common != 0 && s != common) {
-                    return 0;
-                }
-                common = s;
-            }
-        }
+/// The one non-zero sign every choice gives, else 0.
+fn constant_sign<T: DetInteger>(x: &[[T; 3]], y: &[[T; 3]], z: &[[T; 3]]) -> i8 {
+    let taken = signs_taken(x, y, z, |t| t.zero || (t.positive && t.negative));
+    match taken {
+        Taken { zero: true, .. } => 0,
+        Taken {
+            positive: true,
+            negative: false,
+            ..
+        } => 1,
+        Taken {
+            positive: false,
+            negative: true,
+            ..
+        } => -1,
+        _ => 0,
     }
-    common
+}
+
+/// Which of the signs (positive, negative) some choice gives.
+fn possible_signs<T: DetInteger>(x: &[[T; 3]], y: &[[T; 3]], z: &[[T; 3]]) -> (bool, bool) {
+    let taken = signs_taken(x, y, z, |t| t.positive && t.negative);
+    (taken.positive, taken.negative)
 }
 
 /// The triple signs of the faces added so far, in the order they were added (positions),
@@ -618,6 +696,40 @@ mod tests {
         assert!(!expected.contains(&[0, 1, 2, 3]));
         assert_eq!(all_candidates(&directions), expected);
         assert_eq!(all_candidates(&directions.clone().big_only()), expected);
+        let wide = directions.computed_in(Arithmetic::Wide);
+        assert_eq!(all_candidates(&wide), expected);
+    }
+
+    #[test]
+    fn large_coordinates_take_wide_then_bigint_determinants_with_the_same_answer() {
+        // The axes and tetrahedron directions scaled by 2^k and each moved by a different
+        // small integer vector: at k = 60 every coordinate is past the i128 bound, at
+        // k = 200 past Wide's. Which quadruples positively span is decided in Q by
+        // `grasp::p3::positively_span`.
+        for (k, arithmetic) in [(60, Arithmetic::Wide), (200, Arithmetic::BigInt)] {
+            let scale = Q::from_bigint(BigInt::one() << k);
+            let vectors: Vec<Vec<Vec3>> = axes_and_tetrahedron()
+                .iter()
+                .enumerate()
+                .map(|(i, dirs)| {
+                    let i = i as i64;
+                    let wobble = v(i + 1, 2 * i - 3, 7 - i);
+                    dirs.iter().map(|d| d.scale(&scale).add(&wobble)).collect()
+                })
+                .collect();
+            let expected: Vec<[usize; 4]> = crate::plan::quadruples(vectors.len())
+                .filter(|q| crate::grasp::p3::positively_span(q.map(|i| &vectors[i][0])).is_ok())
+                .collect();
+            assert!(
+                expected.len() > 5 && expected.len() < 200,
+                "{}",
+                expected.len()
+            );
+            let directions = Directions::from_vectors(&vectors);
+            assert_eq!(directions.arithmetic(), arithmetic, "2^{k}");
+            assert_eq!(all_candidates(&directions), expected, "2^{k}");
+            assert_eq!(all_candidates(&directions.big_only()), expected, "2^{k}");
+        }
     }
 
     #[test]
@@ -692,6 +804,8 @@ mod tests {
                 .collect();
             assert_eq!(all_candidates(&directions), expected, "trial {trial}");
             assert_eq!(all_candidates(&directions.clone().big_only()), expected);
+            let wide = directions.computed_in(Arithmetic::Wide);
+            assert_eq!(all_candidates(&wide), expected);
         }
         assert!(
             spanning > 20 && rejected > 20,
