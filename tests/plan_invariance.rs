@@ -448,3 +448,43 @@ fn tilted_pyramids_do_not_change_with_the_frame() {
         }
     }
 }
+
+/// `render` draws in coordinates from the centre of mass, subtracted exactly: the
+/// tetrahedron moved by 10^20 (where `f64` has a unit of 16,384, larger than the object)
+/// must draw the same faces and contact rectangles as unmoved, point for point. (The
+/// focus point is one optimum of the region LP among many and may differ, so the lines of
+/// force are not compared.)
+#[test]
+fn a_far_translated_object_draws_the_same_picture() {
+    let dir = scratch("plan_invariance", "render-far");
+    let (vertices, polygons) = read_off(&repo("corpus/objects/tetrahedron.off"));
+    let far = Q::parse("100000000000000000000").unwrap();
+    let shift = [far.clone(), -(&far * &q(3, 1)), far];
+    let moved: Vec<Vertex> = vertices
+        .iter()
+        .map(|v| std::array::from_fn(|i| &v[i] + &shift[i]))
+        .collect();
+    write_off(&dir.join("near.off"), &vertices, &polygons);
+    write_off(&dir.join("far.off"), &moved, &polygons);
+    let mut pictures = Vec::new();
+    for name in ["near", "far"] {
+        let object = format!("{name}.off");
+        let args = ["plan", &object, "--mu", "1/4", "--out", name, "--quiet"];
+        let out = run_within(&args, &dir, 120);
+        assert_eq!(out.code, 0, "{name}: {}", out.stderr);
+        let svg = format!("{name}.svg");
+        let args = ["render", name, "--svg", &svg, "--view=-1,-0.6,-0.45"];
+        let out = run_within(&args, &dir, 60);
+        assert_eq!(out.code, 0, "{name}: {}", out.stderr);
+        let text = std::fs::read_to_string(dir.join(&svg)).unwrap();
+        let polygons: Vec<String> = text
+            .lines()
+            .filter(|l| l.starts_with("<polygon"))
+            .map(str::to_string)
+            .collect();
+        pictures.push(polygons);
+    }
+    // Four faces and four rectangles.
+    assert_eq!(pictures[0].len(), 8, "{:?}", pictures[0]);
+    assert_eq!(pictures[0], pictures[1]);
+}

@@ -115,26 +115,26 @@ pub fn parse_view(text: &str) -> Result<[f64; 3], CliError> {
 /// The largest coordinate a picture may hold: its squares must stay finite in `f64`.
 const DRAWABLE: f64 = 1e150;
 
-/// Every point the picture uses rounds to an `f64` of at most [`DRAWABLE`] in absolute value
-/// (a result.json may hold any exact number, and an infinity would draw as `NaN`).
+/// Every point the picture uses, taken from the centre of mass (as [`Centred`] draws it),
+/// rounds to an `f64` of at most [`DRAWABLE`] in absolute value (a result.json may hold any
+/// exact number, and an infinity would draw as `NaN`).
 pub fn drawable(object: &Object, region: &RankedRegion) -> Result<(), String> {
-    let exact = object
-        .vertices
-        .iter()
-        .chain(std::iter::once(&object.centre_of_mass))
-        .flat_map(|v| v.0.iter());
+    let origin = &object.centre_of_mass;
+    let exact = object.vertices.iter().map(|v| v.sub(origin));
     let recorded = region
         .contacts
         .iter()
         .chain(std::iter::once(&region.region.focus))
-        .chain(&region.region.forces)
-        .flat_map(|p| p.0.iter());
-    match exact.chain(recorded).find(|c| {
+        .map(|p| Centred::vector(p).sub(origin));
+    let directions = region.region.forces.iter().map(Centred::vector);
+    let coordinates = exact.chain(recorded).chain(directions);
+    match coordinates.flat_map(|v| v.0).find(|c| {
         let x = c.to_f64();
         x.is_nan() || x.abs() > DRAWABLE
     }) {
         Some(c) => Err(format!(
-            "region {}: cannot draw the coordinate {}: beyond the drawable range of 1e150",
+            "region {}: cannot draw the coordinate {} (from the centre of mass): beyond the \
+             drawable range of 1e150",
             region.rank,
             c.to_f64()
         )),
@@ -146,6 +146,36 @@ type P3 = [f64; 3];
 
 fn approx(v: &Vec3) -> P3 {
     [v.0[0].to_f64(), v.0[1].to_f64(), v.0[2].to_f64()]
+}
+
+/// Object points in `f64` from the centre of mass, subtracted exactly before rounding: an
+/// object far from the origin keeps its shape, and a translated object draws the same
+/// picture.
+struct Centred<'a> {
+    origin: &'a Vec3,
+}
+
+impl<'a> Centred<'a> {
+    fn of(object: &'a Object) -> Centred<'a> {
+        Centred {
+            origin: &object.centre_of_mass,
+        }
+    }
+
+    fn point(&self, v: &Vec3) -> P3 {
+        approx(&v.sub(self.origin))
+    }
+
+    fn recorded(&self, p: &crate::plan::record::Point) -> P3 {
+        self.point(&Centred::vector(p))
+    }
+
+    /// A recorded point or direction as a 3-vector (missing coordinates are zero).
+    fn vector(p: &crate::plan::record::Point) -> Vec3 {
+        Vec3(std::array::from_fn(|k| {
+            p.0.get(k).cloned().unwrap_or_else(Q::zero)
+        }))
+    }
 }
 
 fn approx_point(p: &crate::plan::record::Point) -> P3 {
@@ -262,17 +292,18 @@ const FINGER_COLOURS: [&str; 4] = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd"];
 pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
     let camera = Camera::new(view);
     let light = unit([0.3, 0.5, 1.0]);
-    let contacts: Vec<P3> = region.contacts.iter().map(approx_point).collect();
-    let focus = approx_point(&region.region.focus);
+    let at = Centred::of(object);
+    let contacts: Vec<P3> = region.contacts.iter().map(|p| at.recorded(p)).collect();
+    let focus = at.recorded(&region.region.focus);
     let forces: Vec<P3> = region.region.forces.iter().map(approx_point).collect();
     let size_of_object = object_extent(object);
     // Every point that must fit: object corners, contacts, focus point (if not too far).
     let mut fit: Vec<(f64, f64)> = object
         .vertices
         .iter()
-        .map(|v| camera.screen(approx(v)))
+        .map(|v| camera.screen(at.point(v)))
         .collect();
-    let centre = approx(&object.centre_of_mass);
+    let centre = [0.0; 3];
     let focus_visible = dot(sub(focus, centre), sub(focus, centre)).sqrt() < 3.0 * size_of_object;
     if focus_visible {
         fit.push(camera.screen(focus));
@@ -305,7 +336,7 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
         .iter()
         .enumerate()
         .map(|(i, f)| {
-            let corners: Vec<P3> = f.corners.iter().map(approx).collect();
+            let corners: Vec<P3> = f.corners.iter().map(|c| at.point(c)).collect();
             let mean = corners.iter().fold([0.0; 3], |acc, &c| add(acc, c));
             let mean = scale(mean, 1.0 / corners.len().max(1) as f64);
             (camera.depth(mean), i)
@@ -318,7 +349,7 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
         let front = dot(outward, camera.towards_viewer) > 0.0;
         let shade = 0.55 + 0.4 * dot(outward, light).max(0.0);
         let grey = (shade * 235.0) as u8;
-        let points = polygon_points(face.corners.iter().map(approx).map(&map));
+        let points = polygon_points(face.corners.iter().map(|c| at.point(c)).map(&map));
         let (opacity, dash) = if front {
             ("0.55", "")
         } else {
@@ -331,7 +362,7 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
             (shade * 250.0) as u8
         );
         if region.faces.contains(&index) {
-            let corners: Vec<P3> = face.corners.iter().map(approx).collect();
+            let corners: Vec<P3> = face.corners.iter().map(|c| at.point(c)).collect();
             let mean = corners.iter().fold([0.0; 3], |acc, &c| add(acc, c));
             let (x, y) = map(scale(mean, 1.0 / corners.len().max(1) as f64));
             let _ = writeln!(
@@ -355,7 +386,7 @@ pub fn render_svg(object: &Object, region: &RankedRegion, view: P3) -> String {
                 face.point(a1, b1),
                 face.point(a0, b1),
             ];
-            let points = polygon_points(corners.iter().map(approx).map(&map));
+            let points = polygon_points(corners.iter().map(|c| at.point(c)).map(&map));
             // A rectangle on a hidden face is drawn lighter, with a dashed outline.
             let outward = scale(approx(&face.normal), -1.0);
             let (opacity, dash) = if dot(outward, camera.towards_viewer) > 0.0 {
@@ -518,7 +549,8 @@ fn best_view(object: &Object, region: &RankedRegion) -> P3 {
         .filter_map(|&f| object.faces.get(f))
         .map(|face| unit(approx(&face.normal)))
         .collect();
-    let vertices: Vec<P3> = object.vertices.iter().map(approx).collect();
+    let at = Centred::of(object);
+    let vertices: Vec<P3> = object.vertices.iter().map(|v| at.point(v)).collect();
     let thinnest = principal_axes(&vertices).into_iter().next();
     view_showing(&normals, thinnest.as_slice())
 }
@@ -608,7 +640,8 @@ fn polygon_points(points: impl Iterator<Item = (f64, f64)>) -> String {
 
 /// The largest distance between two vertices (approximate, for drawing scales).
 fn object_extent(object: &Object) -> f64 {
-    let points: Vec<P3> = object.vertices.iter().map(approx).collect();
+    let at = Centred::of(object);
+    let points: Vec<P3> = object.vertices.iter().map(|v| at.point(v)).collect();
     let mut extent: f64 = 0.0;
     for a in &points {
         for b in &points {

@@ -464,12 +464,13 @@ pub fn table(result: &PlanResult) -> String {
                 axes.join(", ")
             );
         }
+        let digits = contact_digits(&r.contacts);
         let points: Vec<String> = r
             .contacts
             .iter()
             .enumerate()
             .map(|(i, p)| {
-                let c: Vec<String> = p.0.iter().map(|q| q.to_decimal(5)).collect();
+                let c: Vec<String> = p.0.iter().map(|q| q.to_decimal(digits)).collect();
                 format!("x{} = ({})", i + 1, c.join(", "))
             })
             .collect();
@@ -479,6 +480,28 @@ pub fn table(result: &PlanResult) -> String {
 }
 
 /// The longest of a region's eight sides, as written in its `sides`.
+/// Significant digits that show the contacts' coordinates to about 5 digits of their
+/// spread: 5, plus the decimal digits of (largest coordinate / largest difference of a
+/// coordinate between two contacts), so that an object far from the origin does not print
+/// four equal points. At most 40.
+fn contact_digits(contacts: &[crate::plan::record::Point]) -> usize {
+    let coordinates = || contacts.iter().flat_map(|p| p.0.iter());
+    let largest = coordinates().map(Q::abs).max().unwrap_or_else(Q::zero);
+    let spread = (0..3)
+        .flat_map(|k| {
+            let axis = || contacts.iter().filter_map(move |p| p.0.get(k));
+            let (lo, hi) = (axis().min(), axis().max());
+            lo.zip(hi).map(|(lo, hi)| hi - lo)
+        })
+        .max()
+        .unwrap_or_else(Q::zero);
+    if spread.is_zero() {
+        return 5;
+    }
+    let ratio_digits = (largest / spread).floor().to_string().len();
+    (4 + ratio_digits).min(40)
+}
+
 fn longest_side(region: &RankedRegion) -> String {
     region
         .sides
