@@ -6,13 +6,20 @@
 //! golden's (more friction certifies more) and every rectangle's intervals inside the
 //! golden's (a sub-box of a region is a region). A byte in whitespace, or in a number the
 //! claim does not depend on, may change without changing the claim; a smaller box or a
-//! larger mu is a weaker claim that may well be true.
+//! larger mu is a weaker claim that may well be true. A mutated grasp verdict that is still
+//! VERIFIED may be about other contacts (a moved point, another direction), so its claim is
+//! decided again from the contacts its report lists, by the planner's own verdict code
+//! (`grasp::verdict::decide`, which the checker does not use), and must agree.
 
 mod proof_support;
 
 use certify_grasp::check::check_proof;
+use certify_grasp::grasp::verdict::{decide, Verdict};
+use certify_grasp::grasp::wrench::{Contact, Grasp};
+use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
 use certify_grasp::proof::read_proof;
+use certify_grasp::proof::types::grasp_claim;
 use proof_support::*;
 use proptest::prelude::*;
 
@@ -68,6 +75,54 @@ fn claims_more(mutated: &[String], golden: &[String]) -> Option<String> {
     None
 }
 
+/// The vectors `(x, y, z)` in a line, in order.
+fn vectors(text: &str) -> Option<Vec<Vec3>> {
+    text.split('(')
+        .skip(1)
+        .map(|part| {
+            let inner = part.split(')').next()?;
+            let c: Vec<Q> = inner
+                .split(", ")
+                .map(|x| Q::parse(x).ok())
+                .collect::<Option<_>>()?;
+            let [x, y, z]: [Q; 3] = c.try_into().ok()?;
+            Some(Vec3([x, y, z]))
+        })
+        .collect()
+}
+
+/// The verdict a grasp report claims, and its contacts (point, then directions), if the
+/// report has that shape.
+fn claimed_grasp(lines: &[String]) -> Option<(Verdict, Vec<Contact>)> {
+    let verdict = Verdict::ALL.into_iter().find(|v| {
+        lines
+            .iter()
+            .any(|l| Some(l.as_str()) == grasp_claim(v.name()))
+    })?;
+    let contacts = lines
+        .iter()
+        .filter(|l| l.trim_start().starts_with("contact "))
+        .map(|l| {
+            let (_, rest) = l.split_once(": point ")?;
+            let mut v = vectors(rest)?;
+            (v.len() >= 2).then(|| Contact::new(v.remove(0), v))
+        })
+        .collect::<Option<Vec<_>>>()?;
+    (!contacts.is_empty()).then_some((verdict, contacts))
+}
+
+/// Why a VERIFIED grasp report's claim is not what its contacts give, if it is not.
+fn wrong_verdict(lines: &[String]) -> Option<String> {
+    let Some((claimed, contacts)) = claimed_grasp(lines) else {
+        return Some(format!("no claim and contacts in {lines:?}"));
+    };
+    let decided = match decide(&Grasp::new(contacts).primitive_wrenches()) {
+        Ok(certificate) => certificate.verdict(),
+        Err(e) => return Some(format!("the contacts cannot be decided: {e}")),
+    };
+    (decided != claimed).then(|| format!("claims {claimed}, the contacts give {decided}"))
+}
+
 fn golden_report() -> Vec<String> {
     let bytes = std::fs::read(repo(GOLDEN)).unwrap();
     let proof = read_proof(&bytes).unwrap();
@@ -97,7 +152,10 @@ proptest! {
             .unwrap();
         if let Ok(proof) = read_proof(&bytes) {
             if let Ok(report) = check_proof(&proof, Some(&object)) {
-                if !verdict {
+                if verdict {
+                    prop_assert!(wrong_verdict(&report.lines).is_none(),
+                        "{:?}\n{:?}", wrong_verdict(&report.lines), report.lines);
+                } else {
                     let golden = golden_report();
                     prop_assert!(claims_more(&report.lines, &golden).is_none(),
                         "{:?}\n{:?}\n{:?}", claims_more(&report.lines, &golden), report.lines, golden);
@@ -135,5 +193,37 @@ fn a_stronger_claim_is_told_from_a_weaker_one() {
             claims_more(&edit(from, to), &golden).is_some(),
             "{from} -> {to}"
         );
+    }
+}
+
+#[test]
+fn a_grasp_report_is_decided_again_from_its_contacts() {
+    // The three golden grasp verdicts agree with their contacts; the same contacts under
+    // another claim do not, nor does a report without contacts.
+    for name in [
+        "proofs/grasp-cube-one-face.proof.json",
+        "proofs/grasp-cube-antipodal.proof.json",
+        "proofs/grasp-tetrahedron-centres.proof.json",
+    ] {
+        let proof = read_proof(&std::fs::read(repo(name)).unwrap()).unwrap();
+        let lines = check_proof(&proof, None).unwrap().lines;
+        assert_eq!(wrong_verdict(&lines), None, "{name}");
+        let (claimed, _) = claimed_grasp(&lines).unwrap();
+        for other in Verdict::ALL.into_iter().filter(|&v| v != claimed) {
+            let relabelled: Vec<String> = lines
+                .iter()
+                .map(|l| match grasp_claim(claimed.name()) {
+                    Some(c) if l == c => grasp_claim(other.name()).unwrap().to_string(),
+                    _ => l.clone(),
+                })
+                .collect();
+            assert!(wrong_verdict(&relabelled).is_some(), "{name} as {other}");
+        }
+        let no_contacts: Vec<String> = lines
+            .iter()
+            .filter(|l| !l.contains("contact "))
+            .cloned()
+            .collect();
+        assert!(wrong_verdict(&no_contacts).is_some(), "{name}");
     }
 }
