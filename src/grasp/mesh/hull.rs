@@ -1,9 +1,12 @@
 //! The exact convex hull of a point set in R^3 (`repair --hull`: one solid from a convex
 //! decomposition's pieces), as outward triangles over the input points.
 //!
-//! Incremental construction with exact orientation signs. A point is added when some
-//! triangle sees it strictly (`orient > 0`); the triangles that see it are replaced by the
-//! cone from it over their horizon. Strict visibility never misses a point outside the
+//! Incremental construction with exact orientation signs and conflict lists (as in
+//! Quickhull): every point outside the current hull is assigned to one triangle that sees
+//! it strictly (`orient > 0`). A point is taken from a triangle's list, the triangles that
+//! see it are found from that one across edges and replaced by the cone from it over their
+//! horizon, and the points of the removed triangles' lists are assigned to the new
+//! triangles or dropped as inside (`Hull::assign` argues why only those need testing). Strict visibility never misses a point outside the
 //! current hull `P`: such a point violates some facet inequality of `P` strictly, and the
 //! triangles of that facet (all in its plane) see it. The new triangles are never
 //! degenerate: each horizon edge lies in a triangle that sees the point strictly, so the
@@ -15,7 +18,8 @@
 use crate::linalg::Vec3;
 use num_bigint::BigInt;
 use num_traits::{One, Signed, ToPrimitive, Zero};
-use std::collections::HashSet;
+use rayon::prelude::*;
+use std::collections::{HashMap, HashSet};
 use std::fmt;
 
 /// Why there is no solid hull.
@@ -112,6 +116,41 @@ impl Grid {
         }
     }
 
+    /// The first point strictly on the outer side of triangle `f`, if any: with the
+    /// triangle's plane `n . x = n . a` computed once (`n . (p - a)` is the orientation
+    /// determinant). On the `i128` grid (coordinates below 2^40, differences below 2^41)
+    /// the normal's coordinates are below 2^83 and `n . x` below 3 * 2^123.
+    fn beyond(&self, f: [usize; 3]) -> Option<usize> {
+        let [a, b, c] = f;
+        match self {
+            Grid::Small(x) => {
+                let d = |i: usize| [x[i][0] - x[a][0], x[i][1] - x[a][1], x[i][2] - x[a][2]];
+                let (u, v) = (d(b), d(c));
+                let n = [
+                    u[1] * v[2] - u[2] * v[1],
+                    u[2] * v[0] - u[0] * v[2],
+                    u[0] * v[1] - u[1] * v[0],
+                ];
+                let dot = |p: &[i128; 3]| n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
+                let offset = dot(&x[a]);
+                x.iter().position(|p| dot(p) > offset)
+            }
+            // The determinant of `orient` is linear in its last row: its coefficients are
+            // the determinants with the unit rows there.
+            Grid::Homogeneous(x) => {
+                let unit = |k: usize| -> [BigInt; 4] {
+                    std::array::from_fn(|j| BigInt::from(u8::from(j == k)))
+                };
+                let cofactors: [BigInt; 4] =
+                    std::array::from_fn(|k| det4([&x[a], &x[b], &x[c], &unit(k)]));
+                x.iter().position(|p| {
+                    let d: BigInt = p.iter().zip(&cofactors).map(|(pk, ck)| pk * ck).sum();
+                    -sign(&d) > 0
+                })
+            }
+        }
+    }
+
     fn equal(&self, a: usize, b: usize) -> bool {
         match self {
             Grid::Small(x) => x[a] == x[b],
@@ -169,6 +208,105 @@ fn sign(x: &BigInt) -> i8 {
     }
 }
 
+/// The hull under construction: triangles (removed ones stay, marked dead), the live
+/// triangle of each directed edge, and for each triangle the points strictly outside it
+/// that are assigned to it (each point outside the current hull to one triangle it sees).
+#[derive(Default)]
+struct Hull {
+    faces: Vec<[usize; 3]>,
+    alive: Vec<bool>,
+    owner: HashMap<(usize, usize), usize>,
+    outside: Vec<Vec<usize>>,
+}
+
+impl Hull {
+    fn add(&mut self, f: [usize; 3]) -> usize {
+        let id = self.faces.len();
+        for e in edges(f) {
+            self.owner.insert(e, id);
+        }
+        self.faces.push(f);
+        self.alive.push(true);
+        self.outside.push(Vec::new());
+        id
+    }
+
+    fn remove(&mut self, id: usize) {
+        self.alive[id] = false;
+        for e in edges(self.faces[id]) {
+            if self.owner.get(&e) == Some(&id) {
+                self.owner.remove(&e);
+            }
+        }
+    }
+
+    /// Each of `points` to the first of `faces` that sees it strictly; a point none sees
+    /// is dropped. Dropping is right when `faces` are the new triangles and the points
+    /// were outside the triangles they replace: a point `q` beyond the plane of a replaced
+    /// triangle `t` and outside the new hull leaves it, on the segment from an interior
+    /// point of `t` (interior to the new hull), through a point strictly beyond `t`'s
+    /// plane, which no kept triangle has (the old hull lies on the inner side of that
+    /// plane); so that point is on a new triangle, and `q` beyond it sees it strictly.
+    fn assign(&mut self, grid: &Grid, points: impl Iterator<Item = usize>, faces: &[usize]) {
+        for q in points {
+            if let Some(&f) = faces.iter().find(|&&f| {
+                let [a, b, c] = self.faces[f];
+                grid.orient(a, b, c, q) > 0
+            }) {
+                self.outside[f].push(q);
+            }
+        }
+    }
+
+    /// The triangles that see `p` strictly (connected: on a convex surface the facets
+    /// seen from a point form a disc, and one facet's triangles are joined by edges), found
+    /// from `seen` across edges, and their horizon: their edges whose other triangle does
+    /// not see `p`, as directed in the seeing triangle.
+    fn visible_from(
+        &self,
+        grid: &Grid,
+        seen: usize,
+        p: usize,
+    ) -> (Vec<usize>, Vec<(usize, usize)>) {
+        let mut visible = vec![seen];
+        let mut marked: HashSet<usize> = HashSet::from([seen]);
+        let mut horizon = Vec::new();
+        let mut next = 0;
+        while next < visible.len() {
+            let f = visible[next];
+            next += 1;
+            for (u, v) in edges(self.faces[f]) {
+                let Some(&g) = self.owner.get(&(v, u)) else {
+                    continue;
+                };
+                if marked.contains(&g) {
+                    continue;
+                }
+                let [a, b, c] = self.faces[g];
+                if grid.orient(a, b, c, p) > 0 {
+                    marked.insert(g);
+                    visible.push(g);
+                } else {
+                    horizon.push((u, v));
+                }
+            }
+        }
+        (visible, horizon)
+    }
+
+    fn live_faces(&self) -> impl Iterator<Item = [usize; 3]> + '_ {
+        self.faces
+            .iter()
+            .zip(&self.alive)
+            .filter(|(_, &alive)| alive)
+            .map(|(f, _)| *f)
+    }
+}
+
+fn edges(f: [usize; 3]) -> [(usize, usize); 3] {
+    [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])]
+}
+
 /// The convex hull of `points` as triangles `[a, b, c]` (indices into `points`), each
 /// counter-clockwise seen from outside (normal `(b - a) x (c - a)` outward).
 pub fn convex_hull(points: &[Vec3]) -> Result<Vec<[usize; 3]>, HullError> {
@@ -193,38 +331,34 @@ pub fn convex_hull(points: &[Vec3]) -> Result<Vec<[usize; 3]>, HullError> {
             f
         }
     };
-    let mut faces = vec![
-        outward([a, b, c], d),
-        outward([a, b, d], c),
-        outward([a, c, d], b),
-        outward([b, c, d], a),
-    ];
-    for p in 0..n {
-        let (seeing, kept): (Vec<[usize; 3]>, Vec<[usize; 3]>) = faces
-            .iter()
-            .partition(|f| grid.orient(f[0], f[1], f[2], p) > 0);
-        if seeing.is_empty() {
-            continue;
-        }
-        let edges: HashSet<(usize, usize)> = seeing
-            .iter()
-            .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])])
-            .collect();
-        faces = kept;
-        for &(u, v) in &edges {
-            if !edges.contains(&(v, u)) {
-                faces.push([u, v, p]);
-            }
-        }
+    let mut hull = Hull::default();
+    for f in [[a, b, c, d], [a, b, d, c], [a, c, d, b], [b, c, d, a]] {
+        hull.add(outward([f[0], f[1], f[2]], f[3]));
     }
-    // The result is checked, not trusted: every point inside or on every triangle.
-    for f in &faces {
-        if let Some(point) = (0..n).find(|&p| grid.orient(f[0], f[1], f[2], p) > 0) {
-            return Err(HullError::Unchecked {
-                triangle: *f,
-                point,
-            });
+    let first: Vec<usize> = (0..4).collect();
+    hull.assign(&grid, (0..n).filter(|p| ![a, b, c, d].contains(p)), &first);
+    let mut pending = first;
+    while let Some(seen) = pending.pop() {
+        let Some(p) = hull.outside[seen].pop() else {
+            continue;
+        };
+        let (visible, horizon) = hull.visible_from(&grid, seen, p);
+        let mut orphans = Vec::new();
+        for &f in &visible {
+            orphans.append(&mut hull.outside[f]);
+            hull.remove(f);
         }
+        let cone: Vec<usize> = horizon.iter().map(|&(u, v)| hull.add([u, v, p])).collect();
+        hull.assign(&grid, orphans.into_iter(), &cone);
+        pending.extend(cone.into_iter().filter(|&f| !hull.outside[f].is_empty()));
+    }
+    let mut faces: Vec<[usize; 3]> = hull.live_faces().collect();
+    // The result is checked, not trusted: every point inside or on every triangle.
+    if let Some((triangle, point)) = faces
+        .par_iter()
+        .find_map_any(|&f| grid.beyond(f).map(|p| (f, p)))
+    {
+        return Err(HullError::Unchecked { triangle, point });
     }
     faces.sort_unstable();
     Ok(faces)
