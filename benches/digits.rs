@@ -183,7 +183,10 @@ fn main() {
         let per = run.cpu / run.p3.max(1) as f64;
         let (base_per, base_p3) = *base.get_or_insert((per, run.p3));
         if run.p3 != base_p3 {
-            eprintln!("{name}: {} P3 quadruples, the original has {base_p3}", run.p3);
+            eprintln!(
+                "{name}: {} P3 quadruples, the original has {base_p3}",
+                run.p3
+            );
             failed = true;
         }
         let (n, d) = longest(copy);

@@ -353,7 +353,7 @@ fn hull_makes_one_solid_of_a_convex_decomposition() {
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     assert!(
         stdout(&o).contains(
-            "convex hull of the input's 1107 vertices (its 1882 polygons set aside): 210 triangles, repaired as follows"
+            "convex hull of the input's 1107 vertices (its 1882 polygons set aside): 144 triangles, repaired as follows"
         ),
         "{}",
         stdout(&o)

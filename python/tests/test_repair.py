@@ -46,7 +46,7 @@ def test_hull_makes_one_solid_of_a_convex_decomposition(tmp_path, cli):
     assert report["hull"] == {
         "input_vertices": 1107,
         "input_polygons": 1882,
-        "hull_triangles": 210,
+        "hull_triangles": 144,
     }
     # What the command line writes, byte for byte.
     again = tmp_path / "cli.off"

@@ -138,17 +138,55 @@ impl Grid {
             // The determinant of `orient` is linear in its last row: its coefficients are
             // the determinants with the unit rows there.
             Grid::Homogeneous(x) => {
-                let unit = |k: usize| -> [BigInt; 4] {
-                    std::array::from_fn(|j| BigInt::from(u8::from(j == k)))
-                };
-                let cofactors: [BigInt; 4] =
-                    std::array::from_fn(|k| det4([&x[a], &x[b], &x[c], &unit(k)]));
+                let cofactors = plane_cofactors([&x[a], &x[b], &x[c]]);
                 x.iter().position(|p| {
                     let d: BigInt = p.iter().zip(&cofactors).map(|(pk, ck)| pk * ck).sum();
                     -sign(&d) > 0
                 })
             }
         }
+    }
+
+    /// Takes from `points` (all beyond triangle `f`) the one furthest beyond its plane (the
+    /// first of those at the same height): adding the furthest first (as Quickhull does)
+    /// makes points that end up on a face of the hull less likely to become its corners.
+    fn furthest(&self, f: [usize; 3], points: &mut Vec<usize>) -> Option<usize> {
+        let at = match self {
+            Grid::Small(x) => {
+                let [a, b, c] = f;
+                let d = |i: usize| [x[i][0] - x[a][0], x[i][1] - x[a][1], x[i][2] - x[a][2]];
+                let (u, v) = (d(b), d(c));
+                let n = [
+                    u[1] * v[2] - u[2] * v[1],
+                    u[2] * v[0] - u[0] * v[2],
+                    u[0] * v[1] - u[1] * v[0],
+                ];
+                let height = |&p: &usize| n[0] * x[p][0] + n[1] * x[p][1] + n[2] * x[p][2];
+                (0..points.len()).max_by_key(|&i| (height(&points[i]), std::cmp::Reverse(i)))?
+            }
+            // `-det4(a, b, c, p) / w_p` is the i128 grid's height times `w_a w_b w_c > 0`
+            // (the rows scaled back to `w = 1`), so the same point is taken.
+            Grid::Homogeneous(x) => {
+                let [a, b, c] = f;
+                let cofactors = plane_cofactors([&x[a], &x[b], &x[c]]);
+                let height = |&p: &usize| -> BigInt {
+                    -x[p]
+                        .iter()
+                        .zip(&cofactors)
+                        .map(|(pk, ck)| pk * ck)
+                        .sum::<BigInt>()
+                };
+                let heights: Vec<BigInt> = points.iter().map(height).collect();
+                // h_i / w_i against h_j / w_j, both w > 0.
+                let w = |i: usize| &x[points[i]][3];
+                (0..points.len()).max_by(|&i, &j| {
+                    (&heights[i] * w(j))
+                        .cmp(&(&heights[j] * w(i)))
+                        .then(j.cmp(&i))
+                })?
+            }
+        };
+        Some(points.swap_remove(at))
     }
 
     fn equal(&self, a: usize, b: usize) -> bool {
@@ -182,6 +220,15 @@ impl Grid {
         };
         plane(0, 1) && plane(0, 2) && plane(1, 2)
     }
+}
+
+/// The coefficients of `det4(a, b, c, p)` as a linear form in `p`: the determinants with
+/// the unit rows in the last place.
+fn plane_cofactors(rows: [&[BigInt; 4]; 3]) -> [BigInt; 4] {
+    std::array::from_fn(|k| {
+        let unit: [BigInt; 4] = std::array::from_fn(|j| BigInt::from(u8::from(j == k)));
+        det4([rows[0], rows[1], rows[2], &unit])
+    })
 }
 
 /// The determinant of four rows of four, by the 2 x 2 minors of the first two rows and of
@@ -339,7 +386,7 @@ pub fn convex_hull(points: &[Vec3]) -> Result<Vec<[usize; 3]>, HullError> {
     hull.assign(&grid, (0..n).filter(|p| ![a, b, c, d].contains(p)), &first);
     let mut pending = first;
     while let Some(seen) = pending.pop() {
-        let Some(p) = hull.outside[seen].pop() else {
+        let Some(p) = grid.furthest(hull.faces[seen], &mut hull.outside[seen]) else {
             continue;
         };
         let (visible, horizon) = hull.visible_from(&grid, seen, p);
