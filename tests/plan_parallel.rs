@@ -9,7 +9,7 @@
 
 mod cli_support;
 
-use cli_support::{plan_dir, repo, scratch};
+use cli_support::{has_program, plan_dir, repo, scratch};
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -27,13 +27,6 @@ fn one_run(dir: &Path) -> Output {
     out
 }
 
-fn has(program: &str) -> bool {
-    Command::new("sh")
-        .args(["-c", &format!("command -v {program}")])
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
-
 fn setup(name: &str) -> std::path::PathBuf {
     let dir = scratch("shards", name);
     std::fs::copy(repo("corpus/objects/prism.off"), dir.join("object.off")).unwrap();
@@ -42,7 +35,7 @@ fn setup(name: &str) -> std::path::PathBuf {
 
 #[test]
 fn four_shards_run_by_gnu_parallel_and_merged_equal_one_run() {
-    if !has("parallel") {
+    if !has_program("parallel") {
         println!(
             "NOTICE: GNU parallel is not installed (benches/peers/install.sh installs it): \
              the parallel recipe was not tested"
@@ -85,7 +78,7 @@ fn four_shards_run_by_gnu_parallel_and_merged_equal_one_run() {
 
 #[test]
 fn the_slurm_array_script_shards_and_merges() {
-    if !has("bash") {
+    if !has_program("bash") {
         println!("NOTICE: bash is not installed: the Slurm script was not tested");
         return;
     }

@@ -20,7 +20,7 @@
 
 mod cli_support;
 
-use cli_support::{repo, scratch};
+use cli_support::{has_program, repo, scratch};
 use std::os::unix::fs::PermissionsExt;
 use std::path::Path;
 use std::process::Command;
@@ -108,13 +108,6 @@ fi
 echo 4242
 "#;
 
-fn has(program: &str) -> bool {
-    Command::new("sh")
-        .args(["-c", &format!("command -v {program}")])
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
-
 /// A directory with the clone's inputs linked in and a `bin/` holding the stand-ins.
 fn fresh_clone(name: &str) -> std::path::PathBuf {
     let dir = scratch("readme", name);
@@ -159,7 +152,7 @@ fn every_sh_block_of_the_readme_and_python_docs_runs_as_written() {
     // The README's: set-up, proof check, pip, the two shard recipes, Slurm, examples.
     assert_eq!(blocks.len(), 6, "found {} sh blocks", blocks.len());
     let dir = fresh_clone("blocks");
-    let parallel = has("parallel");
+    let parallel = has_program("parallel");
     for (index, block) in blocks.iter().enumerate() {
         if block.contains("parallel") && !parallel {
             println!("NOTICE: GNU parallel is not installed: sh block {index} not run");
