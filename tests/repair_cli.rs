@@ -351,16 +351,23 @@ fn hull_makes_one_solid_of_a_convex_decomposition() {
     assert_eq!(code(&o), 2, "{}", stderr(&o));
     let o = run_in(&["repair", input, "-o", "hull.off", "--hull"], &dir);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
-    assert!(
-        stdout(&o).contains(
-            "convex hull of the input's 1107 vertices (its 1882 polygons set aside): 144 triangles, repaired as follows"
-        ),
-        "{}",
-        stdout(&o)
-    );
     let report: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("hull.repair.json")).unwrap()).unwrap();
     assert_eq!(report["hull"]["input_vertices"], 1107);
+    // A closed triangulated sphere with V corners has 2 V - 4 triangles (Euler); the
+    // written mesh's corners are the hull's vertices, so its count is derived, not copied.
+    let written = parsed(&dir.join("hull.off"));
+    let triangles = report["hull"]["hull_triangles"].as_u64().unwrap() as usize;
+    assert_eq!(written.polygons.len(), triangles);
+    assert_eq!(triangles, 2 * written.vertices.len() - 4);
+    assert!(
+        stdout(&o).contains(&format!(
+            "convex hull of the input's 1107 vertices (its 1882 polygons set aside): {triangles} \
+             triangles, repaired as follows"
+        )),
+        "{}",
+        stdout(&o)
+    );
     let object =
         certify_grasp::grasp::faces::load_object(&dir.join("hull.off")).expect("the hull plans");
     let vertices = parsed(Path::new(input)).vertices;

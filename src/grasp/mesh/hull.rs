@@ -124,25 +124,16 @@ impl Grid {
         let [a, b, c] = f;
         match self {
             Grid::Small(x) => {
-                let d = |i: usize| [x[i][0] - x[a][0], x[i][1] - x[a][1], x[i][2] - x[a][2]];
-                let (u, v) = (d(b), d(c));
-                let n = [
-                    u[1] * v[2] - u[2] * v[1],
-                    u[2] * v[0] - u[0] * v[2],
-                    u[0] * v[1] - u[1] * v[0],
-                ];
-                let dot = |p: &[i128; 3]| n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
-                let offset = dot(&x[a]);
-                x.iter().position(|p| dot(p) > offset)
+                let n = grid_normal(x, f);
+                let offset = dot3(&n, &x[a]);
+                x.iter().position(|p| dot3(&n, p) > offset)
             }
             // The determinant of `orient` is linear in its last row: its coefficients are
             // the determinants with the unit rows there.
             Grid::Homogeneous(x) => {
                 let cofactors = plane_cofactors([&x[a], &x[b], &x[c]]);
-                x.iter().position(|p| {
-                    let d: BigInt = p.iter().zip(&cofactors).map(|(pk, ck)| pk * ck).sum();
-                    -sign(&d) > 0
-                })
+                x.iter()
+                    .position(|p| -sign(&linear_form(&cofactors, p)) > 0)
             }
         }
     }
@@ -153,15 +144,8 @@ impl Grid {
     fn furthest(&self, f: [usize; 3], points: &mut Vec<usize>) -> Option<usize> {
         let at = match self {
             Grid::Small(x) => {
-                let [a, b, c] = f;
-                let d = |i: usize| [x[i][0] - x[a][0], x[i][1] - x[a][1], x[i][2] - x[a][2]];
-                let (u, v) = (d(b), d(c));
-                let n = [
-                    u[1] * v[2] - u[2] * v[1],
-                    u[2] * v[0] - u[0] * v[2],
-                    u[0] * v[1] - u[1] * v[0],
-                ];
-                let height = |&p: &usize| n[0] * x[p][0] + n[1] * x[p][1] + n[2] * x[p][2];
+                let n = grid_normal(x, f);
+                let height = |&p: &usize| dot3(&n, &x[p]);
                 (0..points.len()).max_by_key(|&i| (height(&points[i]), std::cmp::Reverse(i)))?
             }
             // `-det4(a, b, c, p) / w_p` is the i128 grid's height times `w_a w_b w_c > 0`
@@ -169,13 +153,7 @@ impl Grid {
             Grid::Homogeneous(x) => {
                 let [a, b, c] = f;
                 let cofactors = plane_cofactors([&x[a], &x[b], &x[c]]);
-                let height = |&p: &usize| -> BigInt {
-                    -x[p]
-                        .iter()
-                        .zip(&cofactors)
-                        .map(|(pk, ck)| pk * ck)
-                        .sum::<BigInt>()
-                };
+                let height = |&p: &usize| -> BigInt { -linear_form(&cofactors, &x[p]) };
                 let heights: Vec<BigInt> = points.iter().map(height).collect();
                 // h_i / w_i against h_j / w_j, both w > 0.
                 let w = |i: usize| &x[points[i]][3];
@@ -220,6 +198,28 @@ impl Grid {
         };
         plane(0, 1) && plane(0, 2) && plane(1, 2)
     }
+}
+
+/// The normal `(b - a) x (c - a)` of triangle `[a, b, c]` on the `i128` grid (coordinates
+/// below 2^40: differences below 2^41, normal coordinates below 2^83).
+fn grid_normal(x: &[[i128; 3]], [a, b, c]: [usize; 3]) -> [i128; 3] {
+    let d = |i: usize| [x[i][0] - x[a][0], x[i][1] - x[a][1], x[i][2] - x[a][2]];
+    let (u, v) = (d(b), d(c));
+    [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ]
+}
+
+/// `n . p` for a grid normal and a grid point: below 3 * 2^123 in absolute value.
+fn dot3(n: &[i128; 3], p: &[i128; 3]) -> i128 {
+    n[0] * p[0] + n[1] * p[1] + n[2] * p[2]
+}
+
+/// `c . p` for homogeneous rows.
+fn linear_form(c: &[BigInt; 4], p: &[BigInt; 4]) -> BigInt {
+    c.iter().zip(p).map(|(ck, pk)| ck * pk).sum()
 }
 
 /// The coefficients of `det4(a, b, c, p)` as a linear form in `p`: the determinants with
