@@ -17,4 +17,5 @@ pub mod oracle;
 pub mod plan;
 pub mod polytope;
 pub mod proof;
+pub mod quality;
 pub mod regions;
