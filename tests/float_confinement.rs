@@ -34,6 +34,18 @@ const ALLOWED: &[(&str, &str)] = &[
         "hint: the rational circle point of a pyramid edge (then checked exactly)",
     ),
     (
+        "src/quality/unit_edges.rs",
+        "hint: the stereographic point of a rational unit force (then checked exactly)",
+    ),
+    (
+        "src/quality/mod.rs",
+        "display: epsilon as a float beside the exact epsilon^2",
+    ),
+    (
+        "src/quality/record.rs",
+        "display: the float epsilon written beside the exact epsilon^2 (not read)",
+    ),
+    (
         "src/regions/solve.rs",
         "hint: the float LP's starting basis of the region LP (answer and certificate exact)",
     ),

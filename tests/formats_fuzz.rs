@@ -59,14 +59,14 @@ fn parse(kind: Kind, base: &Path, text: &str) -> Result<(), FormatError> {
 }
 
 enum Record {
-    Contacts(ContactFileRecord),
+    Contacts(Box<ContactFileRecord>),
     Claims(ClaimsFileRecord),
     Regions(RegionClaimsFileRecord),
 }
 
 fn from_text_any(kind: Kind, text: &str) -> Result<Record, FormatError> {
     Ok(match kind {
-        Kind::Contacts => Record::Contacts(from_text(text)?),
+        Kind::Contacts => Record::Contacts(Box::new(from_text(text)?)),
         Kind::Claims => Record::Claims(from_text(text)?),
         Kind::Regions => Record::Regions(from_text(text)?),
     })
@@ -74,7 +74,7 @@ fn from_text_any(kind: Kind, text: &str) -> Result<Record, FormatError> {
 
 fn from_value_any(kind: Kind, value: Value) -> Result<Record, FormatError> {
     Ok(match kind {
-        Kind::Contacts => Record::Contacts(from_value(value)?),
+        Kind::Contacts => Record::Contacts(Box::new(from_value(value)?)),
         Kind::Claims => Record::Claims(from_value(value)?),
         Kind::Regions => Record::Regions(from_value(value)?),
     })

@@ -10,6 +10,7 @@ use crate::grasp::wrench::{Contact, Grasp};
 use crate::grasp::Object;
 use crate::linalg::Vec3;
 use crate::num::Q;
+use crate::quality::TorqueFrame;
 use serde::Deserialize;
 use std::path::Path;
 
@@ -23,6 +24,13 @@ pub struct ContactFileRecord {
     pub cone: Option<Count>,
     #[serde(default)]
     pub object: Option<String>,
+    /// The torque centre of the quality metrics (default: the object's centre of mass, or
+    /// the contacts' centroid).
+    #[serde(default)]
+    pub centre: Option<[Exact; 3]>,
+    /// The torque scale rho of the quality metrics (default: see `quality::TorqueFrame`).
+    #[serde(default)]
+    pub torque_scale: Option<Exact>,
     pub contacts: Vec<ContactRecord>,
 }
 
@@ -99,6 +107,12 @@ impl Friction {
 pub struct ParsedGrasp {
     pub grasp: Grasp,
     pub cones: Option<Vec<ConeContact>>,
+    /// Each contact's Coulomb cone, where it has one.
+    pub each_cone: Vec<Option<ConeContact>>,
+    /// Where the quality metrics take torques: about the object's centre of mass, scaled by
+    /// its largest distance to a vertex, or without an object about the contacts' centroid
+    /// and their largest distance to it; `None` when that distance is 0 (one contact point).
+    pub torque_frame: Option<TorqueFrame>,
 }
 
 /// Reads a contact file.
@@ -118,7 +132,56 @@ pub fn contact_file_grasp(
         Some(path) => Some(load_object(base, path)?),
         None => None,
     };
-    grasp_of_records(&record.contacts, &friction, object.as_ref())
+    let mut parsed = grasp_of_records(&record.contacts, &friction, object.as_ref())?;
+    parsed.torque_frame = torque_frame(
+        parsed.torque_frame,
+        record.centre.as_ref(),
+        record.torque_scale.as_ref(),
+    )?;
+    Ok(parsed)
+}
+
+/// The torque frame with a file's `centre` and `torque_scale` (each optional) in place of
+/// the default's. A centre without a scale keeps the default's way of choosing the scale
+/// only when there is a default; otherwise the scale is required.
+pub fn torque_frame(
+    default: Option<TorqueFrame>,
+    centre: Option<&[Exact; 3]>,
+    scale: Option<&Exact>,
+) -> Result<Option<TorqueFrame>, FormatError> {
+    let scale = match scale {
+        Some(Exact(s)) if !s.is_positive() => {
+            return Err(FormatError::at(
+                "torque_scale",
+                format!("torque_scale is {s}; it must be > 0"),
+            ))
+        }
+        Some(Exact(s)) => Some(s.clone()),
+        None => None,
+    };
+    let centre = centre.map(vec3);
+    Ok(match (default, centre, scale) {
+        (default, None, None) => default,
+        (Some(d), Some(c), None) => Some(TorqueFrame {
+            centre: c,
+            scale: d.scale,
+        }),
+        (None, Some(_), None) => {
+            return Err(FormatError::at(
+                "centre",
+                "with a centre and no object, give \"torque_scale\" too",
+            ))
+        }
+        (default, centre, Some(scale)) => {
+            let centre = centre.or(default.map(|d| d.centre)).ok_or_else(|| {
+                FormatError::at(
+                    "torque_scale",
+                    "all contacts are at one point: give \"centre\" too",
+                )
+            })?;
+            Some(TorqueFrame { centre, scale })
+        }
+    })
 }
 
 /// Loads the object a file names (relative to `base`); errors are placed at `object`.
@@ -203,10 +266,27 @@ pub fn build_grasp(
         contacts.push(contact);
         cones.push(cone);
     }
+    let torque_frame = default_torque_frame(&contacts, object);
     Ok(ParsedGrasp {
         grasp: Grasp::new(contacts),
-        cones: cones.into_iter().collect(),
+        cones: cones.iter().cloned().collect(),
+        each_cone: cones,
+        torque_frame,
     })
+}
+
+/// The default torque frame: the object's centre of mass and vertices, or the contacts'
+/// centroid and points.
+fn default_torque_frame(contacts: &[Contact], object: Option<&Object>) -> Option<TorqueFrame> {
+    match object {
+        Some(o) => TorqueFrame::reaching(o.centre_of_mass.clone(), &o.vertices).ok(),
+        None => {
+            let points: Vec<Vec3> = contacts.iter().map(|c| c.point.clone()).collect();
+            let sum = points.iter().fold(Vec3::zero(), |acc, p| acc.add(p));
+            let centroid = sum.scale(&(Q::one() / Q::from_int(points.len().max(1) as i64)));
+            TorqueFrame::reaching(centroid, &points).ok()
+        }
+    }
 }
 
 fn build_contact(

@@ -20,12 +20,14 @@
 //! `{y : p . y <= 1}` (`polar`), so `epsilon^2 = 1 / max |y|^2`, rational.
 
 pub mod polar;
+pub mod record;
 pub mod rows;
 pub mod unit_edges;
 pub mod verify;
 
+use crate::grasp::coulomb::ConeContact;
 use crate::grasp::verdict::{self, Certificate, Verdict};
-use crate::grasp::wrench::Wrench;
+use crate::grasp::wrench::{Grasp, Wrench};
 use crate::linalg::Vec3;
 use crate::num::{sqrt_below, Q};
 use rows::{HullRows, Point};
@@ -131,6 +133,10 @@ pub enum QualityError {
     TorqueScale(Q),
     /// A contact has no force.
     NoForces { contact: usize },
+    /// No rational unit vector was found near a pyramid edge inside the cone.
+    NoUnitForce { contact: usize, edge: usize },
+    /// No torque frame: all contacts at one point and no torque scale given.
+    NoTorqueFrame,
     /// The hull walk failed or was refused.
     Hull(String),
     /// A computed certificate was rejected (a bug, reported rather than returned).
@@ -148,6 +154,16 @@ impl fmt::Display for QualityError {
             QualityError::NoForces { contact } => {
                 write!(f, "contact {contact} has no force direction")
             }
+            QualityError::NoUnitForce { contact, edge } => write!(
+                f,
+                "contact {contact}, edge {edge}: no rational unit vector strictly inside the \
+                 cone was found near the edge"
+            ),
+            QualityError::NoTorqueFrame => write!(
+                f,
+                "all contacts are at one point, so the default torque scale is 0: give \
+                 \"centre\" and \"torque_scale\""
+            ),
             QualityError::Hull(e) => write!(f, "{e}"),
             QualityError::Rejected(e) => {
                 write!(
@@ -166,7 +182,7 @@ impl std::error::Error for QualityError {}
 pub enum QualityCertificate {
     /// Not force closure, so epsilon is 0: the exact verdict's certificate over the
     /// quality wrenches (marginal or none).
-    Zero(Certificate),
+    Zero(Box<Certificate>),
     /// Force closure: the lexicographically feasible bases of the polar (sorted point
     /// indices, see [`verify::hull_points`]); `attained_by` is the first basis whose vertex
     /// has the largest norm.
@@ -198,9 +214,38 @@ pub struct Quality {
 
 impl Quality {
     /// epsilon as a float, for display only.
-    pub fn epsilon_f64(&self) -> f64 {
+    pub fn approximate_epsilon(&self) -> f64 {
         self.epsilon_squared.to_f64().sqrt()
     }
+}
+
+/// The forces the quality uses for each contact of a grasp: rational unit vectors near
+/// the pyramid's edges where the contact has a Coulomb cone ([`unit_edges::unit_edges`]),
+/// its given forces where it has none (explicit edges, as a float tool gives them).
+pub fn force_contacts(
+    grasp: &Grasp,
+    cones: &[Option<ConeContact>],
+) -> Result<Vec<ForceContact>, QualityError> {
+    grasp
+        .contacts
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let forces = match cones.get(i).and_then(Option::as_ref) {
+                Some(cone) => unit_edges::unit_edges(&c.edges, cone).ok_or_else(|| {
+                    let edge = (0..c.edges.len())
+                        .find(|&e| unit_edges::unit_edges(&c.edges[e..=e], cone).is_none())
+                        .unwrap_or(0);
+                    QualityError::NoUnitForce { contact: i, edge }
+                })?,
+                None => c.edges.clone(),
+            };
+            Ok(ForceContact {
+                point: c.point.clone(),
+                forces,
+            })
+        })
+        .collect()
 }
 
 /// The wrenches of the contacts' forces, contact by contact.
@@ -237,7 +282,7 @@ pub fn epsilon(
             epsilon_squared: Q::zero(),
             facets: 0,
             closest: None,
-            certificate: QualityCertificate::Zero(decided),
+            certificate: QualityCertificate::Zero(Box::new(decided)),
         }
     };
     let checked = verify_quality(contacts, frame, &quality).map_err(QualityError::Rejected)?;
@@ -281,7 +326,7 @@ fn closest_facet(rows: &HullRows, basis: &polar::Basis) -> Result<Facet, Quality
         .map(|(i, _)| i)
         .collect();
     Ok(Facet {
-        normal: polar::vertex(rows, &view),
+        normal: polar::vertex(&view),
         supporting,
     })
 }

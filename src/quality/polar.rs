@@ -15,8 +15,8 @@
 //! none of it (no ratio test): each basis is lexicographically feasible, and each set of
 //! five rows of a basis lies in a second listed basis.
 //!
-//! Rows are integers: `a_r = L p_r` for one common denominator L, so the constraints read
-//! `a_r . y <= L (1 + eps^r)`. A row may be the sum of several base rows (the Minkowski
+//! Rows are integers: `a_r = b_r p_r` with b_r the least common denominator of p_r, so the
+//! constraints read `a_r . y <= b_r (1 + eps^r)`. A row may be the sum of several base rows (the Minkowski
 //! points of the L-infinity hull), and dot products are then summed from the base rows'.
 
 use super::rows::{HullRows, BASIS_SIZE};
@@ -60,12 +60,14 @@ impl std::fmt::Display for PolarError {
     }
 }
 
-/// One basis seen from its rows: `a_B r = d I` (`r` the scaled inverse, `d > 0`), and for
-/// every row i the products `lambda_i = a_i r` (row i in the basis' coordinates, times d)
-/// and the scaled slack `sigma_i = d - sum_k lambda_ik`.
+/// One basis seen from its rows: `a_B r = d I` (`r` the scaled inverse, `d > 0`), the
+/// right-hand sides `b_B`, and for every row i the products `lambda_i = a_i r` (row i in
+/// the basis' coordinates, times d) and the scaled slack
+/// `sigma_i = b_i d - sum_k lambda_ik b_(B_k)` (d times the slack at the vertex).
 pub struct BasisView {
     pub d: BigInt,
     pub inverse: Vec<Vec<BigInt>>,
+    pub rhs: [BigInt; BASIS_SIZE],
     pub lambda: Vec<[BigInt; BASIS_SIZE]>,
     pub sigma: Vec<BigInt>,
 }
@@ -75,28 +77,36 @@ pub fn view(rows: &HullRows, basis: &Basis) -> Option<BasisView> {
     let matrix: Vec<Vec<BigInt>> = basis.iter().map(|&r| rows.row(r as usize)).collect();
     let refs: Vec<&[BigInt]> = matrix.iter().map(Vec::as_slice).collect();
     let (inverse, d) = adjugate(&refs)?;
+    let rhs: [BigInt; BASIS_SIZE] = std::array::from_fn(|k| rows.rhs(basis[k] as usize).clone());
     let lambda = rows.times_matrix(&inverse);
     let sigma = lambda
         .iter()
-        .map(|l| l.iter().fold(d.clone(), |acc, x| acc - x))
+        .enumerate()
+        .map(|(i, l)| {
+            l.iter()
+                .zip(&rhs)
+                .fold(rows.rhs(i) * &d, |acc, (x, b)| acc - x * b)
+        })
         .collect();
     Some(BasisView {
         d,
         inverse,
+        rhs,
         lambda,
         sigma,
     })
 }
 
 impl BasisView {
-    /// The coefficient of eps^t in the slack of row `i` (scaled by `d / L`): `d` for
-    /// `t = i`, `-lambda_ik` for the basis row `t = basis[k]`, zero otherwise.
-    fn coefficient(&self, basis: &Basis, i: usize, t: u32) -> BigInt {
+    /// The coefficient of eps^t in the slack of row `i` (times d; the perturbation of
+    /// row r is `b_r eps^r`): `b_i d` for `t = i`, `-lambda_ik b_t` for the basis row
+    /// `t = basis[k]`, zero otherwise.
+    fn coefficient(&self, rows: &HullRows, basis: &Basis, i: usize, t: u32) -> BigInt {
         if t as usize == i {
-            return self.d.clone();
+            return rows.rhs(i) * &self.d;
         }
         match basis.iter().position(|&b| b == t) {
-            Some(k) => -&self.lambda[i][k],
+            Some(k) => -(&self.lambda[i][k] * &self.rhs[k]),
             None => BigInt::zero(),
         }
     }
@@ -105,6 +115,7 @@ impl BasisView {
     /// `slack_j(eps) / g_j` of two rows that limit a step (`g > 0`).
     fn compare_steps(
         &self,
+        rows: &HullRows,
         basis: &Basis,
         (i, gi): (usize, &BigInt),
         (j, gj): (usize, &BigInt),
@@ -119,8 +130,8 @@ impl BasisView {
         indices.sort_unstable();
         indices.dedup();
         for t in indices {
-            let ci = self.coefficient(basis, i, t) * gj;
-            let cj = self.coefficient(basis, j, t) * gi;
+            let ci = self.coefficient(rows, basis, i, t) * gj;
+            let cj = self.coefficient(rows, basis, j, t) * gi;
             match ci.cmp(&cj) {
                 Ordering::Equal => continue,
                 other => return other,
@@ -131,7 +142,7 @@ impl BasisView {
 
     /// The basis reached by pivoting out `basis[k]`: the row with the lexicographically
     /// smallest step along the edge that leaves row `basis[k]`.
-    fn pivot(&self, basis: &Basis, k: usize) -> Result<Basis, PolarError> {
+    fn pivot(&self, rows: &HullRows, basis: &Basis, k: usize) -> Result<Basis, PolarError> {
         // Moving along -r[:, k] lowers row basis[k] by d per unit and keeps the others;
         // row i changes by g_i = -lambda_ik per unit.
         let mut best: Option<(usize, BigInt)> = None;
@@ -145,7 +156,9 @@ impl BasisView {
             }
             let better = match &best {
                 None => true,
-                Some((j, gj)) => self.compare_steps(basis, (i, &g), (*j, gj)) == Ordering::Less,
+                Some((j, gj)) => {
+                    self.compare_steps(rows, basis, (i, &g), (*j, gj)) == Ordering::Less
+                }
             };
             if better {
                 best = Some((i, g));
@@ -170,7 +183,7 @@ pub fn lex_bases(rows: &HullRows, limit: usize) -> Result<Vec<Basis>, PolarError
         let view = view(rows, &basis)
             .ok_or_else(|| PolarError::Internal(format!("basis {basis:?} is singular")))?;
         for k in 0..BASIS_SIZE {
-            let next = view.pivot(&basis, k)?;
+            let next = view.pivot(rows, &basis, k)?;
             if seen.insert(next) {
                 if order.len() >= limit {
                     return Err(PolarError::TooManyBases(limit));
@@ -191,7 +204,7 @@ struct PerturbedPoint {
 }
 
 /// The perturbed slack of row `i` at `point`, as its constant and its eps coefficients by
-/// row index (sorted): `1 + eps^i - p_i . y(eps)`, in units of the row's scale L.
+/// row index (sorted): `1 + eps^i - p_i . y(eps)`.
 fn perturbed_slack(rows: &HullRows, point: &PerturbedPoint, i: usize) -> (Q, Vec<(u32, Q)>) {
     let row = rows.rational_row(i);
     let dot = |v: &[Q]| -> Q { row.iter().zip(v).map(|(a, b)| a * b).sum() };
@@ -328,15 +341,17 @@ fn first_stop(
     best.map(|(i, (c, t))| (i, (c, t, direction.to_vec())))
 }
 
-/// The unperturbed vertex `y = L r 1 / d` of a basis' view, in the original coordinates
-/// (`rows.scale()` is L).
-pub fn vertex(rows: &HullRows, view: &BasisView) -> Vec<Q> {
-    (0..BASIS_SIZE)
-        .map(|i| {
-            let sum = view.inverse[i]
+/// The unperturbed vertex `y = r b_B / d` of a basis' view.
+pub fn vertex(view: &BasisView) -> Vec<Q> {
+    let d = Q::from_bigint(view.d.clone());
+    view.inverse
+        .iter()
+        .map(|row| {
+            let sum = row
                 .iter()
-                .fold(BigInt::zero(), |acc, x| acc + x);
-            Q::from_bigint(sum * rows.scale()) / Q::from_bigint(view.d.clone())
+                .zip(&view.rhs)
+                .fold(BigInt::zero(), |acc, (x, b)| acc + x * b);
+            Q::from_bigint(sum) / &d
         })
         .collect()
 }

@@ -14,8 +14,9 @@ use crate::grasp::friction::strictly_inside_cone;
 use crate::linalg::Vec3;
 use crate::num::Q;
 
-/// The first tolerance on `(s, t)`: `2^-14`, about 6e-5 in angle.
-const FIRST_TOLERANCE_BITS: i32 = 14;
+/// The first tolerance on `(s, t)`: `2^-8`, about 4e-3 in angle (coarse tolerances give
+/// small denominators, and the hull walk pays for every digit).
+const FIRST_TOLERANCE_BITS: i32 = 8;
 /// The finest tolerance tried before giving up: `2^-50`.
 const LAST_TOLERANCE_BITS: i32 = 50;
 
@@ -76,7 +77,7 @@ pub fn unit_edges(edges: &[Vec3], cone: &ConeContact) -> Option<Vec<Vec3>> {
         .iter()
         .map(|e| {
             (FIRST_TOLERANCE_BITS..=LAST_TOLERANCE_BITS)
-                .step_by(6)
+                .step_by(2)
                 .filter_map(|bits| unit_near(e, bits))
                 .find(|u| {
                     u.norm_squared() == Q::one() && strictly_inside_cone(u, &cone.normal, &cone.mu)

@@ -101,7 +101,7 @@ pub fn verify_hull(
     let mut solved = Vec::with_capacity(bases.len());
     for (i, b) in bases.iter().enumerate() {
         let s = Solved::of(&rows, b).ok_or_else(|| format!("basis {i} {b:?} is singular"))?;
-        vertices.entry(s.vertex(&rows)).or_default().push(i);
+        vertices.entry(s.vertex()).or_default().push(i);
         solved.push(s);
     }
     let mut largest: Option<(Q, usize)> = None;
@@ -178,36 +178,52 @@ fn without(b: &[u32; 6], k: usize) -> [u32; 5] {
     out
 }
 
-/// The points in integers: `L` times each, L the common denominator of the wrenches; a
-/// point's products are summed from its wrenches'.
+/// The points in integers: point r is `a_r / b_r` with b_r the least common denominator
+/// of its coordinates; products are summed from its wrenches' (each wrench w times its own
+/// denominator l_w, so `a_r = sum (b_r / l_w) (l_w w)`).
 struct IntegerRows<'a> {
     wrenches: Vec<[BigInt; 6]>,
+    denominators: Vec<BigInt>,
     points: &'a [Vec<u32>],
-    scale: BigInt,
+    rhs: Vec<BigInt>,
 }
 
 impl<'a> IntegerRows<'a> {
     fn of(wrenches: &[[Q; 6]], points: &'a [Vec<u32>]) -> IntegerRows<'a> {
-        let mut scale = BigInt::one();
-        for q in wrenches.iter().flatten() {
-            scale = crate::num::lcm(&scale, q.denom());
-        }
-        let wrenches = wrenches
+        let denominators: Vec<BigInt> = wrenches
             .iter()
-            .map(|w| std::array::from_fn(|c| w[c].numer() * (&scale / w[c].denom())))
+            .map(|w| {
+                w.iter()
+                    .fold(BigInt::one(), |acc, q| crate::num::lcm(&acc, q.denom()))
+            })
+            .collect();
+        let integer = wrenches
+            .iter()
+            .zip(&denominators)
+            .map(|(w, l)| std::array::from_fn(|c| w[c].numer() * (l / w[c].denom())))
+            .collect();
+        let rhs = points
+            .iter()
+            .map(|p| {
+                p.iter().fold(BigInt::one(), |acc, &w| {
+                    crate::num::lcm(&acc, &denominators[w as usize])
+                })
+            })
             .collect();
         IntegerRows {
-            wrenches,
+            wrenches: integer,
+            denominators,
             points,
-            scale,
+            rhs,
         }
     }
 
     fn point(&self, r: usize) -> [BigInt; 6] {
         let mut sum: [BigInt; 6] = Default::default();
         for &w in &self.points[r] {
+            let k = &self.rhs[r] / &self.denominators[w as usize];
             for (s, x) in sum.iter_mut().zip(&self.wrenches[w as usize]) {
-                *s += x;
+                *s += x * &k;
             }
         }
         sum
@@ -222,12 +238,18 @@ impl<'a> IntegerRows<'a> {
             .collect();
         self.points
             .iter()
-            .map(|p| p.iter().map(|&w| &per_wrench[w as usize]).sum())
+            .zip(&self.rhs)
+            .map(|(p, b)| {
+                p.iter()
+                    .map(|&w| &per_wrench[w as usize] * (b / &self.denominators[w as usize]))
+                    .sum()
+            })
             .collect()
     }
 }
 
-/// A basis solved: `a_B inverse = d I` with `d > 0`, and `y_scaled = inverse 1`.
+/// A basis solved: `a_B inverse = d I` with `d > 0`, and `y_scaled = inverse b_B`, so
+/// that the vertex is `y_scaled / d`.
 struct Solved {
     inverse: [[BigInt; 6]; 6],
     d: BigInt,
@@ -238,7 +260,11 @@ impl Solved {
     fn of(rows: &IntegerRows, basis: &[u32; 6]) -> Option<Solved> {
         let a: Vec<[BigInt; 6]> = basis.iter().map(|&r| rows.point(r as usize)).collect();
         let (inverse, d) = scaled_inverse(&a)?;
-        let y_scaled = std::array::from_fn(|c| inverse[c].iter().sum());
+        let y_scaled = std::array::from_fn(|c| {
+            (0..6)
+                .map(|k| &inverse[c][k] * &rows.rhs[basis[k] as usize])
+                .sum()
+        });
         Some(Solved {
             inverse,
             d,
@@ -246,12 +272,12 @@ impl Solved {
         })
     }
 
-    /// The vertex `L y_scaled / d`, exactly.
-    fn vertex(&self, rows: &IntegerRows) -> Vec<Q> {
+    /// The vertex `y_scaled / d`, exactly.
+    fn vertex(&self) -> Vec<Q> {
         let d = Q::from_bigint(self.d.clone());
         self.y_scaled
             .iter()
-            .map(|y| Q::from_bigint(y * &rows.scale) / &d)
+            .map(|y| Q::from_bigint(y.clone()) / &d)
             .collect()
     }
 
@@ -259,7 +285,7 @@ impl Solved {
     fn tight_rows(&self, rows: &IntegerRows) -> Result<Vec<usize>, usize> {
         let mut tight = Vec::new();
         for (r, dot) in rows.dots(&self.y_scaled).iter().enumerate() {
-            match dot.cmp(&self.d) {
+            match dot.cmp(&(&rows.rhs[r] * &self.d)) {
                 std::cmp::Ordering::Less => {}
                 std::cmp::Ordering::Equal => tight.push(r),
                 std::cmp::Ordering::Greater => return Err(r),
@@ -270,8 +296,9 @@ impl Solved {
 
     /// Every tight point outside the basis has a lexicographically positive perturbed
     /// slack: over the indices of the basis and the point, in increasing order, the first
-    /// non-zero coefficient is positive (d for the point's own `eps^r`, `-(a_r inverse)_k`
-    /// for basis row k). `Err(r)` names a point where it is not.
+    /// non-zero coefficient is positive (`b_r d` for the point's own `eps^r`,
+    /// `-(a_r inverse)_k b_(B_k)` for basis row k; only their signs matter, and b, d > 0).
+    /// `Err(r)` names a point where it is not.
     fn check_lexicographic(
         &self,
         rows: &IntegerRows,
