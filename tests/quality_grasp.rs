@@ -39,66 +39,9 @@ fn frame() -> TorqueFrame {
     TorqueFrame::new(Vec3::zero(), Q::from_int(3)).unwrap()
 }
 
-/// epsilon of the L1 hull by brute force in floats: every hyperplane through six points
-/// with all points on one side (within 1e-9) is a facet candidate.
+/// The float L1 epsilon (brute force over facets, `float::quality`).
 fn float_epsilon_l1(points: &[[f64; 6]]) -> f64 {
-    let n = points.len();
-    let mut best = f64::INFINITY;
-    let mut idx: Vec<usize> = (0..6).collect();
-    loop {
-        // Solve for a with a . p_j = 1 (the origin is inside, so b can be 1).
-        let mut m: Vec<[f64; 7]> = idx
-            .iter()
-            .map(|&j| {
-                let p = points[j];
-                [p[0], p[1], p[2], p[3], p[4], p[5], 1.0]
-            })
-            .collect();
-        let mut singular = false;
-        for c in 0..6 {
-            let pivot = (c..6)
-                .max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs()))
-                .unwrap();
-            if m[pivot][c].abs() < 1e-12 {
-                singular = true;
-                break;
-            }
-            m.swap(c, pivot);
-            let pivot_row = m[c];
-            for (r, row) in m.iter_mut().enumerate() {
-                if r != c {
-                    let f = row[c] / pivot_row[c];
-                    for (x, p) in row.iter_mut().zip(&pivot_row).skip(c) {
-                        *x -= f * p;
-                    }
-                }
-            }
-        }
-        if !singular {
-            let a: Vec<f64> = (0..6).map(|c| m[c][6] / m[c][c]).collect();
-            if points
-                .iter()
-                .all(|p| p.iter().zip(&a).map(|(x, y)| x * y).sum::<f64>() <= 1.0 + 1e-9)
-            {
-                let norm = a.iter().map(|x| x * x).sum::<f64>().sqrt();
-                best = best.min(1.0 / norm);
-            }
-        }
-        let mut i = 6;
-        loop {
-            if i == 0 {
-                return best;
-            }
-            i -= 1;
-            if idx[i] < n - 6 + i {
-                idx[i] += 1;
-                for j in i + 1..6 {
-                    idx[j] = idx[j - 1] + 1;
-                }
-                break;
-            }
-        }
-    }
+    certify_grasp::float::quality::epsilon_l1_brute_force(points)
 }
 
 fn float_points(contacts: &[ForceContact], frame: &TorqueFrame) -> Vec<[f64; 6]> {

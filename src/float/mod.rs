@@ -14,3 +14,4 @@ pub mod interior;
 pub mod lp;
 pub mod pipeline;
 pub mod plan;
+pub mod quality;

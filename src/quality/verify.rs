@@ -97,15 +97,15 @@ pub fn verify_hull(
             return Err(format!("basis {i} {b:?} is listed twice"));
         }
     }
-    let mut vertices: HashMap<Vec<Q>, Vec<usize>> = HashMap::new();
+    let mut vertices: HashMap<[BigInt; 7], Vec<usize>> = HashMap::new();
     let mut solved = Vec::with_capacity(bases.len());
     for (i, b) in bases.iter().enumerate() {
         let s = Solved::of(&rows, b).ok_or_else(|| format!("basis {i} {b:?} is singular"))?;
-        vertices.entry(s.vertex()).or_default().push(i);
+        vertices.entry(s.vertex_key()).or_default().push(i);
         solved.push(s);
     }
     let mut largest: Option<(Q, usize)> = None;
-    for (vertex, members) in &vertices {
+    for members in vertices.values() {
         let first = &solved[members[0]];
         let tight = first.tight_rows(&rows).map_err(|r| {
             format!(
@@ -124,7 +124,7 @@ pub fn verify_hull(
                     )
                 })?;
         }
-        let norm: Q = vertex.iter().map(|x| x * x).sum();
+        let norm: Q = first.vertex().iter().map(|x| x * x).sum();
         let at = *members.iter().min().unwrap_or(&0);
         let better = match &largest {
             None => true,
@@ -269,6 +269,22 @@ impl Solved {
             inverse,
             d,
             y_scaled,
+        })
+    }
+
+    /// The vertex as a key: `(y_scaled, d)` divided by the gcd of its entries (`d > 0`), the
+    /// same for every basis of the vertex.
+    fn vertex_key(&self) -> [BigInt; 7] {
+        let g = self
+            .y_scaled
+            .iter()
+            .fold(self.d.clone(), |acc, y| crate::num::gcd(&acc, y));
+        std::array::from_fn(|c| {
+            if c < 6 {
+                &self.y_scaled[c] / &g
+            } else {
+                &self.d / &g
+            }
         })
     }
 
