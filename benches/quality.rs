@@ -71,7 +71,7 @@ impl Lcg {
 /// A contact on a face of the cube [-6, 6]^3, with the inward normal.
 fn cube_contact(rng: &mut Lcg) -> ([i64; 3], [i64; 3]) {
     let face = rng.below(6) as usize;
-    let (axis, sign) = (face / 2, if face % 2 == 0 { 1 } else { -1 });
+    let (axis, sign) = (face / 2, if face.is_multiple_of(2) { 1 } else { -1 });
     let mut p = [0i64; 3];
     for c in p.iter_mut() {
         *c = rng.below(11) as i64 - 5;

@@ -55,7 +55,7 @@ fn float_points(contacts: &[ForceContact], frame: &TorqueFrame) -> Vec<[f64; 6]>
 fn cube_grasp() -> impl Strategy<Value = (Vec<[i64; 3]>, Vec<[i64; 3]>)> {
     let contact = (0usize..6, -1i64..=1, -1i64..=1).prop_map(|(face, s, t)| {
         let axis = face / 2;
-        let sign = if face % 2 == 0 { 1 } else { -1 };
+        let sign = if face.is_multiple_of(2) { 1 } else { -1 };
         let mut p = [s, t, s - t];
         p[axis] = 2 * sign;
         let mut n = [0, 0, 0];
