@@ -4,6 +4,7 @@ The exact oracle of certify-grasp (Ponce et al., IJRR 1997) as Python functions,
 same Rust library as the ``certify-grasp`` command line:
 
 - ``verdict``: the exact force-closure verdict of one grasp, with its certificate;
+- ``quality``: the exact Ferrari-Canny epsilon of one grasp, with its certificate;
 - ``decide``: the oracle over a claims file (grasps, or regions), as ``certify-grasp oracle``;
 - ``plan``: planned, proved regions of an object, as ``certify-grasp plan``;
 - ``check``: the independent proof checker, as ``certify-grasp check``.
@@ -27,11 +28,13 @@ from ._native import CertifyGraspError
 
 __all__ = [
     "CertifyGraspError",
+    "GraspQuality",
     "GraspVerdict",
     "ProofCheck",
     "check",
     "decide",
     "plan",
+    "quality",
     "repair",
     "verdict",
 ]
@@ -55,6 +58,33 @@ class GraspVerdict:
     contacts: int
     wrenches: int
     rank: int
+    certificate: Dict[str, Any]
+
+
+@dataclass(frozen=True)
+class GraspQuality:
+    """The exact Ferrari-Canny quality of a grasp (docs/FORMATS.md, "Quality").
+
+    ``epsilon_squared`` (a ``Fraction``) is the squared radius of the largest ball about
+    the origin inside the wrench set of ``metric``: ``"l1"`` (the hull of the union of the
+    unit contact wrenches) or ``"linf"`` (the Minkowski sum of each contact's hull with the
+    origin); 0 exactly when the grasp is not force closure. ``epsilon`` is its square root
+    as a float, for display. Wrenches are ``(f, (x - centre) x f / torque_scale)``;
+    ``forces`` are the forces used per contact (rational unit vectors strictly inside the
+    cones for normals, the given directions otherwise). ``facets`` counts the hull's
+    facets, ``closest_facet`` is the nearest one (``normal`` y with ``y . w <= 1``, and the
+    hull points on it), and ``certificate`` is the checkable evidence as
+    ``certify-grasp fc --quality --certificate`` writes it.
+    """
+
+    metric: str
+    epsilon_squared: Fraction
+    epsilon: float
+    centre: List[Fraction]
+    torque_scale: Fraction
+    forces: List[List[List[Fraction]]]
+    facets: int
+    closest_facet: Optional[Dict[str, Any]]
     certificate: Dict[str, Any]
 
 
@@ -87,6 +117,25 @@ def verdict(points, normals=None, directions=None, mu=None, m=4) -> GraspVerdict
     3 to 64.
     """
     return GraspVerdict(**_native.verdict(points, normals, directions, mu, m))
+
+
+def quality(
+    points, normals=None, directions=None, mu=None, m=4, metric="l1", centre=None, torque_scale=None
+) -> GraspQuality:
+    """The exact Ferrari-Canny epsilon of a grasp of hard-finger contacts.
+
+    ``points``, ``normals``, ``directions``, ``mu`` and ``m`` are as for ``verdict``; with
+    ``normals`` the forces are rational unit vectors near the edges of the inscribed
+    pyramid, each exactly strictly inside the cone. ``metric`` is ``"l1"`` or ``"linf"``.
+    Torques are taken about ``centre`` (default: the contact points' centroid) and divided
+    by ``torque_scale`` (default: the largest distance from the centre to a contact point,
+    from below within 1/1000). Every number is read exactly, as for ``verdict``.
+    """
+    if metric not in ("l1", "linf"):
+        raise CertifyGraspError(f"metric: {metric!r} is not 'l1' or 'linf'")
+    return GraspQuality(
+        **_native.quality(points, normals, directions, mu, m, metric, centre, torque_scale)
+    )
 
 
 def decide(claims, base=None) -> Dict[str, Any]:

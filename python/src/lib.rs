@@ -7,7 +7,8 @@
 use certify_grasp::check::{check_file, CheckError};
 use certify_grasp::cli::{Cli, Command};
 use certify_grasp::formats::claims::{claims_of_record, read_claims_file, ClaimsFileRecord};
-use certify_grasp::formats::contacts::{build_grasp, ContactSpec, Friction};
+use certify_grasp::formats::contacts::{build_grasp, torque_frame, ContactSpec, Friction};
+use certify_grasp::formats::exact::Exact;
 use certify_grasp::formats::region_claims::{
     read_region_claims_file, region_claims_of_record, RegionClaimsFileRecord,
 };
@@ -17,6 +18,8 @@ use certify_grasp::grasp::verdict::{decide_grasp, rank_profile, Certificate};
 use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
 use certify_grasp::oracle;
+use certify_grasp::quality::record::QualityRecord;
+use certify_grasp::quality::{Metric, QualityError};
 use clap::Parser;
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -404,17 +407,13 @@ fn to_json_within(obj: &Bound<'_, PyAny>, place: &str, depth: usize) -> Result<V
 // ---------------------------------------------------------------------------------------
 // The functions
 
-/// verdict(points, normals=None, directions=None, mu=None, m=4)
-#[pyfunction]
-#[pyo3(signature = (points, normals=None, directions=None, mu=None, m=None))]
-fn verdict<'py>(
-    py: Python<'py>,
-    points: &Bound<'py, PyAny>,
-    normals: Option<&Bound<'py, PyAny>>,
-    directions: Option<&Bound<'py, PyAny>>,
-    mu: Option<&Bound<'py, PyAny>>,
-    m: Option<&Bound<'py, PyAny>>,
-) -> PyResult<Bound<'py, PyDict>> {
+/// The contacts of `points` with `normals` (inscribed pyramids) or with explicit
+/// `directions` (exactly one of the two).
+fn contact_specs(
+    points: &Bound<'_, PyAny>,
+    normals: Option<&Bound<'_, PyAny>>,
+    directions: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Vec<ContactSpec>> {
     let points = vectors(points, "points").map_err(error)?;
     let specs: Vec<ContactSpec> = match (normals, directions) {
         (Some(normals), None) => {
@@ -454,6 +453,21 @@ fn verdict<'py>(
         }
         _ => return Err(error("give exactly one of normals or directions")),
     };
+    Ok(specs)
+}
+
+/// verdict(points, normals=None, directions=None, mu=None, m=4)
+#[pyfunction]
+#[pyo3(signature = (points, normals=None, directions=None, mu=None, m=None))]
+fn verdict<'py>(
+    py: Python<'py>,
+    points: &Bound<'py, PyAny>,
+    normals: Option<&Bound<'py, PyAny>>,
+    directions: Option<&Bound<'py, PyAny>>,
+    mu: Option<&Bound<'py, PyAny>>,
+    m: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let specs = contact_specs(points, normals, directions)?;
     let mu = mu
         .map(|mu| exact(mu).map_err(|e| error(format!("mu: {e}"))))
         .transpose()?;
@@ -487,6 +501,78 @@ fn verdict<'py>(
     out.set_item("wrenches", wrenches)?;
     out.set_item("rank", rank)?;
     out.set_item("certificate", certificate_dict(py, &certificate)?)?;
+    Ok(out)
+}
+
+/// quality(points, normals=None, directions=None, mu=None, m=4, metric="l1", centre=None,
+/// torque_scale=None)
+#[pyfunction]
+#[pyo3(signature = (points, normals=None, directions=None, mu=None, m=None, metric="l1", centre=None, torque_scale=None))]
+#[allow(clippy::too_many_arguments)]
+fn quality<'py>(
+    py: Python<'py>,
+    points: &Bound<'py, PyAny>,
+    normals: Option<&Bound<'py, PyAny>>,
+    directions: Option<&Bound<'py, PyAny>>,
+    mu: Option<&Bound<'py, PyAny>>,
+    m: Option<&Bound<'py, PyAny>>,
+    metric: &str,
+    centre: Option<&Bound<'py, PyAny>>,
+    torque_scale: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let specs = contact_specs(points, normals, directions)?;
+    let metric = Metric::from_name(metric)
+        .ok_or_else(|| error(format!("metric: '{metric}' is not l1 or linf")))?;
+    let mu = mu
+        .map(|mu| exact(mu).map_err(|e| error(format!("mu: {e}"))))
+        .transpose()?;
+    let m = match m {
+        None => 4,
+        Some(m) => sides(m).map_err(|e| error(format!("m: {e}")))?,
+    };
+    let centre = centre
+        .map(|c| vec3(c).map_err(|e| error(format!("centre: {e}"))))
+        .transpose()?;
+    let torque_scale = torque_scale
+        .map(|t| exact(t).map_err(|e| error(format!("torque_scale: {e}"))))
+        .transpose()?;
+    let (computed, contacts, frame) = guarded(py, move || {
+        if let Some(mu) = &mu {
+            if !mu.is_positive() {
+                return Err(format!("mu is {mu}; the friction coefficient must be > 0"));
+            }
+        }
+        let friction = Friction { mu, cone: m };
+        let parsed = build_grasp(&specs, &friction, None).map_err(|e| e.to_string())?;
+        let centre = centre.map(|c| c.0.map(Exact));
+        let frame = torque_frame(
+            parsed.torque_frame,
+            centre.as_ref(),
+            torque_scale.map(Exact).as_ref(),
+        )
+        .map_err(|e| e.to_string())?
+        .ok_or_else(|| QualityError::NoTorqueFrame.to_string())?;
+        let contacts = certify_grasp::quality::force_contacts(&parsed.grasp, &parsed.each_cone)
+            .map_err(|e| e.to_string())?;
+        let computed = certify_grasp::quality::epsilon(&contacts, &frame, metric)
+            .map_err(|e| e.to_string())?;
+        Ok((computed, contacts, frame))
+    })?;
+    let record = QualityRecord::of(&computed, &contacts, &frame);
+    let value = serde_json::to_value(&record).map_err(error)?;
+    let out = to_python(py, &value, false)?
+        .cast_into::<PyDict>()
+        .map_err(|_| error("internal error: the quality record is not a dict"))?;
+    out.set_item("facets", computed.facets)?;
+    match &computed.closest {
+        Some(f) => {
+            let closest = PyDict::new(py);
+            closest.set_item("normal", fractions(py, &f.normal)?)?;
+            closest.set_item("supporting", f.supporting.clone())?;
+            out.set_item("closest_facet", closest)?;
+        }
+        None => out.set_item("closest_facet", py.None())?,
+    }
     Ok(out)
 }
 
@@ -630,6 +716,7 @@ fn check<'py>(
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("CertifyGraspError", m.py().get_type::<CertifyGraspError>())?;
     m.add_function(wrap_pyfunction!(verdict, m)?)?;
+    m.add_function(wrap_pyfunction!(quality, m)?)?;
     m.add_function(wrap_pyfunction!(decide, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan_options, m)?)?;
