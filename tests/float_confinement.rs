@@ -69,6 +69,10 @@ const ALLOWED: &[(&str, &str)] = &[
         "src/oracle/grasps.rs",
         "a float tool's quality value in the report (display)",
     ),
+    (
+        "src/oracle/quality.rs",
+        "display: a claimed epsilon's errors against the exact one",
+    ),
     ("src/cli/render.rs", "display: the SVG drawing"),
     (
         "src/polytope/projection/mod.rs",

@@ -73,7 +73,7 @@ fn brute_force_epsilon_squared(points: &[Point]) -> Option<Q> {
 
 /// epsilon^2 of the union hull by the polar walk, its certificate checked.
 fn walk_epsilon_squared(points: &[Point]) -> Result<(Q, usize), String> {
-    let members = verify::hull_points(Metric::L1, &[points.len()]);
+    let members = verify::hull_points(Metric::L1, &[points.len()]).unwrap();
     let rows = HullRows::new(points, members.clone());
     let bases = polar::lex_bases(&rows, 100_000).map_err(|e| e.to_string())?;
     let facts = verify::verify_hull(points, &members, &bases)?;
@@ -134,7 +134,7 @@ fn repeated_points_and_points_on_facets_change_nothing() {
 #[test]
 fn a_tampered_basis_list_is_rejected() {
     let points = cross_polytope();
-    let members = verify::hull_points(Metric::L1, &[points.len()]);
+    let members = verify::hull_points(Metric::L1, &[points.len()]).unwrap();
     let rows = HullRows::new(&points, members.clone());
     let bases = polar::lex_bases(&rows, 1000).unwrap();
     // A basis left out: some five rows lose their second basis.
@@ -159,7 +159,10 @@ fn an_unbounded_polar_is_reported() {
     // All points on one side of a hyperplane: the origin is outside their hull.
     let mut points = cross_polytope();
     points.retain(|p| !p[0].is_negative());
-    let rows = HullRows::new(&points, verify::hull_points(Metric::L1, &[points.len()]));
+    let rows = HullRows::new(
+        &points,
+        verify::hull_points(Metric::L1, &[points.len()]).unwrap(),
+    );
     assert!(matches!(
         polar::lex_bases(&rows, 1000),
         Err(polar::PolarError::Unbounded)

@@ -8,7 +8,6 @@ use super::{CliResult, Outcome};
 use crate::formats::contacts::{read_contact_file, ParsedGrasp};
 use crate::formats::read_text;
 use crate::grasp::coulomb::{cone_verdict, ConeVerdict};
-use crate::grasp::friction::strictly_inside_cone;
 use crate::grasp::verdict::{self, Certificate, Verdict};
 use crate::grasp::wrench::Grasp;
 use crate::linalg::Vec3;
@@ -103,7 +102,7 @@ fn run_quality(args: &FcArgs, parsed: &ParsedGrasp, metric: Metric) -> CliResult
         .clone()
         .ok_or_else(|| format!("{shown}: {}", QualityError::NoTorqueFrame))?;
     if let Some(path) = &args.verify {
-        return verify_quality_file(parsed, &frame, path, args.json);
+        return verify_quality_file(parsed, &frame, metric, path, args.json);
     }
     let contacts = quality::force_contacts(&parsed.grasp, &parsed.each_cone)
         .map_err(|e| format!("{shown}: {e}"))?;
@@ -218,12 +217,14 @@ fn exact_or_digits(x: &Q) -> String {
     }
 }
 
-/// Checks a quality certificate file against the grasp: its frame is the contact file's,
-/// its forces are unit vectors strictly inside each contact's cone (or the contact's given
-/// edges), and its certificate shows its epsilon^2.
+/// Checks a quality certificate file against the grasp: its metric is `--quality`'s, its
+/// frame is the contact file's, its forces are the ones the contact file defines (the
+/// rational unit forces of each cone contact, the given edges of the others), and its
+/// certificate shows its epsilon^2.
 fn verify_quality_file(
     parsed: &ParsedGrasp,
     frame: &TorqueFrame,
+    metric: Metric,
     path: &Path,
     as_json: bool,
 ) -> CliResult {
@@ -231,8 +232,15 @@ fn verify_quality_file(
     let text = read_text(path)?;
     let record: QualityRecord = serde_json::from_str(&text).map_err(|e| format!("{shown}: {e}"))?;
     let (claimed_frame, forces, claimed) = record.parsed().map_err(|e| format!("{shown}: {e}"))?;
-    let result = check_forces(parsed, frame, &claimed_frame, &forces)
-        .and_then(|contacts| quality::verify_quality(&contacts, frame, &claimed));
+    let result = if claimed.metric != metric {
+        Err(format!(
+            "the certificate is for the {} metric, not {metric}",
+            claimed.metric
+        ))
+    } else {
+        check_forces(parsed, frame, &claimed_frame, &forces)
+            .and_then(|contacts| quality::verify_quality(&contacts, frame, &claimed))
+    };
     if as_json {
         let out = json!({
             "metric": claimed.metric.name(),
@@ -279,33 +287,20 @@ fn check_forces(
             contacts.len()
         ));
     }
-    let mut out = Vec::with_capacity(contacts.len());
-    for (i, (contact, fs)) in contacts.iter().zip(forces).enumerate() {
-        match parsed.each_cone.get(i).and_then(Option::as_ref) {
-            Some(cone) => {
-                if fs.is_empty() {
-                    return Err(format!("contact {i}: no force"));
-                }
-                if let Some(j) = fs.iter().position(|f| {
-                    f.norm_squared() != Q::one() || !strictly_inside_cone(f, &cone.normal, &cone.mu)
-                }) {
-                    return Err(format!(
-                        "contact {i}, force {j}: not a unit vector strictly inside the cone"
-                    ));
-                }
-            }
-            None => {
-                if fs != &contact.edges {
-                    return Err(format!("contact {i}: the forces are not its given edges"));
-                }
-            }
+    let defined =
+        quality::force_contacts(&parsed.grasp, &parsed.each_cone).map_err(|e| e.to_string())?;
+    for (i, (contact, fs)) in defined.iter().zip(forces).enumerate() {
+        if fs != &contact.forces {
+            let what = if parsed.each_cone.get(i).is_some_and(Option::is_some) {
+                "the rational unit forces of its cone (a unit vector strictly inside the cone \
+                 near each pyramid edge, as fc --quality chooses them)"
+            } else {
+                "its given edges"
+            };
+            return Err(format!("contact {i}: the forces are not {what}"));
         }
-        out.push(ForceContact {
-            point: contact.point.clone(),
-            forces: fs.clone(),
-        });
     }
-    Ok(out)
+    Ok(defined)
 }
 
 fn verify(grasp: &Grasp, path: &Path, as_json: bool) -> CliResult {

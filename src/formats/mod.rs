@@ -38,6 +38,7 @@ macro_rules! json_object {
 pub mod claims;
 pub mod contacts;
 pub mod exact;
+pub mod quality_claims;
 pub mod region_claims;
 
 pub use exact::{Count, Exact};

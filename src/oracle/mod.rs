@@ -4,4 +4,5 @@
 //! print or return these reports; the claims come from `formats`.
 
 pub mod grasps;
+pub mod quality;
 pub mod regions;

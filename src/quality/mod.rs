@@ -7,7 +7,8 @@
 //! largest distance from c to a vertex, from below within 1/1000: see [`TorqueFrame`]).
 //! Forces are unit vectors with rational coordinates inside the Coulomb cones
 //! ([`unit_edges`]), so every wrench is rational. Two metrics:
-//! - [`Metric::L1`]: the hull of the union of the primitive wrenches (total force at most 1);
+//! - [`Metric::L1`]: the hull of the union of the primitive wrenches (the magnitudes of
+//!   the contact forces sum to at most 1);
 //! - [`Metric::LInfinity`]: the Minkowski sum over contacts of the hull of the contact's
 //!   wrenches *and the origin* (each force at most 1, a contact may push with less or not at
 //!   all). Its points are the sums of at most one wrench per contact: `(m + 1)^k - 1` of
@@ -45,7 +46,7 @@ pub const TORQUE_SCALE_PRECISION: u64 = 1000;
 /// The two Ferrari-Canny metrics.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Metric {
-    /// The hull of the union of the contact wrenches (total normal force at most 1).
+    /// The hull of the union of the contact wrenches (force magnitudes summing to at most 1).
     #[serde(rename = "l1")]
     L1,
     /// The Minkowski sum of the contacts' hulls with the origin (each force at most 1).
@@ -296,7 +297,7 @@ fn hull_quality(
     counts: &[usize],
     metric: Metric,
 ) -> Result<Quality, QualityError> {
-    let members = verify::hull_points(metric, counts);
+    let members = verify::hull_points(metric, counts).map_err(QualityError::Hull)?;
     let rows = HullRows::new(points, members.clone());
     let bases =
         polar::lex_bases(&rows, BASIS_LIMIT).map_err(|e| QualityError::Hull(e.to_string()))?;
@@ -356,7 +357,7 @@ pub fn verify_quality(
             Ok(Q::zero())
         }
         QualityCertificate::Hull { bases, attained_by } => {
-            let members = verify::hull_points(quality.metric, &force_counts(contacts));
+            let members = verify::hull_points(quality.metric, &force_counts(contacts))?;
             let facts = verify::verify_hull(&points, &members, bases)?;
             let epsilon_squared = reciprocal(&facts.largest_norm_squared)?;
             if epsilon_squared != quality.epsilon_squared {

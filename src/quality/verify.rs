@@ -34,13 +34,34 @@ pub struct HullFacts {
     pub facets: usize,
 }
 
+/// The most hull points accepted (L1: wrenches; L-infinity: `prod (m_i + 1) - 1`
+/// Minkowski points), checked before any is made: 4 contacts of 8 edges make 6,560.
+pub const POINT_LIMIT: usize = 20_000;
+
 /// The hull's points as the certificate defines them: for L1 every base wrench; for
 /// L-infinity every sum of at most one wrench per contact (contact i offering `counts[i]`
 /// wrenches), not the empty sum, in mixed-radix order with the first contact most
-/// significant and "none" before its wrenches.
-pub fn hull_points(metric: Metric, counts: &[usize]) -> Vec<Vec<u32>> {
+/// significant and "none" before its wrenches. Refused past [`POINT_LIMIT`].
+pub fn hull_points(metric: Metric, counts: &[usize]) -> Result<Vec<Vec<u32>>, String> {
     let total: usize = counts.iter().sum();
-    match metric {
+    let count = match metric {
+        Metric::L1 => Some(total),
+        Metric::LInfinity => counts
+            .iter()
+            .try_fold(1usize, |acc, &c| acc.checked_mul(c.checked_add(1)?))
+            .map(|p| p - 1),
+    };
+    match count {
+        Some(n) if n <= POINT_LIMIT => {}
+        _ => {
+            return Err(format!(
+                "the {metric} hull would have {} points; at most {POINT_LIMIT} are accepted \
+                 (L-infinity has prod (m_i + 1) - 1 points: fewer contacts or sides)",
+                count.map_or_else(|| "more than 2^64".to_string(), |n| n.to_string())
+            ))
+        }
+    }
+    Ok(match metric {
         Metric::L1 => (0..total as u32).map(|i| vec![i]).collect(),
         Metric::LInfinity => {
             let mut points: Vec<Vec<u32>> = vec![Vec::new()];
@@ -61,7 +82,7 @@ pub fn hull_points(metric: Metric, counts: &[usize]) -> Vec<Vec<u32>> {
             points.retain(|p| !p.is_empty());
             points
         }
-    }
+    })
 }
 
 /// Checks that `bases` are exactly the lexicographically feasible bases of the polar of

@@ -1,0 +1,125 @@
+//! `certify-grasp fc --quality` and `oracle --quality` as a user runs them: the exact
+//! epsilon of the corpus grasps, a certificate written, verified and rejected once
+//! tampered, and claimed epsilons judged exactly (a claim nudged by 1% is off, a positive
+//! claim on a grasp without force closure is caught).
+
+mod cli_support;
+
+use cli_support::*;
+use serde_json::Value;
+
+fn grasp(name: &str) -> String {
+    repo("corpus/grasps")
+        .join(name)
+        .to_str()
+        .unwrap()
+        .to_string()
+}
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("quality-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+#[test]
+fn fc_quality_prints_epsilon_and_its_certificate_verifies_until_tampered() {
+    let o = run(&["fc", &grasp("tetrahedron-centres.json"), "--quality", "l1"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(stdout(&o).contains("epsilon = 0.2580"), "{}", stdout(&o));
+    let cert = scratch("tetra.quality.json");
+    let cert_s = cert.to_str().unwrap();
+    let o = run(&[
+        "fc",
+        &grasp("tetrahedron-centres.json"),
+        "--quality",
+        "l1",
+        "--certificate",
+        cert_s,
+    ]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let verify = || {
+        run(&[
+            "fc",
+            &grasp("tetrahedron-centres.json"),
+            "--quality",
+            "l1",
+            "--verify",
+            cert_s,
+        ])
+    };
+    let o = verify();
+    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
+    assert!(stdout(&o).contains("accepted"));
+    // Tampered: one basis dropped, then epsilon^2 changed.
+    let text = std::fs::read_to_string(&cert).unwrap();
+    let mut record: Value = serde_json::from_str(&text).unwrap();
+    let bases = record["certificate"]["bases"].as_array_mut().unwrap();
+    bases.pop();
+    std::fs::write(&cert, record.to_string()).unwrap();
+    let o = verify();
+    assert_eq!(code(&o), 1, "{}", stdout(&o));
+    assert!(stdout(&o).contains("rejected"), "{}", stdout(&o));
+    let mut record: Value = serde_json::from_str(&text).unwrap();
+    record["epsilon_squared"] = Value::String("1/10".into());
+    std::fs::write(&cert, record.to_string()).unwrap();
+    let o = verify();
+    assert_eq!(code(&o), 1, "{}", stdout(&o));
+    assert!(stdout(&o).contains("not 1/10"), "{}", stdout(&o));
+    // A force pushed outside the cone.
+    let mut record: Value = serde_json::from_str(&text).unwrap();
+    record["forces"][0][0] = serde_json::json!(["1", "0", "0"]);
+    std::fs::write(&cert, record.to_string()).unwrap();
+    let o = verify();
+    assert_eq!(code(&o), 1, "{}", stdout(&o));
+    assert!(
+        stdout(&o).contains("are not the rational unit forces"),
+        "{}",
+        stdout(&o)
+    );
+}
+
+#[test]
+fn fc_quality_is_zero_exactly_without_force_closure() {
+    let o = run(&[
+        "fc",
+        &grasp("cube-antipodal.json"),
+        "--quality",
+        "linf",
+        "--json",
+    ]);
+    assert_eq!(code(&o), 1);
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["quality"]["epsilon_squared"], "0");
+    assert_eq!(v["quality"]["certificate"]["kind"], "zero");
+}
+
+#[test]
+fn oracle_quality_judges_claimed_epsilons_exactly() {
+    let claims = repo("corpus/claims/quality-graspit.json");
+    let o = run(&["oracle", "--quality", claims.to_str().unwrap(), "--json"]);
+    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["wrong"], 0);
+    assert_eq!(v["grasps"][2]["force_closure"], false);
+    // Nudge the first claim by 1 % and claim a positive epsilon for the third.
+    let mut record: Value =
+        serde_json::from_str(&std::fs::read_to_string(&claims).unwrap()).unwrap();
+    let first: f64 = record["grasps"][0]["epsilon"]
+        .as_str()
+        .unwrap()
+        .parse()
+        .unwrap();
+    record["grasps"][0]["epsilon"] = Value::String(format!("{}", first * 1.01));
+    record["grasps"][2]["epsilon"] = Value::String("1e-12".into());
+    let tampered = scratch("claims.json");
+    std::fs::write(&tampered, record.to_string()).unwrap();
+    // The contacts carry explicit edges, so the file needs no base directory.
+    let o = run(&["oracle", "--quality", tampered.to_str().unwrap(), "--json"]);
+    assert_eq!(code(&o), 1, "{}{}", stdout(&o), stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["grasps"][0]["status"], "off");
+    assert_eq!(v["grasps"][1]["status"], "agrees");
+    assert_eq!(v["grasps"][2]["status"], "positive-without-force-closure");
+    assert_eq!(v["wrong"], 2);
+}
