@@ -20,3 +20,6 @@ def test_the_readme_example_runs(capsys):
     out = capsys.readouterr().out.splitlines()
     assert out[0].startswith("force-closure force-closure ")
     assert out[2] == "True"
+    # The exact epsilon^2 is a fraction, printed beside its float root (about 0.258).
+    squared, root = out[3].split()
+    assert "/" in squared and abs(float(root) - 0.258) < 1e-3
