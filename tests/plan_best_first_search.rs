@@ -159,6 +159,7 @@ fn check(path: &str, weights: Weights, filtered: bool, threads: usize) {
             let selection = Selection {
                 top: Some(k),
                 min_side: min_side.clone(),
+                ..Selection::default()
             };
             let (output, summary) = run_best_first(
                 &object,
@@ -259,6 +260,7 @@ fn top_zero_plans_nothing() {
     let selection = Selection {
         top: Some(0),
         min_side: None,
+        ..Selection::default()
     };
     let plan_one = |index: u64, faces: [usize; 4]| -> Result<QuadrupleOutput, PlanError> {
         Ok(QuadrupleOutput {
@@ -289,6 +291,7 @@ fn a_stop_is_seen_while_the_filter_rejects_every_quadruple() {
     let selection = Selection {
         top: Some(3),
         min_side: None,
+        ..Selection::default()
     };
     let plan_one = |_: u64, _: [usize; 4]| -> Result<QuadrupleOutput, PlanError> {
         panic!("the filter rejects every quadruple of the cube")

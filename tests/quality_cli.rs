@@ -123,3 +123,56 @@ fn oracle_quality_judges_claimed_epsilons_exactly() {
     assert_eq!(v["grasps"][2]["status"], "positive-without-force-closure");
     assert_eq!(v["wrong"], 2);
 }
+
+#[test]
+fn plan_quality_writes_each_regions_epsilon_and_bound() {
+    let tetra = repo("corpus/objects/tetrahedron.off");
+    let tetra = tetra.to_str().unwrap();
+    let o = run(&[
+        "plan",
+        tetra,
+        "--mu",
+        "1/4",
+        "--quality",
+        "l1",
+        "--rank",
+        "quality",
+        "--json",
+        "--quiet",
+    ]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let regions = v["regions"].as_array().unwrap();
+    assert_eq!(regions.len(), 5);
+    for r in regions {
+        let q = &r["quality"];
+        assert_eq!(q["metric"], "l1");
+        assert!(q["error"].is_null(), "{q}");
+        let e: f64 = q["representative_epsilon"]
+            .as_str()
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert!(e > 0.0, "{q}");
+        // The bound is a lower bound of the representative's epsilon, 0 on these large
+        // regions (their reach exceeds epsilon).
+        assert_eq!(q["lower_bound"], "0");
+    }
+    let o = run(&["plan", tetra, "--mu", "1/4", "--rank", "quality"]);
+    assert_eq!(code(&o), 2);
+    assert!(stderr(&o).contains("give --quality"), "{}", stderr(&o));
+    let o = run(&[
+        "plan",
+        tetra,
+        "--mu",
+        "1/4",
+        "--quality",
+        "l1",
+        "--rank",
+        "quality",
+        "--top",
+        "2",
+    ]);
+    assert_eq!(code(&o), 2);
+    assert!(stderr(&o).contains("best-first"), "{}", stderr(&o));
+}

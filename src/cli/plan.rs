@@ -19,6 +19,7 @@ use crate::plan::pyramids::PyramidMode;
 use crate::plan::quadruples::{quadruple_count, Shard};
 use crate::plan::store::{self, Manifest, MANIFEST_FORMAT, MANIFEST_VERSION};
 use crate::polytope::projection::Method;
+use crate::quality::Metric;
 use crate::regions::box_lp::{VertexRows, Weights};
 use crate::regions::ranking::{PlanResult, Selection};
 use crate::regions::solve::Hint;
@@ -126,6 +127,17 @@ pub struct PlanArgs {
     /// placement tolerance); the output says how many were dropped.
     #[arg(long, value_name = "LEN")]
     pub min_side: Option<String>,
+    /// Also compute each kept region's Ferrari-Canny quality: epsilon at the
+    /// representative grasp with unit forces in the cones of mu (`l1` or `linf`, as
+    /// `fc --quality`) and a proved lower bound over every grasp of the region
+    /// (docs/FORMATS.md, result.json).
+    #[arg(long, value_name = "METRIC", value_parser = parse_metric)]
+    pub quality: Option<Metric>,
+    /// Rank regions by `size` (the paper's criterion, the default) or by `quality` (the
+    /// proved lower bound of --quality, larger first; computed for every region before
+    /// --top keeps the best, so it does not combine with the best-first --top search).
+    #[arg(long, value_enum, default_value = "size")]
+    pub rank: RankBy,
     /// Write records, proofs and result.json to this directory.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -195,6 +207,19 @@ fn check_threads(threads: usize) -> Result<(), CliError> {
     .into())
 }
 
+/// What regions are ranked by.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RankBy {
+    /// The paper's value: size and centring (`w_u u - w_v v`).
+    Size,
+    /// The proved lower bound of the Ferrari-Canny epsilon over the region.
+    Quality,
+}
+
+fn parse_metric(text: &str) -> Result<Metric, String> {
+    Metric::from_name(text).ok_or_else(|| format!("'{text}' is not a metric: use l1 or linf"))
+}
+
 fn parse_q(name: &str, text: &str) -> Result<Q, CliError> {
     Q::parse(text).map_err(|e| -> CliError { format!("--{name}: {e}").into() })
 }
@@ -210,7 +235,11 @@ pub fn selection(top: Option<usize>, min_side: Option<&str>) -> Result<Selection
             return Err(format!("--min-side must be a length, not {len}").into());
         }
     }
-    Ok(Selection { top, min_side })
+    Ok(Selection {
+        top,
+        min_side,
+        ..Selection::default()
+    })
 }
 
 /// The pyramid mode of `--pyramids`, or of its older names `--shrink-cone` and `--tilt`.
@@ -323,7 +352,22 @@ pub fn plan_until(args: &PlanArgs, interrupt: Option<&Interrupt>) -> Result<Plan
         )
         .into());
     }
-    let selection = selection(args.top, args.min_side.as_deref())?;
+    let mut selection = selection(args.top, args.min_side.as_deref())?;
+    selection.quality = args.quality;
+    selection.by_quality = args.rank == RankBy::Quality;
+    if selection.by_quality && selection.quality.is_none() {
+        return Err(
+            "--rank quality ranks by the bound of --quality: give --quality l1 or linf".into(),
+        );
+    }
+    if selection.by_quality && args.top.is_some() {
+        return Err(
+            "--rank quality with --top: the best-first search finds the K largest \
+                    regions, not the K of best quality; rank a full run (or --shard runs \
+                    merged) by quality, or drop --rank"
+                .into(),
+        );
+    }
     let shard = match &args.shard {
         Some(text) => Shard::parse(text)?,
         None => Shard::all(),

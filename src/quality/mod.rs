@@ -22,6 +22,7 @@
 
 pub mod polar;
 pub mod record;
+pub mod region;
 pub mod rows;
 pub mod unit_edges;
 pub mod verify;

@@ -4,6 +4,7 @@
 
 use super::box_lp::{axis_lengths, GraspBox, GRASP_DIM};
 use crate::grasp::{Face, Object};
+use crate::linalg::Vec3;
 use crate::num::Q;
 use crate::plan::pyramids::{PyramidMode, PyramidsUsed};
 use crate::plan::record::{
@@ -11,6 +12,7 @@ use crate::plan::record::{
     RegionRecord, Signs, TiltFailure, TiltRecord,
 };
 use crate::plan::store::Manifest;
+use crate::quality::Metric;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -50,6 +52,10 @@ pub struct RankedRegion {
     /// corners at `(a-, b-)`, `(a+, b-)`, `(a+, b+)`, `(a-, b+)`.
     #[serde(default)]
     pub rectangles: Vec<Vec<Point>>,
+    /// The Ferrari-Canny quality of the region (`plan --quality`): epsilon at the
+    /// representative grasp and a proved lower bound over the whole region.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub quality: Option<RegionQualityRecord>,
     /// The proof file of this region, relative to the plan directory (when written).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub proof: Option<String>,
@@ -59,6 +65,75 @@ pub struct RankedRegion {
     /// Why no proof could be built (float regions whose box leaves the exact region).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub proof_error: Option<String>,
+}
+
+/// A region's quality as a result records it (`quality::region`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RegionQualityRecord {
+    pub metric: Metric,
+    /// epsilon^2 at the representative grasp, exact.
+    #[serde(with = "q_text")]
+    pub representative_epsilon_squared: Q,
+    /// Its root in decimal, for people.
+    pub representative_epsilon: String,
+    /// A proved lower bound on epsilon over every grasp of the region (0: none proved).
+    #[serde(with = "q_text")]
+    pub lower_bound: Q,
+    /// How far a hull point can move over the region (`D / rho`), the bound's margin.
+    #[serde(with = "q_text")]
+    pub reach: Q,
+    /// Why the quality could not be computed (then the bound is 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+/// The quality record of a ranked region.
+fn region_quality_record(
+    object: &Object,
+    region: &RankedRegion,
+    mu: &Q,
+    m: usize,
+    metric: Metric,
+) -> RegionQualityRecord {
+    let point = |p: &Point| -> Option<Vec3> {
+        let [x, y, z] = <[Q; 3]>::try_from(p.0.clone()).ok()?;
+        Some(Vec3::new(x, y, z))
+    };
+    let contacts: Option<Vec<Vec3>> = region.contacts.iter().map(point).collect();
+    let rectangles: Option<Vec<Vec<Vec3>>> = region
+        .rectangles
+        .iter()
+        .map(|r| r.iter().map(point).collect())
+        .collect();
+    let computed = match (contacts, rectangles) {
+        (Some(c), Some(r)) if c.len() == 4 && r.len() == 4 => {
+            crate::quality::region::region_quality(object, &region.faces, &c, &r, mu, m, metric, 1)
+                .map_err(|e| e.to_string())
+        }
+        _ => Err("the region has no representative grasp".to_string()),
+    };
+    match computed {
+        Ok(q) => RegionQualityRecord {
+            metric,
+            representative_epsilon: crate::num::sqrt_below(
+                &q.representative.epsilon_squared,
+                1_000_000_000_000,
+            )
+            .to_decimal(9),
+            representative_epsilon_squared: q.representative.epsilon_squared,
+            lower_bound: q.lower_bound,
+            reach: q.reach,
+            error: None,
+        },
+        Err(e) => RegionQualityRecord {
+            metric,
+            representative_epsilon_squared: Q::zero(),
+            representative_epsilon: "0".into(),
+            lower_bound: Q::zero(),
+            reach: Q::zero(),
+            error: Some(e),
+        },
+    }
 }
 
 /// The counts that explain a plan's answer.
@@ -120,6 +195,11 @@ pub struct Selection {
     /// Drop the regions whose shortest side, in object units, is below this (a finger's
     /// placement tolerance) before taking the best `top`.
     pub min_side: Option<Q>,
+    /// Compute each kept region's quality under this metric (`plan --quality`).
+    pub quality: Option<Metric>,
+    /// Rank by the quality's lower bound (larger first; ties by the default order) before
+    /// taking the best `top` (`plan --rank quality`; needs `quality`).
+    pub by_quality: bool,
 }
 
 /// The result of a plan: what was planned, the summary, the ranked regions.
@@ -226,9 +306,14 @@ pub fn rank(
     }
     let dropped_below_min_side = (before - found.len()) as u64;
     let limit = selection.top.unwrap_or(found.len());
-    let regions = found
+    let take = if selection.by_quality {
+        found.len()
+    } else {
+        limit
+    };
+    let mut regions: Vec<RankedRegion> = found
         .into_iter()
-        .take(limit)
+        .take(take)
         .enumerate()
         .map(|(position, (record, signs, used, region))| {
             let grasp_box = region.grasp_box();
@@ -256,12 +341,32 @@ pub fn rank(
                 sides,
                 rectangles,
                 grasp,
+                quality: None,
                 proof: None,
                 claim: None,
                 proof_error: None,
             }
         })
         .collect();
+    if let Some(metric) = selection.quality {
+        for region in regions.iter_mut() {
+            region.quality = Some(region_quality_record(
+                object,
+                region,
+                &manifest.mu,
+                manifest.cone,
+                metric,
+            ));
+        }
+    }
+    if selection.by_quality {
+        let bound = |r: &RankedRegion| r.quality.as_ref().map(|q| q.lower_bound.clone());
+        regions.sort_by(|a, b| bound(b).cmp(&bound(a)).then(a.rank.cmp(&b.rank)));
+        regions.truncate(limit);
+        for (position, region) in regions.iter_mut().enumerate() {
+            region.rank = position + 1;
+        }
+    }
     PlanResult {
         manifest: manifest.clone(),
         complete: records.len() as u64 == manifest.quadruples,
@@ -614,7 +719,7 @@ mod tests {
         assert!(!result.complete);
         let top2 = Selection {
             top: Some(2),
-            min_side: None,
+            ..Selection::default()
         };
         assert_eq!(rank(&manifest, &records, &object, &top2).regions.len(), 2);
         assert_eq!(
