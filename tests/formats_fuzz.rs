@@ -1,4 +1,4 @@
-//! Fuzzing the contact, claims and region claims readers with mutations of the corpus
+//! Fuzzing the contact, claims, quality claims and region claims readers with mutations of the corpus
 //! files: byte-level (replace, insert, delete, truncate) and structured (a JSON node
 //! replaced by a hostile value, a field removed or added). Every input must give a typed
 //! error with a message, or a success: never a panic. The case counts are bounded for CI;
@@ -6,6 +6,7 @@
 
 use certify_grasp::formats::claims::{claims_of_record, ClaimsFileRecord};
 use certify_grasp::formats::contacts::{contact_file_grasp, ContactFileRecord};
+use certify_grasp::formats::quality_claims::{quality_claims_of_record, QualityClaimsFileRecord};
 use certify_grasp::formats::region_claims::{region_claims_of_record, RegionClaimsFileRecord};
 use certify_grasp::formats::{from_text, from_value, FormatError};
 use proptest::prelude::*;
@@ -17,6 +18,7 @@ enum Kind {
     Contacts,
     Claims,
     Regions,
+    Quality,
 }
 
 /// The corpus files of each format, with the directory their relative paths start from.
@@ -27,6 +29,7 @@ fn corpus() -> Vec<(Kind, PathBuf, String)> {
         (Kind::Contacts, "grasps"),
         (Kind::Claims, "claims"),
         (Kind::Regions, "claims/regions"),
+        (Kind::Quality, "claims/quality"),
     ] {
         let dir = root.join(dir);
         let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
@@ -62,6 +65,7 @@ enum Record {
     Contacts(Box<ContactFileRecord>),
     Claims(ClaimsFileRecord),
     Regions(RegionClaimsFileRecord),
+    Quality(Box<QualityClaimsFileRecord>),
 }
 
 fn from_text_any(kind: Kind, text: &str) -> Result<Record, FormatError> {
@@ -69,6 +73,7 @@ fn from_text_any(kind: Kind, text: &str) -> Result<Record, FormatError> {
         Kind::Contacts => Record::Contacts(Box::new(from_text(text)?)),
         Kind::Claims => Record::Claims(from_text(text)?),
         Kind::Regions => Record::Regions(from_text(text)?),
+        Kind::Quality => Record::Quality(Box::new(from_text(text)?)),
     })
 }
 
@@ -77,6 +82,7 @@ fn from_value_any(kind: Kind, value: Value) -> Result<Record, FormatError> {
         Kind::Contacts => Record::Contacts(Box::new(from_value(value)?)),
         Kind::Claims => Record::Claims(from_value(value)?),
         Kind::Regions => Record::Regions(from_value(value)?),
+        Kind::Quality => Record::Quality(Box::new(from_value(value)?)),
     })
 }
 
@@ -85,6 +91,7 @@ fn build(base: &Path, record: Record) -> Result<(), FormatError> {
         Record::Contacts(r) => contact_file_grasp(&r, base).map(|_| ()),
         Record::Claims(r) => claims_of_record(&r, base).map(|_| ()),
         Record::Regions(r) => region_claims_of_record(r, base).map(|_| ()),
+        Record::Quality(r) => quality_claims_of_record(&r, base).map(|_| ()),
     }
 }
 

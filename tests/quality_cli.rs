@@ -96,7 +96,7 @@ fn fc_quality_is_zero_exactly_without_force_closure() {
 
 #[test]
 fn oracle_quality_judges_claimed_epsilons_exactly() {
-    let claims = repo("corpus/claims/quality-graspit.json");
+    let claims = repo("corpus/claims/quality/graspit.json");
     let o = run(&["oracle", "--quality", claims.to_str().unwrap(), "--json"]);
     assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
     let v: Value = serde_json::from_str(&stdout(&o)).unwrap();

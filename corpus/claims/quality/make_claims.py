@@ -1,4 +1,4 @@
-"""Writes quality-graspit.json: Ferrari-Canny epsilons as a GraspIt-style float tool
+"""Writes graspit.json: Ferrari-Canny epsilons as a GraspIt-style float tool
 computes them (unit pyramid edges in float64, the wrench hull by scipy's qhull, epsilon the
 distance to its nearest facet), for `certify-grasp oracle --quality`. Torques about the
 origin, torque scale 1. Run with a Python that has numpy and scipy."""
@@ -71,6 +71,6 @@ claims = {
         ),
     ],
 }
-with open("quality-graspit.json", "w") as f:
+with open("graspit.json", "w") as f:
     json.dump(claims, f, indent=1)
     f.write("\n")
