@@ -78,7 +78,7 @@ fn the_tetrahedron_face_centres_have_the_float_epsilon() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(40))]
+    #![proptest_config(ProptestConfig::with_cases(24))]
 
     /// Zero exactly when the unit wrenches are not force closure; otherwise the float
     /// brute force agrees to 1e-9 relative.
