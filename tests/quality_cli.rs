@@ -5,6 +5,7 @@
 
 mod cli_support;
 
+use certify_grasp::num::Q;
 use cli_support::*;
 use serde_json::Value;
 
@@ -26,7 +27,51 @@ fn scratch(name: &str) -> std::path::PathBuf {
 fn fc_quality_prints_epsilon_and_its_certificate_verifies_until_tampered() {
     let o = run(&["fc", &grasp("tetrahedron-centres.json"), "--quality", "l1"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
-    assert!(stdout(&o).contains("epsilon = 0.2580"), "{}", stdout(&o));
+    assert!(stdout(&o).contains("epsilon = "), "{}", stdout(&o));
+    // The JSON's epsilon against a float brute force over the wrenches built from the
+    // forces, centre and torque scale the JSON reports.
+    let o = run(&[
+        "fc",
+        &grasp("tetrahedron-centres.json"),
+        "--quality",
+        "l1",
+        "--json",
+    ]);
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let q = &v["quality"];
+    let num = |x: &Value| Q::parse(x.as_str().unwrap()).unwrap().to_f64();
+    let centre: Vec<f64> = q["centre"].as_array().unwrap().iter().map(num).collect();
+    let rho = num(&q["torque_scale"]);
+    let file: Value =
+        serde_json::from_str(&std::fs::read_to_string(grasp("tetrahedron-centres.json")).unwrap())
+            .unwrap();
+    let mut wrenches = Vec::new();
+    for (contact, forces) in file["contacts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(q["forces"].as_array().unwrap())
+    {
+        let x: Vec<f64> = contact["point"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(num)
+            .collect();
+        let r = [x[0] - centre[0], x[1] - centre[1], x[2] - centre[2]];
+        for f in forces.as_array().unwrap() {
+            let f: Vec<f64> = f.as_array().unwrap().iter().map(num).collect();
+            let m = [
+                r[1] * f[2] - r[2] * f[1],
+                r[2] * f[0] - r[0] * f[2],
+                r[0] * f[1] - r[1] * f[0],
+            ];
+            wrenches.push([f[0], f[1], f[2], m[0] / rho, m[1] / rho, m[2] / rho]);
+        }
+    }
+    let float = certify_grasp::float::quality::epsilon_l1_brute_force(&wrenches);
+    let exact = q["epsilon"].as_f64().unwrap();
+    assert!((exact - float).abs() <= 1e-9 * float, "{exact} vs {float}");
     let cert = scratch("tetra.quality.json");
     let cert_s = cert.to_str().unwrap();
     let o = run(&[
@@ -154,9 +199,17 @@ fn plan_quality_writes_each_regions_epsilon_and_bound() {
             .parse()
             .unwrap();
         assert!(e > 0.0, "{q}");
-        // The bound is a lower bound of the representative's epsilon, 0 on these large
-        // regions (their reach exceeds epsilon).
-        assert_eq!(q["lower_bound"], "0");
+        // The bound is at most the representative's epsilon, and it is the representative's
+        // epsilon minus the reach (from below), or 0.
+        let bound = Q::parse(q["lower_bound"].as_str().unwrap()).unwrap();
+        let e2 = Q::parse(q["representative_epsilon_squared"].as_str().unwrap()).unwrap();
+        let reach = Q::parse(q["reach"].as_str().unwrap()).unwrap();
+        assert!(&bound * &bound <= e2, "{q}");
+        assert!(!bound.is_negative());
+        if bound.is_positive() {
+            let sum = &bound + &reach;
+            assert!(&sum * &sum <= e2, "{q}");
+        }
     }
     let o = run(&["plan", tetra, "--mu", "1/4", "--rank", "quality"]);
     assert_eq!(code(&o), 2);
