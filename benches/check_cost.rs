@@ -77,6 +77,7 @@ fn tetrahedron_proof(dir: &Path, m: usize) -> RegionsProof {
         signs: [1, 1, 1, 1],
         pyramids: [&pyramids[0], &pyramids[1], &pyramids[2], &pyramids[3]],
         bounds,
+        quality: None,
     };
     region_proof(&input).expect("the golden box at m edges")
 }

@@ -91,6 +91,7 @@ fn main() {
         signs: [1, 1, 1, 1],
         pyramids: [&pyramids[0], &pyramids[1], &pyramids[2], &pyramids[3]],
         bounds: [bounds(0), bounds(1), bounds(2), bounds(3)],
+        quality: None,
     };
     let build = median(3, || {
         region_proof(&input).expect("build");

@@ -7,17 +7,26 @@
 //!   relative difference where the float epsilon is above 1e-6, and whether epsilon is 0
 //!   exactly where the unit forces are not force closure.
 //!
+//! - the regular tetrahedron's regions at mu = 1/4, 1/2 and 1 (`plan --quality l1`): each
+//!   one's proved lower bound beside the smallest epsilon over 1,000 grasps sampled in the
+//!   region and over its 256 corner grasps (screened by the float brute force, the five
+//!   smallest computed exactly; a sample that is not force closure counts 0).
+//!
 //! Run with `cargo bench --bench quality`; it exits with status 1 if an exact and a float
-//! epsilon differ by more than 1e-9 relative, or epsilon is 0 on a force-closure grasp
-//! (or positive on one that is not).
+//! epsilon differ by more than 1e-9 relative, epsilon is 0 on a force-closure grasp
+//! (or positive on one that is not), or a region's bound is above a sampled epsilon.
 
 use certify_grasp::float::quality::epsilon_l1_brute_force;
 use certify_grasp::formats::contacts::{build_grasp, ContactSpec, Friction};
+use certify_grasp::grasp::faces::load_object;
 use certify_grasp::grasp::verdict::{self, Verdict};
 use certify_grasp::grasp::wrench::Wrench;
 use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
+use certify_grasp::quality::region::{region_forces, with_forces};
 use certify_grasp::quality::{self, ForceContact, Metric, TorqueFrame};
+use std::path::Path;
+use std::process::Command;
 use std::time::Instant;
 
 fn unit_contacts(points: &[[i64; 3]], normals: &[[i64; 3]], m: usize) -> Vec<ForceContact> {
@@ -150,4 +159,128 @@ fn main() {
         eprintln!("FAILED: {wrong} zero/closure disagreements, largest difference {worst:.2e}");
         std::process::exit(1);
     }
+
+    println!(
+        "\n{:<6} {:>4} {:>12} {:>12} {:>12} {:>12} {:>8}",
+        "mu", "rank", "epsilon_0", "bound", "sampled min", "corner min", "ratio"
+    );
+    let mut above = 0;
+    for mu in ["1/4", "1/2", "1"] {
+        above += region_bounds(mu, &mut rng);
+    }
+    if above > 0 {
+        eprintln!("FAILED: {above} regions have a bound above a sampled epsilon");
+        std::process::exit(1);
+    }
+}
+
+/// The exact epsilon of a grasp of the region's unit forces at `points`, 0 when not force
+/// closure.
+fn exact_epsilon(points: &[Vec3], units: &[Vec<Vec3>], frame: &TorqueFrame) -> Q {
+    quality::epsilon(&with_forces(points, units), frame, Metric::L1)
+        .expect("epsilon")
+        .epsilon_squared
+}
+
+/// The smallest epsilon^2 over the grasps: any not force closure gives 0; else the float
+/// brute force screens them and the five smallest are computed exactly.
+fn smallest_epsilon_squared(grasps: &[Vec<Vec3>], units: &[Vec<Vec3>], frame: &TorqueFrame) -> Q {
+    let mut screened = Vec::with_capacity(grasps.len());
+    for points in grasps {
+        let wrenches = quality::wrenches(&with_forces(points, units), frame);
+        let as_wrenches: Vec<Wrench> = wrenches.iter().cloned().map(Wrench).collect();
+        if verdict::decide(&as_wrenches).unwrap().verdict() != Verdict::ForceClosure {
+            return Q::zero();
+        }
+        let floats: Vec<[f64; 6]> = wrenches
+            .iter()
+            .map(|w| std::array::from_fn(|c| w[c].to_f64()))
+            .collect();
+        screened.push((epsilon_l1_brute_force(&floats), points));
+    }
+    screened.sort_by(|a, b| a.0.total_cmp(&b.0));
+    screened
+        .iter()
+        .take(5)
+        .map(|(_, points)| exact_epsilon(points, units, frame))
+        .min()
+        .unwrap_or_else(Q::zero)
+}
+
+/// Prints each region of the tetrahedron at `mu` with its bound and the smallest sampled
+/// and corner epsilons; returns how many bounds are above a sampled epsilon.
+fn region_bounds(mu: &str, rng: &mut Lcg) -> usize {
+    let tetra = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/corpus/objects/tetrahedron.off"
+    );
+    let output = Command::new(env!("CARGO_BIN_EXE_certify-grasp"))
+        .args([
+            "plan",
+            tetra,
+            "--mu",
+            mu,
+            "--quality",
+            "l1",
+            "--json",
+            "--quiet",
+        ])
+        .output()
+        .expect("plan runs");
+    let plan: serde_json::Value = serde_json::from_slice(&output.stdout).expect("plan's JSON");
+    let object = load_object(Path::new(tetra)).expect("the tetrahedron");
+    let frame = TorqueFrame::reaching(object.centre_of_mass.clone(), &object.vertices).unwrap();
+    let m = plan["manifest"]["cone"].as_u64().expect("the cone") as usize;
+    let q = |v: &serde_json::Value| Q::parse(v.as_str().expect("a number")).expect("exact");
+    let point = |v: &serde_json::Value| Vec3::new(q(&v[0]), q(&v[1]), q(&v[2]));
+    let mut above = 0;
+    for region in plan["regions"].as_array().expect("regions") {
+        let faces: [usize; 4] =
+            std::array::from_fn(|i| region["faces"][i].as_u64().expect("a face") as usize);
+        let contacts: Vec<Vec3> = (0..4).map(|i| point(&region["contacts"][i])).collect();
+        let rectangles: Vec<Vec<Vec3>> = (0..4)
+            .map(|i| (0..4).map(|k| point(&region["rectangles"][i][k])).collect())
+            .collect();
+        let units = region_forces(&object, &faces, &contacts, &q(&plan["manifest"]["mu"]), m)
+            .expect("unit forces");
+        let at = |r: &[Vec3], a: Q, b: Q| {
+            r[0].add(&r[1].sub(&r[0]).scale(&a))
+                .add(&r[3].sub(&r[0]).scale(&b))
+        };
+        let in_1024ths = |k: u64| Q::from_int(k as i64) / Q::from_int(1024);
+        let sampled: Vec<Vec<Vec3>> = (0..1000)
+            .map(|_| {
+                rectangles
+                    .iter()
+                    .map(|r| at(r, in_1024ths(rng.below(1025)), in_1024ths(rng.below(1025))))
+                    .collect()
+            })
+            .collect();
+        let corners: Vec<Vec<Vec3>> = (0..256)
+            .map(|c: usize| {
+                (0..4)
+                    .map(|i| rectangles[i][(c >> (2 * i)) & 3].clone())
+                    .collect()
+            })
+            .collect();
+        let sampled_min = smallest_epsilon_squared(&sampled, &units, &frame);
+        let corner_min = smallest_epsilon_squared(&corners, &units, &frame);
+        let quality = &region["quality"];
+        let bound = q(&quality["lower_bound"]);
+        if &bound * &bound > sampled_min || &bound * &bound > corner_min {
+            above += 1;
+        }
+        let root = |x: &Q| x.to_f64().sqrt();
+        let sampled_min = root(&sampled_min);
+        println!(
+            "{mu:<6} {:>4} {:>12.6} {:>12.6} {:>12.6} {:>12.6} {:>8.3}",
+            region["rank"],
+            root(&q(&quality["representative_epsilon_squared"])),
+            bound.to_f64(),
+            sampled_min,
+            root(&corner_min),
+            bound.to_f64() / sampled_min
+        );
+    }
+    above
 }

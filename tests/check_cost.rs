@@ -57,6 +57,7 @@ fn tetrahedron_proof(m: usize, mus: [&Q; 4], mu: &Q) -> RegionsProof {
         signs: [1, 1, 1, 1],
         pyramids: [&pyramids[0], &pyramids[1], &pyramids[2], &pyramids[3]],
         bounds,
+        quality: None,
     };
     region_proof(&input).unwrap()
 }

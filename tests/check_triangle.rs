@@ -91,6 +91,7 @@ fn a_box_touching_face_edges_keeps_the_force_closure_claim() {
             signs,
             pyramids: std::array::from_fn(|i| &pyramids[i]),
             bounds,
+            quality: None,
         };
         let built = region_proof(&input).unwrap();
         assert_eq!(built.regions[0].claim, CLAIM_FORCE_CLOSURE);

@@ -112,6 +112,7 @@ fn check_first_region(path: &std::path::Path, bytes: &[u8]) -> Result<bool, Test
             signs,
             pyramids: std::array::from_fn(|i| &pyramids[i]),
             bounds,
+            quality: None,
         };
         region_proof(&input).map_err(|e| fail(format!("faces {faces:?}: {e}")))?;
         return Ok(true);

@@ -173,11 +173,11 @@ fn oracle_quality_judges_claimed_epsilons_exactly() {
 fn plan_quality_writes_each_regions_epsilon_and_bound() {
     let tetra = repo("corpus/objects/tetrahedron.off");
     let tetra = tetra.to_str().unwrap();
+    // At mu = 1/2 (the default) most of the five regions have a positive bound; at
+    // mu = 1/4 the maximal regions reach grasps of epsilon about 0 (README, "Quality").
     let o = run(&[
         "plan",
         tetra,
-        "--mu",
-        "1/4",
         "--quality",
         "l1",
         "--rank",
@@ -189,6 +189,7 @@ fn plan_quality_writes_each_regions_epsilon_and_bound() {
     let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
     let regions = v["regions"].as_array().unwrap();
     assert_eq!(regions.len(), 5);
+    let mut previous: Option<Q> = None;
     for r in regions {
         let q = &r["quality"];
         assert_eq!(q["metric"], "l1");
@@ -199,18 +200,22 @@ fn plan_quality_writes_each_regions_epsilon_and_bound() {
             .parse()
             .unwrap();
         assert!(e > 0.0, "{q}");
-        // The bound is at most the representative's epsilon, and it is the representative's
-        // epsilon minus the reach (from below), or 0.
+        // The bound is at most the representative's epsilon and at least that epsilon minus
+        // the reach (up to the roots' precision, 1/10^6 relative), and ranked first to last.
         let bound = Q::parse(q["lower_bound"].as_str().unwrap()).unwrap();
         let e2 = Q::parse(q["representative_epsilon_squared"].as_str().unwrap()).unwrap();
         let reach = Q::parse(q["reach"].as_str().unwrap()).unwrap();
         assert!(&bound * &bound <= e2, "{q}");
         assert!(!bound.is_negative());
-        if bound.is_positive() {
-            let sum = &bound + &reach;
-            assert!(&sum * &sum <= e2, "{q}");
-        }
+        let sum = &bound + &reach;
+        let slack = Q::one() + Q::from_int(1) / Q::from_int(100_000);
+        assert!(&sum * &sum * slack >= e2, "{q}");
+        assert!(previous.as_ref().is_none_or(|p| p >= &bound), "{q}");
+        previous = Some(bound);
     }
+    let first = &regions[0]["quality"]["lower_bound"];
+    let first = Q::parse(first.as_str().unwrap()).unwrap();
+    assert!(first.is_positive(), "no region has a positive bound");
     let o = run(&["plan", tetra, "--mu", "1/4", "--rank", "quality"]);
     assert_eq!(code(&o), 2);
     assert!(stderr(&o).contains("give --quality"), "{}", stderr(&o));
@@ -228,4 +233,98 @@ fn plan_quality_writes_each_regions_epsilon_and_bound() {
     ]);
     assert_eq!(code(&o), 2);
     assert!(stderr(&o).contains("best-first"), "{}", stderr(&o));
+}
+
+/// The proof of a region whose quality bound is positive, from a plan at the default mu.
+fn proof_with_quality(dir: &std::path::Path) -> (std::path::PathBuf, Value, Q) {
+    let tetra = repo("corpus/objects/tetrahedron.off");
+    let _ = std::fs::remove_dir_all(dir);
+    let o = run(&[
+        "plan",
+        tetra.to_str().unwrap(),
+        "--quality",
+        "l1",
+        "--quiet",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let result: Value =
+        serde_json::from_slice(&std::fs::read(dir.join("result.json")).unwrap()).unwrap();
+    let region = result["regions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| Q::parse(r["quality"]["lower_bound"].as_str().unwrap()).unwrap() > Q::zero())
+        .expect("a region with a positive bound");
+    let path = dir.join(region["proof"].as_str().unwrap());
+    let proof: Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
+    let bound = Q::parse(region["quality"]["lower_bound"].as_str().unwrap()).unwrap();
+    (path, proof, bound)
+}
+
+#[test]
+fn a_regions_quality_bound_is_in_its_proof_and_check_verifies_it_until_tampered() {
+    let dir = scratch("plan-quality");
+    let (path, proof, bound) = proof_with_quality(&dir);
+    let quality = &proof["regions"][0]["quality"];
+    assert_eq!(quality["lower_bound"].as_str().unwrap(), bound.to_string());
+    let o = run(&["check", path.to_str().unwrap()]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains(&format!("quality (l1): epsilon >= {bound}")),
+        "{}",
+        stdout(&o)
+    );
+    let tampered = path.with_file_name("tampered.json");
+    let rejects = |change: &dyn Fn(&mut Value), why: &str| {
+        let mut p = proof.clone();
+        change(&mut p["regions"][0]["quality"]);
+        std::fs::write(&tampered, serde_json::to_vec(&p).unwrap()).unwrap();
+        let o = run(&["check", tampered.to_str().unwrap()]);
+        assert_eq!(code(&o), 1, "{why}: {}", stdout(&o));
+        assert!(
+            stdout(&o).contains(why) || stderr(&o).contains(why),
+            "{why}: {} {}",
+            stdout(&o),
+            stderr(&o)
+        );
+    };
+    let doubled = (&bound * &Q::from_int(2)).to_string();
+    rejects(
+        &|q| q["lower_bound"] = Value::from(doubled.clone()),
+        "above the facet bound",
+    );
+    rejects(&|q| q["lower_bound"] = Value::from("-1/2"), "negative");
+    let f = quality["forces"][0][0].clone();
+    let scaled: Vec<Value> = f
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| Value::from((Q::parse(x.as_str().unwrap()).unwrap() * Q::from_int(2)).to_string()))
+        .collect();
+    rejects(
+        &|q| q["forces"][0][0] = Value::from(scaled.clone()),
+        "not a unit vector",
+    );
+    let negated: Vec<Value> = f
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| Value::from((-Q::parse(x.as_str().unwrap()).unwrap()).to_string()))
+        .collect();
+    rejects(
+        &|q| q["forces"][0][0] = Value::from(negated.clone()),
+        "does not point into",
+    );
+    rejects(
+        &|q| {
+            q["bases"].as_array_mut().unwrap().pop();
+        },
+        "quality",
+    );
+    let long = format!("1/{}", "7".repeat(200));
+    rejects(&|q| q["torque_scale"] = Value::from(long.clone()), "bits");
+    rejects(&|q| q["torque_scale"] = Value::from("0"), "not positive");
+    let _ = std::fs::remove_dir_all(&dir);
 }

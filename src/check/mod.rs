@@ -5,8 +5,10 @@
 
 pub mod face;
 pub mod failure;
+pub mod hull;
 pub mod mesh;
 pub mod pyramid;
+pub mod quality;
 pub mod region;
 pub mod report;
 pub mod vector;
@@ -18,7 +20,8 @@ pub use report::Report;
 use crate::proof::reader::{for_each_region, read_proof_head, ProofHead, ReadError};
 use crate::proof::types::{
     misplaced_forces_in, FaceRecord, ObjectRef, Proof, Rat, RegionRecord, RegionsHeader,
-    RegionsProof, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, M_RANGE, VERSIONS_READ,
+    RegionsProof, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, MAX_QUALITY_BASES, M_RANGE,
+    VERSIONS_READ,
 };
 use sha2::{Digest, Sha256};
 use std::collections::{BTreeMap, BTreeSet};
@@ -398,6 +401,8 @@ struct RegionChecks<'v> {
     maximal: BTreeMap<usize, Result<(), Failure>>,
     on_plane: BTreeMap<(usize, usize), region::OnPlane>,
     convex: Option<bool>,
+    /// The quality bases listed so far (bounded by [`MAX_QUALITY_BASES`] per file).
+    quality_bases: usize,
     lines: Vec<Vec<String>>,
 }
 
@@ -411,6 +416,7 @@ impl<'v> RegionChecks<'v> {
             maximal: BTreeMap::new(),
             on_plane: BTreeMap::new(),
             convex: None,
+            quality_bases: 0,
             lines: Vec::new(),
         }
     }
@@ -507,7 +513,21 @@ impl<'v> RegionChecks<'v> {
                 format!("unknown claim '{}'", region.claim)
             })?;
         }
-        self.lines.push(report::region(region, &contacts));
+        let mut lines = report::region(region, &contacts);
+        if let Some(record) = &region.quality {
+            self.quality_bases += record.bases.len();
+            failure::ensure(self.quality_bases <= MAX_QUALITY_BASES, &item, || {
+                format!(
+                    "the file's quality records list more than {MAX_QUALITY_BASES} bases in \
+                     all (the limit)"
+                )
+            })?;
+            let faces = contacts.each_ref().map(|c| c.face);
+            let bound = quality::check_bound(record, &self.head.mu.0, faces, &corners)
+                .map_err(|why| Failure::at(item.clone(), format!("quality: {why}")))?;
+            lines.push(report::quality(record, &bound));
+        }
+        self.lines.push(lines);
         Ok(())
     }
 

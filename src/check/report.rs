@@ -6,7 +6,8 @@
 
 use super::region::Contact;
 use super::vector::{self as vec};
-use crate::proof::types::{GraspVerdictProof, ObjectRef, Rat, RegionRecord};
+use crate::num::Q;
+use crate::proof::types::{GraspVerdictProof, ObjectRef, QualityBoundRecord, Rat, RegionRecord};
 
 /// A verified claim.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -55,6 +56,18 @@ pub fn region(region: &RegionRecord, contacts: &[Contact; 4]) -> Vec<String> {
         lines.push(format!("    corners {}", corners.join(" ")));
     }
     lines
+}
+
+/// The line of a verified quality bound.
+pub fn quality(record: &QualityBoundRecord, bound: &Q) -> String {
+    format!(
+        "  quality ({}): epsilon >= {bound} (about {:.6}) for every grasp of the box, torques \
+         about {} over {}",
+        record.metric,
+        bound.to_f64(),
+        vec::show(&vec::of(&record.centre)),
+        record.torque_scale
+    )
 }
 
 /// The report of a verified region proof (object, mu and m) from its regions' lines.

@@ -201,6 +201,7 @@ fn concurrent_region_proof(
         signs,
         pyramids: [&pyramids[0], &pyramids[1], &pyramids[2], &pyramids[3]],
         bounds,
+        quality: None,
     };
     region_proof(&input).map_err(|e| format!("no region proof: {e}"))
 }

@@ -259,6 +259,7 @@ fn build_proof(
         signs: region.signs,
         pyramids: std::array::from_fn(|i| &pyramids[i]),
         bounds,
+        quality: region.quality_proof.clone(),
     };
     region_proof(&input).map_err(|e| e.to_string())
 }

@@ -150,6 +150,40 @@ pub fn parse_rational(text: &str) -> Result<Q, String> {
     }
 }
 
+/// The two Ferrari-Canny metrics.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Metric {
+    /// The hull of the union of the contact wrenches (force magnitudes summing to at most 1).
+    #[serde(rename = "l1")]
+    L1,
+    /// The Minkowski sum of the contacts' hulls with the origin (each force at most 1).
+    #[serde(rename = "linf")]
+    LInfinity,
+}
+
+impl Metric {
+    /// The name used on the command line and in files: `l1`, `linf`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Metric::L1 => "l1",
+            Metric::LInfinity => "linf",
+        }
+    }
+
+    /// The metric of a name as [`Metric::name`] writes it.
+    pub fn from_name(name: &str) -> Option<Metric> {
+        [Metric::L1, Metric::LInfinity]
+            .into_iter()
+            .find(|m| m.name() == name)
+    }
+}
+
+impl fmt::Display for Metric {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// A point or direction in R^3.
 pub type Point = [Rat; 3];
 
@@ -421,6 +455,48 @@ pub struct RegionRecord {
     /// 256 certificates; vertex k takes a_i+ iff bit 2i of k is set, b_i+ iff bit 2i+1 is.
     #[serde(deserialize_with = "vertex_certificates")]
     pub vertices: Vec<VertexCertificate>,
+    /// A proved lower bound on the Ferrari-Canny epsilon over the box (`plan --quality`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub quality: Option<QualityBoundRecord>,
+}
+
+/// The most lexicographic bases a region's quality record may list: about 5 s of checking
+/// at the digit limit below on two cores (docs/PROOF_FORMAT.md, "Quality").
+pub const MAX_QUALITY_BASES: usize = 20_000;
+/// The most bits of a numerator or denominator of a number in a quality record (about 150
+/// decimal digits), checked before any arithmetic.
+pub const MAX_QUALITY_BITS: u64 = 512;
+
+/// A lower bound on the Ferrari-Canny epsilon of every grasp of a region's box, with its
+/// evidence: the hull certificate of the contacts `contacts` with the unit `forces`, whose
+/// facets with their points moved to the box's corners give the bound
+/// (`check::hull::facet_bound_squared`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct QualityBoundRecord {
+    pub metric: Metric,
+    /// Torques are taken about `centre`, over `torque_scale`.
+    pub centre: Point,
+    pub torque_scale: Rat,
+    /// The contact points whose hull the bases describe (any points: they fix the facets;
+    /// the plan writes its representative grasp).
+    pub contacts: [Point; 4],
+    /// Per contact its unit forces, each in the Coulomb cone of the proof's mu.
+    pub forces: [UnitForces; 4],
+    /// The polar's lexicographically feasible bases (`check::hull`).
+    #[serde(deserialize_with = "quality_bases")]
+    pub bases: Vec<[u32; 6]>,
+    /// The bound: `lower_bound^2` is at most the facet bound's square.
+    pub lower_bound: Rat,
+}
+
+/// One contact's unit forces (at most the largest m).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct UnitForces(#[serde(deserialize_with = "pyramid_edges")] pub Vec<Point>);
+
+fn quality_bases<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<[u32; 6]>, D::Error> {
+    at_most(d, MAX_QUALITY_BASES, "quality bases")
 }
 
 /// A file of region proofs for one object, one mu and one pyramid size m. (Read by

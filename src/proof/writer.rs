@@ -2,8 +2,9 @@
 //! checker derives the forces) and writing proof files atomically with deterministic bytes.
 
 use super::types::{
-    point, FaceRecord, MeshFormat, ObjectRef, Proof, Rat, Rect, RegionRecord, RegionsProof,
-    VertexCertificate, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, FORMAT, KIND_REGIONS, VERSION,
+    point, FaceRecord, MeshFormat, ObjectRef, Proof, QualityBoundRecord, Rat, Rect, RegionRecord,
+    RegionsProof, VertexCertificate, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, FORMAT, KIND_REGIONS,
+    VERSION,
 };
 use crate::check;
 use crate::grasp::friction::Pyramid;
@@ -71,6 +72,9 @@ pub struct RegionInput<'a> {
     pub pyramids: [&'a Pyramid; 4],
     /// Per contact `[a-, a+, b-, b+]`.
     pub bounds: [[Q; 4]; 4],
+    /// A lower bound on the Ferrari-Canny epsilon over the box, with its evidence
+    /// (`plan --quality`), written as given (the checker verifies it).
+    pub quality: Option<QualityBoundRecord>,
 }
 
 /// The proof's name for a mesh format of the planner's readers.
@@ -297,6 +301,7 @@ pub fn region_proof(input: &RegionInput) -> Result<RegionsProof, BuildError> {
             signs: input.signs,
             rects: [rect(0), rect(1), rect(2), rect(3)],
             vertices,
+            quality: input.quality.clone(),
         }],
     };
     let strongest = check::check_regions(&proof, input.object_bytes);

@@ -25,7 +25,9 @@ pub mod record;
 pub mod region;
 pub mod rows;
 pub mod unit_edges;
-pub mod verify;
+/// The hull certificate's check, part of the checker's trusted kernel.
+pub use crate::check::hull as verify;
+pub use crate::proof::types::Metric;
 
 use crate::grasp::coulomb::ConeContact;
 use crate::grasp::verdict::{self, Certificate, Verdict};
@@ -33,7 +35,6 @@ use crate::grasp::wrench::{Grasp, Wrench};
 use crate::linalg::Vec3;
 use crate::num::{sqrt_below, Q};
 use rows::{HullRows, Point};
-use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// The most lexicographic bases a hull walk visits before it is refused: about 100 MB and,
@@ -43,40 +44,6 @@ pub const BASIS_LIMIT: usize = 200_000;
 /// The relative precision of the default torque scale: `(1 - 1/1000) r <= rho <= r` for
 /// the largest distance r.
 pub const TORQUE_SCALE_PRECISION: u64 = 1000;
-
-/// The two Ferrari-Canny metrics.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum Metric {
-    /// The hull of the union of the contact wrenches (force magnitudes summing to at most 1).
-    #[serde(rename = "l1")]
-    L1,
-    /// The Minkowski sum of the contacts' hulls with the origin (each force at most 1).
-    #[serde(rename = "linf")]
-    LInfinity,
-}
-
-impl Metric {
-    /// The name used on the command line and in files: `l1`, `linf`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Metric::L1 => "l1",
-            Metric::LInfinity => "linf",
-        }
-    }
-
-    /// The metric of a name as [`Metric::name`] writes it.
-    pub fn from_name(name: &str) -> Option<Metric> {
-        [Metric::L1, Metric::LInfinity]
-            .into_iter()
-            .find(|m| m.name() == name)
-    }
-}
-
-impl fmt::Display for Metric {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
 
 /// Where torques are taken and how they are scaled: the wrench of force f at x is
 /// `(f, (x - centre) x f / scale)`.

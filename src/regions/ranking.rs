@@ -12,6 +12,7 @@ use crate::plan::record::{
     RegionRecord, Signs, TiltFailure, TiltRecord,
 };
 use crate::plan::store::Manifest;
+use crate::proof::types::QualityBoundRecord;
 use crate::quality::Metric;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -56,6 +57,10 @@ pub struct RankedRegion {
     /// representative grasp and a proved lower bound over the whole region.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub quality: Option<RegionQualityRecord>,
+    /// The quality bound as the region's proof records it (not in the result: the proof
+    /// holds it).
+    #[serde(skip)]
+    pub quality_proof: Option<QualityBoundRecord>,
     /// The proof file of this region, relative to the plan directory (when written).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub proof: Option<String>,
@@ -87,14 +92,15 @@ pub struct RegionQualityRecord {
     pub error: Option<String>,
 }
 
-/// The quality record of a ranked region.
+/// The quality record of a ranked region, and the bound as its proof records it (when
+/// there is one to record).
 fn region_quality_record(
     object: &Object,
     region: &RankedRegion,
     mu: &Q,
     m: usize,
     metric: Metric,
-) -> RegionQualityRecord {
+) -> (RegionQualityRecord, Option<QualityBoundRecord>) {
     let point = |p: &Point| -> Option<Vec3> {
         let [x, y, z] = <[Q; 3]>::try_from(p.0.clone()).ok()?;
         Some(Vec3::new(x, y, z))
@@ -107,32 +113,39 @@ fn region_quality_record(
         .collect();
     let computed = match (contacts, rectangles) {
         (Some(c), Some(r)) if c.len() == 4 && r.len() == 4 => {
-            crate::quality::region::region_quality(object, &region.faces, &c, &r, mu, m, metric, 1)
+            crate::quality::region::region_quality(object, &region.faces, &c, &r, mu, m, metric)
                 .map_err(|e| e.to_string())
         }
         _ => Err("the region has no representative grasp".to_string()),
     };
     match computed {
-        Ok(q) => RegionQualityRecord {
-            metric,
-            representative_epsilon: crate::num::sqrt_below(
-                &q.representative.epsilon_squared,
-                1_000_000_000_000,
-            )
-            .to_decimal(9),
-            representative_epsilon_squared: q.representative.epsilon_squared,
-            lower_bound: q.lower_bound,
-            reach: q.reach,
-            error: None,
-        },
-        Err(e) => RegionQualityRecord {
-            metric,
-            representative_epsilon_squared: Q::zero(),
-            representative_epsilon: "0".into(),
-            lower_bound: Q::zero(),
-            reach: Q::zero(),
-            error: Some(e),
-        },
+        Ok(q) => {
+            let proof = q.proof_record();
+            let record = RegionQualityRecord {
+                metric,
+                representative_epsilon: crate::num::sqrt_below(
+                    &q.representative.epsilon_squared,
+                    1_000_000_000_000,
+                )
+                .to_decimal(9),
+                representative_epsilon_squared: q.representative.epsilon_squared,
+                lower_bound: q.lower_bound,
+                reach: q.reach,
+                error: None,
+            };
+            (record, proof)
+        }
+        Err(e) => (
+            RegionQualityRecord {
+                metric,
+                representative_epsilon_squared: Q::zero(),
+                representative_epsilon: "0".into(),
+                lower_bound: Q::zero(),
+                reach: Q::zero(),
+                error: Some(e),
+            },
+            None,
+        ),
     }
 }
 
@@ -342,6 +355,7 @@ pub fn rank(
                 rectangles,
                 grasp,
                 quality: None,
+                quality_proof: None,
                 proof: None,
                 claim: None,
                 proof_error: None,
@@ -350,13 +364,10 @@ pub fn rank(
         .collect();
     if let Some(metric) = selection.quality {
         for region in regions.iter_mut() {
-            region.quality = Some(region_quality_record(
-                object,
-                region,
-                &manifest.mu,
-                manifest.cone,
-                metric,
-            ));
+            let (record, proof) =
+                region_quality_record(object, region, &manifest.mu, manifest.cone, metric);
+            region.quality = Some(record);
+            region.quality_proof = proof;
         }
     }
     if selection.by_quality {

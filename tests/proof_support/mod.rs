@@ -72,6 +72,7 @@ pub fn tetrahedron_region(half_a: &Q, half_b: &Q) -> Result<RegionsProof, BuildE
         signs: [1, 1, 1, 1],
         pyramids: [&pyramids[0], &pyramids[1], &pyramids[2], &pyramids[3]],
         bounds: [bounds(0), bounds(1), bounds(2), bounds(3)],
+        quality: None,
     };
     region_proof(&input)
 }

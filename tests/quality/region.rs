@@ -1,7 +1,6 @@
 //! The proved lower bound on epsilon over a region (`quality::region`) is below the exact
 //! epsilon of every grasp sampled in the region, and positive on small regions about the
-//! tetrahedron's face centres; cutting the rectangles into pieces never lowers it much and
-//! keeps it a lower bound.
+//! tetrahedron's face centres, and at least the simple bound (epsilon minus the reach).
 
 use certify_grasp::grasp::coulomb::ConeContact;
 use certify_grasp::grasp::faces::load_object;
@@ -50,7 +49,6 @@ proptest! {
     #[test]
     fn the_bound_is_below_every_sampled_grasp_and_positive_on_small_regions(
         samples in prop::collection::vec(prop::array::uniform8(0i64..=16), 3),
-        split in any::<bool>(),
     ) {
         let object = load_object(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/corpus/objects/tetrahedron.off"))).unwrap();
         let (mu, m) = (q(1, 2), 3);
@@ -59,11 +57,13 @@ proptest! {
         let (centres, rects) = squares(&object, &h);
         let faces = [0, 1, 2, 3];
         let metric = Metric::L1;
-        // Cutting into 2 x 2 pieces costs 256 epsilons: L1 only.
-        let splits = if split { 2 } else { 1 };
-        let rq = region_quality(&object, &faces, &centres, &rects, &mu, m, metric, splits).unwrap();
+        let rq = region_quality(&object, &faces, &centres, &rects, &mu, m, metric).unwrap();
         prop_assert!(rq.lower_bound.is_positive(), "reach {} eps^2 {}", rq.reach, rq.representative.epsilon_squared);
         prop_assert!(&rq.lower_bound * &rq.lower_bound <= rq.representative.epsilon_squared);
+        // The facet bound is at least the simpler epsilon minus the reach (up to the roots'
+        // precision, 1/10^6 relative).
+        let simple = &rq.lower_bound + &rq.reach;
+        prop_assert!(&simple * &simple * (Q::one() + q(1, 100_000)) >= rq.representative.epsilon_squared);
         let frame = TorqueFrame::reaching(object.centre_of_mass.clone(), &object.vertices).unwrap();
         for s in &samples {
             let contacts: Vec<ForceContact> = (0..4)

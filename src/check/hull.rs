@@ -18,8 +18,8 @@
 //! (which contains the polar) is at a perturbed vertex, so the maximum over the polar is
 //! the maximum over the listed points.
 
-use super::Metric;
 use crate::num::Q;
+use crate::proof::types::Metric;
 use num_bigint::BigInt;
 use num_traits::{One, Signed, Zero};
 use std::collections::{HashMap, HashSet};
@@ -32,6 +32,15 @@ pub struct HullFacts {
     pub largest_norm_squared: Q,
     pub attained_by: usize,
     pub facets: usize,
+    /// Every vertex of the polar (a hull facet `{w : y . w <= 1}`), once.
+    pub vertices: Vec<PolarVertex>,
+}
+
+/// A vertex y of the polar and the points p on its facet (`p . y = 1`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PolarVertex {
+    pub y: Vec<Q>,
+    pub tight: Vec<usize>,
 }
 
 /// The most hull points accepted (L1: wrenches; L-infinity: `prod (m_i + 1) - 1`
@@ -126,7 +135,10 @@ pub fn verify_hull(
         solved.push(s);
     }
     let mut largest: Option<(Q, usize)> = None;
-    for members in vertices.values() {
+    let mut listed_vertices = Vec::with_capacity(vertices.len());
+    let mut keyed: Vec<&Vec<usize>> = vertices.values().collect();
+    keyed.sort_unstable_by_key(|members| members[0]);
+    for members in keyed {
         let first = &solved[members[0]];
         let tight = first.tight_rows(&rows).map_err(|r| {
             format!(
@@ -145,7 +157,9 @@ pub fn verify_hull(
                     )
                 })?;
         }
-        let norm: Q = first.vertex().iter().map(|x| x * x).sum();
+        let y = first.vertex();
+        let norm: Q = y.iter().map(|x| x * x).sum();
+        listed_vertices.push(PolarVertex { y, tight });
         let at = *members.iter().min().unwrap_or(&0);
         let better = match &largest {
             None => true,
@@ -162,7 +176,47 @@ pub fn verify_hull(
         largest_norm_squared,
         attained_by,
         facets: vertices.len(),
+        vertices: listed_vertices,
     })
+}
+
+/// The square of the facet bound on epsilon over a region (the claim and its proof are in
+/// `quality::region`): over the polar's vertices y and the points p on y's facet, the least
+/// `t^2 / |y|^2` with `t = sum over p's wrenches w of min over c of y . corners[w][c]`
+/// (`corners[w]`: wrench w with its contact at each corner of its parallelogram); `None`
+/// when some t is not positive (no bound is shown).
+pub fn facet_bound_squared(
+    vertices: &[PolarVertex],
+    points: &[Vec<u32>],
+    corners: &[Vec<[Q; 6]>],
+) -> Option<Q> {
+    let mut least: Option<Q> = None;
+    for vertex in vertices {
+        let lowest: Vec<Q> = corners
+            .iter()
+            .map(|ws| {
+                ws.iter()
+                    .map(|w| w.iter().zip(&vertex.y).map(|(a, b)| a * b).sum::<Q>())
+                    .min()
+                    .unwrap_or_else(Q::zero)
+            })
+            .collect();
+        let norm_squared: Q = vertex.y.iter().map(|x| x * x).sum();
+        for &p in &vertex.tight {
+            let t: Q = points[p]
+                .iter()
+                .map(|&w| lowest.get(w as usize).cloned().unwrap_or_else(Q::zero))
+                .sum();
+            if !t.is_positive() {
+                return None;
+            }
+            let ratio = &t * &t / &norm_squared;
+            if least.as_ref().is_none_or(|l| &ratio < l) {
+                least = Some(ratio);
+            }
+        }
+    }
+    least
 }
 
 /// Every five rows of a listed basis lie in a second listed basis.
