@@ -216,6 +216,16 @@ fn plan_quality_writes_each_regions_epsilon_and_bound() {
     let first = &regions[0]["quality"]["lower_bound"];
     let first = Q::parse(first.as_str().unwrap()).unwrap();
     assert!(first.is_positive(), "no region has a positive bound");
+    // The table shows each region's quality.
+    let o = run(&["plan", tetra, "--quality", "l1", "--rank", "quality"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let table = stdout(&o);
+    let lines: Vec<&str> = table
+        .lines()
+        .filter(|l| l.contains("quality (l1): epsilon"))
+        .collect();
+    assert_eq!(lines.len(), 5, "{}", stdout(&o));
+    assert!(lines[0].contains("at least"), "{}", lines[0]);
     let o = run(&["plan", tetra, "--mu", "1/4", "--rank", "quality"]);
     assert_eq!(code(&o), 2);
     assert!(stderr(&o).contains("give --quality"), "{}", stderr(&o));

@@ -476,8 +476,29 @@ pub fn table(result: &PlanResult) -> String {
             })
             .collect();
         let _ = writeln!(out, "      grasp: {}", points.join("  "));
+        if let Some(q) = &r.quality {
+            let _ = writeln!(out, "      {}", quality_line(q));
+        }
     }
     out
+}
+
+/// A region's quality as the table prints it.
+fn quality_line(q: &crate::regions::ranking::RegionQualityRecord) -> String {
+    match &q.error {
+        Some(e) => format!("quality ({}): not computed: {e}", q.metric),
+        None if q.lower_bound.is_zero() => format!(
+            "quality ({}): epsilon {} at the grasp; no positive lower bound is proved over the \
+             region",
+            q.metric, q.representative_epsilon
+        ),
+        None => format!(
+            "quality ({}): epsilon {} at the grasp, at least {} over the region",
+            q.metric,
+            q.representative_epsilon,
+            q.lower_bound.to_decimal(6)
+        ),
+    }
 }
 
 /// The longest of a region's eight sides, as written in its `sides`.
