@@ -61,10 +61,10 @@ pub fn region(region: &RegionRecord, contacts: &[Contact; 4]) -> Vec<String> {
 /// The line of a verified quality bound.
 pub fn quality(record: &QualityBoundRecord, bound: &Q) -> String {
     format!(
-        "  quality ({}): epsilon >= {bound} (about {:.6}) for every grasp of the box, torques \
+        "  quality ({}): epsilon >= {bound} (about {}) for every grasp of the box, torques \
          about {} over {}",
         record.metric,
-        bound.to_f64(),
+        bound.to_decimal(6),
         vec::show(&vec::of(&record.centre)),
         record.torque_scale
     )
