@@ -757,7 +757,51 @@ fn cases() -> Vec<Case> {
         mutate(&|v| v["regions"][0]["box"][0]["a"][1] = json!("1".repeat(10_001))),
     ));
     out.extend(verdict_cases());
+    out.extend(quality_cases());
     out
+}
+
+/// The quality bound of a region (`plan --quality l1` at mu = 1/2, region 2), tampered.
+fn quality_cases() -> Vec<Case> {
+    let base = golden_value("proofs/tetrahedron-quality-plan-region-2.proof.json");
+    let mutate = |f: &dyn Fn(&mut Value)| {
+        let mut v = base.clone();
+        f(&mut v["regions"][0]["quality"]);
+        certify_grasp::proof::layout::to_vec(&v).unwrap()
+    };
+    let r = Kind::Rejected;
+    let bound = rat(&base["regions"][0]["quality"]["lower_bound"]);
+    let doubled = text(&(&bound * &Q::from_int(2)));
+    let scaled: Vec<Value> = base["regions"][0]["quality"]["forces"][0][0]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| json!(text(&(rat(x) * Q::new(3, 2).unwrap()))))
+        .collect();
+    vec![
+        // Twice the proved bound: above what the facets show.
+        case(
+            "quality-bound-doubled",
+            r,
+            "region 2: quality: the lower bound",
+            mutate(&|q| q["lower_bound"] = json!(doubled)),
+        ),
+        // A force 3/2 as long: the unit forces define the metric.
+        case(
+            "quality-force-not-unit",
+            r,
+            "region 2: quality: force 1 of contact 1 is not a unit vector",
+            mutate(&|q| q["forces"][0][0] = json!(scaled)),
+        ),
+        // Contact 1 pushing with contact 2's forces, which are unit but along another face's
+        // normal.
+        case(
+            "quality-forces-of-another-face",
+            r,
+            "region 2: quality: force 1 of contact 1",
+            mutate(&|q| q["forces"][0] = q["forces"][1].clone()),
+        ),
+    ]
 }
 
 /// Mutations of the golden single-grasp verdict proofs (`proofs/grasp-NAME.proof.json`).
@@ -980,7 +1024,7 @@ fn failure(path: &std::path::Path) -> (Kind, String) {
     }
 }
 
-const CASES: usize = 53;
+const CASES: usize = 56;
 
 #[test]
 fn adversarial_proofs_are_reproduced_and_fail_with_their_message() {

@@ -5,7 +5,8 @@
 //! file relative to `proofs/`). Set CERTIFY_GRASP_REGENERATE=1 to rewrite the files. Then
 //! the committed file must pass the checker with the expected claim.
 //!
-//! The goldens: the regular tetrahedron (mu = 1/4), the far tetrahedron (irregular, all
+//! The goldens: the regular tetrahedron (mu = 1/4; and at mu = 1/2 with `--quality l1`,
+//! region 2 with its quality bound), the far tetrahedron (irregular, all
 //! coordinates near 10^6; P3 needs mu < 0.1434, so mu = 1/8) and the octahedron (mu = 1/4,
 //! only quadruple 0 = faces 0 1 2 3 planned, by `--shard 0/70`; its best region is the
 //! plan's best overall). Corpus objects without one, and why: the cubes, the prism, the
@@ -27,7 +28,11 @@ fn repo(path: &str) -> PathBuf {
 
 /// Golden proofs of one plan: the plan, the ranks kept, the claim they must carry.
 struct Golden {
+    /// The file's name before `-plan-region-K` (the object's, or with what the options add).
+    label: &'static str,
     object: &'static str,
+    /// More options for `plan`.
+    options: &'static [&'static str],
     mu: &'static str,
     cone: &'static str,
     ranks: &'static [usize],
@@ -38,14 +43,14 @@ struct Golden {
 
 impl Golden {
     fn file(&self, rank: usize) -> String {
-        format!("proofs/{}-plan-region-{rank}.proof.json", self.object)
+        format!("proofs/{}-plan-region-{rank}.proof.json", self.label)
     }
 
     /// Runs the plan once and returns its proofs of the regions `ranks`, the object path
     /// rewritten as seen from `proofs/`.
     fn regenerate(&self) -> Vec<Proof> {
         let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
-            .join(format!("proof_golden_plan_{}", self.object));
+            .join(format!("proof_golden_plan_{}", self.label));
         let _ = std::fs::remove_dir_all(&dir);
         let object = repo(&format!("corpus/objects/{}.off", self.object));
         let top = self.ranks.iter().max().copied().unwrap_or(1).to_string();
@@ -53,6 +58,7 @@ impl Golden {
             .args(["plan", object.to_str().unwrap(), "--mu", self.mu])
             .args(["--cone", self.cone, "--top", &top, "--quiet", "--out"])
             .arg(&dir)
+            .args(self.options)
             .args(self.shard.map(|s| ["--shard", s]).into_iter().flatten())
             .output()
             .unwrap();
@@ -102,7 +108,9 @@ impl Golden {
 #[test]
 fn tetrahedron_plan_regions_1_and_2_are_reproduced_byte_for_byte_and_verify() {
     Golden {
+        label: "tetrahedron",
         object: "tetrahedron",
+        options: &[],
         mu: "1/4",
         cone: "4",
         ranks: &[1, 2],
@@ -115,7 +123,9 @@ fn tetrahedron_plan_regions_1_and_2_are_reproduced_byte_for_byte_and_verify() {
 #[test]
 fn far_tetrahedron_plan_region_1_is_reproduced_byte_for_byte_and_verifies() {
     Golden {
+        label: "far-tetrahedron",
         object: "far-tetrahedron",
+        options: &[],
         mu: "1/8",
         cone: "4",
         ranks: &[1],
@@ -128,7 +138,9 @@ fn far_tetrahedron_plan_region_1_is_reproduced_byte_for_byte_and_verifies() {
 #[test]
 fn octahedron_plan_region_1_is_reproduced_byte_for_byte_and_verifies() {
     Golden {
+        label: "octahedron",
         object: "octahedron",
+        options: &[],
         mu: "1/4",
         cone: "4",
         ranks: &[1],
@@ -136,4 +148,27 @@ fn octahedron_plan_region_1_is_reproduced_byte_for_byte_and_verifies() {
         claim: CLAIM_FORCE_CLOSURE,
     }
     .assert_golden();
+}
+
+/// With `--quality l1` at mu = 1/2: region 2's proof carries its quality bound (positive),
+/// which the checker verifies.
+#[test]
+fn tetrahedron_quality_plan_region_2_is_reproduced_byte_for_byte_and_verifies() {
+    Golden {
+        label: "tetrahedron-quality",
+        object: "tetrahedron",
+        options: &["--quality", "l1"],
+        mu: "1/2",
+        cone: "4",
+        ranks: &[2],
+        shard: None,
+        claim: CLAIM_FORCE_CLOSURE,
+    }
+    .assert_golden();
+    let proof: serde_json::Value = serde_json::from_slice(
+        &std::fs::read(repo("proofs/tetrahedron-quality-plan-region-2.proof.json")).unwrap(),
+    )
+    .unwrap();
+    let bound = &proof["regions"][0]["quality"]["lower_bound"];
+    assert!(bound.as_str().is_some_and(|b| b != "0"), "{bound}");
 }

@@ -117,7 +117,9 @@ pub fn check_bound(
     )?;
     if bound * bound > shown {
         return Err(format!(
-            "the lower bound {bound} is above the facet bound (its square is at most {shown})"
+            "the lower bound {bound} (about {}) is above the facet bound (about {})",
+            bound.to_decimal(9),
+            crate::num::sqrt_below(&shown, 1_000_000_000).to_decimal(9)
         ));
     }
     Ok(bound.clone())
