@@ -49,23 +49,28 @@ proptest! {
     #[test]
     fn the_bound_is_below_every_sampled_grasp_and_positive_on_small_regions(
         samples in prop::collection::vec(prop::array::uniform8(0i64..=16), 3),
+        size in 0usize..3,
+        corner_bits in 0u32..256,
     ) {
         let object = load_object(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/corpus/objects/tetrahedron.off"))).unwrap();
         let (mu, m) = (q(1, 2), 3);
-        // Sides of about 0.014 (u is a face's longest edge, 2.8 long).
-        let h = q(1, 400);
+        // Sides of about 0.014, 0.056 or 0.14 (u is a face's longest edge, 2.8 long); the
+        // bound must be positive on the smallest.
+        let h = q(1, [400, 100, 40][size]);
         let (centres, rects) = squares(&object, &h);
         let faces = [0, 1, 2, 3];
         let metric = Metric::L1;
         let rq = region_quality(&object, &faces, &centres, &rects, &mu, m, metric).unwrap();
-        prop_assert!(rq.lower_bound.is_positive(), "reach {} eps^2 {}", rq.reach, rq.representative.epsilon_squared);
+        prop_assert!(size > 0 || rq.lower_bound.is_positive(), "reach {} eps^2 {}", rq.reach, rq.representative.epsilon_squared);
         prop_assert!(&rq.lower_bound * &rq.lower_bound <= rq.representative.epsilon_squared);
         // The facet bound is at least the simpler epsilon minus the reach (up to the roots'
         // precision, 1/10^6 relative).
         let simple = &rq.lower_bound + &rq.reach;
         prop_assert!(&simple * &simple * (Q::one() + q(1, 100_000)) >= rq.representative.epsilon_squared);
         let frame = TorqueFrame::reaching(object.centre_of_mass.clone(), &object.vertices).unwrap();
-        for s in &samples {
+        // The sampled grasps and one corner grasp (where the worst case tends to be).
+        let corner: [i64; 8] = std::array::from_fn(|k| if (corner_bits >> k) & 1 == 1 { 16 } else { 0 });
+        for s in samples.iter().chain([&corner]) {
             let contacts: Vec<ForceContact> = (0..4)
                 .map(|i| {
                     let face = &object.faces[i];
