@@ -7,7 +7,7 @@ use certify_grasp::grasp::faces::load_object;
 use certify_grasp::grasp::friction::inscribed_pyramid;
 use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
-use certify_grasp::quality::region::region_quality;
+use certify_grasp::quality::region::{region_quality, with_forces};
 use certify_grasp::quality::unit_edges::unit_edges;
 use certify_grasp::quality::{epsilon, ForceContact, Metric, TorqueFrame};
 use proptest::prelude::*;
@@ -85,5 +85,45 @@ proptest! {
             let e2 = epsilon(&contacts, &frame, metric).unwrap().epsilon_squared;
             prop_assert!(&rq.lower_bound * &rq.lower_bound <= e2, "bound {} above a sampled epsilon^2 {}", rq.lower_bound, e2);
         }
+    }
+}
+
+/// Under L-infinity (m = 3, 255 Minkowski points) the bound sums each wrench's least over
+/// the corners: below the exact epsilon at a corner grasp and at an inner one. About 50 s
+/// (four L-infinity hulls), so not in CI: `cargo test --release --test quality -- --ignored`.
+#[test]
+#[ignore = "about 50 s of L-infinity hulls; run with --ignored"]
+fn the_linf_bound_is_below_a_corner_and_an_inner_grasp() {
+    let object = load_object(Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/corpus/objects/tetrahedron.off"
+    )))
+    .unwrap();
+    let (mu, m) = (q(1, 2), 3);
+    let (centres, rects) = squares(&object, &q(1, 100));
+    let faces = [0, 1, 2, 3];
+    let rq = region_quality(&object, &faces, &centres, &rects, &mu, m, Metric::LInfinity).unwrap();
+    assert!(rq.lower_bound.is_positive(), "reach {}", rq.reach);
+    let frame = TorqueFrame::reaching(object.centre_of_mass.clone(), &object.vertices).unwrap();
+    for (corner, inner) in [(0usize, q(1, 3)), (2, q(3, 4))] {
+        let points: Vec<Vec3> = (0..4)
+            .map(|i| {
+                let r = &rects[i];
+                if i % 2 == 0 {
+                    r[(corner + i) % 4].clone()
+                } else {
+                    r[0].add(&r[1].sub(&r[0]).scale(&inner))
+                        .add(&r[3].sub(&r[0]).scale(&inner))
+                }
+            })
+            .collect();
+        let e2 = epsilon(&with_forces(&points, &rq.forces), &frame, Metric::LInfinity)
+            .unwrap()
+            .epsilon_squared;
+        assert!(
+            &rq.lower_bound * &rq.lower_bound <= e2,
+            "bound {} above epsilon^2 {e2}",
+            rq.lower_bound
+        );
     }
 }
