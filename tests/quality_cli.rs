@@ -305,7 +305,8 @@ fn a_regions_quality_bound_is_in_its_proof_and_check_verifies_it_until_tampered(
         &|q| q["lower_bound"] = Value::from(doubled.clone()),
         "above the facet bound",
     );
-    rejects(&|q| q["lower_bound"] = Value::from("-1/2"), "negative");
+    rejects(&|q| q["lower_bound"] = Value::from("-1/2"), "not positive");
+    rejects(&|q| q["lower_bound"] = Value::from("0"), "not positive");
     let f = quality["forces"][0][0].clone();
     let scaled: Vec<Value> = f
         .as_array()

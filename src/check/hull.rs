@@ -127,6 +127,9 @@ pub fn verify_hull(
             return Err(format!("basis {i} {b:?} is listed twice"));
         }
     }
+    // The closure under edges is combinatorial: checked before any arithmetic, so a list that
+    // is not closed costs nothing to refuse.
+    check_closed(bases)?;
     let mut vertices: HashMap<[BigInt; 7], Vec<usize>> = HashMap::new();
     let mut solved = Vec::with_capacity(bases.len());
     for (i, b) in bases.iter().enumerate() {
@@ -169,7 +172,6 @@ pub fn verify_hull(
             largest = Some((norm, at));
         }
     }
-    check_closed(bases)?;
     let (largest_norm_squared, attained_by) =
         largest.ok_or_else(|| "the certificate lists no basis".to_string())?;
     Ok(HullFacts {
@@ -190,23 +192,45 @@ pub fn facet_bound_squared(
     points: &[Vec<u32>],
     corners: &[Vec<[Q; 6]>],
 ) -> Option<Q> {
+    // In integers: each wrench's corners over their common denominator, each vertex over
+    // its own, so the products are integer dot products and only the sums are fractions.
+    let common = |qs: &mut dyn Iterator<Item = &Q>| {
+        qs.fold(BigInt::one(), |acc, q| crate::num::lcm(&acc, q.denom()))
+    };
+    let integer = |w: &[Q; 6], den: &BigInt| -> [BigInt; 6] {
+        std::array::from_fn(|c| w[c].numer() * (den / w[c].denom()))
+    };
+    let scaled: Vec<(Vec<[BigInt; 6]>, BigInt)> = corners
+        .iter()
+        .map(|ws| {
+            let den = common(&mut ws.iter().flatten());
+            (ws.iter().map(|w| integer(w, &den)).collect(), den)
+        })
+        .collect();
     let mut least: Option<Q> = None;
     for vertex in vertices {
-        let lowest: Vec<Q> = corners
+        let y: [Q; 6] = std::array::from_fn(|c| vertex.y.get(c).cloned().unwrap_or_else(Q::zero));
+        let d = common(&mut y.iter());
+        let y_int = integer(&y, &d);
+        let lowest: Vec<Option<BigInt>> = scaled
             .iter()
-            .map(|ws| {
+            .map(|(ws, _)| {
                 ws.iter()
-                    .map(|w| w.iter().zip(&vertex.y).map(|(a, b)| a * b).sum::<Q>())
+                    .map(|w| w.iter().zip(&y_int).map(|(a, b)| a * b).sum::<BigInt>())
                     .min()
-                    .unwrap_or_else(Q::zero)
             })
             .collect();
-        let norm_squared: Q = vertex.y.iter().map(|x| x * x).sum();
+        let norm_squared: Q = y.iter().map(|x| x * x).sum();
         for &p in &vertex.tight {
-            let t: Q = points[p]
-                .iter()
-                .map(|&w| lowest.get(w as usize).cloned().unwrap_or_else(Q::zero))
-                .sum();
+            let mut t = Q::zero();
+            for &w in &points[p] {
+                let (Some(Some(low)), Some((_, den))) =
+                    (lowest.get(w as usize), scaled.get(w as usize))
+                else {
+                    return None;
+                };
+                t += Q::from_bigints(low.clone(), den * &d)?;
+            }
             if !t.is_positive() {
                 return None;
             }

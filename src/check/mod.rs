@@ -20,8 +20,8 @@ pub use report::Report;
 use crate::proof::reader::{for_each_region, read_proof_head, ProofHead, ReadError};
 use crate::proof::types::{
     misplaced_forces_in, FaceRecord, ObjectRef, Proof, Rat, RegionRecord, RegionsHeader,
-    RegionsProof, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, MAX_QUALITY_BASES, M_RANGE,
-    VERSIONS_READ,
+    RegionsProof, CLAIM_EQUILIBRIUM, CLAIM_FORCE_CLOSURE, MAX_QUALITY_BASES, MAX_QUALITY_WORK,
+    M_RANGE, VERSIONS_READ,
 };
 use sha2::{Digest, Sha256};
 use std::collections::{BTreeMap, BTreeSet};
@@ -401,8 +401,10 @@ struct RegionChecks<'v> {
     maximal: BTreeMap<usize, Result<(), Failure>>,
     on_plane: BTreeMap<(usize, usize), region::OnPlane>,
     convex: Option<bool>,
-    /// The quality bases listed so far (bounded by [`MAX_QUALITY_BASES`] per file).
+    /// The quality bases listed so far, and their number times their hull's points
+    /// (bounded by [`MAX_QUALITY_BASES`] and [`MAX_QUALITY_WORK`] per file).
     quality_bases: usize,
+    quality_work: usize,
     lines: Vec<Vec<String>>,
 }
 
@@ -417,6 +419,7 @@ impl<'v> RegionChecks<'v> {
             on_plane: BTreeMap::new(),
             convex: None,
             quality_bases: 0,
+            quality_work: 0,
             lines: Vec::new(),
         }
     }
@@ -515,17 +518,29 @@ impl<'v> RegionChecks<'v> {
         }
         let mut lines = report::region(region, &contacts);
         if let Some(record) = &region.quality {
+            let points =
+                hull::hull_points(record.metric, &record.forces.each_ref().map(|f| f.0.len()))
+                    .map_err(|why| Failure::at(item.clone(), format!("quality: {why}")))?;
             self.quality_bases += record.bases.len();
-            failure::ensure(self.quality_bases <= MAX_QUALITY_BASES, &item, || {
-                format!(
-                    "the file's quality records list more than {MAX_QUALITY_BASES} bases in \
-                     all (the limit)"
-                )
-            })?;
+            self.quality_work = self
+                .quality_work
+                .saturating_add(record.bases.len().saturating_mul(points.len()));
+            failure::ensure(
+                self.quality_bases <= MAX_QUALITY_BASES && self.quality_work <= MAX_QUALITY_WORK,
+                &item,
+                || {
+                    format!(
+                        "quality: the file's quality records list more than {MAX_QUALITY_BASES} \
+                         bases, or more than {MAX_QUALITY_WORK} bases times hull points, in all \
+                         (the limits)"
+                    )
+                },
+            )?;
             let faces = contacts.each_ref().map(|c| c.face);
             let bound = quality::check_bound(record, &self.head.mu.0, faces, &corners)
                 .map_err(|why| Failure::at(item.clone(), format!("quality: {why}")))?;
-            lines.push(report::quality(record, &bound));
+            let at_centre_of_mass = record.centre == self.head.object.centre_of_mass;
+            lines.push(report::quality(record, &bound, at_centre_of_mass));
         }
         self.lines.push(lines);
         Ok(())

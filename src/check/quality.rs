@@ -8,7 +8,7 @@ use super::face::Face;
 use super::hull;
 use super::vector::{self as vec, V};
 use crate::num::Q;
-use crate::proof::types::{QualityBoundRecord, MAX_QUALITY_BITS};
+use crate::proof::types::{QualityBoundRecord, MAX_QUALITY_BITS, MAX_QUALITY_CORNER_BITS};
 
 /// Every number of the record has a numerator and a denominator of at most
 /// [`MAX_QUALITY_BITS`] bits, so that the hull check's cost per basis is bounded.
@@ -20,13 +20,18 @@ pub fn numbers_within_limit(record: &QualityBoundRecord) -> Result<(), String> {
         .flat_map(|p| p.iter().map(|r| &r.0))
         .chain([&record.torque_scale.0, &record.lower_bound.0]);
     for q in numbers {
-        if q.numer().bits() > MAX_QUALITY_BITS || q.denom().bits() > MAX_QUALITY_BITS {
+        if !within_bits(q) {
             return Err(format!(
                 "a number of the quality record has more than {MAX_QUALITY_BITS} bits (the limit)"
             ));
         }
     }
     Ok(())
+}
+
+/// Whether the numerator and denominator of `q` have at most [`MAX_QUALITY_BITS`] bits.
+fn within_bits(q: &Q) -> bool {
+    q.numer().bits() <= MAX_QUALITY_BITS && q.denom().bits() <= MAX_QUALITY_BITS
 }
 
 /// The wrench `(f, (x - centre) x f / scale)`.
@@ -68,12 +73,24 @@ pub fn check_bound(
     corners: &[[V; 4]; 4],
 ) -> Result<Q, String> {
     numbers_within_limit(record)?;
+    let long = |q: &Q| {
+        q.numer().bits() > MAX_QUALITY_CORNER_BITS || q.denom().bits() > MAX_QUALITY_CORNER_BITS
+    };
+    if corners.iter().flatten().flatten().any(long) {
+        return Err(format!(
+            "a corner of the box has a coordinate of more than {MAX_QUALITY_CORNER_BITS} bits \
+             (the limit for a quality record)"
+        ));
+    }
     let scale = &record.torque_scale.0;
     if !scale.is_positive() {
         return Err(format!("the torque scale {scale} is not positive"));
     }
-    if record.lower_bound.0.is_negative() {
-        return Err("the lower bound is negative".into());
+    if !record.lower_bound.0.is_positive() {
+        return Err(format!(
+            "the lower bound {} is not positive (a record claims a positive bound)",
+            record.lower_bound
+        ));
     }
     let centre = vec::of(&record.centre);
     let forces: Vec<Vec<V>> = record
@@ -108,9 +125,6 @@ pub fn check_bound(
         })
         .collect();
     let bound = &record.lower_bound.0;
-    if bound.is_zero() {
-        return Ok(Q::zero());
-    }
     let shown = hull::facet_bound_squared(&facts.vertices, &points, &at_corners).ok_or(
         "a hull point moved to a corner of the box reaches a facet's plane through the origin: \
          no positive bound is shown",

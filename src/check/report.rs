@@ -58,14 +58,27 @@ pub fn region(region: &RegionRecord, contacts: &[Contact; 4]) -> Vec<String> {
     lines
 }
 
-/// The line of a verified quality bound.
-pub fn quality(record: &QualityBoundRecord, bound: &Q) -> String {
+/// The line of a verified quality bound; `at_centre_of_mass` says whether torques are
+/// taken about the object's (verified) centre of mass.
+pub fn quality(record: &QualityBoundRecord, bound: &Q, at_centre_of_mass: bool) -> String {
+    let counts: Vec<String> = record
+        .forces
+        .iter()
+        .map(|f| f.0.len().to_string())
+        .collect();
     format!(
-        "  quality ({}): epsilon >= {bound} (about {}) for every grasp of the box, torques \
-         about {} over {}",
+        "  quality ({}): epsilon >= {bound} (about {}) for every grasp of the box pushing with \
+         the record's unit forces ({} per contact, in the cones of mu), torques about {} ({}) \
+         over {}",
         record.metric,
         bound.to_decimal(6),
+        counts.join(", "),
         vec::show(&vec::of(&record.centre)),
+        if at_centre_of_mass {
+            "the centre of mass"
+        } else {
+            "not the centre of mass"
+        },
         record.torque_scale
     )
 }

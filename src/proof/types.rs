@@ -460,12 +460,19 @@ pub struct RegionRecord {
     pub quality: Option<QualityBoundRecord>,
 }
 
-/// The most lexicographic bases a region's quality record may list: about 5 s of checking
-/// at the digit limit below on two cores (docs/PROOF_FORMAT.md, "Quality").
+/// The most lexicographic bases a region's quality record may list (read), and in all the
+/// quality records of one file (checked).
 pub const MAX_QUALITY_BASES: usize = 20_000;
-/// The most bits of a numerator or denominator of a number in a quality record (about 150
+/// The most work the quality records of one file may ask for: bases times hull points,
+/// summed over the records (the hull check solves every basis and tests it against every
+/// point). With [`MAX_QUALITY_BITS`], about 10 s of checking on one core.
+pub const MAX_QUALITY_WORK: usize = 2_000_000;
+/// The most bits of a numerator or denominator of a number in a quality record (about 29
 /// decimal digits), checked before any arithmetic.
-pub const MAX_QUALITY_BITS: u64 = 512;
+pub const MAX_QUALITY_BITS: u64 = 96;
+/// The most bits of a numerator or denominator of a box corner's coordinate (about 154
+/// decimal digits) in a region with a quality record: every corner meets every facet.
+pub const MAX_QUALITY_CORNER_BITS: u64 = 512;
 
 /// A lower bound on the Ferrari-Canny epsilon of every grasp of a region's box, with its
 /// evidence: the hull certificate of the contacts `contacts` with the unit `forces`, whose

@@ -141,11 +141,15 @@ fn a_tampered_basis_list_is_rejected() {
     let missing = &bases[1..];
     let e = verify::verify_hull(&points, &members, missing).unwrap_err();
     assert!(e.contains("not closed"), "{e}");
-    // A basis whose vertex violates a point.
+    // A basis replaced by one whose vertex violates a point (or that is singular): the list
+    // is then also not closed, which is checked first (it needs no arithmetic).
     let mut bad = bases.clone();
     bad[0] = [0, 1, 2, 3, 4, 5];
     let e = verify::verify_hull(&points, &members, &bad).unwrap_err();
-    assert!(e.contains("singular") || e.contains("violates"), "{e}");
+    assert!(
+        e.contains("singular") || e.contains("violates") || e.contains("not closed"),
+        "{e}"
+    );
     // A duplicate.
     let mut twice = bases.clone();
     twice.push(bases[0]);
