@@ -66,3 +66,21 @@ fn every_committed_golden_proof_verifies() {
     }
     assert!(count >= 1);
 }
+
+/// A quality record the checker rejects (the golden plan's record at mu = 1/2 offered for
+/// a box at mu = 1/4: its forces leave the cones) is left out; the region's proof and its
+/// force-closure claim stand without it.
+#[test]
+fn a_rejected_quality_record_is_left_out_of_a_proof_that_stands_without_it() {
+    let plan: serde_json::Value = serde_json::from_slice(
+        &std::fs::read(repo("proofs/tetrahedron-quality-plan-region-2.proof.json")).unwrap(),
+    )
+    .unwrap();
+    let record: certify_grasp::proof::types::QualityBoundRecord =
+        serde_json::from_value(plan["regions"][0]["quality"].clone()).unwrap();
+    let (half_a, half_b) = golden_half();
+    let proof = tetrahedron_region_with(&half_a, &half_b, Some(record)).unwrap();
+    assert!(proof.regions[0].quality.is_none());
+    assert_eq!(proof.regions[0].claim, CLAIM_FORCE_CLOSURE);
+    assert_eq!(proof, golden());
+}

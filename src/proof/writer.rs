@@ -73,7 +73,7 @@ pub struct RegionInput<'a> {
     /// Per contact `[a-, a+, b-, b+]`.
     pub bounds: [[Q; 4]; 4],
     /// A lower bound on the Ferrari-Canny epsilon over the box, with its evidence
-    /// (`plan --quality`), written as given (the checker verifies it).
+    /// (`plan --quality`), written when the checker accepts it.
     pub quality: Option<QualityBoundRecord>,
 }
 
@@ -301,13 +301,22 @@ pub fn region_proof(input: &RegionInput) -> Result<RegionsProof, BuildError> {
             signs: input.signs,
             rects: [rect(0), rect(1), rect(2), rect(3)],
             vertices,
-            quality: input.quality.clone(),
+            quality: None,
         }],
     };
     let strongest = check::check_regions(&proof, input.object_bytes);
     if strongest.is_err() {
         proof.regions[0].claim = CLAIM_EQUILIBRIUM.to_string();
         check::check_regions(&proof, input.object_bytes).map_err(BuildError::Rejected)?;
+    }
+    // The quality bound is added to a proof that stands without it, and kept only if the
+    // checker accepts it (a record past the checker's limits, e.g. a box with corners of
+    // more bits than a quality check takes, is left out: the bound stays in the result).
+    if let Some(quality) = &input.quality {
+        proof.regions[0].quality = Some(quality.clone());
+        if check::check_regions(&proof, input.object_bytes).is_err() {
+            proof.regions[0].quality = None;
+        }
     }
     Ok(proof)
 }

@@ -9,7 +9,7 @@ use certify_grasp::grasp::friction::{inscribed_pyramid, Pyramid};
 use certify_grasp::grasp::Face;
 use certify_grasp::linalg::Vec3;
 use certify_grasp::num::Q;
-use certify_grasp::proof::types::MeshFormat;
+use certify_grasp::proof::types::{MeshFormat, QualityBoundRecord};
 use certify_grasp::proof::writer::{region_proof, BuildError, RegionInput};
 use certify_grasp::proof::RegionsProof;
 use std::path::PathBuf;
@@ -49,6 +49,15 @@ fn centroid_ab(face: &Face) -> (Q, Q) {
 /// A region on the tetrahedron: faces 0..3, signs ++++, mu = 1/4, m = 4, and in every
 /// face the rectangle of half-sides (`half_a`, `half_b`) around the centroid.
 pub fn tetrahedron_region(half_a: &Q, half_b: &Q) -> Result<RegionsProof, BuildError> {
+    tetrahedron_region_with(half_a, half_b, None)
+}
+
+/// [`tetrahedron_region`] with a quality record offered to the builder.
+pub fn tetrahedron_region_with(
+    half_a: &Q,
+    half_b: &Q,
+    quality: Option<QualityBoundRecord>,
+) -> Result<RegionsProof, BuildError> {
     let object = load_object(&repo(OBJECT)).unwrap();
     let bytes = std::fs::read(repo(OBJECT)).unwrap();
     let mu = q(1, 4);
@@ -72,7 +81,7 @@ pub fn tetrahedron_region(half_a: &Q, half_b: &Q) -> Result<RegionsProof, BuildE
         signs: [1, 1, 1, 1],
         pyramids: [&pyramids[0], &pyramids[1], &pyramids[2], &pyramids[3]],
         bounds: [bounds(0), bounds(1), bounds(2), bounds(3)],
-        quality: None,
+        quality,
     };
     region_proof(&input)
 }
