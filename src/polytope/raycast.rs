@@ -29,10 +29,21 @@ impl PreparedRows {
 
     /// Positive multiples of the slacks `b - a . z` of every row (same sign as the slack).
     pub fn scaled_slacks(&self, z: &[Q]) -> Vec<BigInt> {
+        self.scaled_slacks_of(z, 0..self.rows.len())
+    }
+
+    /// Positive multiples of the slacks `b - a . z` of the rows `indices`, in their order
+    /// (the same multiple for all of them).
+    pub fn scaled_slacks_of(
+        &self,
+        z: &[Q],
+        indices: impl IntoIterator<Item = usize>,
+    ) -> Vec<BigInt> {
         let (q, p) = to_integers(z);
-        self.rows
-            .iter()
-            .map(|(a, b)| {
+        indices
+            .into_iter()
+            .map(|i| {
+                let (a, b) = &self.rows[i];
                 let ap: BigInt = a.iter().zip(&p).map(|(a, x)| a * x).sum();
                 b * &q - ap
             })

@@ -454,12 +454,18 @@ pub fn remove_redundancy(p: &HPolytope) -> Result<RedundancyOutcome, RedundancyE
 pub type MaximizerHint<'a> = dyn Fn(&Inequality) -> Option<Vec<Q>> + 'a;
 
 /// [`remove_redundancy`] with a hint that proposes, for a row `c . x <= b`, a point `y` of
-/// the polytope maximising `c . x`. The hint decides nothing: `y` is checked to satisfy
-/// every row; then `c` is redundant iff it lies in the cone of the rows tight at `y` when
-/// `c . y = b` (an LP over those rows only, whose dual is the certificate), and if it does
-/// not, a step from `y` along the LP's ray is the witness. When the hint is missing,
-/// infeasible, or not a maximiser, the general test runs. Projections use it with maximisers
-/// computed in the lifted space, where the LPs are small.
+/// the polytope maximising `c . x`. The hint decides nothing: `c` is redundant if it lies in
+/// the cone of the rows already kept that are tight at `y` (an LP over those rows only,
+/// whose dual is the certificate; any rows of the polytope that imply `c` certify it, and
+/// once the facets through `y` are kept they do). When the hint is missing, violates a kept
+/// row, or those rows do not imply `c`, Clarkson's test of step 3 runs. Projections use it
+/// with maximisers computed in the lifted space, where the LPs are small.
+///
+/// An earlier version ran the LP over every alive row tight at `y`. On degenerate
+/// polytopes (Fourier-Motzkin's candidates) hundreds or thousands of rows are tight there
+/// and that LP took up to 0.1 s: projecting the tetrahedron's P_s at m = 4 by
+/// Fourier-Motzkin (3,360 candidates at its last step) took 44 s, now 17.6 s; plans are
+/// unchanged or a little faster (octahedron at mu = 1/4: 14.7 s to 13.6 s).
 pub fn remove_redundancy_hinted(
     p: &HPolytope,
     hint: &MaximizerHint,
@@ -545,7 +551,8 @@ pub fn remove_redundancy_hinted(
             continue;
         }
         let row = &p.inequalities[i];
-        let hinted = hinted_test(p, &ctx, &prepared, &alive, i, hint, global.as_ref());
+        let hinted = hint_point(p, &ctx, row, hint)
+            .and_then(|y| implied_by_kept(p, &ctx, &prepared, &kept, i, &y, global.as_ref()));
         if let Some(verdict) = hinted {
             if let RowVerdict::Redundant { .. } = verdict {
                 alive[i] = false;
@@ -619,49 +626,48 @@ pub fn remove_redundancy_hinted(
     }))
 }
 
-/// The test of row `i` from a hinted maximiser (see [`remove_redundancy_hinted`]); `None`
-/// when the hint does not decide.
-fn hinted_test(
+/// The hint's maximiser of `row`, if it is a point of the right dimension on the
+/// equalities.
+fn hint_point(
+    p: &HPolytope,
+    ctx: &Context,
+    row: &Inequality,
+    hint: &MaximizerHint,
+) -> Option<Vec<Q>> {
+    let y = hint(row)?;
+    if y.len() != p.dim || ctx.equality_refs().iter().any(|e| !e.slack(&y).is_zero()) {
+        return None;
+    }
+    Some(y)
+}
+
+/// Row `i` shown redundant by the rows already kept that are tight at its hinted
+/// maximiser `y` (see [`remove_redundancy_hinted`]). `None` if they do not imply it, or if
+/// `y` violates a kept row (then the hint is not a maximiser).
+fn implied_by_kept(
     p: &HPolytope,
     ctx: &Context,
     prepared: &PreparedRows,
-    alive: &[bool],
+    kept: &[usize],
     i: usize,
-    hint: &MaximizerHint,
+    y: &[Q],
     global: Option<&Combination>,
 ) -> Option<RowVerdict> {
-    let row = &p.inequalities[i];
-    let y = hint(row)?;
-    if y.len() != p.dim {
+    let slacks = prepared.scaled_slacks_of(y, kept.iter().copied());
+    if slacks.iter().any(|s| s.sign() == num_bigint::Sign::Minus) {
         return None;
     }
-    let eq_refs = ctx.equality_refs();
-    if eq_refs.iter().any(|e| !e.slack(&y).is_zero()) {
-        return None;
-    }
-    let slacks = prepared.scaled_slacks(&y);
-    let mut tight = Vec::new();
-    for (j, s) in slacks.iter().enumerate() {
-        if j == i || !alive[j] {
-            continue;
-        }
-        if s.sign() == num_bigint::Sign::Minus {
-            return None;
-        }
-        if s.sign() == num_bigint::Sign::NoSign {
-            tight.push(j);
-        }
-    }
-    let own = row.slack(&y);
-    if own.is_negative() {
-        // y satisfies every other alive row and violates this one.
-        return Some(RowVerdict::Kept { witness: y });
-    }
+    let tight: Vec<usize> = kept
+        .iter()
+        .zip(&slacks)
+        .filter(|(_, s)| s.sign() == num_bigint::Sign::NoSign)
+        .map(|(&j, _)| j)
+        .collect();
     let refs: Vec<&Inequality> = tight.iter().map(|&j| &p.inequalities[j]).collect();
-    match maximize(&refs, &eq_refs, &row.coeffs) {
+    match maximize(&refs, &ctx.equality_refs(), &p.inequalities[i].coeffs) {
         LpAnswer::Optimal {
             value, y: dual, w, ..
-        } if value <= row.rhs => {
+        } if value <= p.inequalities[i].rhs => {
             let mut draft = ctx.draft(&dual, &tight, &w);
             if let Some(g) = global {
                 draft.fix_with(g);
@@ -670,23 +676,8 @@ fn hinted_test(
                 certificate: draft.finish(),
             })
         }
-        LpAnswer::Ray { z: ray } if own.is_zero() => {
-            // Along the ray the tight rows stay satisfied and c . x grows past b at once;
-            // stop before the first other alive row is crossed.
-            let caster = RayCaster::new(prepared, &y);
-            let t = match caster.shoot(&ray, |j| j != i && alive[j], &ctx_rows(p)) {
-                FirstHit::None => Q::one(),
-                FirstHit::Unique { t, .. } | FirstHit::Tie { t, .. } => t / Q::from_int(2),
-            };
-            let witness = caster.point(&ray, &t);
-            Some(RowVerdict::Kept { witness })
-        }
         _ => None,
     }
-}
-
-fn ctx_rows(p: &HPolytope) -> Vec<&Inequality> {
-    p.inequalities.iter().collect()
 }
 
 /// The exact test of row `i` against every alive row (the fallback of step 3).
