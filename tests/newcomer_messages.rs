@@ -365,6 +365,45 @@ fn projections_onto_few_variables_end_or_are_refused_with_the_method_to_use() {
     );
     assert_eq!(o.code, 0, "{}", o.stderr);
     assert!(o.stdout.contains("begin"), "{}", o.stdout);
+    // Onto the grasp space by Fourier-Motzkin: 784 candidate rows at the second step and
+    // 3,354 at the third (35 s of LPs per sign pattern), refused at once, naming the tuple
+    // method.
+    let o = run_within(
+        &[
+            "project",
+            "p.ine",
+            "--eliminate",
+            "9,10,11",
+            "--method",
+            "fm",
+        ],
+        &dir,
+        20,
+    );
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(
+        o.stderr.contains("would give 784 candidate rows") && o.stderr.contains("--method tuple"),
+        "{}",
+        o.stderr
+    );
+    let o = run_within(
+        &[
+            "plan",
+            object.to_str().unwrap(),
+            "--mu",
+            "1/4",
+            "--method",
+            "fm",
+        ],
+        &dir,
+        20,
+    );
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(
+        o.stderr.contains("Fourier-Motzkin step 2") && o.stderr.contains("--method tuple"),
+        "{}",
+        o.stderr
+    );
 }
 
 /// The corpus tetrahedron with every coordinate times `scale` (written out exactly).

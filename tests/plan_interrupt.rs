@@ -129,26 +129,37 @@ fn a_signal_stops_the_run_cleanly_and_resume_finishes_it() {
     assert_eq!(plan_dir(&run), plan_dir(&dir.join("whole")));
 }
 
-/// A quadruple that does not finish (Fourier-Motzkin at mu = 1/4 runs for many minutes)
-/// does not hold up a stop: the process ends within the grace of 2 s (plus a margin for a
-/// loaded machine) with the signal's exit code, the records database kept, and the
-/// `--resume` command printed.
+/// The regular tetrahedron with every coordinate times 10^90 (91-digit integers, under
+/// the reader's 100-digit limit).
+fn many_digit_tetrahedron(path: &Path) {
+    let big = format!("1{}", "0".repeat(90));
+    let vertex = |signs: [&str; 3]| signs.map(|s| format!("{s}{big}")).join(" ");
+    let text = format!(
+        "OFF\n4 4 0\n{}\n{}\n{}\n{}\n3 1 0 3\n3 2 0 1\n3 2 1 3\n3 3 0 2\n",
+        vertex(["", "", ""]),
+        vertex(["", "-", "-"]),
+        vertex(["-", "", "-"]),
+        vertex(["-", "-", ""]),
+    );
+    std::fs::write(path, text).unwrap();
+}
+
+/// A quadruple that does not finish within the grace (the tetrahedron with 91-digit
+/// coordinates and m = 8 pyramids takes about 36 s) does not hold up a stop: the process
+/// ends within the grace of 2 s (plus a margin for a loaded machine) with the signal's exit
+/// code, the records database kept, and the `--resume` command printed.
 #[test]
 fn a_signal_stops_the_run_within_the_grace_even_inside_a_quadruple() {
     let dir = scratch("interrupt", "grace");
-    std::fs::copy(
-        repo("corpus/objects/tetrahedron.off"),
-        dir.join("object.off"),
-    )
-    .unwrap();
+    many_digit_tetrahedron(&dir.join("object.off"));
     let mut child = bin()
         .args([
             "plan",
             "object.off",
             "--mu",
             "1/4",
-            "--method",
-            "fm",
+            "--cone",
+            "8",
             "--threads",
             "1",
         ])
@@ -159,7 +170,7 @@ fn a_signal_stops_the_run_within_the_grace_even_inside_a_quadruple() {
         .spawn()
         .unwrap();
     // The records database exists once planning has begun; then the one quadruple is in
-    // Fourier-Motzkin elimination.
+    // flight.
     let records = dir.join("out").join("records.sqlite");
     let started = std::time::Instant::now();
     while !records.exists() && started.elapsed() < std::time::Duration::from_secs(60) {

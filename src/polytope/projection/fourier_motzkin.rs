@@ -3,6 +3,13 @@
 //!
 //! The next variable is one that an equality involves (then it is substituted out), else
 //! the one with the smallest `#positive x #negative` coefficient product (ties: lowest index).
+//!
+//! A step's candidate rows are the product of those two counts, and each costs exact LPs
+//! whose price grows with the coefficients' digits: the tetrahedron's P_s at mu = 1/4 and
+//! m = 4 needs 784 candidates at the second step and 3,354 at the third (35 s for one sign
+//! pattern of the sixteen; m = 3 has 529 at most, 3.1 s). So a step with
+//! more than [`CANDIDATE_LIMIT`] candidates is refused before any LP
+//! ([`ProjectionError::TooManyCandidates`]), and the error names the tuple method.
 
 use super::{
     finish, substitute_equalities, LiftedHint, Projection, ProjectionError, ProjectionStats,
@@ -10,6 +17,10 @@ use super::{
 use crate::polytope::canonical::primitive;
 use crate::polytope::hrep::{HPolytope, Inequality};
 use crate::polytope::redundancy::{remove_redundancy_hinted, RedundancyOutcome};
+
+/// The most candidate rows one elimination step may produce (see the module documentation).
+/// Random polytopes of the tests and the cube-like inputs stay far below it.
+pub const CANDIDATE_LIMIT: usize = 600;
 
 /// The rows obtained by eliminating `v` from `rows`: those not involving it, and every
 /// positive combination of a row with a positive and a row with a negative coefficient.
@@ -47,6 +58,13 @@ pub fn eliminate_variable(rows: &[Inequality], v: usize) -> (Vec<Inequality>, us
     (out, pos.len() * neg.len())
 }
 
+/// The number of rows [`eliminate_variable`] returns: those without `v`, and one per
+/// pair of a positive and a negative coefficient.
+fn candidate_count(rows: &[Inequality], v: usize) -> usize {
+    let without = rows.iter().filter(|r| r.coeffs[v].is_zero()).count();
+    without + product_size(rows, v)
+}
+
 fn product_size(rows: &[Inequality], v: usize) -> usize {
     let pos = rows.iter().filter(|r| r.coeffs[v].is_positive()).count();
     let neg = rows.iter().filter(|r| r.coeffs[v].is_negative()).count();
@@ -75,6 +93,14 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
         else {
             break;
         };
+        let candidates = candidate_count(&current.inequalities, v);
+        if candidates > CANDIDATE_LIMIT {
+            return Err(ProjectionError::TooManyCandidates {
+                variable: v,
+                step: eliminate.len() - remaining.len() + 1,
+                candidates,
+            });
+        }
         let (rows, pairs) = eliminate_variable(&current.inequalities, v);
         stats.tuples_checked += pairs;
         stats.candidates += rows.len();
@@ -100,7 +126,27 @@ pub fn project(p: &HPolytope, eliminate: &[usize]) -> Result<Projection, Project
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::polytope::projection::{project as project_any, Method};
+    use crate::polytope::projection::{project as project_any, Method, ProjectionError};
+
+    #[test]
+    fn a_step_past_the_candidate_limit_is_refused_before_its_lps() {
+        // 26 rows `y + i x <= i^2` and 26 rows `-y + i x <= i^2`: eliminating y pairs
+        // them into 676 candidates.
+        let mut rows = Vec::new();
+        for i in 0..26i64 {
+            rows.push(Inequality::from_ints(&[i, 1], i * i + 1));
+            rows.push(Inequality::from_ints(&[i, -1], i * i + 1));
+        }
+        let p = HPolytope::from_inequalities(2, rows);
+        match project_any(&p, &[1], Method::FourierMotzkin) {
+            Err(ProjectionError::TooManyCandidates {
+                variable: 1,
+                step: 1,
+                candidates: 676,
+            }) => {}
+            other => panic!("expected the candidate limit, got {other:?}"),
+        }
+    }
 
     #[test]
     fn triangle_onto_an_axis() {

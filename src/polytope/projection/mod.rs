@@ -118,6 +118,13 @@ pub enum ProjectionError {
         rows: usize,
         tuples: u128,
     },
+    /// A Fourier-Motzkin step (1-based `step`) eliminating variable `variable` (0-based)
+    /// would give more than [`fourier_motzkin::CANDIDATE_LIMIT`] candidate rows.
+    TooManyCandidates {
+        variable: usize,
+        step: usize,
+        candidates: usize,
+    },
 }
 
 impl fmt::Display for ProjectionError {
@@ -145,6 +152,19 @@ impl fmt::Display for ProjectionError {
                  count grows as rows^(k + 1)); --method fm eliminates one variable at a time",
                 k + 1,
                 tuple_elimination::TUPLE_LIMIT
+            ),
+            ProjectionError::TooManyCandidates {
+                variable,
+                step,
+                candidates,
+            } => write!(
+                f,
+                "Fourier-Motzkin step {step} (eliminating variable {}) would give \
+                 {candidates} candidate rows (at most {} are taken: each costs exact LPs, \
+                 and the count multiplies at every step); --method tuple, the default, \
+                 projects it",
+                variable + 1,
+                fourier_motzkin::CANDIDATE_LIMIT
             ),
         }
     }
