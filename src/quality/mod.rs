@@ -230,8 +230,9 @@ fn force_counts(contacts: &[ForceContact]) -> Vec<usize> {
     contacts.iter().map(|c| c.forces.len()).collect()
 }
 
-/// The exact epsilon of a grasp under `metric`, with its certificate (already checked by
-/// [`verify_quality`]).
+/// The exact epsilon of a grasp under `metric`, with its certificate, already checked:
+/// the hull's by `verify::verify_hull` (from whose facts epsilon is read, so it is checked
+/// once, not twice), the verdict's by [`verify_quality`].
 pub fn epsilon(
     contacts: &[ForceContact],
     frame: &TorqueFrame,
@@ -243,19 +244,18 @@ pub fn epsilon(
     let points = wrenches(contacts, frame);
     let as_wrenches: Vec<Wrench> = points.iter().cloned().map(Wrench).collect();
     let decided = verdict::decide(&as_wrenches).map_err(|e| QualityError::Hull(e.to_string()))?;
-    let quality = if decided.verdict() == Verdict::ForceClosure {
-        hull_quality(&points, &force_counts(contacts), metric)?
-    } else {
-        Quality {
-            metric,
-            epsilon_squared: Q::zero(),
-            facets: 0,
-            closest: None,
-            certificate: QualityCertificate::Zero(Box::new(decided)),
-        }
+    if decided.verdict() == Verdict::ForceClosure {
+        // Its epsilon is read from `verify::verify_hull`'s check of the walk's bases.
+        return hull_quality(&points, &force_counts(contacts), metric);
+    }
+    let quality = Quality {
+        metric,
+        epsilon_squared: Q::zero(),
+        facets: 0,
+        closest: None,
+        certificate: QualityCertificate::Zero(Box::new(decided)),
     };
-    let checked = verify_quality(contacts, frame, &quality).map_err(QualityError::Rejected)?;
-    debug_assert_eq!(checked, quality.epsilon_squared);
+    verify_quality(contacts, frame, &quality).map_err(QualityError::Rejected)?;
     Ok(quality)
 }
 
