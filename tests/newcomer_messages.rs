@@ -365,10 +365,11 @@ fn projections_onto_few_variables_end_or_are_refused_with_the_method_to_use() {
     );
     assert_eq!(o.code, 0, "{}", o.stderr);
     assert!(o.stdout.contains("begin"), "{}", o.stdout);
-    // Onto the grasp space by Fourier-Motzkin: 784 candidate rows at the second step and
-    // 3,354 at the third (35 s of LPs per sign pattern), refused at once, naming the tuple
-    // method.
-    let o = run_within(
+    // Onto the grasp space by Fourier-Motzkin, alone or in a plan: the second step has
+    // hundreds of candidate rows and the third thousands (35 s of LPs per sign pattern), so
+    // both are refused at once, naming the tuple method.
+    let object = object.to_str().unwrap();
+    for args in [
         &[
             "project",
             "p.ine",
@@ -376,31 +377,29 @@ fn projections_onto_few_variables_end_or_are_refused_with_the_method_to_use() {
             "9,10,11",
             "--method",
             "fm",
-        ],
-        &dir,
-        20,
-    );
+        ][..],
+        &["plan", object, "--mu", "1/4", "--method", "fm"][..],
+    ] {
+        assert_fourier_motzkin_refused(&run_within(args, &dir, 20));
+    }
+}
+
+/// A refusal of a Fourier-Motzkin step: exit 2, and a message that names the step, a
+/// candidate count above the stated limit, and the tuple method.
+fn assert_fourier_motzkin_refused(o: &Bounded) {
     assert_eq!(o.code, 2, "{}", o.stderr);
+    let count: usize = o
+        .stderr
+        .split("would give ")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no candidate count: {}", o.stderr));
+    assert!(count > 600, "{}", o.stderr);
     assert!(
-        o.stderr.contains("would give 784 candidate rows") && o.stderr.contains("--method tuple"),
-        "{}",
-        o.stderr
-    );
-    let o = run_within(
-        &[
-            "plan",
-            object.to_str().unwrap(),
-            "--mu",
-            "1/4",
-            "--method",
-            "fm",
-        ],
-        &dir,
-        20,
-    );
-    assert_eq!(o.code, 2, "{}", o.stderr);
-    assert!(
-        o.stderr.contains("Fourier-Motzkin step 2") && o.stderr.contains("--method tuple"),
+        o.stderr.contains("Fourier-Motzkin step 2")
+            && o.stderr.contains("at most 600 are taken")
+            && o.stderr.contains("--method tuple"),
         "{}",
         o.stderr
     );
